@@ -1,0 +1,82 @@
+"""Source files and spans: every diagnostic and every token points back into one of these."""
+
+from __future__ import annotations
+
+import bisect
+from dataclasses import dataclass, field
+
+
+@dataclass(eq=False)
+class SourceFile:
+    """One file's text, as the user wrote it (after BOM removal, with newlines normalised to \\n)."""
+
+    name: str
+    text: str
+    _line_starts: list[int] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.text.startswith("\ufeff"):
+            self.text = self.text[1:]
+        self.text = self.text.replace("\r\n", "\n").replace("\r", "\n")
+        self._line_starts = [0]
+        for i, ch in enumerate(self.text):
+            if ch == "\n":
+                self._line_starts.append(i + 1)
+
+    def line_col(self, offset: int) -> tuple[int, int]:
+        """1-based line and column of a character offset."""
+        line = bisect.bisect_right(self._line_starts, offset) - 1
+        return line + 1, offset - self._line_starts[line] + 1
+
+    def offset_of(self, line: int, col: int = 1) -> int:
+        """Character offset of a 1-based line and column (clamped to the file)."""
+        line = max(1, min(line, len(self._line_starts)))
+        return min(self._line_starts[line - 1] + col - 1, len(self.text))
+
+    def line_text(self, line: int) -> str:
+        start = self.offset_of(line)
+        end = self.text.find("\n", start)
+        return self.text[start:] if end < 0 else self.text[start:end]
+
+    @property
+    def line_count(self) -> int:
+        return len(self._line_starts)
+
+
+@dataclass(frozen=True, slots=True)
+class Span:
+    """A half-open character range [start, end) in one source file.
+
+    `expanded_from` is the span of the macro invocation this text came out of, so that a
+    diagnostic inside a macro body can also say where the macro was used.
+    """
+
+    file: SourceFile
+    start: int
+    end: int
+    expanded_from: Span | None = None
+
+    @property
+    def line(self) -> int:
+        return self.file.line_col(self.start)[0]
+
+    @property
+    def column(self) -> int:
+        return self.file.line_col(self.start)[1]
+
+    @property
+    def end_line_col(self) -> tuple[int, int]:
+        return self.file.line_col(self.end)
+
+    @property
+    def text(self) -> str:
+        return self.file.text[self.start : self.end]
+
+    def to(self, other: Span) -> Span:
+        """The span from the start of this one to the end of `other` (same file), else this one."""
+        if other.file is not self.file:
+            return self
+        return Span(self.file, min(self.start, other.start), max(self.end, other.end), self.expanded_from)
+
+    def __repr__(self) -> str:
+        return f"Span({self.file.name}:{self.line}:{self.column}, {self.end - self.start})"
