@@ -12,9 +12,18 @@ class SourceFile:
 
     name: str
     text: str
+    # A `#line` directive makes a *view* of a file: same text, another reported name, and line
+    # numbers shifted by `line_delta`. `physical` is then the file whose text it shares (the one
+    # an editor shows); it is None for an ordinary file.
+    line_delta: int = 0
+    physical: SourceFile | None = None
     _line_starts: list[int] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        if self.physical is not None:
+            self.text = self.physical.text
+            self._line_starts = self.physical._line_starts
+            return
         if self.text.startswith("\ufeff"):
             self.text = self.text[1:]
         self.text = self.text.replace("\r\n", "\n").replace("\r", "\n")
@@ -26,11 +35,11 @@ class SourceFile:
     def line_col(self, offset: int) -> tuple[int, int]:
         """1-based line and column of a character offset."""
         line = bisect.bisect_right(self._line_starts, offset) - 1
-        return line + 1, offset - self._line_starts[line] + 1
+        return line + 1 + self.line_delta, offset - self._line_starts[line] + 1
 
     def offset_of(self, line: int, col: int = 1) -> int:
-        """Character offset of a 1-based line and column (clamped to the file)."""
-        line = max(1, min(line, len(self._line_starts)))
+        """Character offset of a 1-based (reported) line and column (clamped to the file)."""
+        line = max(1, min(line - self.line_delta, len(self._line_starts)))
         return min(self._line_starts[line - 1] + col - 1, len(self.text))
 
     def line_text(self, line: int) -> str:
@@ -41,6 +50,11 @@ class SourceFile:
     @property
     def line_count(self) -> int:
         return len(self._line_starts)
+
+    @property
+    def origin(self) -> SourceFile:
+        """The file whose text this is: itself, or the file a `#line` view was made of."""
+        return self.physical if self.physical is not None else self
 
 
 @dataclass(frozen=True, slots=True)
