@@ -1,0 +1,36 @@
+/// <class>BlindsTransitionEffect</class>
+/// <description>Venetian blinds: slats turn to reveal the second picture.</description>
+
+// A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
+// replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).
+// Both inputs are premultiplied; mixing premultiplied colours with lerp keeps alpha right.
+
+/// <summary>How far the transition has got: 0 shows input, 1 shows Texture2.</summary>
+/// <minValue>0</minValue>
+/// <maxValue>1</maxValue>
+/// <defaultValue>0.5</defaultValue>
+float Progress : register(c0);
+
+/// <summary>Number of slats.</summary>
+/// <minValue>2</minValue>
+/// <maxValue>40</maxValue>
+/// <defaultValue>10</defaultValue>
+float Slats : register(c1);
+
+/// <summary>0 for horizontal slats, 1 for vertical ones.</summary>
+/// <minValue>0</minValue>
+/// <maxValue>1</maxValue>
+/// <defaultValue>0</defaultValue>
+float Vertical : register(c2);
+
+sampler2D input : register(s0);
+sampler2D Texture2 : register(s1);
+
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    float across = lerp(uv.y, uv.x, step(0.5, Vertical));
+    float inSlat = frac(across * Slats);
+    // Each slat closes from its top edge down: the new picture shows where inSlat < Progress.
+    float reveal = step(inSlat, Progress);
+    return lerp(tex2D(input, uv), tex2D(Texture2, uv), reveal);
+}

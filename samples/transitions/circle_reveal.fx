@@ -1,0 +1,36 @@
+/// <class>CircleRevealTransitionEffect</class>
+/// <description>A growing circle reveals the second picture.</description>
+
+// A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
+// replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).
+// Both inputs are premultiplied; mixing premultiplied colours with lerp keeps alpha right.
+
+/// <summary>How far the transition has got: 0 shows input, 1 shows Texture2.</summary>
+/// <minValue>0</minValue>
+/// <maxValue>1</maxValue>
+/// <defaultValue>0.5</defaultValue>
+float Progress : register(c0);
+
+/// <summary>Centre of the circle.</summary>
+/// <minValue>0,0</minValue>
+/// <maxValue>1,1</maxValue>
+/// <defaultValue>0.5,0.5</defaultValue>
+float2 Center : register(c1);
+
+/// <summary>Width of the circle's soft rim.</summary>
+/// <minValue>0</minValue>
+/// <maxValue>0.5</maxValue>
+/// <defaultValue>0.05</defaultValue>
+float Feather : register(c2);
+
+sampler2D input : register(s0);
+sampler2D Texture2 : register(s1);
+
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    // The farthest corner from the centre is at most this far, so radius 1.5 covers everything.
+    float radius = Progress * (1.5 + Feather);
+    float d = distance(uv, Center);
+    float reveal = 1 - smoothstep(radius - Feather, radius, d);
+    return lerp(tex2D(input, uv), tex2D(Texture2, uv), reveal);
+}

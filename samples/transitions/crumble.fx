@@ -1,0 +1,43 @@
+/// <class>CrumbleTransitionEffect</class>
+/// <description>The input crumbles into tiles that fall away, each at its own moment, uncovering the second picture.</description>
+
+// A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
+// replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).
+// Both inputs are premultiplied; mixing premultiplied colours with lerp keeps alpha right.
+
+/// <summary>How far the transition has got: 0 shows input, 1 shows Texture2.</summary>
+/// <minValue>0</minValue>
+/// <maxValue>1</maxValue>
+/// <defaultValue>0.5</defaultValue>
+float Progress : register(c0);
+
+/// <summary>Tiles across the picture.</summary>
+/// <minValue>2</minValue>
+/// <maxValue>64</maxValue>
+/// <defaultValue>16</defaultValue>
+float Tiles : register(c1);
+
+sampler2D input : register(s0);
+sampler2D Texture2 : register(s1);
+
+float Hash(float2 p)
+{
+    return frac(sin(dot(p, float2(269.5, 183.3))) * 43758.5453);
+}
+
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    float2 cell = floor(uv * Tiles);
+    // Each tile starts to fall at its own time in the first 60% of the transition.
+    float start = Hash(cell) * 0.6;
+    float t = saturate((Progress - start) / 0.4);
+    // Falling: the tile's content moves down (we look further up) and drifts sideways.
+    float drift = (Hash(cell + 17.0) - 0.5) * 0.3;
+    float2 q = uv - float2(drift * t, 1.5 * t * t);
+    // Only the tile's own content: outside its cell the falling tile has nothing to show.
+    float2 local = q * Tiles - cell;
+    float2 inTile = step(0, local) * step(local, 1);
+    float covered = inTile.x * inTile.y * (1 - t * t);
+    float4 tile = tex2D(input, q);
+    return lerp(tex2D(Texture2, uv), tile, covered);
+}

@@ -1,0 +1,42 @@
+/// <class>RotateCrumbleTransitionEffect</class>
+/// <description>Tiles of the input spin and shrink away one after another, revealing the second picture.</description>
+
+// A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
+// replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).
+// Both inputs are premultiplied; mixing premultiplied colours with lerp keeps alpha right.
+
+/// <summary>How far the transition has got: 0 shows input, 1 shows Texture2.</summary>
+/// <minValue>0</minValue>
+/// <maxValue>1</maxValue>
+/// <defaultValue>0.5</defaultValue>
+float Progress : register(c0);
+
+/// <summary>Tiles across the picture.</summary>
+/// <minValue>2</minValue>
+/// <maxValue>40</maxValue>
+/// <defaultValue>10</defaultValue>
+float Tiles : register(c1);
+
+sampler2D input : register(s0);
+sampler2D Texture2 : register(s1);
+
+float Hash(float2 p)
+{
+    return frac(sin(dot(p, float2(41.7, 289.1))) * 43758.5453);
+}
+
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    float2 cell = floor(uv * Tiles);
+    float2 local = frac(uv * Tiles) - 0.5;
+    float start = Hash(cell) * 0.5;
+    float t = saturate((Progress - start) / 0.5);
+    // Spin the tile by up to a turn and a half (direction per tile) while it shrinks to nothing.
+    float spin = (Hash(cell + 3.0) > 0.5 ? 1 : -1) * t * 9.424778;
+    float s, c;
+    sincos(spin, s, c);
+    float2 q = float2(local.x * c - local.y * s, local.x * s + local.y * c) / max(1 - t, 0.0001);
+    float inside = step(abs(q.x), 0.5) * step(abs(q.y), 0.5);
+    float4 tile = tex2D(input, (cell + q + 0.5) / Tiles) * inside;
+    return tile + (1 - tile.a) * tex2D(Texture2, uv);
+}
