@@ -33,7 +33,6 @@ from typing import Any, Protocol
 
 import moderngl
 import numpy as np
-
 from shazzam.compiler.metadata import ConstantInfo, EffectMetadata, SamplerInfo
 
 from . import registers

@@ -13,7 +13,6 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-
 from shazzam.compiler.metadata import DOTNET_COMPONENTS, ConstantInfo
 
 _INT32_MIN, _INT32_MAX = -(2**31), 2**31 - 1
