@@ -1,0 +1,171 @@
+"""Shazzam tags: the XML-like `///` comments that describe an effect and its parameters.
+
+    /// <class>Swirl</class>                      class level: <class> <namespace> <description> <target>
+    /// <summary>How far it swirls</summary>      parameter level, in the `///` block right above
+    /// <minValue>0</minValue>                    a global declaration: <summary> <minValue>
+    /// <maxValue>10</maxValue>                   <maxValue> <defaultValue> <type>
+    float Amount : register(c0);
+
+As in Shazzam, blank lines and `//` comment lines may stand between a block and its declaration,
+and class-level tags may be anywhere in the file's `///` lines. A tag may run over several `///`
+lines. Tag text is data: XML's five entities and character references are decoded, nothing else
+is interpreted. Malformed tags get a warning at the tag and are ignored; this module never fails.
+Checking a value against the parameter's type is compiler.effect's job (it knows the type).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from .diagnostics import Diagnostics
+from .source import SourceFile, Span
+
+CLASS_TAGS = ("class", "namespace", "description", "target")
+PARAMETER_TAGS = ("summary", "minValue", "maxValue", "defaultValue", "type")
+KNOWN_TAGS = CLASS_TAGS + PARAMETER_TAGS
+
+W_UNKNOWN_TAG = "SZ3001"
+W_UNCLOSED_TAG = "SZ3002"
+W_STRAY_CLOSING_TAG = "SZ3003"
+W_DUPLICATE_TAG = "SZ3004"
+
+_DOC_LINE = re.compile(r"[ \t]*///")
+_OPEN = re.compile(r"<([A-Za-z_][\w.\-]*)\s*(/?)>")
+_CLOSE = re.compile(r"</\s*([A-Za-z_][\w.\-]*)\s*>")
+_ENTITY = re.compile(r"&(lt|gt|amp|quot|apos|#[0-9]+|#x[0-9A-Fa-f]+);")
+_ENTITIES = {"lt": "<", "gt": ">", "amp": "&", "quot": '"', "apos": "'"}
+
+
+@dataclass(frozen=True)
+class Tag:
+    name: str
+    value: str  # decoded, white space collapsed to single spaces
+    span: Span  # from the opening `<` to the end of the closing tag
+
+
+@dataclass(frozen=True)
+class TagSet:
+    """The tags of one block (or the class-level tags of a file), first of each name only."""
+
+    tags: tuple[Tag, ...] = ()
+
+    def get(self, name: str) -> Tag | None:
+        return next((t for t in self.tags if t.name == name), None)
+
+    def value(self, name: str) -> str | None:
+        tag = self.get(name)
+        return tag.value if tag else None
+
+
+@dataclass(frozen=True)
+class FileTags:
+    """Every `///` block of one file, parsed once (so each malformed tag is reported once)."""
+
+    source: SourceFile
+    class_tags: TagSet
+    blocks: dict[int, TagSet] = field(default_factory=dict)  # last line of the block -> its parameter tags
+
+    def for_declaration(self, line: int) -> TagSet:
+        """The parameter tags of the `///` block directly above a declaration starting on `line`."""
+        above = line - 1
+        while above >= 1 and _is_skippable(self.source.line_text(above)):
+            above -= 1
+        return self.blocks.get(above, TagSet())
+
+
+def read_tags(source: SourceFile, diags: Diagnostics) -> FileTags:
+    """Parse every `///` block of `source`; warnings for malformed tags go to `diags`."""
+    class_tags: list[Tag] = []
+    blocks: dict[int, TagSet] = {}
+    line = 1
+    while line <= source.line_count:
+        if not _DOC_LINE.match(source.line_text(line)):
+            line += 1
+            continue
+        first = line
+        while line <= source.line_count and _DOC_LINE.match(source.line_text(line)):
+            line += 1
+        params: list[Tag] = []
+        for tag in _parse_block(source, first, line - 1, diags):
+            target = class_tags if tag.name in CLASS_TAGS else params
+            if any(t.name == tag.name for t in target):
+                diags.warning(W_DUPLICATE_TAG, f"duplicate tag <{tag.name}> ignored (the first one counts)", tag.span)
+            else:
+                target.append(tag)
+        blocks[line - 1] = TagSet(tuple(params))
+    return FileTags(source, TagSet(tuple(class_tags)), blocks)
+
+
+def decode_entities(text: str) -> str:
+    """XML's entities and character references; anything else (`&nbsp;`, bad numbers) stays as written."""
+
+    def one(m: re.Match[str]) -> str:
+        ref = m.group(1)
+        if ref in _ENTITIES:
+            return _ENTITIES[ref]
+        code = int(ref[2:], 16) if ref.startswith("#x") else int(ref[1:])
+        if code == 0 or code > 0x10FFFF or 0xD800 <= code <= 0xDFFF:
+            return m.group(0)
+        return chr(code)
+
+    return _ENTITY.sub(one, text)
+
+
+def _is_skippable(text: str) -> bool:
+    s = text.strip()
+    return not s or (s.startswith("//") and not s.startswith("///"))
+
+
+def _parse_block(source: SourceFile, first: int, last: int, diags: Diagnostics) -> list[Tag]:
+    # The block's text without the `///` prefixes, with each character's offset in the file.
+    chars: list[str] = []
+    offsets: list[int] = []
+    for line in range(first, last + 1):
+        start = source.offset_of(line) + _DOC_LINE.match(source.line_text(line)).end()  # type: ignore[union-attr]
+        body = source.line_text(line)[start - source.offset_of(line) :]
+        chars.extend(body)
+        offsets.extend(range(start, start + len(body)))
+        chars.append("\n")
+        offsets.append(start + len(body))
+    text = "".join(chars)
+
+    def span(a: int, b: int) -> Span:
+        return Span(source, offsets[a], offsets[b - 1] + 1 if b > a else offsets[a])
+
+    tags: list[Tag] = []
+    pos = 0
+    while (lt := text.find("<", pos)) >= 0:
+        close = _CLOSE.match(text, lt)
+        if close:
+            diags.warning(W_STRAY_CLOSING_TAG, f"closing tag </{close.group(1)}> without an opening tag", span(lt, close.end()))
+            pos = close.end()
+            continue
+        opening = _OPEN.match(text, lt)
+        if not opening:  # a plain '<' in a comment, e.g. `/// a < b`
+            pos = lt + 1
+            continue
+        name = opening.group(1)
+        self_closing = bool(opening.group(2))
+        end = -1 if self_closing else text.find(f"</{name}>", opening.end())
+        after = opening.end() if self_closing or end < 0 else end + len(name) + 3
+        if name not in KNOWN_TAGS:
+            hint = next((k for k in KNOWN_TAGS if k.lower() == name.lower()), None)
+            known = f"did you mean <{hint}>?" if hint else f"Shazzam knows <{'>, <'.join(KNOWN_TAGS)}>"
+            diags.warning(W_UNKNOWN_TAG, f"unknown tag <{name}> ignored ({known})", span(lt, opening.end()))
+        elif self_closing:  # `<summary/>`: an empty value
+            tags.append(Tag(name, "", span(lt, after)))
+        elif end < 0:
+            hint = f" (is '/<{name}>' meant to be '</{name}>'?)" if f"/<{name}>" in text[opening.end() :] else ""
+            diags.warning(W_UNCLOSED_TAG, f"tag <{name}> is not closed: expected </{name}>{hint}", span(lt, opening.end()))
+        else:
+            tags.append(Tag(name, _tidy(decode_entities(text[opening.end() : end])), span(lt, after)))
+        if end < 0 and not self_closing:
+            after = text.find("\n", opening.end()) + 1  # the rest of the line belongs to the broken tag
+        pos = after
+    return tags
+
+
+def _tidy(value: str) -> str:
+    """Collapse white space (line breaks included): a multi-line tag's `///` layout is not its text."""
+    return " ".join(value.split())
