@@ -1,0 +1,853 @@
+"""The HLSL preprocessor: the lexer's raw token stream in, the parser's token stream out.
+
+One forward pass over each file's tokens: directives are executed, skipped groups are stepped
+over (only their directives are looked at, to keep the nesting), macros are expanded with the
+C rules (Prosser's hide sets: a macro is never re-expanded inside its own expansion), and
+`#include` recurses into the included file's own `SourceFile`, so every span points at the
+text it came from. A token out of a macro body gets a span inside the body (where the macro
+was defined) whose `expanded_from` is the span of the macro's name where it was used.
+
+Diagnostic codes: fxc's X1507 (missing include) and X1501 (#error); our own SZ10xx for the rest
+(see the constants below).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..diagnostics import Diagnostic, Diagnostics
+from ..source import SourceFile, Span
+from .lexer import tokenize
+from .tokens import Token, TokenKind
+
+UNKNOWN_DIRECTIVE = "SZ1001"
+UNMATCHED_CONDITIONAL = "SZ1002"  # #else / #elif / #endif without #if
+UNTERMINATED_CONDITIONAL = "SZ1003"
+ELSE_AFTER_ELSE = "SZ1004"
+MACRO_ARITY = "SZ1005"
+UNTERMINATED_ARGUMENTS = "SZ1006"
+BAD_DEFINE = "SZ1007"
+MACRO_REDEFINED = "SZ1008"  # warning
+BAD_EXPRESSION = "SZ1009"
+RECURSIVE_INCLUDE = "SZ1010"
+INCLUDE_TOO_DEEP = "SZ1011"
+BAD_DIRECTIVE_SYNTAX = "SZ1012"  # malformed #include / #line / #ifdef
+BAD_PASTE = "SZ1013"
+EXTRA_TOKENS = "SZ1014"  # warning
+PRAGMA_IGNORED = "SZ1015"  # note
+OPEN_FAILED = "X1507"
+ERROR_DIRECTIVE = "X1501"
+
+MAX_INCLUDE_DEPTH = 32
+
+_IDENT = TokenKind.IDENT
+_PUNCT = TokenKind.PUNCT
+_NEWLINE = TokenKind.NEWLINE
+_HASH = TokenKind.HASH
+_EOF = TokenKind.EOF
+_NO_NAMES: frozenset[str] = frozenset()
+# Directive lines whose operands are text rather than tokens: the lexer's complaints about
+# stray characters there (an apostrophe in an #error message, a backslash in <dir\file>) are moot.
+_RAW_DIRECTIVES = frozenset(("error", "pragma", "include", "line"))
+_BUILTINS = ("__FILE__", "__LINE__")
+
+Item = tuple[Token, frozenset[str]]  # a token on its way through expansion, with its hide set
+
+
+@dataclass(frozen=True, slots=True)
+class Macro:
+    name: str
+    params: tuple[str, ...] | None  # None: object-like
+    variadic: bool  # the last parameter is `...` (named __VA_ARGS__ in `params`)
+    body: tuple[Token, ...]
+    span: Span | None  # the name in its #define (None for __FILE__/__LINE__)
+
+    def same_definition(self, other: Macro) -> bool:
+        """C's rule for a harmless redefinition: same parameters, same tokens, same spacing."""
+        if self.params != other.params or len(self.body) != len(other.body):
+            return False
+        return all(
+            a.text == b.text and (i == 0 or a.space_before == b.space_before)
+            for i, (a, b) in enumerate(zip(self.body, other.body, strict=True))
+        )
+
+
+def default_read_file(path: Path) -> str:
+    """UTF-8 (a BOM is fine); files saved by old Windows editors fall back to cp1252."""
+    data = path.read_bytes()
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        return data.decode("cp1252", errors="replace")
+
+
+def preprocess(
+    file: SourceFile,
+    diags: Diagnostics,
+    *,
+    include_dirs: Sequence[str | Path] = (),
+    defines: Mapping[str, str] | None = None,
+    read_file: Callable[[Path], str] | None = None,
+) -> list[Token]:
+    """The tokens the parser sees: no NEWLINE or HASH, ending in exactly one EOF.
+
+    `defines` are command-line macros (`NAME` → `VALUE`; an empty value means 1, as fxc's /D).
+    `read_file` reads an included file and raises OSError when it does not exist (the default
+    reads the disk); the editor and the tests pass one that reads from memory.
+    """
+    pp = _Preprocessor(diags, tuple(Path(d) for d in include_dirs), read_file or default_read_file)
+    if defines:
+        lines = []
+        for name, value in defines.items():
+            value = " ".join(str(value).split()) or "1"
+            lines.append(f"#define {name} {value}\n")
+        pp.run_file(SourceFile("<command-line>", "".join(lines)), depth=0)
+        pp.out.clear()
+    eof = pp.run_file(file, depth=0)
+    pp.out.append(eof)
+    return pp.out
+
+
+@dataclass(eq=False)
+class _Cond:
+    """One open #if: was the text around it live, has a group been taken, are we past #else."""
+
+    outer_active: bool
+    taken: bool
+    seen_else: bool
+    span: Span
+
+
+@dataclass(eq=False)
+class _Cursor:
+    """Where the main loop is in one file's tokens; macro arguments may be read from it."""
+
+    toks: list[Token]
+    i: int = 0
+
+
+class _ExprError(Exception):
+    def __init__(self, message: str, span: Span) -> None:
+        super().__init__(message)
+        self.span = span
+
+
+@dataclass(eq=False)
+class _Preprocessor:
+    diags: Diagnostics
+    include_dirs: tuple[Path, ...]
+    read_file: Callable[[Path], str]
+    macros: dict[str, Macro] = field(default_factory=dict)
+    out: list[Token] = field(default_factory=list)
+    guards: dict[str, str] = field(default_factory=dict)  # file key -> its include-guard macro
+    once: set[str] = field(default_factory=set)  # files that said #pragma once
+    active_files: list[str] = field(default_factory=list)  # the #include stack, by file key
+
+    def __post_init__(self) -> None:
+        for name in _BUILTINS:
+            self.macros[name] = Macro(name, None, False, (), None)
+
+    # ------------------------------------------------------------------ files and lines
+    def run_file(self, file: SourceFile, depth: int) -> Token:
+        """Preprocess one file into self.out; returns its EOF token."""
+        lex_diags = Diagnostics()
+        toks = tokenize(file, lex_diags)
+        lexed: list[Diagnostic] = list(lex_diags)
+        lex_k = 0  # lexer diagnostics before this index have been passed on or dropped
+        self.active_files.append(_file_key(file))
+        cur = _Cursor(toks)
+        conds: list[_Cond] = []
+        active = True
+        view: SourceFile | None = None  # the #line view in force
+        # Include-guard detection (`#ifndef X` first, its `#endif` last): re-including such a
+        # file while X is defined is skipped outright, and is no include cycle.
+        guard: str | None = None
+        guard_state = 0  # 0: nothing seen yet, 1: inside the guard, 2: guard closed, -1: no guard
+        macros = self.macros
+        out = self.out
+        while True:
+            tok = toks[cur.i]
+            kind = tok.kind
+            if kind is _NEWLINE:
+                cur.i += 1
+                if lex_k < len(lexed):
+                    lex_k = self._pass_lexer_diags(lexed, lex_k, tok.span.start, active, view)
+                continue
+            if kind is _EOF:
+                break
+            if kind is _HASH:
+                line_start = cur.i
+                j = cur.i + 1
+                while toks[j].kind is not _NEWLINE and toks[j].kind is not _EOF:
+                    j += 1
+                cur.i = j
+                line = toks[line_start + 1 : j]
+                name = line[0].text if line and line[0].kind is _IDENT else ""
+                if guard_state == 0:
+                    guard_state = -1
+                    if name == "ifndef" and len(line) == 2 and line[1].kind is _IDENT:
+                        guard, guard_state = line[1].text, 1
+                        # Tentatively: a cycle back into this file while the guard is defined is
+                        # harmless (it would come out empty), so it is skipped, not an error.
+                        self.guards[_file_key(file)] = guard
+                elif guard_state == 2:
+                    guard_state = -1
+                if name in ("if", "ifdef", "ifndef", "elif", "else", "endif"):
+                    was_active = active
+                    active = self._conditional(name, tok, line, conds, active)
+                    if guard_state == 1 and not conds:
+                        guard_state = 2
+                    elif guard_state == 1 and len(conds) == 1 and name in ("else", "elif"):
+                        guard_state = -1  # `#ifndef X ... #else ...` is no include guard
+                    keep = was_active or active
+                elif active:
+                    keep = name not in _RAW_DIRECTIVES
+                    if name == "line" or (line and line[0].kind is TokenKind.INT):
+                        new_view = self._line(tok, line, file, view, toks, j)
+                        if new_view is not None:
+                            view = new_view
+                    elif name == "include":
+                        self._include(tok, line, file, depth)
+                    else:
+                        self._directive(name, tok, line, file)
+                else:
+                    keep = False
+                if lex_k < len(lexed):
+                    lex_k = self._pass_lexer_diags(lexed, lex_k, toks[j].span.start, keep, view)
+                continue
+            if guard_state != 1:
+                guard_state = -1
+            if not active:
+                i = cur.i + 1
+                while toks[i].kind is not _HASH and toks[i].kind is not _EOF:
+                    i += 1
+                cur.i = i
+                if lex_k < len(lexed):
+                    lex_k = self._pass_lexer_diags(lexed, lex_k, toks[i].span.start, False, view)
+                continue
+            cur.i += 1
+            if kind is _IDENT and tok.text in macros:
+                items: list[Item] = []
+                self._expand([(tok, _NO_NAMES)], cur, items)
+                out.extend(t for t, _ in items)
+            else:
+                out.append(tok)
+        eof = toks[cur.i]
+        if lex_k < len(lexed):
+            self._pass_lexer_diags(lexed, lex_k, len(file.text) + 1, active, view)
+        for c in conds:
+            self.diags.error(UNTERMINATED_CONDITIONAL, "unterminated conditional directive", c.span)
+        if guard is not None and guard_state != 2:
+            del self.guards[_file_key(file)]
+        self.active_files.pop()
+        return eof
+
+    def _pass_lexer_diags(
+        self, lexed: list[Diagnostic], k: int, upto: int, keep: bool, view: SourceFile | None
+    ) -> int:
+        """Report the lexer's diagnostics before offset `upto`, unless they lie in skipped text.
+
+        An unterminated comment is reported even there: it swallows the rest of the file.
+        """
+        while k < len(lexed) and lexed[k].span is not None and lexed[k].span.start < upto:
+            d = lexed[k]
+            k += 1
+            if keep or d.code == "X1004":
+                if view is not None and d.span is not None:
+                    d = Diagnostic(d.severity, d.code, d.message, Span(view, d.span.start, d.span.end), d.notes)
+                self.diags.add(d)
+        return k
+
+    # ------------------------------------------------------------------ directives
+    def _directive(self, name: str, hash_tok: Token, line: list[Token], file: SourceFile) -> None:
+        if not line:
+            return  # the null directive: a lone '#'
+        where = hash_tok.span.to(line[0].span)
+        if name == "define":
+            self._define(where, line[1:])
+        elif name == "undef":
+            if len(line) < 2 or line[1].kind is not _IDENT:
+                self.diags.error(BAD_DEFINE, "macro name missing after #undef", where)
+                return
+            self.macros.pop(line[1].text, None)
+            self._no_extra(line, 2, "#undef")
+        elif name == "pragma":
+            self._pragma(where, line[1:], file)
+        elif name == "error":
+            text = _raw_text(line[1:])
+            self.diags.error(ERROR_DIRECTIVE, f"#error {text}".rstrip(), where)
+        else:
+            self.diags.error(UNKNOWN_DIRECTIVE, f"invalid preprocessor directive '#{line[0].text}'", where)
+
+    def _no_extra(self, line: list[Token], n: int, what: str) -> None:
+        if len(line) > n:
+            self.diags.warning(EXTRA_TOKENS, f"extra tokens at end of {what} directive", line[n].span)
+
+    def _pragma(self, where: Span, operands: list[Token], file: SourceFile) -> None:
+        if operands and operands[0].is_ident("once"):
+            self.once.add(_file_key(file))
+            return
+        self.diags.note(PRAGMA_IGNORED, f"#pragma {_raw_text(operands)} ignored".replace("  ", " "), where)
+
+    def _define(self, where: Span, line: list[Token]) -> None:
+        if not line or line[0].kind is not _IDENT:
+            self.diags.error(BAD_DEFINE, "macro name missing after #define", where)
+            return
+        name_tok = line[0]
+        name = name_tok.text
+        if name == "defined":
+            self.diags.error(BAD_DEFINE, "'defined' cannot be used as a macro name", name_tok.span)
+            return
+        params: tuple[str, ...] | None = None
+        variadic = False
+        k = 1
+        if len(line) > 1 and line[1].is_punct("(") and not line[1].space_before:
+            parsed = self._params(line, name_tok)
+            if parsed is None:
+                return
+            params, variadic, k = parsed
+        body = tuple(line[k:])
+        if body:
+            body = (_with_space(body[0], False), *body[1:])
+        if not self._valid_body(body, params, name_tok):
+            return
+        macro = Macro(name, params, variadic, body, name_tok.span)
+        old = self.macros.get(name)
+        if old is not None and not old.same_definition(macro):
+            notes = (("previous definition is here", old.span),) if old.span is not None else ()
+            self.diags.warning(MACRO_REDEFINED, f"macro '{name}' redefined", name_tok.span, *notes)
+        self.macros[name] = macro
+
+    def _params(self, line: list[Token], name_tok: Token) -> tuple[tuple[str, ...], bool, int] | None:
+        """Parse `(a, b, ...)` after a function-like macro's name; None after an error."""
+        params: list[str] = []
+        k = 2
+        if k < len(line) and line[k].is_punct(")"):
+            return (), False, k + 1
+        while k < len(line):
+            t = line[k]
+            if t.is_punct("..."):
+                params.append("__VA_ARGS__")
+                if k + 1 < len(line) and line[k + 1].is_punct(")"):
+                    return tuple(params), True, k + 2
+                break
+            if t.kind is not _IDENT:
+                break
+            if t.text in params:
+                self.diags.error(BAD_DEFINE, f"duplicate macro parameter '{t.text}'", t.span)
+                return None
+            params.append(t.text)
+            if k + 1 < len(line) and line[k + 1].is_punct(")"):
+                return tuple(params), False, k + 2
+            if k + 1 < len(line) and line[k + 1].is_punct(","):
+                k += 2
+                continue
+            k += 1
+            break
+        bad = line[k].span if k < len(line) else name_tok.span
+        self.diags.error(BAD_DEFINE, f"malformed parameter list of macro '{name_tok.text}'", bad)
+        return None
+
+    def _valid_body(self, body: tuple[Token, ...], params: tuple[str, ...] | None, name_tok: Token) -> bool:
+        if body and (body[0].is_punct("##") or body[-1].is_punct("##")):
+            bad = body[0] if body[0].is_punct("##") else body[-1]
+            self.diags.error(BAD_DEFINE, "'##' cannot appear at either end of a macro body", bad.span)
+            return False
+        if params is not None:
+            for k, t in enumerate(body):
+                if t.is_punct("#") and (k + 1 >= len(body) or body[k + 1].text not in params):
+                    self.diags.error(BAD_DEFINE, "'#' is not followed by a macro parameter", t.span)
+                    return False
+        return True
+
+    def _conditional(self, name: str, hash_tok: Token, line: list[Token], conds: list[_Cond], active: bool) -> bool:
+        """Run #if/#ifdef/#ifndef/#elif/#else/#endif; returns whether the text after it is live."""
+        where = hash_tok.span.to(line[0].span)
+        if name in ("if", "ifdef", "ifndef"):
+            taken = False
+            if active:
+                if name == "if":
+                    taken = self._evaluate(line[1:], where)
+                else:
+                    taken = self._defined_operand(name, line, where) == (name == "ifdef")
+            conds.append(_Cond(active, taken, False, where))
+            return taken
+        if not conds:
+            self.diags.error(UNMATCHED_CONDITIONAL, f"#{name} without #if", where)
+            return active
+        c = conds[-1]
+        if name == "endif":
+            if c.outer_active:
+                self._no_extra(line, 1, "#endif")
+            conds.pop()
+            return c.outer_active
+        if c.seen_else:
+            self.diags.error(ELSE_AFTER_ELSE, f"#{name} after #else", where, ("#if is here", c.span))
+            return False
+        if name == "else":
+            c.seen_else = True
+            if c.outer_active:
+                self._no_extra(line, 1, "#else")
+            live = c.outer_active and not c.taken
+        else:  # elif: not evaluated once a group has been taken, as C23 says
+            live = c.outer_active and not c.taken and self._evaluate(line[1:], where)
+        c.taken = c.taken or live
+        return live
+
+    def _defined_operand(self, name: str, line: list[Token], where: Span) -> bool:
+        if len(line) < 2 or line[1].kind is not _IDENT:
+            self.diags.error(BAD_DIRECTIVE_SYNTAX, f"macro name missing after #{name}", where)
+            return name == "ifndef"  # so that the group is skipped either way
+        self._no_extra(line, 2, f"#{name}")
+        return line[1].text in self.macros
+
+    # ------------------------------------------------------------------ #include and #line
+    def _include(self, hash_tok: Token, line: list[Token], file: SourceFile, depth: int) -> None:
+        where = hash_tok.span.to(line[0].span)
+        operands = line[1:]
+        target = _include_target(operands, file)
+        if target is None and operands:  # `#include MACRO`: expand, then read it again
+            items: list[Item] = []
+            self._expand([(t, _NO_NAMES) for t in reversed(operands)], None, items)
+            target = _include_target([t for t, _ in items], None)
+        if target is None:
+            self.diags.error(BAD_DIRECTIVE_SYNTAX, '#include expects "FILENAME" or <FILENAME>', where)
+            return
+        name, quoted = target
+        rel = name.replace("\\", "/")
+        candidates = [Path(file.origin.name).parent / rel] if quoted else []
+        candidates += [d / rel for d in self.include_dirs]
+        for path in candidates:
+            key = os.path.normpath(str(path))
+            if key in self.once:
+                return
+            guard = self.guards.get(key)
+            if guard is not None and guard in self.macros:
+                return
+            try:
+                text = self.read_file(path)
+            except OSError:
+                continue
+            if key in self.active_files:
+                self.diags.error(RECURSIVE_INCLUDE, f"'{name}' includes itself (through this #include)", where)
+                return
+            if depth + 1 >= MAX_INCLUDE_DEPTH:
+                self.diags.error(INCLUDE_TOO_DEEP, f"#include nested too deeply (more than {MAX_INCLUDE_DEPTH})", where)
+                return
+            self.run_file(SourceFile(path.as_posix(), text), depth + 1)
+            return
+        self.diags.error(OPEN_FAILED, f"failed to open source file: '{name}'", where)
+
+    def _line(
+        self, hash_tok: Token, line: list[Token], file: SourceFile, view: SourceFile | None, toks: list[Token], j: int
+    ) -> SourceFile | None:
+        """`#line N "name"` (or GCC's `# N "name"`): the lines after it report as N, N+1, ..."""
+        where = hash_tok.span.to(line[0].span)
+        operands = line[1:] if line[0].kind is _IDENT else line
+        if operands and operands[0].kind is not TokenKind.INT:
+            items: list[Item] = []
+            self._expand([(t, _NO_NAMES) for t in reversed(operands)], None, items)
+            operands = [t for t, _ in items]
+        if not operands or operands[0].kind is not TokenKind.INT or not isinstance(operands[0].value, int):
+            self.diags.error(BAD_DIRECTIVE_SYNTAX, "#line expects a line number", where)
+            return None
+        name = (view or file).name
+        if len(operands) > 1:
+            if operands[1].kind is not TokenKind.STRING:
+                self.diags.error(BAD_DIRECTIVE_SYNTAX, "#line expects a file name in quotes", operands[1].span)
+                return None
+            name = str(operands[1].value)
+        physical = file.origin
+        next_line = physical.line_col(hash_tok.span.start)[0] + 1
+        new = SourceFile(name, "", line_delta=operands[0].value - next_line, physical=physical)
+        for k in range(j, len(toks)):  # the rest of the file now reports through the view
+            t = toks[k]
+            toks[k] = Token(t.kind, t.text, Span(new, t.span.start, t.span.end), t.value, t.suffix, t.space_before)
+        return new
+
+    # ------------------------------------------------------------------ #if expressions
+    def _evaluate(self, operands: list[Token], where: Span) -> bool:
+        items: list[Item] = []
+        pending: list[Item] = []
+        k = 0
+        while k < len(operands):  # `defined X` / `defined(X)` first: their operand is not expanded
+            t = operands[k]
+            if t.is_ident("defined"):
+                k, value = self._defined(operands, k, where)
+                pending.append((_int_token(value, t.span), _NO_NAMES))
+                continue
+            pending.append((t, _NO_NAMES))
+            k += 1
+        pending.reverse()
+        self._expand(pending, None, items)
+        toks = [t for t, _ in items]
+        if not toks:
+            self.diags.error(BAD_EXPRESSION, "#if with no expression", where)
+            return False
+        try:
+            parser = _ExprParser(toks, where)
+            value = parser.ternary()
+            if parser.k < len(toks):
+                raise _ExprError(f"unexpected '{toks[parser.k].text}' in #if expression", toks[parser.k].span)
+        except _ExprError as e:
+            self.diags.error(BAD_EXPRESSION, str(e), e.span)
+            return False
+        return value != 0
+
+    def _defined(self, operands: list[Token], k: int, where: Span) -> tuple[int, int]:
+        """Parse `defined X` or `defined ( X )` at operands[k]; (index after it, 0 or 1)."""
+        paren = k + 1 < len(operands) and operands[k + 1].is_punct("(")
+        n = k + 2 if paren else k + 1
+        if n >= len(operands) or operands[n].kind is not _IDENT:
+            self.diags.error(BAD_EXPRESSION, "macro name missing after 'defined'", operands[k].span)
+            return len(operands), 0
+        value = int(operands[n].text in self.macros)
+        if paren:
+            if n + 1 >= len(operands) or not operands[n + 1].is_punct(")"):
+                self.diags.error(BAD_EXPRESSION, "missing ')' after 'defined'", operands[n].span)
+                return len(operands), value
+            return n + 2, value
+        return n + 1, value
+
+    # ------------------------------------------------------------------ macro expansion
+    def _expand(self, pending: list[Item], cursor: _Cursor | None, out: list[Item]) -> None:
+        """Expand `pending` (a stack: the next token is last) into `out` until it is empty.
+
+        A function-like macro's arguments may continue past the end of `pending` into the file
+        at `cursor` (None: the tokens stand alone, as macro arguments and #if lines do).
+        """
+        macros = self.macros
+        while pending:
+            item = pending.pop()
+            tok, hide = item
+            if tok.kind is _IDENT:
+                m = macros.get(tok.text)
+                if m is not None and tok.text not in hide and self._invoke(m, tok, hide, pending, cursor):
+                    continue
+            out.append(item)
+
+    def _invoke(self, m: Macro, tok: Token, hide: frozenset[str], pending: list[Item], cursor: _Cursor | None) -> bool:
+        """Push the expansion of macro `m` named by `tok`; False if `tok` is no invocation."""
+        if m.span is None:  # __FILE__ / __LINE__: the outermost use site, as C says
+            root = tok.span
+            while root.expanded_from is not None:
+                root = root.expanded_from
+            if m.name == "__LINE__":
+                new = _int_token(root.line, tok.span)
+            else:
+                quoted = '"' + _escape(root.file.name) + '"'
+                new = Token(TokenKind.STRING, quoted, tok.span, root.file.name, "", tok.space_before)
+            pending.append((new, hide))
+            return True
+        if m.params is None:
+            result = self._substitute(m, tok, [], hide | {m.name})
+        else:
+            if not self._next_is_lparen(pending, cursor):
+                return False
+            saved = (list(pending), cursor.i if cursor is not None else 0)
+            collected = self._arguments(m, tok, pending, cursor)
+            if collected is None:  # unterminated: leave the name alone and carry on after it
+                pending[:] = saved[0]
+                if cursor is not None:
+                    cursor.i = saved[1]
+                return False
+            args, rparen_hide = collected
+            result = self._substitute(m, tok, args, (hide & rparen_hide) | {m.name})
+        pending.extend(reversed(result))
+        return True
+
+    @staticmethod
+    def _next_is_lparen(pending: list[Item], cursor: _Cursor | None) -> bool:
+        if pending:
+            return pending[-1][0].is_punct("(")
+        if cursor is None:
+            return False
+        toks, i = cursor.toks, cursor.i
+        while toks[i].kind is _NEWLINE:
+            i += 1
+        return toks[i].is_punct("(")
+
+    @staticmethod
+    def _read(pending: list[Item], cursor: _Cursor | None) -> Item | None:
+        """The next token of a macro invocation, or None at the end of the text (or a directive)."""
+        if pending:
+            return pending.pop()
+        if cursor is None:
+            return None
+        toks = cursor.toks
+        while toks[cursor.i].kind is _NEWLINE:
+            cursor.i += 1
+        tok = toks[cursor.i]
+        if tok.kind is _HASH or tok.kind is _EOF:
+            return None
+        cursor.i += 1
+        return tok, _NO_NAMES
+
+    def _arguments(
+        self, m: Macro, name: Token, pending: list[Item], cursor: _Cursor | None
+    ) -> tuple[list[list[Item]], frozenset[str]] | None:
+        """Read `( a, b, ... )` after a function-like macro's name."""
+        assert m.params is not None
+        self._read(pending, cursor)  # the '(' that _next_is_lparen saw
+        args: list[list[Item]] = [[]]
+        depth = 0
+        n_params = len(m.params)
+        while True:
+            item = self._read(pending, cursor)
+            if item is None:
+                self.diags.error(
+                    UNTERMINATED_ARGUMENTS, f"unterminated argument list invoking macro '{m.name}'", name.span
+                )
+                return None
+            t = item[0]
+            if t.kind is _PUNCT:
+                if t.text == "(":
+                    depth += 1
+                elif t.text == ")":
+                    if depth == 0:
+                        break
+                    depth -= 1
+                elif t.text == "," and depth == 0 and not (m.variadic and len(args) == n_params):
+                    args.append([])
+                    continue
+            args[-1].append(item)
+        if n_params == 0 and len(args) == 1 and not args[0]:
+            args = []
+        if len(args) != n_params and not (m.variadic and len(args) == n_params - 1):
+            self.diags.error(
+                MACRO_ARITY,
+                f"macro '{m.name}' takes {n_params} argument{'s' if n_params != 1 else ''}, {len(args)} given",
+                name.span,
+                *((("macro defined here", m.span),) if m.span is not None else ()),
+            )
+        while len(args) < n_params:
+            args.append([])
+        return args[:n_params], item[1]
+
+    def _substitute(self, m: Macro, name: Token, args: list[list[Item]], hide: frozenset[str]) -> list[Item]:
+        """The macro body with arguments put in, `#` and `##` applied, every token hidden `hide`."""
+        use = name.span
+        body = m.body
+        params = m.params or ()
+        expanded: dict[int, list[Item]] = {}
+        res: list[Item | None] = []  # None: a placemarker (an empty argument next to '##')
+        k = 0
+        n = len(body)
+        while k < n:
+            t = body[k]
+            p = params.index(t.text) if t.kind is _IDENT and t.text in params else -1
+            if t.kind is _PUNCT and params and t.text == "#" and k + 1 < n:
+                arg = args[params.index(body[k + 1].text)]
+                res.append((_stringize(arg, _span_in(t, body[k + 1], use), t.space_before), hide))
+                k += 2
+                continue
+            if t.kind is _PUNCT and t.text == "##" and k + 1 < n:
+                nxt = body[k + 1]
+                q = params.index(nxt.text) if nxt.kind is _IDENT and nxt.text in params else -1
+                right = [(a, hide) for a, _ in args[q]] if q >= 0 else [(_respan(nxt, use), hide)]
+                left = res.pop() if res else None
+                # GNU's `, ## __VA_ARGS__`: no pasting, and the comma goes with no variable arguments
+                gnu_comma = left is not None and left[0].is_punct(",") and m.variadic and q == len(params) - 1
+                if left is None:
+                    res.extend(right or [None])
+                elif gnu_comma or not right:
+                    if right or not gnu_comma:
+                        res.append(left)
+                    res.extend(right)
+                else:
+                    pasted = self._paste(left[0], right[0][0], _span_in(body[k - 1], nxt, use))
+                    res.append((pasted, hide))
+                    res.extend(right[1:])
+                k += 2
+                continue
+            if p >= 0:
+                if k + 1 < n and body[k + 1].is_punct("##"):
+                    raw = args[p]
+                    res.extend([(a, hide) for a, _ in raw] or [None])
+                else:
+                    if p not in expanded:
+                        items: list[Item] = []
+                        self._expand(list(reversed(args[p])), None, items)
+                        expanded[p] = items
+                    res.extend((a, h | hide if h else hide) for a, h in expanded[p])
+                k += 1
+                continue
+            res.append((_respan(t, use), hide))
+            k += 1
+        result = [r for r in res if r is not None]
+        if result:  # the expansion stands where the name stood, spacing included
+            first, h = result[0]
+            result[0] = (_with_space(first, name.space_before), h)
+        return result
+
+    def _paste(self, left: Token, right: Token, span: Span) -> Token:
+        text = left.text + right.text
+        scratch = Diagnostics()
+        toks = tokenize(SourceFile(span.file.name, text), scratch)
+        if len(toks) != 2 or scratch.has_errors or toks[0].kind is _HASH:
+            self.diags.error(
+                BAD_PASTE, f"pasting '{left.text}' and '{right.text}' does not give a valid token", span
+            )
+            return left
+        t = toks[0]
+        return Token(t.kind, t.text, span, t.value, t.suffix, left.space_before)
+
+
+class _ExprParser:
+    """C's integer constant expressions over the expanded #if line (unknown names are 0)."""
+
+    _BINARY: dict[str, int] = {
+        "||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6,
+        "<": 7, ">": 7, "<=": 7, ">=": 7, "<<": 8, ">>": 8, "+": 9, "-": 9, "*": 10, "/": 10, "%": 10,
+    }  # fmt: skip
+
+    def __init__(self, toks: list[Token], where: Span) -> None:
+        self.toks = toks
+        self.k = 0
+        self.where = where
+
+    def _peek(self) -> Token | None:
+        return self.toks[self.k] if self.k < len(self.toks) else None
+
+    def _expect(self, text: str) -> None:
+        t = self._peek()
+        if t is None or not t.is_punct(text):
+            raise _ExprError(f"expected '{text}' in #if expression", t.span if t else self.where)
+        self.k += 1
+
+    def ternary(self) -> int:
+        cond = self.binary(1)
+        t = self._peek()
+        if t is None or not t.is_punct("?"):
+            return cond
+        self.k += 1
+        yes = self.ternary()
+        self._expect(":")
+        no = self.ternary()
+        return yes if cond else no
+
+    def binary(self, min_prec: int) -> int:
+        left = self.unary()
+        while True:
+            t = self._peek()
+            if t is None or t.kind is not _PUNCT:
+                return left
+            prec = self._BINARY.get(t.text, 0)
+            if prec < min_prec:
+                return left
+            self.k += 1
+            right = self.binary(prec + 1)
+            left = _apply(t, left, right)
+
+    def unary(self) -> int:
+        t = self._peek()
+        if t is None:
+            raise _ExprError("#if expression ends too soon", self.toks[-1].span if self.toks else self.where)
+        self.k += 1
+        if t.kind is TokenKind.INT and isinstance(t.value, int):
+            return t.value
+        if t.kind is _IDENT:
+            return 0
+        if t.kind is _PUNCT:
+            if t.text == "(":
+                value = self.ternary()
+                self._expect(")")
+                return value
+            if t.text in ("-", "+", "!", "~"):
+                v = self.unary()
+                return {"-": -v, "+": v, "!": int(not v), "~": ~v}[t.text]
+        if t.kind is TokenKind.FLOAT:
+            raise _ExprError("floating-point constant in #if expression", t.span)
+        raise _ExprError(f"unexpected '{t.text}' in #if expression", t.span)
+
+
+def _apply(op: Token, a: int, b: int) -> int:
+    o = op.text
+    if o in ("/", "%"):
+        if b == 0:
+            raise _ExprError("division by zero in #if expression", op.span)
+        q = abs(a) // abs(b) * (1 if (a < 0) == (b < 0) else -1)  # C truncates toward zero
+        return q if o == "/" else a - q * b
+    if o in ("<<", ">>"):
+        if b < 0:
+            raise _ExprError("negative shift count in #if expression", op.span)
+        return a << min(b, 64) if o == "<<" else a >> b
+    return {
+        "||": lambda: int(bool(a) or bool(b)), "&&": lambda: int(bool(a) and bool(b)),
+        "|": lambda: a | b, "^": lambda: a ^ b, "&": lambda: a & b,
+        "==": lambda: int(a == b), "!=": lambda: int(a != b), "<": lambda: int(a < b),
+        ">": lambda: int(a > b), "<=": lambda: int(a <= b), ">=": lambda: int(a >= b),
+        "+": lambda: a + b, "-": lambda: a - b, "*": lambda: a * b,
+    }[o]()  # fmt: skip
+
+
+# ---------------------------------------------------------------------- small token helpers
+def _file_key(file: SourceFile) -> str:
+    return os.path.normpath(file.origin.name)
+
+
+def _respan(tok: Token, use: Span) -> Token:
+    """A macro-body token as it comes out of one expansion: body position, use site attached."""
+    s = tok.span
+    return Token(tok.kind, tok.text, Span(s.file, s.start, s.end, use), tok.value, tok.suffix, tok.space_before)
+
+
+def _span_in(first: Token, last: Token, use: Span) -> Span:
+    """The body text from `first` to `last`, as expanded at `use`."""
+    return Span(first.span.file, first.span.start, max(first.span.end, last.span.end), use)
+
+
+def _with_space(tok: Token, space: bool) -> Token:
+    if tok.space_before == space:
+        return tok
+    return Token(tok.kind, tok.text, tok.span, tok.value, tok.suffix, space)
+
+
+def _int_token(value: int, span: Span) -> Token:
+    return Token(TokenKind.INT, str(value), span, value, "", True)
+
+
+def _escape(text: str) -> str:
+    return text.replace("\\", "\\\\").replace('"', '\\"')
+
+
+def _stringize(arg: list[Item], span: Span, space: bool) -> Token:
+    parts = []
+    for k, (t, _) in enumerate(arg):
+        if k and t.space_before:
+            parts.append(" ")
+        parts.append(_escape(t.text) if t.kind is TokenKind.STRING else t.text)
+    inner = "".join(parts)
+    return Token(TokenKind.STRING, f'"{inner}"', span, inner, "", space)
+
+
+def _raw_text(toks: list[Token]) -> str:
+    """The source text from the first to the last token (comments around them left out)."""
+    if not toks:
+        return ""
+    first, last = toks[0].span, toks[-1].span
+    if first.file.origin is not last.file.origin:
+        return " ".join(t.text for t in toks)
+    return first.file.text[first.start : last.end]
+
+
+def _include_target(operands: list[Token], file: SourceFile | None) -> tuple[str, bool] | None:
+    """("name", quoted?) from `"name"` or `<name>`; None if the operands are neither."""
+    if not operands:
+        return None
+    first = operands[0]
+    if first.kind is TokenKind.STRING and first.text.endswith('"') and len(first.text) >= 2:
+        return str(first.value), True
+    if first.is_punct("<"):
+        for k in range(1, len(operands)):
+            if operands[k].is_punct(">"):
+                inner = operands[1:k]
+                if not inner:
+                    return None
+                if file is not None and all(t.span.file.origin is file.origin for t in inner):
+                    return file.origin.text[first.span.end : operands[k].span.start], False
+                return "".join((" " if t.space_before and i else "") + t.text for i, t in enumerate(inner)), False
+    return None
