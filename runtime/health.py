@@ -1,0 +1,45 @@
+"""Numerical health of a render: NaN, ±inf and out-of-range values before any clamping.
+
+The effect is rendered into an RGBA32F target, where the shader's output lands raw (an RGBA8
+target would clamp it and turn NaN into some byte), and every pixel is classified.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .effect import Effect
+
+NAN = 1
+INF = 2
+OUT_OF_RANGE = 4
+
+
+@dataclass(frozen=True)
+class HealthReport:
+    nan_count: int  # pixels with a NaN in any channel
+    inf_count: int  # pixels with +inf or -inf in any channel
+    out_of_range_count: int  # pixels with a finite channel outside [0, 1]
+    mask: np.ndarray  # (h, w) uint8: NAN | INF | OUT_OF_RANGE bits per pixel
+
+    @property
+    def healthy(self) -> bool:
+        return self.nan_count == 0 and self.inf_count == 0 and self.out_of_range_count == 0
+
+
+def classify(pixels: np.ndarray) -> HealthReport:
+    """The health of raw float RGBA pixels (h, w, 4)."""
+    nan = np.isnan(pixels).any(axis=-1)
+    inf = np.isinf(pixels).any(axis=-1)
+    with np.errstate(invalid="ignore"):
+        finite = np.isfinite(pixels)
+        outside = (finite & ((pixels < 0.0) | (pixels > 1.0))).any(axis=-1)
+    mask = (nan * NAN | inf * INF | outside * OUT_OF_RANGE).astype(np.uint8)
+    return HealthReport(int(nan.sum()), int(inf.sum()), int(outside.sum()), mask)
+
+
+def health(effect: Effect, size: tuple[int, int]) -> HealthReport:
+    """Render the effect raw at (w, h) and report its numerical health."""
+    return classify(effect.render(size, float_output=True))
