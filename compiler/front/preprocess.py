@@ -420,8 +420,9 @@ class _Preprocessor:
         rel = name.replace("\\", "/")
         candidates = [Path(file.origin.name).parent / rel] if quoted else []
         candidates += [d / rel for d in self.include_dirs]
-        for path in candidates:
-            key = os.path.normpath(str(path))
+        for candidate in candidates:
+            key = os.path.normpath(candidate)  # `sub/../x.fxh` is `x.fxh`, for names and cycles alike
+            path = Path(key)
             if key in self.once:
                 return
             guard = self.guards.get(key)
