@@ -18,7 +18,7 @@ import numpy as np
 import OpenImageIO as oiio
 
 MAX_SIDE = 16384  # the GL texture limit of llvmpipe and of most GPUs
-MAX_PIXELS = 256 * 1024 * 1024
+MAX_PIXELS = 256_000_000
 
 _PREMULTIPLIED_FORMATS = {"openexr"}
 
@@ -128,6 +128,15 @@ def _expand_channels(pixels: np.ndarray, channels: int, alpha_channel: int) -> n
     return out
 
 
+def check_size(name: str, width: int, height: int) -> None:
+    """Refuse images a texture cannot hold (or memory should not), before reading their pixels."""
+    if max(width, height) > MAX_SIDE or width * height > MAX_PIXELS:
+        raise ImageError(
+            f"{name}: image is too large ({width}x{height}; at most {MAX_SIDE} pixels a side "
+            f"and {MAX_PIXELS // 1_000_000} Mpixel)"
+        )
+
+
 def load_image(path: str | os.PathLike[str]) -> np.ndarray:
     """Read the first image of a file as premultiplied RGBA (uint8 for 8-bit files, else float32).
 
@@ -145,11 +154,7 @@ def load_image(path: str | os.PathLike[str]) -> np.ndarray:
         spec = inp.spec()
         if spec.width <= 0 or spec.height <= 0:
             raise ImageError(f"{name}: image has no pixels")
-        if max(spec.width, spec.height) > MAX_SIDE or spec.width * spec.height > MAX_PIXELS:
-            raise ImageError(
-                f"{name}: image is too large ({spec.width}x{spec.height}; at most {MAX_SIDE} pixels a side "
-                f"and {MAX_PIXELS // (1024 * 1024)} Mpixel)"
-            )
+        check_size(name, spec.width, spec.height)
         eight_bit = spec.format == oiio.TypeDesc("uint8")
         pixels = inp.read_image(0, 0, 0, spec.nchannels, "uint8" if eight_bit else "float")
         error = inp.geterror()
