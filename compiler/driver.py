@@ -1,0 +1,97 @@
+"""The one entry point everything uses: HLSL text (or a file) -> checked IR plus diagnostics."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import ir
+from .diagnostics import Diagnostic, Diagnostics
+from .front.check import check
+from .front.parser import parse
+from .front.preprocess import preprocess
+from .source import SourceFile
+
+MAX_SOURCE_BYTES = 4 * 1024 * 1024
+
+
+@dataclass
+class Compilation:
+    source: SourceFile
+    module: ir.Module | None
+    diagnostics: list[Diagnostic]
+
+    @property
+    def errors(self) -> list[Diagnostic]:
+        return [d for d in self.diagnostics if d.is_error]
+
+    @property
+    def warnings(self) -> list[Diagnostic]:
+        return [d for d in self.diagnostics if d.severity.value == "warning"]
+
+    @property
+    def ok(self) -> bool:
+        return self.module is not None and not self.errors
+
+
+def compile_hlsl(
+    text: str,
+    filename: str = "Effect.fx",
+    *,
+    profile: str = "ps_2_0",
+    entry: str = "main",
+    include_dirs: Sequence[str | Path] = (),
+    defines: Mapping[str, str] | None = None,
+    read_file: Callable[[Path], str] | None = None,
+) -> Compilation:
+    """Preprocess, parse and check `text`. Syntax errors stop before type checking (as fxc)."""
+    source = SourceFile(filename, text)
+    diags = Diagnostics()
+    tokens = preprocess(source, diags, include_dirs=include_dirs, defines=defines, read_file=read_file)
+    module = None
+    if not diags.has_errors:
+        unit = parse(tokens, diags)
+        if not diags.has_errors:
+            module = check(unit, diags, profile=profile, entry=entry)
+    return Compilation(source, module, list(diags))
+
+
+def compile_file(
+    path: str | Path,
+    *,
+    profile: str = "ps_2_0",
+    entry: str = "main",
+    include_dirs: Sequence[str | Path] = (),
+    defines: Mapping[str, str] | None = None,
+    read_file: Callable[[Path], str] | None = None,
+) -> Compilation:
+    """`compile_hlsl` on a file; a file that cannot be read gives an X1507 diagnostic, not an exception.
+
+    The file's own folder is searched for `#include "..."` first, as fxc does.
+    """
+    path = Path(path)
+    problem = None
+    text = ""
+    try:
+        size = path.stat().st_size
+        if size > MAX_SOURCE_BYTES:
+            problem = f"failed to open source file: '{path}' is {size} bytes, more than the 4 MB a shader may have"
+        else:
+            data = path.read_bytes()
+            text = data.decode("utf-8-sig")
+    except FileNotFoundError:
+        problem = f"failed to open source file: '{path}' (no such file)"
+    except IsADirectoryError:
+        problem = f"failed to open source file: '{path}' is a folder"
+    except UnicodeDecodeError as exc:
+        problem = f"failed to open source file: '{path}' is not UTF-8 text (byte {exc.start})"
+    except OSError as exc:
+        problem = f"failed to open source file: '{path}' ({exc.strerror or exc})"
+    if problem is not None:
+        source = SourceFile(str(path), "")
+        diags = Diagnostics()
+        diags.error("X1507", problem, None)
+        return Compilation(source, None, list(diags))
+    return compile_hlsl(text, str(path), profile=profile, entry=entry,
+                        include_dirs=(path.parent, *include_dirs), defines=defines, read_file=read_file)

@@ -1,0 +1,370 @@
+"""The type checker: `ast.TranslationUnit` -> `ir.Module`, with HLSL's (fxc's) rules.
+
+Top-level work lives here: globals and their registers, functions (overloads, prototypes,
+recursion, control paths) and the entry point. Expressions are in check_expr.py, statements in
+check_stmt.py, conversions in convert.py and the intrinsic table in intrinsics.py.
+"""
+
+from __future__ import annotations
+
+from .. import ir
+from ..diagnostics import Diagnostics
+from ..source import Span
+from ..types import (
+    ArrayType,
+    MatrixType,
+    SamplerType,
+    ScalarKind,
+    StructType,
+    TextureType,
+    Type,
+    VectorType,
+    VoidType,
+    is_numeric,
+)
+from . import ast
+from .check_expr import check_expr, check_initializer, coerce, resolve_type
+from .check_stmt import always_returns, check_block, declarator_type, declare_struct, declare_typedef
+from .convert import ERROR, is_error
+from .scope import Ctx, FunctionInfo
+
+PROFILES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
+
+# WPF's limits (ShaderEffect): fxc allows more, WPF refuses to load the shader.
+_LIMITS = {2: {"c": 32, "s": 4}, 3: {"c": 224, "s": 8, "i": 16, "b": 16}}
+_INPUT_SEMANTICS = ("TEXCOORD", "COLOR", "VPOS", "VFACE", "SV_POSITION")
+_OUTPUT_SEMANTICS = ("COLOR", "COLOR0", "SV_TARGET", "SV_TARGET0")
+
+
+def check(unit: ast.TranslationUnit, diags: Diagnostics, *, profile: str = "ps_2_0",
+          entry: str = "main") -> ir.Module | None:
+    """The checked module, or None if any error was reported (all of them are in `diags`)."""
+    if profile not in PROFILES:
+        diags.error("SZ0001", f"unknown profile '{profile}': use ps_2_0 or ps_3_0", None)
+        return None
+    ctx = Ctx(diags, profile)
+    module = ir.Module(profile=profile)
+    for item in unit.items:
+        if isinstance(item, ast.VarDecl):
+            module.globals.extend(_global_decl(ctx, item))
+        elif isinstance(item, ast.StructDecl):
+            st = declare_struct(ctx, item)
+            if item.variables is not None:
+                module.globals.extend(_global_decl(ctx, item.variables, st))
+        elif isinstance(item, ast.TypedefDecl):
+            declare_typedef(ctx, item)
+        elif isinstance(item, ast.FunctionDecl):
+            _function(ctx, item)
+    _assign_registers(ctx, module.globals)
+    main = _entry_point(ctx, entry)
+    if main is not None:
+        module.entry = main.function
+        module.functions = _reachable(ctx, main)
+    return None if diags.has_errors else module
+
+
+# --------------------------------------------------------------------------- globals
+def _global_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[ir.Variable]:
+    if base is None:
+        base = resolve_type(ctx, decl.type)
+    q = decl.qualifiers
+    static, const = "static" in q, "const" in q
+    out = []
+    for d in decl.declarators:
+        t = declarator_type(ctx, base, d) if not is_error(base) else ERROR
+        if isinstance(t, VoidType):
+            ctx.diags.error("X3038", f"'{d.name}': variables cannot be void", d.name_span)
+            t = ERROR
+        init = None
+        if d.initializer is not None and not isinstance(d.initializer, ast.StateBlock):
+            init = check_initializer(ctx, d.initializer, t)
+        if static:
+            kind = ir.VarKind.CONST_GLOBAL if const and init is not None else ir.VarKind.STATIC_GLOBAL
+            if const and init is None:
+                ctx.diags.error("X3012", f"'{d.name}': missing initial value", d.name_span)
+        else:
+            kind = ir.VarKind.CONST_GLOBAL if const and init is not None else ir.VarKind.UNIFORM
+        var = ir.Variable(d.name, t, kind, d.name_span, semantic=d.semantic.upper() if d.semantic else None,
+                          initializer=init, is_const=const)
+        if "row_major" in q:
+            ctx.row_major.add(id(var))
+        if d.register is not None:
+            _explicit_register(ctx, var, d.register)
+        prev = ctx.declare(var)
+        if prev is not None:
+            ctx.diags.error("X3003", f"redefinition of '{d.name}'", d.name_span, ("previous declaration", prev.span))
+        out.append(var)
+    return out
+
+
+def register_class(t: Type, sm: int) -> str | None:
+    """The register bank a uniform of type `t` lives in: 'c', 'i', 'b', 's', or None (texture)."""
+    while isinstance(t, ArrayType):
+        t = t.element
+    if isinstance(t, SamplerType):
+        return "s"
+    if isinstance(t, TextureType) or is_error(t):
+        return None
+    if sm >= 3 and is_numeric(t) and not isinstance(t, MatrixType):
+        if t.kind in (ScalarKind.INT, ScalarKind.UINT):
+            return "i"
+        if t.kind is ScalarKind.BOOL:
+            return "b"
+    return "c"
+
+
+def register_count(t: Type, bank: str, row_major: bool = False) -> int:
+    """How many consecutive registers of `bank` a uniform of type `t` takes."""
+    if isinstance(t, ArrayType):
+        return t.length * register_count(t.element, bank, row_major)
+    if isinstance(t, StructType):
+        return sum(register_count(f.type, bank, row_major) for f in t.fields)
+    if isinstance(t, MatrixType) and bank == "c":
+        return t.rows if row_major else t.cols  # column-major by default: one register per column
+    return 1
+
+
+def _explicit_register(ctx: Ctx, var: ir.Variable, binding: ast.RegisterBinding) -> None:
+    if binding.profile is not None and not _profile_applies(binding.profile, ctx.profile):
+        return
+    text = binding.register.strip()
+    bank, digits = text[:1].lower(), text[1:]
+    if bank not in "cibs" or not digits.isdigit():
+        ctx.diags.error("X3530", f"invalid register '{text}'", binding.span)
+        return
+    if var.kind is not ir.VarKind.UNIFORM:
+        ctx.diags.error("X3530", f"'{var.name}': only uniform globals can be bound to registers", binding.span)
+        return
+    want = register_class(var.type, ctx.shader_model)
+    if bank in "ib" and ctx.shader_model < 3:
+        ctx.diags.error("X3530", f"register '{text}': {ctx.profile} has no {'integer' if bank == 'i' else 'bool'} "
+                        "constant registers (they need ps_3_0)", binding.span)
+        return
+    ok = want == bank or (bank == "c" and want in ("i", "b"))
+    if not ok:
+        ctx.diags.error("X3530", f"'{var.name}': a {var.type} cannot be bound to register '{text}'"
+                        + (f" (use {want}#)" if want else ""), binding.span)
+        return
+    var.register = ir.Register(bank, int(digits))
+    var.register_explicit = True
+
+
+def _profile_applies(written: str, profile: str) -> bool:
+    w = written.lower()
+    return w in ("ps", profile) or (w.startswith("ps_2") and profile.startswith("ps_2"))
+
+
+def _assign_registers(ctx: Ctx, globals_: list[ir.Variable]) -> None:
+    """Explicit bindings reserve first (overlaps are errors); then the others take the lowest
+    free run of registers in declaration order, as fxc does."""
+    used: dict[tuple[str, int], ir.Variable] = {}
+    limits = _LIMITS[ctx.shader_model]
+    uniforms = [v for v in globals_ if v.kind is ir.VarKind.UNIFORM and not is_error(v.type)]
+    for v in uniforms:
+        if v.register is None:
+            continue
+        bank = v.register.kind
+        n = register_count(v.type, bank, id(v) in ctx.row_major)
+        for i in range(v.register.index, v.register.index + n):
+            other = used.get((bank, i))
+            if other is not None:
+                ctx.diags.error("X4500", f"overlapping register semantics: '{v.name}' and '{other.name}' both use "
+                                f"register {bank}{i}", v.span, (f"'{other.name}' is declared here", other.span))
+                break
+            used[(bank, i)] = v
+        _check_limit(ctx, v, bank, n, limits)
+    for v in uniforms:
+        if v.register is not None:
+            continue
+        bank = register_class(v.type, ctx.shader_model)
+        if bank is None:
+            continue
+        n = register_count(v.type, bank, id(v) in ctx.row_major)
+        start = 0
+        while any((bank, i) in used for i in range(start, start + n)):
+            start += 1
+        for i in range(start, start + n):
+            used[(bank, i)] = v
+        v.register = ir.Register(bank, start)
+        v.register_explicit = False
+        _check_limit(ctx, v, bank, n, limits)
+
+
+def _check_limit(ctx: Ctx, v: ir.Variable, bank: str, n: int, limits: dict[str, int]) -> None:
+    assert v.register is not None
+    limit = limits.get(bank)
+    if limit is not None and v.register.index + n > limit:
+        ctx.diags.warning("SZ0102", f"'{v.name}' uses register {bank}{v.register.index + n - 1}, beyond WPF's limit "
+                          f"for {ctx.profile} ({bank}0..{bank}{limit - 1}): WPF will not load this shader", v.span)
+
+
+# --------------------------------------------------------------------------- functions
+def _function(ctx: Ctx, d: ast.FunctionDecl) -> None:
+    ret = resolve_type(ctx, d.return_type)
+    params: list[ir.Variable] = []
+    defaults: list[ir.Expr | None] = []
+    for p in d.params:
+        t = resolve_type(ctx, p.type, p.array_dims)
+        direction = ir.Direction.INOUT if "inout" in p.modifiers or ("in" in p.modifiers and "out" in p.modifiers) \
+            else ir.Direction.OUT if "out" in p.modifiers else ir.Direction.IN
+        if isinstance(t, VoidType):
+            ctx.diags.error("X3038", f"'{p.name}': function parameters cannot be void", p.name_span)
+            t = ERROR
+        params.append(ir.Variable(p.name, t, ir.VarKind.PARAM, p.name_span, direction,
+                                  p.semantic.upper() if p.semantic else None, is_const="const" in p.modifiers))
+        defaults.append(_default(ctx, p, t) if p.default is not None else None)
+    info = _declare_function(ctx, d, ret, params, defaults)
+    if info is None or d.body is None:
+        return
+    info.defined = True
+    fn = info.function
+    fn.params, fn.body, fn.span = params, None, d.name_span
+    fn.return_semantic = d.return_semantic.upper() if d.return_semantic else None
+    fn.is_inline = "inline" in d.modifiers
+    ctx.current, ctx.loop_depth, ctx.switch_depth = info, 0, 0
+    ctx.push()
+    try:
+        for p in params:
+            prev = ctx.declare(p)
+            if prev is not None:
+                ctx.diags.error("X3003", f"redefinition of '{p.name}'", p.span)
+        fn.body = check_block(ctx, d.body, scoped=False)
+    finally:
+        ctx.pop()
+        ctx.current = None
+    if not isinstance(ret, VoidType) and not is_error(ret) and not always_returns(fn.body):
+        ctx.diags.error("X3507", f"'{d.name}': Not all control paths return a value", d.name_span)
+
+
+def _default(ctx: Ctx, p: ast.Param, t: Type) -> ir.Expr:
+    assert p.default is not None
+    x = check_expr(ctx, p.default)
+    return x if is_error(x.type) else coerce(ctx, x, t)
+
+
+def _declare_function(ctx: Ctx, d: ast.FunctionDecl, ret: Type, params: list[ir.Variable],
+                      defaults: list[ir.Expr | None]) -> FunctionInfo | None:
+    """The FunctionInfo for this declaration: an earlier prototype of the same signature, or new."""
+    overloads = ctx.functions.setdefault(d.name, [])
+    sig = [p.type for p in params]
+    for info in overloads:
+        if [p.type for p in info.function.params] != sig:
+            continue
+        if info.function.return_type != ret:
+            ctx.diags.error("X3003", f"'{d.name}': function return type differs from its earlier declaration",
+                            d.name_span, ("earlier declaration", info.function.span))
+            return None
+        if d.body is not None and info.defined:
+            ctx.diags.error("X3003", f"redefinition of '{d.name}'", d.name_span,
+                            ("previous definition", info.function.span))
+            return None
+        if any(x is not None for x in defaults):
+            info.defaults = defaults
+        return info
+    fn = ir.Function(d.name, params, ret, d.return_semantic.upper() if d.return_semantic else None, None, d.name_span)
+    info = FunctionInfo(fn, defaults)
+    overloads.append(info)
+    return info
+
+
+def _reachable(ctx: Ctx, main: FunctionInfo) -> list[ir.Function]:
+    """Functions the entry point uses, callees before callers; recursion is an error (X3500)."""
+    order: list[ir.Function] = []
+    state: dict[int, int] = {}  # 1: on the DFS stack, 2: done
+    reported: set[int] = set()
+
+    def visit(info: FunctionInfo) -> None:
+        state[id(info)] = 1
+        for callee in info.calls:
+            s = state.get(id(callee))
+            if s == 1:
+                if id(callee) not in reported:
+                    reported.add(id(callee))
+                    ctx.diags.error("X3500", f"'{callee.function.name}': recursive functions not allowed",
+                                    callee.function.span)
+            elif s is None:
+                visit(callee)
+        state[id(info)] = 2
+        if not info.defined:
+            ctx.diags.error("SZ0303", f"'{info.function.name}': function is declared but never defined",
+                            info.function.span)
+        else:
+            order.append(info.function)
+
+    visit(main)
+    return order
+
+
+# --------------------------------------------------------------------------- the entry point
+def _entry_point(ctx: Ctx, name: str) -> FunctionInfo | None:
+    defined = [f for f in ctx.functions.get(name, []) if f.defined]
+    if not defined:
+        ctx.diags.error("X3501", f"'{name}': entrypoint not found", None)
+        return None
+    info = defined[0]
+    fn = info.function
+    outputs = 0
+    if fn.return_semantic is not None:
+        outputs += _check_output(ctx, fn.return_type, fn.return_semantic, fn.span)
+    elif isinstance(fn.return_type, StructType):
+        outputs += _check_struct_io(ctx, fn, fn.return_type, output=True)
+    elif not isinstance(fn.return_type, VoidType) and not is_error(fn.return_type):
+        ctx.diags.error("X3503", f"'{name}': function return value missing semantics", fn.span)
+        return info
+    for p in fn.params:
+        if p.direction is not ir.Direction.IN:
+            if isinstance(p.type, StructType) and p.semantic is None:
+                outputs += _check_struct_io(ctx, fn, p.type, output=True)
+            elif p.semantic is None:
+                ctx.diags.error("X3502", f"'{name}': output parameter '{p.name}' missing semantics", p.span)
+                outputs += 1
+            else:
+                outputs += _check_output(ctx, p.type, p.semantic, p.span)
+            if p.direction is ir.Direction.OUT:
+                continue
+        if isinstance(p.type, StructType) and p.semantic is None:
+            _check_struct_io(ctx, fn, p.type, output=False)
+        elif p.semantic is None:
+            ctx.diags.error("X3502", f"'{name}': input parameter '{p.name}' missing semantics", p.span)
+        else:
+            _check_input(ctx, p.semantic, p.span)
+    if outputs == 0 and not ctx.diags.has_errors:
+        ctx.diags.error("X3503", f"'{name}': the entry point writes no COLOR output", fn.span)
+    return info
+
+
+def _check_output(ctx: Ctx, t: Type, semantic: str, span: Span | None) -> int:
+    if semantic not in _OUTPUT_SEMANTICS and not semantic.startswith(("COLOR", "DEPTH", "SV_TARGET", "SV_DEPTH")):
+        ctx.diags.error("X4502", f"invalid {ctx.profile} output semantic '{semantic}'", span)
+        return 0
+    if semantic not in _OUTPUT_SEMANTICS:
+        return 0  # DEPTH, COLOR1..3: allowed by D3D9, not one WPF reads
+    if is_error(t):
+        return 1
+    if not (isinstance(t, VectorType) and t.size == 4 and t.kind.is_float):
+        ctx.diags.error("SZ0502", f"the {semantic} output must be a float4, not '{t}'", span)
+    return 1
+
+
+def _check_input(ctx: Ctx, semantic: str, span: Span | None) -> None:
+    base = semantic.rstrip("0123456789")
+    if base not in _INPUT_SEMANTICS:
+        ctx.diags.error("X4502", f"invalid {ctx.profile} input semantic '{semantic}'", span)
+    elif base in ("VPOS", "VFACE") and ctx.shader_model < 3:
+        ctx.diags.error("X4502", f"invalid {ctx.profile} input semantic '{semantic}': it needs ps_3_0", span)
+
+
+def _check_struct_io(ctx: Ctx, fn: ir.Function, st: StructType, *, output: bool) -> int:
+    count = 0
+    for f in st.fields:
+        if f.semantic is None:
+            what = "output" if output else "input"
+            ctx.diags.error("X3502", f"'{fn.name}': {what} member '{f.name}' of '{st.name}' missing semantics", fn.span)
+        elif output:
+            count += _check_output(ctx, f.type, f.semantic, fn.span)
+        else:
+            _check_input(ctx, f.semantic, fn.span)
+    return count
+
+
+__all__ = ["PROFILES", "check", "register_class", "register_count"]

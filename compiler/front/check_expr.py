@@ -1,0 +1,620 @@
+"""Expressions: AST to typed IR, with HLSL's conversions made explicit.
+
+Every function returns an `ir.Expr`. An expression that failed gets the ERROR type after
+exactly one diagnostic; anything built on an ERROR operand stays ERROR silently, so one
+mistake gives one message.
+"""
+
+from __future__ import annotations
+
+import re
+
+from .. import consteval, ir
+from ..types import (
+    ArrayType,
+    MatrixType,
+    SamplerType,
+    ScalarKind,
+    ScalarType,
+    StructType,
+    Type,
+    VectorType,
+    component_count,
+    is_numeric,
+    shape,
+    vector_or_scalar,
+    with_kind,
+)
+from . import ast
+from .convert import ERROR, common_type, conversion_cost, convert, error_expr, is_error, is_scalar_like
+from .intrinsics import INTRINSICS, UNAVAILABLE, Match, match
+from .scope import Ctx, FunctionInfo
+from .typenames import resolve, with_dims
+
+_ARITH = frozenset("+-*/%")
+_COMPARE = frozenset(("<", ">", "<=", ">=", "==", "!="))
+_BITS = frozenset(("&", "|", "^", "<<", ">>"))
+_LOGIC = frozenset(("&&", "||"))
+_LITERAL_KINDS = {"": ScalarKind.FLOAT, "f": ScalarKind.FLOAT, "h": ScalarKind.HALF, "l": ScalarKind.DOUBLE}
+
+
+def check_expr(ctx: Ctx, e: ast.Expr) -> ir.Expr:
+    fn = _DISPATCH.get(type(e))
+    if fn is None:
+        ctx.diags.error("X3000", "syntax error: this expression is not allowed here", e.span)
+        return error_expr(e.span)
+    return fn(ctx, e)
+
+
+def const_int(ctx: Ctx, e: ast.Expr) -> int | None:
+    """A compile-time integer (array sizes, template arguments, case labels), else None."""
+    x = check_expr(ctx, e)
+    if is_error(x.type) or not is_scalar_like(x.type):
+        return None
+    value = consteval.fold(x)
+    if value is None or len(value) != 1:
+        return None
+    v = value[0]
+    if isinstance(v, float):
+        return int(v) if v == int(v) else None
+    return int(v)
+
+
+def coerce(ctx: Ctx, x: ir.Expr, dst: Type, span: object = None) -> ir.Expr:
+    """Implicit conversion of `x` to `dst`; X3017 if HLSL refuses it."""
+    out = convert(x, dst, ctx.diags)
+    if out is None:
+        ctx.diags.error("X3017", f"cannot implicitly convert from '{x.type}' to '{dst}'", x.span)
+        return error_expr(x.span)
+    return out
+
+
+def resolve_type(ctx: Ctx, tn: ast.TypeName, dims: list[ast.Expr | None] | None = None,
+                 unsized: int | None = None) -> Type:
+    t = resolve(ctx, tn, const_int)
+    return with_dims(ctx, t, dims, const_int, unsized) if dims else t
+
+
+# --------------------------------------------------------------------------- leaves
+def _int(ctx: Ctx, e: ast.IntLiteral) -> ir.Expr:
+    kind = ScalarKind.UINT if "u" in e.suffix else ScalarKind.INT
+    return ir.Const(ScalarType(kind), e.span, (e.value,))
+
+
+def _float(ctx: Ctx, e: ast.FloatLiteral) -> ir.Expr:
+    return ir.Const(ScalarType(_LITERAL_KINDS.get(e.suffix, ScalarKind.FLOAT)), e.span, (float(e.value),))
+
+
+def _bool(ctx: Ctx, e: ast.BoolLiteral) -> ir.Expr:
+    return ir.Const(ScalarType(ScalarKind.BOOL), e.span, (bool(e.value),))
+
+
+def _name(ctx: Ctx, e: ast.Name) -> ir.Expr:
+    var = ctx.lookup(e.name)
+    if var is None:
+        if e.name in ("true", "false"):
+            return ir.Const(ScalarType(ScalarKind.BOOL), e.span, (e.name == "true",))
+        if e.name in ctx.functions or e.name in INTRINSICS:
+            ctx.diags.error("X3000", f"'{e.name}' is a function: call it with (...)", e.span)
+        else:
+            ctx.diags.error("X3004", f"undeclared identifier '{e.name}'", e.span)
+        return error_expr(e.span)
+    if is_error(var.type):
+        return error_expr(e.span)
+    return ir.VarRef(var.type, e.span, var)
+
+
+# --------------------------------------------------------------------------- operators
+def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
+    left = check_expr(ctx, e.left)
+    right = check_expr(ctx, e.right)
+    return binary_op(ctx, e.op, left, right, e)
+
+
+def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> ir.Expr:
+    if is_error(left.type) or is_error(right.type):
+        return error_expr(e.span)
+    for side in (left, right):
+        if not is_numeric(side.type):
+            ctx.diags.error("X3022", f"scalar, vector, or matrix expected (got '{side.type}')", side.span)
+            return error_expr(e.span)
+    ct = common_type([left.type, right.type])
+    if ct is None:
+        ctx.diags.error("X3020", f"type mismatch between '{left.type}' and '{right.type}'", e.span)
+        return error_expr(e.span)
+    if op in _LOGIC:
+        ct = with_kind(ct, ScalarKind.BOOL)
+    elif op in _BITS:
+        if ct.kind.is_float:
+            ctx.diags.error("X3082", "int or unsigned int type required", e.span)
+            return error_expr(e.span)
+        if ct.kind is ScalarKind.BOOL:
+            ct = with_kind(ct, ScalarKind.INT)
+    elif op in _ARITH and ct.kind is ScalarKind.BOOL:
+        ct = with_kind(ct, ScalarKind.INT)
+    a = coerce(ctx, left, ct)
+    b = coerce(ctx, right, ct)
+    result = with_kind(ct, ScalarKind.BOOL) if op in _COMPARE else ct
+    return ir.Binary(result, e.span, op, a, b)
+
+
+def _unary(ctx: Ctx, e: ast.Unary) -> ir.Expr:
+    x = check_expr(ctx, e.operand)
+    if is_error(x.type):
+        return error_expr(e.span)
+    if not is_numeric(x.type):
+        ctx.diags.error("X3022", f"scalar, vector, or matrix expected (got '{x.type}')", x.span)
+        return error_expr(e.span)
+    if e.op in ("++", "--"):
+        if not require_lvalue(ctx, x):
+            return error_expr(e.span)
+        one = ir.Const(x.type, e.span, (_one(x.type.kind),) * component_count(x.type))
+        step = ir.Binary(x.type, e.span, e.op[0], x, one)
+        return ir.Assign(x.type, e.span, x, step, yields_old=e.postfix)
+    if e.op == "!":
+        t = with_kind(x.type, ScalarKind.BOOL)
+        return ir.Unary(t, e.span, "!", coerce(ctx, x, t))
+    if e.op == "~" and x.type.kind.is_float:
+        ctx.diags.error("X3082", "int or unsigned int type required", e.span)
+        return error_expr(e.span)
+    t = with_kind(x.type, ScalarKind.INT) if x.type.kind is ScalarKind.BOOL else x.type
+    return ir.Unary(t, e.span, e.op, coerce(ctx, x, t))
+
+
+def _one(kind: ScalarKind) -> int | float:
+    return 1.0 if kind.is_float else 1
+
+
+def _assign(ctx: Ctx, e: ast.Assign) -> ir.Expr:
+    target = check_expr(ctx, e.target)
+    value = check_expr(ctx, e.value)
+    if is_error(target.type) or is_error(value.type):
+        return error_expr(e.span)
+    if not require_lvalue(ctx, target):
+        return error_expr(e.span)
+    if e.op != "=":
+        value = binary_op(ctx, e.op[:-1], target, value, e)
+        if is_error(value.type):
+            return error_expr(e.span)
+    if not is_numeric(target.type) and target.type != value.type:
+        ctx.diags.error("X3017", f"cannot convert from '{value.type}' to '{target.type}'", value.span)
+        return error_expr(e.span)
+    return ir.Assign(target.type, e.span, target, coerce(ctx, value, target.type))
+
+
+def _conditional(ctx: Ctx, e: ast.Conditional) -> ir.Expr:
+    cond = check_expr(ctx, e.condition)
+    a = check_expr(ctx, e.if_true)
+    b = check_expr(ctx, e.if_false)
+    if is_error(cond.type) or is_error(a.type) or is_error(b.type):
+        return error_expr(e.span)
+    if not is_numeric(cond.type):
+        ctx.diags.error("X3022", f"scalar, vector, or matrix expected (got '{cond.type}')", cond.span)
+        return error_expr(e.span)
+    if not (is_numeric(a.type) and is_numeric(b.type)):
+        if a.type != b.type:
+            ctx.diags.error("X3020", f"type mismatch between '{a.type}' and '{b.type}'", e.span)
+            return error_expr(e.span)
+        return ir.Select(a.type, e.span, coerce(ctx, cond, ScalarType(ScalarKind.BOOL)), a, b)
+    ct = common_type([a.type, b.type])
+    if ct is not None and not is_scalar_like(cond.type):
+        shaped = common_type([cond.type, ct])
+        ct = None if shaped is None else with_kind(shaped, ct.kind)
+    if ct is None:
+        ctx.diags.error("X3020", f"type mismatch between '{a.type}' and '{b.type}'", e.span)
+        return error_expr(e.span)
+    cond_t = ScalarType(ScalarKind.BOOL) if is_scalar_like(cond.type) else with_kind(ct, ScalarKind.BOOL)
+    return ir.Select(ct, e.span, coerce(ctx, cond, cond_t), coerce(ctx, a, ct), coerce(ctx, b, ct))
+
+
+def _comma(ctx: Ctx, e: ast.Comma) -> ir.Expr:
+    xs = [check_expr(ctx, x) for x in e.exprs]
+    if any(is_error(x.type) for x in xs):
+        return error_expr(e.span)
+    return ir.Sequence(xs[-1].type, e.span, xs)
+
+
+# --------------------------------------------------------------------------- l-values
+def lvalue_problem(x: ir.Expr) -> tuple[str, str] | None:
+    """Why `x` cannot be assigned to (fxc's code and message), or None if it can."""
+    if isinstance(x, ir.VarRef):
+        v = x.var
+        if v.kind is ir.VarKind.UNIFORM and not v.is_const:
+            return "X3025", "global variables are implicitly constant, enable compatibility mode to allow modification"
+        if v.is_const or v.kind is ir.VarKind.CONST_GLOBAL:
+            return "X3025", "l-value specifies const object"
+        if isinstance(v.type, SamplerType):
+            return "X3025", "l-value specifies const object"
+        return None
+    if isinstance(x, ir.Swizzle | ir.MatrixElements):
+        items = x.components if isinstance(x, ir.Swizzle) else x.elements
+        if len(set(items)) != len(items):
+            return "X3018", f"invalid subscript '{x.span.text.rsplit('.', 1)[-1] if x.span else ''}': " \
+                            "a component may not appear twice in an assignment target"
+        return lvalue_problem(x.base)
+    if isinstance(x, ir.Index | ir.Member):
+        return lvalue_problem(x.base)
+    return "X3025", "l-value specifies const object"
+
+
+def require_lvalue(ctx: Ctx, x: ir.Expr) -> bool:
+    problem = lvalue_problem(x)
+    if problem is not None:
+        ctx.diags.error(problem[0], problem[1], x.span)
+        return False
+    return True
+
+
+# --------------------------------------------------------------------------- members, swizzles, indexing
+_SWIZZLE_SETS = ("xyzw", "rgba")
+_MATRIX_ELEMENT = re.compile(r"_m([0-3])([0-3])|_([1-4])([1-4])")
+
+
+def _member(ctx: Ctx, e: ast.Member) -> ir.Expr:
+    base = check_expr(ctx, e.base)
+    t = base.type
+    if is_error(t):
+        return error_expr(e.span)
+    if isinstance(t, StructType):
+        f = t.field(e.name)
+        if f is not None:
+            return ir.Member(f.type, e.span, base, e.name)
+    elif isinstance(t, MatrixType):
+        elements = _matrix_elements(e.name, t)
+        if elements is not None:
+            return ir.MatrixElements(vector_or_scalar(t.kind, len(elements)), e.span, base, elements)
+    elif isinstance(t, ScalarType | VectorType):
+        comps = _swizzle(e.name, shape(t)[1])
+        if comps is not None:
+            return ir.Swizzle(vector_or_scalar(t.kind, len(comps)), e.span, base, comps)
+    ctx.diags.error("X3018", f"invalid subscript '{e.name}'", e.name_span)
+    return error_expr(e.span)
+
+
+def _swizzle(name: str, size: int) -> tuple[int, ...] | None:
+    if not 1 <= len(name) <= 4:
+        return None
+    for letters in _SWIZZLE_SETS:
+        if all(c in letters for c in name):
+            comps = tuple(letters.index(c) for c in name)
+            return comps if max(comps) < size else None
+    return None
+
+
+def _matrix_elements(name: str, t: MatrixType) -> tuple[tuple[int, int], ...] | None:
+    out: list[tuple[int, int]] = []
+    pos = 0
+    zero_based: bool | None = None
+    while pos < len(name):
+        m = _MATRIX_ELEMENT.match(name, pos)
+        if m is None:
+            return None
+        zb = m.group(1) is not None
+        if zero_based is not None and zb != zero_based:
+            return None  # fxc does not mix _m00 and _11 in one swizzle
+        zero_based = zb
+        r, c = (int(m.group(1)), int(m.group(2))) if zb else (int(m.group(3)) - 1, int(m.group(4)) - 1)
+        if r >= t.rows or c >= t.cols:
+            return None
+        out.append((r, c))
+        pos = m.end()
+    return tuple(out) if 1 <= len(out) <= 4 else None
+
+
+def _index(ctx: Ctx, e: ast.Index) -> ir.Expr:
+    base = check_expr(ctx, e.base)
+    index = check_expr(ctx, e.index)
+    if is_error(base.type) or is_error(index.type):
+        return error_expr(e.span)
+    t = base.type
+    if isinstance(t, ArrayType):
+        elem, length = t.element, t.length
+    elif isinstance(t, VectorType):
+        elem, length = ScalarType(t.kind), t.size
+    elif isinstance(t, MatrixType):
+        elem, length = vector_or_scalar(t.kind, t.cols), t.rows
+    else:
+        ctx.diags.error("X3121", "array, matrix, vector, or indexable object type expected in index expression",
+                        e.base.span)
+        return error_expr(e.span)
+    if not is_scalar_like(index.type):
+        ctx.diags.error("X3120", f"invalid type for index - index must be a scalar, not '{index.type}'", index.span)
+        return error_expr(e.span)
+    index = coerce(ctx, index, ScalarType(ScalarKind.INT) if index.type.kind is not ScalarKind.UINT
+                   else ScalarType(ScalarKind.UINT))
+    value = consteval.fold(index)
+    if value is not None and not 0 <= int(value[0]) < length:
+        ctx.diags.error("X3504", "array index out of bounds", index.span)
+        return error_expr(e.span)
+    return ir.Index(elem, e.span, base, index)
+
+
+# --------------------------------------------------------------------------- constructors and casts
+def _construct(ctx: Ctx, e: ast.Construct) -> ir.Expr:
+    t = resolve_type(ctx, e.type)
+    args = [check_expr(ctx, a) for a in e.args]
+    if is_error(t) or any(is_error(a.type) for a in args):
+        return error_expr(e.span)
+    if not is_numeric(t):
+        ctx.diags.error("X3037", "constructors only defined for numeric base types", e.span)
+        return error_expr(e.span)
+    return numeric_constructor(ctx, t, args, e.span)
+
+
+def numeric_constructor(ctx: Ctx, t: Type, args: list[ir.Expr], span: object) -> ir.Expr:
+    for a in args:
+        if not is_numeric(a.type):
+            ctx.diags.error("X3017", f"cannot convert from '{a.type}' to '{t}'", a.span)
+            return error_expr(span)
+    need = component_count(t)
+    have = sum(component_count(a.type) for a in args)
+    if len(args) == 1 and (have == 1 or have >= need):
+        out = convert(args[0], t, ctx.diags, explicit=True)  # float4(x) splats; float3x3(m4) is a cast
+        if out is not None:
+            return out
+    if have != need:
+        ctx.diags.error("X3014", "incorrect number of arguments to numeric-type constructor", span)
+        return error_expr(span)
+    return ir.Construct(t, span, [_kind_only(a, t.kind) for a in args])
+
+
+def _kind_only(x: ir.Expr, kind: ScalarKind) -> ir.Expr:
+    if x.type.kind is kind:
+        return x
+    t = with_kind(x.type, kind)
+    if isinstance(x, ir.Const):
+        from .convert import cast_scalar
+
+        return ir.Const(t, x.span, tuple(cast_scalar(v, kind) for v in x.value))
+    return ir.Convert(t, x.span, x, ir.ConvertMode.KIND, explicit=True)
+
+
+def _cast(ctx: Ctx, e: ast.Cast) -> ir.Expr:
+    t = resolve_type(ctx, e.type, e.array_dims)
+    x = check_expr(ctx, e.operand)
+    if is_error(t) or is_error(x.type):
+        return error_expr(e.span)
+    out = convert(x, t, ctx.diags, explicit=True)
+    if out is None:
+        ctx.diags.error("X3017", f"cannot convert from '{x.type}' to '{t}'", e.span)
+        return error_expr(e.span)
+    if out is x:
+        return x
+    if isinstance(out, ir.Convert | ir.Const | ir.Construct):
+        out.span = e.span
+    return out
+
+
+# --------------------------------------------------------------------------- initializers
+def check_initializer(ctx: Ctx, init: ast.Expr, t: Type) -> ir.Expr:
+    """An initializer for a variable of type `t`: an expression or a `{...}` list."""
+    if isinstance(init, ast.InitList):
+        items = flatten_init(ctx, init)
+        if items is None:
+            return error_expr(init.span)
+        have = sum(component_count(x.type) for x in items)
+        if have != component_count(t):
+            ctx.diags.error("X3017", f"initializer does not match type: '{t}' needs {component_count(t)} "
+                            f"values, the list has {have}", init.span)
+            return error_expr(init.span)
+        queue = [(x, 0) for x in items]
+        queue.reverse()
+        return _build(ctx, t, queue, init.span)
+    x = check_expr(ctx, init)
+    if is_error(x.type) or is_error(t):
+        return error_expr(init.span)
+    if not is_numeric(t) and x.type != t:
+        ctx.diags.error("X3017", f"cannot implicitly convert from '{x.type}' to '{t}'", x.span)
+        return error_expr(init.span)
+    return coerce(ctx, x, t)
+
+
+def flatten_init(ctx: Ctx, init: ast.InitList) -> list[ir.Expr] | None:
+    out: list[ir.Expr] = []
+    failed = False
+    for item in init.items:
+        if isinstance(item, ast.InitList):
+            sub = flatten_init(ctx, item)
+            failed = failed or sub is None
+            out.extend(sub or [])
+            continue
+        x = check_expr(ctx, item)
+        if is_error(x.type):
+            failed = True
+        elif isinstance(x.type, SamplerType) or not (is_numeric(x.type) or isinstance(x.type, ArrayType | StructType)):
+            ctx.diags.error("X3017", f"'{x.type}' cannot appear in an initializer list", x.span)
+            failed = True
+        out.append(x)
+    return None if failed else out
+
+
+def _build(ctx: Ctx, t: Type, queue: list[tuple[ir.Expr, int]], span: object) -> ir.Expr:
+    """Takes `t`'s components from the (reversed) queue of items, leaves in row-major order."""
+    head, off = queue[-1]
+    if off == 0 and head.type == t:
+        queue.pop()
+        return head
+    if isinstance(t, ArrayType):
+        return ir.Construct(t, span, [_build(ctx, t.element, queue, span) for _ in range(t.length)])
+    if isinstance(t, StructType):
+        return ir.Construct(t, span, [_build(ctx, f.type, queue, span) for f in t.fields])
+    need = component_count(t)
+    args: list[ir.Expr] = []
+    while need:
+        head, off = queue.pop()
+        ht = head.type
+        if isinstance(ht, ArrayType):  # open the aggregate: its elements join the queue
+            queue.extend((ir.Index(ht.element, head.span, head, ir.Const(ScalarType(ScalarKind.INT), None, (i,))), 0)
+                         for i in reversed(range(ht.length)))
+            continue
+        if isinstance(ht, StructType):
+            queue.extend((ir.Member(f.type, head.span, head, f.name), 0) for f in reversed(ht.fields))
+            continue
+        n = component_count(ht)
+        take = min(n - off, need)
+        if off == 0 and take == n:
+            args.append(head)
+        else:
+            args.append(_components(head, off, take))
+            if off + take < n:
+                queue.append((head, off + take))
+        need -= take
+    if len(args) == 1 and component_count(args[0].type) == component_count(t):
+        out = convert(args[0], t, ctx.diags, explicit=True)
+        if out is not None:
+            return out
+    return ir.Construct(t, span, [_kind_only(a, t.kind) for a in args])
+
+
+def _components(x: ir.Expr, start: int, count: int) -> ir.Expr:
+    t = x.type
+    kind = t.kind
+    if isinstance(t, MatrixType):
+        els = tuple(divmod(i, t.cols) for i in range(start, start + count))
+        return ir.MatrixElements(vector_or_scalar(kind, count), x.span, x, els)
+    return ir.Swizzle(vector_or_scalar(kind, count), x.span, x, tuple(range(start, start + count)))
+
+
+def init_list_length(ctx: Ctx, init: ast.Expr, element: Type) -> int | None:
+    """How many elements an unsized array `a[] = {...}` gets from its initializer list."""
+    if not isinstance(init, ast.InitList):
+        return None
+    from ..diagnostics import Diagnostics
+
+    quiet = Ctx(Diagnostics(), ctx.profile, ctx.scopes, ctx.types, ctx.functions, ctx.current)
+    items = flatten_init(quiet, init)
+    per = component_count(element) if not is_error(element) else 0
+    if items is None or per == 0:
+        return None
+    total = sum(component_count(x.type) for x in items)
+    return max(1, -(-total // per))
+
+
+# --------------------------------------------------------------------------- calls
+def _call(ctx: Ctx, e: ast.Call) -> ir.Expr:
+    args = [check_expr(ctx, a) for a in e.args]
+    if any(is_error(a.type) for a in args):
+        return error_expr(e.span)
+    users = ctx.functions.get(e.callee, [])
+    intrinsics = INTRINSICS.get(e.callee, ())
+    if not users and not intrinsics:
+        if e.callee in UNAVAILABLE:
+            ctx.diags.error("SZ1002", UNAVAILABLE[e.callee], e.callee_span)
+        elif e.callee in ctx.types:
+            ctx.diags.error("X3037", "constructors only defined for numeric base types", e.span)
+        elif ctx.lookup(e.callee) is not None:
+            ctx.diags.error("X3000", f"'{e.callee}' is a variable, not a function", e.callee_span)
+        else:
+            ctx.diags.error("X3004", f"undeclared identifier '{e.callee}'", e.callee_span)
+        return error_expr(e.span)
+    types = [a.type for a in args]
+    user_costs = [(c, f) for f in users if (c := _user_cost(f, args)) is not None]
+    matches = [m for i in intrinsics if (m := match(i, types)) is not None]
+    best_user = min((c for c, _ in user_costs), default=None)
+    best_intr = min(matches, key=lambda m: m.cost, default=None)
+    if best_user is not None and (best_intr is None or best_user <= best_intr.cost):
+        tied = [f for c, f in user_costs if c == best_user]
+        if len(tied) > 1:
+            ctx.diags.error("X3067", f"'{e.callee}': ambiguous function call", e.callee_span)
+            return error_expr(e.span)
+        return _user_call(ctx, tied[0], args, e)
+    if best_intr is not None:
+        return _intrinsic_call(ctx, best_intr, args, e)
+    what = "function" if users else "intrinsic function"
+    ctx.diags.error("X3013", f"'{e.callee}': no matching {len(args)} parameter {what}", e.callee_span,
+                    *_candidates(users, intrinsics))
+    return error_expr(e.span)
+
+
+def _candidates(users: list[FunctionInfo], intrinsics: tuple) -> list[tuple[str, object]]:
+    notes: list[tuple[str, object]] = []
+    for f in users:
+        fn = f.function
+        params = ", ".join(f"{p.direction.value + ' ' if p.direction is not ir.Direction.IN else ''}{p.type}"
+                           for p in fn.params)
+        notes.append((f"candidate: {fn.return_type} {fn.name}({params})", fn.span))
+    if intrinsics:
+        shown = sorted({f"{i.name}({', '.join(i.params)})" for i in intrinsics})
+        notes.append(("possible intrinsic forms: " + "; ".join(shown), None))
+    return notes
+
+
+def _user_cost(f: FunctionInfo, args: list[ir.Expr]) -> int | None:
+    params = f.function.params
+    required = sum(1 for d in f.defaults if d is None)
+    if not required <= len(args) <= len(params):
+        return None
+    cost = 0
+    for a, p in zip(args, params, strict=False):
+        c = conversion_cost(a.type, p.type)
+        if c is None:
+            return None
+        if p.direction is not ir.Direction.IN and (c != 0 or lvalue_problem(a) is not None):
+            return None
+        cost += c
+    return cost
+
+
+def _user_call(ctx: Ctx, f: FunctionInfo, args: list[ir.Expr], e: ast.Call) -> ir.Expr:
+    fn = f.function
+    out: list[ir.Expr] = []
+    for i, p in enumerate(fn.params):
+        if i < len(args):
+            out.append(args[i] if p.direction is not ir.Direction.IN else coerce(ctx, args[i], p.type))
+        else:
+            default = f.defaults[i]
+            assert default is not None
+            out.append(default)
+    if ctx.current is not None:
+        ctx.current.calls.append(f)
+    return ir.Call(fn.return_type, e.span, fn, out)
+
+
+def _intrinsic_call(ctx: Ctx, m: Match, args: list[ir.Expr], e: ast.Call) -> ir.Expr:
+    intr = m.intrinsic
+    if intr.min_profile == 3:
+        needs_sm3 = intr.name.endswith("lod")
+        if (needs_sm3 and ctx.shader_model < 3) or not ctx.has_derivatives:
+            form = f"the {len(args)}-argument form of '{intr.name}'" if intr.name in (
+                "tex1D", "tex2D", "tex3D", "texCUBE") else f"'{intr.name}'"
+            ctx.diags.error("SZ1001", f"{form} is not available in {ctx.profile}; it needs ps_3_0",
+                            e.callee_span)
+            return error_expr(e.span)
+    converted = []
+    for i, (a, t) in enumerate(zip(args, m.param_types, strict=True)):
+        if i in intr.out_args:
+            if not require_lvalue(ctx, a):
+                return error_expr(e.span)
+            converted.append(a)
+        else:
+            converted.append(coerce(ctx, a, t))
+    return ir.IntrinsicCall(m.result, e.span, intr.name, converted, intr.out_args)
+
+
+def _misplaced(ctx: Ctx, e: ast.Expr) -> ir.Expr:
+    what = "an initializer list" if isinstance(e, ast.InitList) else "a sampler_state block"
+    ctx.diags.error("X3000", f"{what} may only initialize a variable", e.span)
+    return error_expr(e.span)
+
+
+_DISPATCH = {
+    ast.IntLiteral: _int,
+    ast.FloatLiteral: _float,
+    ast.BoolLiteral: _bool,
+    ast.Name: _name,
+    ast.Binary: _binary,
+    ast.Unary: _unary,
+    ast.Assign: _assign,
+    ast.Conditional: _conditional,
+    ast.Comma: _comma,
+    ast.Call: _call,
+    ast.Construct: _construct,
+    ast.Cast: _cast,
+    ast.Member: _member,
+    ast.Index: _index,
+    ast.InitList: _misplaced,
+    ast.StateBlock: _misplaced,
+}
+
+__all__ = ["ERROR", "check_expr", "check_initializer", "coerce", "const_int", "init_list_length",
+           "require_lvalue", "resolve_type"]

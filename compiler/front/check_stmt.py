@@ -1,0 +1,391 @@
+"""Statements and local declarations: AST to IR, plus the control-flow rules HLSL enforces."""
+
+from __future__ import annotations
+
+from .. import ir
+from ..types import (
+    ArrayType,
+    SamplerType,
+    ScalarKind,
+    ScalarType,
+    StructField,
+    StructType,
+    Type,
+    VoidType,
+    is_numeric,
+)
+from . import ast
+from .check_expr import (
+    check_expr,
+    check_initializer,
+    coerce,
+    const_int,
+    init_list_length,
+    resolve_type,
+)
+from .convert import ERROR, error_expr, is_error, is_scalar_like
+from .scope import Ctx
+
+_BOOL = ScalarType(ScalarKind.BOOL)
+_INT = ScalarType(ScalarKind.INT)
+
+
+# --------------------------------------------------------------------------- type declarations
+def declare_struct(ctx: Ctx, d: ast.StructDecl) -> Type:
+    fields: list[StructField] = []
+    seen: set[str] = set()
+    for f in d.fields:
+        t = resolve_type(ctx, f.type, f.array_dims)
+        if f.name in seen:
+            ctx.diags.error("X3003", f"redefinition of '{f.name}'", f.span)
+            continue
+        seen.add(f.name)
+        if isinstance(t, VoidType):
+            ctx.diags.error("X3038", f"'{f.name}': struct members cannot be void", f.span)
+            t = ERROR
+        fields.append(StructField(f.name, t, f.semantic.upper() if f.semantic else None))
+    st = StructType(d.name or f"<anonymous struct at line {d.span.line}>", tuple(fields))
+    if d.name:
+        if d.name in ctx.types:
+            ctx.diags.error("X3003", f"redefinition of '{d.name}'", d.span)
+        ctx.types[d.name] = st
+    return st
+
+
+def declare_typedef(ctx: Ctx, d: ast.TypedefDecl) -> None:
+    base = declare_struct(ctx, d.type) if isinstance(d.type, ast.StructDecl) else resolve_type(ctx, d.type)
+    for name, dims, span in d.names:
+        t = resolve_type_dims(ctx, base, dims)
+        if name in ctx.types and ctx.types[name] != t:
+            ctx.diags.error("X3003", f"redefinition of '{name}'", span)
+        ctx.types[name] = t
+
+
+def resolve_type_dims(ctx: Ctx, base: Type, dims: list[ast.Expr | None], unsized: int | None = None) -> Type:
+    from .typenames import with_dims
+
+    return with_dims(ctx, base, dims, const_int, unsized) if dims else base
+
+
+def declarator_type(ctx: Ctx, base: Type, d: ast.Declarator) -> Type:
+    """A declarator's full type; `a[] = {...}` takes its length from the initializer list."""
+    unsized = None
+    if d.array_dims and d.array_dims[0] is None and d.initializer is not None:
+        elem = resolve_type_dims(ctx, base, d.array_dims[1:])
+        unsized = init_list_length(ctx, d.initializer, elem)
+    if d.array_dims and d.array_dims[0] is None and unsized is None:
+        ctx.diags.error("X3074", f"'{d.name}': implicit array missing initial value", d.name_span)
+        return ERROR
+    return resolve_type_dims(ctx, base, d.array_dims, unsized)
+
+
+# --------------------------------------------------------------------------- locals
+def _local_decl(ctx: Ctx, decl: ast.VarDecl) -> list[ir.Stmt]:
+    base = resolve_type(ctx, decl.type)
+    static = "static" in decl.qualifiers
+    const = "const" in decl.qualifiers
+    out: list[ir.Stmt] = []
+    for d in decl.declarators:
+        t = declarator_type(ctx, base, d) if not is_error(base) else ERROR
+        if isinstance(t, VoidType):
+            ctx.diags.error("X3038", f"'{d.name}': variables cannot be void", d.name_span)
+            t = ERROR
+        init = None
+        if d.initializer is not None:
+            init = check_initializer(ctx, d.initializer, t)
+        elif const:
+            ctx.diags.error("X3012", f"'{d.name}': missing initial value", d.name_span)
+        var = ir.Variable(d.name, t, ir.VarKind.STATIC_LOCAL if static else ir.VarKind.LOCAL, d.name_span,
+                          semantic=d.semantic.upper() if d.semantic else None, is_const=const)
+        if const and init is not None and not is_error(init.type):
+            var.initializer = init  # lets consteval fold `const int N = 4; float w[N];`
+        prev = ctx.declare(var)
+        if prev is not None:
+            ctx.diags.error("X3003", f"redefinition of '{d.name}'", d.name_span, ("previous declaration", prev.span))
+        out.append(ir.Declare(d.span, var, init))
+    return out
+
+
+def _decl_stmt(ctx: Ctx, s: ast.DeclStmt) -> list[ir.Stmt]:
+    d = s.decl
+    if isinstance(d, ast.VarDecl):
+        return _local_decl(ctx, d)
+    if isinstance(d, ast.StructDecl):
+        st = declare_struct(ctx, d)
+        if d.variables is not None:
+            return _local_decl_typed(ctx, d.variables, st)
+        return []
+    declare_typedef(ctx, d)
+    return []
+
+
+def _local_decl_typed(ctx: Ctx, decl: ast.VarDecl, t: Type) -> list[ir.Stmt]:
+    ctx.types["\0anon"] = t
+    patched = ast.VarDecl(decl.qualifiers, ast.TypeName("\0anon", decl.type.span), decl.declarators, decl.span)
+    try:
+        return _local_decl(ctx, patched)
+    finally:
+        del ctx.types["\0anon"]
+
+
+# --------------------------------------------------------------------------- statements
+def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
+    if scoped:
+        ctx.push()
+    try:
+        body: list[ir.Stmt] = []
+        for s in b.body:
+            body.extend(check_stmt(ctx, s))
+        return ir.Block(b.span, body)
+    finally:
+        if scoped:
+            ctx.pop()
+
+
+def check_stmt(ctx: Ctx, s: ast.Stmt) -> list[ir.Stmt]:
+    fn = _STMTS.get(type(s))
+    return fn(ctx, s) if fn is not None else []
+
+
+def _sub(ctx: Ctx, s: ast.Stmt) -> ir.Stmt:
+    """A nested statement (if/loop body): its own scope, one IR statement."""
+    if isinstance(s, ast.Block):
+        return check_block(ctx, s)
+    ctx.push()
+    try:
+        body = check_stmt(ctx, s)
+    finally:
+        ctx.pop()
+    return body[0] if len(body) == 1 else ir.Block(s.span, body)
+
+
+def condition(ctx: Ctx, e: ast.Expr, what: str) -> ir.Expr:
+    x = check_expr(ctx, e)
+    if is_error(x.type):
+        return x
+    if not is_numeric(x.type) or not is_scalar_like(x.type):
+        ctx.diags.error("X3019", f"{what} conditional expressions must evaluate to a scalar", x.span)
+        return error_expr(x.span)
+    return coerce(ctx, x, _BOOL)
+
+
+def _attributes(ctx: Ctx, attrs: list[ast.Attribute]) -> tuple[tuple[str, ...], int | None]:
+    names = []
+    count = None
+    for a in attrs:
+        names.append(a.name.lower())
+        if a.name.lower() == "unroll" and a.args:
+            count = const_int(ctx, a.args[0])
+    return tuple(names), count
+
+
+def _expr_stmt(ctx: Ctx, s: ast.ExprStmt) -> list[ir.Stmt]:
+    return [ir.ExprStmt(s.span, check_expr(ctx, s.expr))]
+
+
+def _if(ctx: Ctx, s: ast.If) -> list[ir.Stmt]:
+    cond = condition(ctx, s.condition, "if statement")
+    then = _sub(ctx, s.then)
+    otherwise = _sub(ctx, s.otherwise) if s.otherwise is not None else None
+    attrs, _ = _attributes(ctx, s.attributes)
+    return [ir.If(s.span, cond, then, otherwise, attrs)]
+
+
+def _loop_body(ctx: Ctx, body: ast.Stmt) -> ir.Stmt:
+    ctx.loop_depth += 1
+    try:
+        return _sub(ctx, body)
+    finally:
+        ctx.loop_depth -= 1
+
+
+def _static_loop_check(ctx: Ctx, cond: ir.Expr | None, attrs: tuple[str, ...], span: object) -> None:
+    """ps_2_x has no dynamic flow control: fxc must unroll every loop, which it cannot do when
+    the condition depends on a value only known at run time (a uniform)."""
+    if ctx.shader_model >= 3 or cond is None:
+        return
+    uniform = _uniform_in(cond)
+    if uniform is not None:
+        ctx.diags.error("X3511", f"unable to unroll loop: its condition depends on '{uniform.name}', known only "
+                        f"at run time; {ctx.profile} has no dynamic loops (use ps_3_0)", cond.span)
+    elif "loop" in attrs:
+        ctx.diags.error("X3511", f"[loop] asks for a dynamic loop, which {ctx.profile} does not have (use ps_3_0)",
+                        span)
+
+
+def _uniform_in(e: ir.Expr) -> ir.Variable | None:
+    if isinstance(e, ir.VarRef):
+        return e.var if e.var.kind is ir.VarKind.UNIFORM else None
+    for child in vars(e).values():
+        if isinstance(child, ir.Expr):
+            found = _uniform_in(child)
+            if found is not None:
+                return found
+        elif isinstance(child, list):
+            for c in child:
+                if isinstance(c, ir.Expr) and (found := _uniform_in(c)) is not None:
+                    return found
+    return None
+
+
+def _for(ctx: Ctx, s: ast.For) -> list[ir.Stmt]:
+    ctx.push()
+    try:
+        init = check_stmt(ctx, s.init) if s.init is not None else []
+        cond = condition(ctx, s.condition, "for statement") if s.condition is not None else None
+        step = [check_expr(ctx, s.step)] if s.step is not None else []
+        attrs, count = _attributes(ctx, s.attributes)
+        _static_loop_check(ctx, cond, attrs, s.span)
+        body = _loop_body(ctx, s.body)
+    finally:
+        ctx.pop()
+    return [ir.For(s.span, init, cond, step, body, attrs, count)]
+
+
+def _while(ctx: Ctx, s: ast.While) -> list[ir.Stmt]:
+    cond = condition(ctx, s.condition, "while statement")
+    attrs, _ = _attributes(ctx, s.attributes)
+    _static_loop_check(ctx, cond, attrs, s.span)
+    return [ir.While(s.span, cond, _loop_body(ctx, s.body), attrs)]
+
+
+def _do(ctx: Ctx, s: ast.DoWhile) -> list[ir.Stmt]:
+    body = _loop_body(ctx, s.body)
+    cond = condition(ctx, s.condition, "do-while statement")
+    attrs, _ = _attributes(ctx, s.attributes)
+    _static_loop_check(ctx, cond, attrs, s.span)
+    return [ir.DoWhile(s.span, body, cond, attrs)]
+
+
+def _switch(ctx: Ctx, s: ast.Switch) -> list[ir.Stmt]:
+    sel = check_expr(ctx, s.selector)
+    if not is_error(sel.type):
+        if not is_numeric(sel.type) or not is_scalar_like(sel.type):
+            ctx.diags.error("X3019", "switch statement conditional expressions must evaluate to a scalar", sel.span)
+            sel = error_expr(sel.span)
+        else:
+            sel = coerce(ctx, sel, _INT)
+    cases: list[ir.SwitchCase] = []
+    seen: set[int | None] = set()
+    ctx.switch_depth += 1
+    ctx.push()
+    try:
+        for c in s.cases:
+            labels: list[int | None] = []
+            for label in c.labels:
+                v = None if label is None else const_int(ctx, label)
+                if label is not None and v is None:
+                    ctx.diags.error("X3020", "case labels must be integer constants", label.span)
+                    continue
+                if v in seen:
+                    ctx.diags.error("X3066", "duplicate case label" if v is not None else "duplicate default label",
+                                    label.span if label is not None else c.span)
+                seen.add(v)
+                labels.append(v)
+            body: list[ir.Stmt] = []
+            for st in c.body:
+                body.extend(check_stmt(ctx, st))
+            cases.append(ir.SwitchCase(labels, body, c.span))
+    finally:
+        ctx.pop()
+        ctx.switch_depth -= 1
+    attrs, _ = _attributes(ctx, s.attributes)
+    return [ir.Switch(s.span, sel, cases, attrs)]
+
+
+def _break(ctx: Ctx, s: ast.Break) -> list[ir.Stmt]:
+    if ctx.loop_depth == 0 and ctx.switch_depth == 0:
+        ctx.diags.error("X3000", "'break' is only allowed inside a loop or a switch", s.span)
+    return [ir.Break(s.span)]
+
+
+def _continue(ctx: Ctx, s: ast.Continue) -> list[ir.Stmt]:
+    if ctx.loop_depth == 0:
+        ctx.diags.error("X3000", "'continue' is only allowed inside a loop", s.span)
+    return [ir.Continue(s.span)]
+
+
+def _return(ctx: Ctx, s: ast.Return) -> list[ir.Stmt]:
+    assert ctx.current is not None
+    fn = ctx.current.function
+    if s.value is None:
+        if not isinstance(fn.return_type, VoidType) and not is_error(fn.return_type):
+            ctx.diags.error("X3080", f"'{fn.name}': function must return a value", s.span)
+        return [ir.Return(s.span, None)]
+    x = check_expr(ctx, s.value)
+    if isinstance(fn.return_type, VoidType):
+        if not is_error(x.type):
+            ctx.diags.error("X3079", f"'{fn.name}': void functions cannot return a value", s.value.span)
+        return [ir.Return(s.span, None)]
+    if not is_error(x.type) and not is_numeric(fn.return_type) and x.type != fn.return_type:
+        ctx.diags.error("X3017", f"cannot implicitly convert from '{x.type}' to '{fn.return_type}'", x.span)
+        return [ir.Return(s.span, error_expr(x.span))]
+    return [ir.Return(s.span, coerce(ctx, x, fn.return_type))]
+
+
+def _discard(ctx: Ctx, s: ast.Discard) -> list[ir.Stmt]:
+    return [ir.Discard(s.span)]
+
+
+def _block(ctx: Ctx, s: ast.Block) -> list[ir.Stmt]:
+    return [check_block(ctx, s)]
+
+
+def _empty(ctx: Ctx, s: ast.Empty) -> list[ir.Stmt]:
+    return []
+
+
+_STMTS = {
+    ast.Block: _block,
+    ast.DeclStmt: _decl_stmt,
+    ast.ExprStmt: _expr_stmt,
+    ast.Empty: _empty,
+    ast.If: _if,
+    ast.For: _for,
+    ast.While: _while,
+    ast.DoWhile: _do,
+    ast.Switch: _switch,
+    ast.Break: _break,
+    ast.Continue: _continue,
+    ast.Return: _return,
+    ast.Discard: _discard,
+}
+
+
+# --------------------------------------------------------------------------- control paths
+def always_returns(s: ir.Stmt) -> bool:
+    """Does every path through `s` end in `return` (or `discard`, which ends the pixel)?"""
+    if isinstance(s, ir.Return | ir.Discard):
+        return True
+    if isinstance(s, ir.Block):
+        return any(always_returns(x) for x in s.body)
+    if isinstance(s, ir.If):
+        return s.otherwise is not None and always_returns(s.then) and always_returns(s.otherwise)
+    if isinstance(s, ir.Switch):
+        has_default = any(None in c.labels for c in s.cases)
+        bodies = [c.body for c in s.cases if c.body]
+        return has_default and bool(bodies) and all(
+            any(always_returns(x) for x in b) and not any(isinstance(x, ir.Break) for x in b) for b in bodies)
+    if isinstance(s, ir.For):
+        return s.condition is None and not _breaks(s.body)
+    if isinstance(s, ir.DoWhile):
+        return always_returns(s.body)
+    return False
+
+
+def _breaks(s: ir.Stmt) -> bool:
+    if isinstance(s, ir.Break):
+        return True
+    if isinstance(s, ir.Block):
+        return any(_breaks(x) for x in s.body)
+    if isinstance(s, ir.If):
+        return _breaks(s.then) or (s.otherwise is not None and _breaks(s.otherwise))
+    return False
+
+
+def is_object(t: Type) -> bool:
+    """Samplers (and arrays of them): no value, only usable as arguments to texture functions."""
+    return isinstance(t, SamplerType) or (isinstance(t, ArrayType) and is_object(t.element))
+
+
+__all__ = ["always_returns", "check_block", "declarator_type", "declare_struct", "declare_typedef", "is_object"]

@@ -1,0 +1,61 @@
+"""The checker's state for one translation unit: scopes, declared types and functions, profile."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .. import ir
+from ..diagnostics import Diagnostics
+from ..types import Type
+
+
+@dataclass(eq=False)
+class FunctionInfo:
+    """A user function as the checker sees it: the IR function plus what checking needs."""
+
+    function: ir.Function
+    defaults: list[ir.Expr | None]
+    defined: bool = False
+    calls: list[FunctionInfo] = field(default_factory=list)  # callees, for the recursion check
+
+
+@dataclass(eq=False)
+class Ctx:
+    diags: Diagnostics
+    profile: str
+    scopes: list[dict[str, ir.Variable]] = field(default_factory=lambda: [{}])
+    types: dict[str, Type] = field(default_factory=dict)  # structs and typedefs
+    functions: dict[str, list[FunctionInfo]] = field(default_factory=dict)
+    current: FunctionInfo | None = None
+    loop_depth: int = 0
+    switch_depth: int = 0
+    row_major: set[int] = field(default_factory=set)  # ids of `row_major` uniforms (register counts)
+
+    @property
+    def shader_model(self) -> int:
+        return 3 if self.profile.startswith("ps_3") else 2
+
+    @property
+    def has_derivatives(self) -> bool:
+        """ddx/ddy/tex2Dgrad exist in ps_2_a/ps_2_b too (fxc), not in ps_2_0."""
+        return self.profile != "ps_2_0"
+
+    def lookup(self, name: str) -> ir.Variable | None:
+        for scope in reversed(self.scopes):
+            v = scope.get(name)
+            if v is not None:
+                return v
+        return None
+
+    def declare(self, var: ir.Variable) -> ir.Variable | None:
+        """Adds `var` to the innermost scope; returns the earlier variable of that name there."""
+        scope = self.scopes[-1]
+        prev = scope.get(var.name)
+        scope[var.name] = var
+        return prev
+
+    def push(self) -> None:
+        self.scopes.append({})
+
+    def pop(self) -> None:
+        self.scopes.pop()
