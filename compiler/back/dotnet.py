@@ -1,0 +1,296 @@
+"""What the C# and VB wrapper generators share: options, names, keywords, literals, doc text.
+
+A shader file is input from strangers, and so is a metadata JSON file. Everything the generators
+write that came from them goes through this module: identifiers are checked against
+`[A-Za-z_][A-Za-z0-9_]*` and both languages' keywords, doc text is XML-escaped and cut at every
+line terminator either language knows, numbers must be finite, and the one string literal (the
+shader's URI) is built from checked parts only. What cannot be made safe raises `UnsafeNameError`.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import struct
+import unicodedata
+from dataclasses import dataclass
+
+from ..metadata import DOTNET_COMPONENTS, EffectMetadata
+from ..values import color_byte, format_number
+
+IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+_ASSEMBLY = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*\Z")
+_FOLDER_SEGMENT = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*\Z")
+
+
+
+def _words(text: str, *, lower: bool = False) -> frozenset[str]:
+    return frozenset(w.lower() if lower else w for w in text.split())
+
+
+CSHARP_KEYWORDS = _words(
+    """abstract as base bool break byte case catch char checked class const continue decimal default
+    delegate do double else enum event explicit extern false finally fixed float for foreach goto if
+    implicit in int interface internal is lock long namespace new null object operator out override
+    params private protected public readonly ref return sbyte sealed short sizeof stackalloc static
+    string struct switch this throw true try typeof uint ulong unchecked unsafe ushort using virtual
+    void volatile while __arglist __makeref __reftype __refvalue"""
+)
+# Contextual keywords: legal names, but not for a class or namespace we generate.
+CSHARP_CONTEXTUAL = _words("add alias async await dynamic get global nameof partial record remove set value var when where yield")
+VB_KEYWORDS = _words(
+    """AddHandler AddressOf Alias And AndAlso As Boolean ByRef Byte ByVal Call Case Catch CBool
+    CByte CChar CDate CDbl CDec Char CInt Class CLng CObj Const Continue CSByte CShort CSng CStr CType
+    CUInt CULng CUShort Date Decimal Declare Default Delegate Dim DirectCast Do Double Each Else ElseIf
+    End EndIf Enum Erase Error Event Exit False Finally For Friend Function Get GetType GetXMLNamespace
+    Global GoSub GoTo Handles If Implements Imports In Inherits Integer Interface Is IsNot Let Lib Like
+    Long Loop Me Mod Module MustInherit MustOverride MyBase MyClass NameOf Namespace Narrowing New Next
+    Not Nothing NotInheritable NotOverridable Object Of On Operator Option Optional Or OrElse Out
+    Overloads Overridable Overrides ParamArray Partial Private Property Protected Public RaiseEvent
+    ReadOnly ReDim REM RemoveHandler Resume Return SByte Select Set Shadows Shared Short Single Static
+    Step Stop String Structure Sub SyncLock Then Throw To True Try TryCast TypeOf UInteger ULong UShort
+    Using Variant Wend When While Widening With WithEvents WriteOnly Xor""",
+    lower=True,
+)
+# Members a ShaderEffect already has (ShaderEffect, Effect, Animatable, Freezable, DependencyObject,
+# DispatcherObject, Object): a property of the same name would hide them or break the constructor.
+INHERITED_MEMBERS = _words(
+    """PixelShader PixelShaderProperty PixelShaderConstantCallback PixelShaderSamplerCallback
+    RegisterPixelShaderSamplerProperty UpdateShaderValue PaddingLeft PaddingTop PaddingRight PaddingBottom
+    PaddingLeftProperty PaddingTopProperty PaddingRightProperty PaddingBottomProperty DdxUvDdyUvRegisterIndex
+    DdxUvDdyUvRegisterIndexProperty CreateInstanceCore CloneCore CloneCurrentValueCore GetAsFrozenCore
+    GetCurrentValueAsFrozenCore EffectMapping ImplicitInput Clone CloneCurrentValue ApplyAnimationClock
+    BeginAnimation GetAnimationBaseValue HasAnimatedProperties CanFreeze Changed Freeze GetAsFrozen
+    GetCurrentValueAsFrozen IsFrozen CreateInstance FreezeCore OnChanged OnPropertyChanged ReadPreamble
+    WritePreamble WritePostscript OnFreezablePropertyChanged ClearValue CoerceValue DependencyObjectType
+    GetLocalValueEnumerator GetValue InvalidateProperty IsSealed ReadLocalValue SetCurrentValue SetValue
+    ShouldSerializeProperty Dispatcher CheckAccess VerifyAccess Equals GetHashCode GetType ToString
+    Finalize MemberwiseClone ReferenceEquals""",
+    lower=True,
+)
+
+# Framework types the generated code names, with their namespaces (to qualify one a property hides).
+FRAMEWORK_TYPES: dict[str, str] = {
+    "Uri": "System",
+    "UriKind": "System",
+    "DependencyProperty": "System.Windows",
+    "UIPropertyMetadata": "System.Windows",
+    "PropertyMetadata": "System.Windows",
+    "Point": "System.Windows",
+    "Size": "System.Windows",
+    "Vector": "System.Windows",
+    "Brush": "System.Windows.Media",
+    "Color": "System.Windows.Media",
+    "ShaderEffect": "System.Windows.Media.Effects",
+    "PixelShader": "System.Windows.Media.Effects",
+    "Point3D": "System.Windows.Media.Media3D",
+    "Vector3D": "System.Windows.Media.Media3D",
+    "Point4D": "System.Windows.Media.Media3D",
+}
+WPF_IMPORTS = ("System", "System.Windows", "System.Windows.Media", "System.Windows.Media.Effects", "System.Windows.Media.Media3D")
+SILVERLIGHT_IMPORTS = WPF_IMPORTS[:4]
+SILVERLIGHT_TYPES = frozenset({"Double", "Single", "Point", "Size", "Color"})  # the book's Table 4-1
+DEFAULT_NAMESPACE = "Shazzam.Shaders"
+
+
+class UnsafeNameError(ValueError):
+    """Metadata the generators refuse: a name or value that cannot be written safely."""
+
+
+@dataclass(frozen=True)
+class DotNetOptions:
+    namespace: str | None = None  # overrides the metadata's namespace
+    indent: str = "    "  # a tab or N spaces
+    assembly: str | None = None  # of the pack URI; default: the namespace, as Shazzam does
+    folder: str = ""  # project folder of the .ps file, e.g. "Shaders" or "Effects/Ps"
+    target: str | None = None  # 'wpf' or 'silverlight'; default: the metadata's
+
+    @staticmethod
+    def indent_from(text: str) -> str:
+        """`tabs` or a number of spaces (0..16), as the CLI and settings write it."""
+        if text in ("tab", "tabs", "\t"):
+            return "\t"
+        if text.isdigit() and int(text) <= 16:
+            return " " * int(text)
+        raise ValueError(f"indentation must be 'tabs' or a number of spaces, not {text!r}")
+
+
+@dataclass(frozen=True)
+class Resolved:
+    """Options and metadata checked and combined: what a generator writes from."""
+
+    meta: EffectMetadata
+    namespace: str
+    indent: str
+    target: str
+    uri: str
+    uri_kind: str  # 'Absolute' or 'Relative'
+    imports: tuple[str, ...]
+
+
+def resolve(meta: EffectMetadata, options: DotNetOptions) -> Resolved:
+    """Check everything a generator will write; UnsafeNameError for the first thing that is not safe."""
+    target = (options.target or meta.target).lower()
+    if target not in ("wpf", "silverlight"):
+        raise UnsafeNameError(f"unknown target {target!r} (wpf or silverlight)")
+    if options.indent != "\t" and options.indent.strip(" "):
+        raise UnsafeNameError("indentation must be a tab or spaces")
+    namespace = options.namespace or meta.namespace or DEFAULT_NAMESPACE
+    problems = name_problems(meta.class_name, namespace, [c.property_name for c in meta.constants], [s.property_name for s in meta.samplers])
+    if problems:
+        raise UnsafeNameError(problems[0][1])
+    for c in meta.constants:
+        if c.dotnet_type not in DOTNET_COMPONENTS:
+            raise UnsafeNameError(f"{c.property_name}: unknown .NET type {c.dotnet_type!r}")
+        if target == "silverlight" and c.dotnet_type not in SILVERLIGHT_TYPES:
+            raise UnsafeNameError(f"{c.property_name}: Silverlight has no {c.dotnet_type}")
+        if len(c.default) != DOTNET_COMPONENTS[c.dotnet_type] or not all(math.isfinite(v) for v in c.default):
+            raise UnsafeNameError(f"{c.property_name}: bad default value {c.default!r}")
+        if c.dotnet_type in ("Int32", "Boolean") and not -(2**31) <= c.default[0] < 2**31:
+            raise UnsafeNameError(f"{c.property_name}: default out of range")
+    for r in (*meta.constants, *meta.samplers):
+        if not isinstance(r.register, int) or not 0 <= r.register < 4096:
+            raise UnsafeNameError(f"{r.property_name}: bad register {r.register!r}")
+    assembly = options.assembly or namespace
+    if not _ASSEMBLY.match(assembly):
+        raise UnsafeNameError(f"assembly name {assembly!r} may hold only letters, digits, '_', '.' and '-'")
+    segments = [s for s in options.folder.replace("\\", "/").split("/") if s]
+    bad = next((s for s in segments if not _FOLDER_SEGMENT.match(s) or set(s) == {"."}), None)
+    if bad is not None:
+        raise UnsafeNameError(f"folder segment {bad!r} may hold only letters, digits, '_', '.' and '-'")
+    path = "/".join([*segments, f"{meta.class_name}.ps"])
+    if target == "wpf":
+        uri, kind, imports = f"pack://application:,,,/{assembly};component/{path}", "Absolute", WPF_IMPORTS
+    else:  # Silverlight knows no pack URIs: a relative resource URI
+        uri, kind, imports = f"/{assembly};component/{path}", "Relative", SILVERLIGHT_IMPORTS
+    return Resolved(meta, namespace, options.indent, target, uri, kind, imports)
+
+
+def name_problems(class_name: str, namespace: str, constants: list[str], samplers: list[str]) -> list[tuple[str, str]]:
+    """(name, message) for every class, namespace or property name that would break or hijack the code."""
+    problems: list[tuple[str, str]] = []
+    if not IDENTIFIER.match(class_name):
+        problems.append((class_name, f"class name {class_name!r} is not an identifier ([A-Za-z_][A-Za-z0-9_]*)"))
+    elif _is_keyword(class_name, contextual=True):
+        problems.append((class_name, f"class name {class_name!r} is a C# or Visual Basic keyword"))
+    for seg in namespace.split("."):
+        if not IDENTIFIER.match(seg):
+            problems.append((namespace, f"namespace {namespace!r} is not a dotted name of identifiers"))
+            break
+        if _is_keyword(seg, contextual=True):
+            problems.append((namespace, f"namespace {namespace!r}: {seg!r} is a C# or Visual Basic keyword"))
+            break
+    seen: dict[str, str] = {class_name.lower(): "the class"}
+    for name in [*samplers, *constants]:
+        if not IDENTIFIER.match(name):
+            problems.append((name, f"property name {name!r} is not an identifier ([A-Za-z_][A-Za-z0-9_]*)"))
+            continue
+        for member in (name, name + "Property"):
+            low = member.lower()
+            if low in INHERITED_MEMBERS:
+                problems.append((name, f"property {name!r} would hide ShaderEffect's member {member!r}: rename it"))
+            elif low in seen:
+                what = seen[low]
+                problems.append((name, f"property {name!r} clashes with {what} (Visual Basic ignores case): rename one"))
+            seen.setdefault(low, f"{member!r}")
+    return problems
+
+
+def _is_keyword(name: str, *, contextual: bool = False) -> bool:
+    return name in CSHARP_KEYWORDS or name.lower() in VB_KEYWORDS or (contextual and name in CSHARP_CONTEXTUAL)
+
+
+def csharp_identifier(name: str) -> str:
+    return "@" + name if name in CSHARP_KEYWORDS else name
+
+
+def vb_identifier(name: str) -> str:
+    return f"[{name}]" if name.lower() in VB_KEYWORDS else name
+
+
+def hidden_types(meta: EffectMetadata) -> frozenset[str]:
+    """Framework type names a property of the effect hides, so the code must spell them in full.
+
+    A property of the very type it is named after (`Color Color`) hides nothing: both languages
+    resolve `Color.FromArgb` to the type then.
+    """
+    hidden = set()
+    props = [(c.property_name, c.dotnet_type) for c in meta.constants] + [(s.property_name, "Brush") for s in meta.samplers]
+    for type_name in FRAMEWORK_TYPES:
+        if any(p.lower() == type_name.lower() and t != type_name for p, t in props):
+            hidden.add(type_name)
+    return frozenset(hidden)
+
+
+# --------------------------------------------------------------------------- literals and text
+def double_text(v: float) -> str:
+    """.NET's round-trip text for a double: 0, 3.5, 1E-05."""
+    return format_number(_finite(v)).replace("e", "E")
+
+
+def single_text(v: float) -> str:
+    """The shortest text that reads back as the same 32-bit float."""
+    f32 = struct.unpack("f", struct.pack("f", _finite(v)))[0]
+    for digits in range(1, 10):
+        text = f"{f32:.{digits}g}"
+        if struct.unpack("f", struct.pack("f", float(text)))[0] == f32:
+            break
+    return format_number(float(text)).replace("e", "E")
+
+
+def argb_bytes(value: tuple[float, ...]) -> tuple[int, int, int, int]:
+    r, g, b, a = (color_byte(_finite(v)) for v in value)
+    return a, r, g, b
+
+
+def _finite(v: float) -> float:
+    if not isinstance(v, int | float) or not math.isfinite(v):
+        raise UnsafeNameError(f"{v!r} is not a finite number")
+    return float(v)
+
+
+_LINE_BREAKS = re.compile(r"[\r\n\x0b\x0c\x85\u2028\u2029]")
+
+
+def doc_lines(text: str) -> list[str]:
+    """Text for XML doc comments: escaped, one entry per line, no character that ends a comment line.
+
+    Control and format characters (bidi overrides included) become spaces, so a summary can
+    neither end the comment nor make the code read differently from what compiles.
+    """
+    lines = []
+    for raw in _LINE_BREAKS.split(text):
+        clean = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp", "Cs") else ch for ch in raw)
+        clean = " ".join(clean.split())
+        if clean:
+            lines.append(clean.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;"))
+    return lines
+
+
+def doc_comment(prefix: str, text: str) -> list[str]:
+    """`/// <summary>...</summary>` (or `'''`), one line or several; nothing for empty text."""
+    lines = doc_lines(text)
+    if not lines:
+        return []
+    if len(lines) == 1:
+        return [f"{prefix} <summary>{lines[0]}</summary>"]
+    return [f"{prefix} <summary>", *(f"{prefix} {ln}" for ln in lines), f"{prefix} </summary>"]
+
+
+def string_literal(text: str, quote_escape: str) -> str:
+    """A string literal of checked ASCII text; refuses anything else rather than trusting escapes."""
+    if not all(" " <= ch <= "~" for ch in text) or "\\" in text:
+        raise UnsafeNameError(f"{text!r} cannot be written as a string literal")
+    return '"' + text.replace('"', quote_escape) + '"'
+
+
+def header(prefix: str) -> list[str]:
+    rule = prefix + "-" * 78
+    return [
+        rule,
+        f"{prefix} <auto-generated>",
+        f"{prefix}     This code was generated by shazzam-compile from an HLSL pixel shader.",
+        f"{prefix}     Changes to this file are lost when the code is regenerated.",
+        f"{prefix} </auto-generated>",
+        rule,
+    ]
