@@ -1,0 +1,210 @@
+"""`shazzam-render`: compile an effect and render it headless to an image (or an image sequence).
+
+    shazzam-render EFFECT.fx --input IMG [--input IMG2 ...] [--set Name=value ...] [--size WxH]
+                   [--time T | --frames N] [--duration S] [--float] [--health]
+                   [--profile ps_2_0|ps_3_0] [--out OUT.png]
+
+Inputs bind to the effect's samplers in register order (s0, s1, ...). Without --input, s0 reads a
+built-in checkerboard at the output size; any other sampler left without an input reads
+transparent black, as WPF does for a null brush. The output size defaults to the first input's.
+--time T renders the parameter animation (runtime.animation) at T seconds; --frames N writes the
+N frames of one animation period of --duration S seconds (default 2) as OUT-0000.png, ...;
+parameters given with --set keep their value. --float renders into an RGBA32F target and writes
+float data (EXR, TIFF) or 16-bit PNG; --health prints how many pixels are NaN, infinite or out
+of [0, 1] before clamping.
+
+Exit status: 0 done, 1 a problem with the effect, an input, a value or the GL context (one line
+on stderr, compile errors in fxc's format), 2 a usage error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from .animation import animate
+from .images import ImageError, checkerboard, load_image, save_image
+
+DEFAULT_SIZE = (512, 512)
+DEFAULT_DURATION = 2.0
+MAX_FRAMES = 10000
+
+
+class RenderFailure(Exception):
+    """Something the user can fix; the message is the one line to print."""
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(part) for part in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 640x480, got {text!r}") from None
+    if not (0 < w <= 16384 and 0 < h <= 16384):
+        raise argparse.ArgumentTypeError(f"size must be 1..16384 on each side, got {text!r}")
+    return w, h
+
+
+def _assignment(text: str) -> tuple[str, str]:
+    name, sep, value = text.partition("=")
+    if not sep or not name.strip():
+        raise argparse.ArgumentTypeError(f"--set takes Name=value, got {text!r}")
+    return name.strip(), value
+
+
+def _positive(kind: type):
+    def parse(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"must be positive, got {text!r}")
+        return value
+
+    return parse
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="shazzam-render", description="Render an HLSL pixel-shader effect headless.")
+    p.add_argument("effect", help="the effect's HLSL file (.fx)")
+    p.add_argument("--input", action="append", default=[], metavar="IMG", help="an input image, for s0, s1, ... in order")
+    p.add_argument("--set", action="append", default=[], type=_assignment, metavar="NAME=VALUE",
+                   help="a parameter value (WPF text such as 0.5, 0.2,0.4, #FF336699)")  # fmt: skip
+    p.add_argument("--size", type=_size, metavar="WxH", help="output size (default: the first input's, else 512x512)")
+    when = p.add_mutually_exclusive_group()
+    when.add_argument("--time", type=float, metavar="T", help="render the parameter animation at T seconds")
+    when.add_argument("--frames", type=_positive(int), metavar="N", help="write N frames of one animation period")
+    p.add_argument("--duration", type=_positive(float), default=DEFAULT_DURATION, metavar="S",
+                   help=f"the animation period in seconds (default {DEFAULT_DURATION:g})")  # fmt: skip
+    p.add_argument("--float", action="store_true", help="render and write float (unclamped) pixels")
+    p.add_argument("--health", action="store_true", help="report NaN, infinite and out-of-range pixels")
+    p.add_argument("--profile", choices=("ps_2_0", "ps_3_0"), default="ps_2_0", help="shader model (default ps_2_0)")
+    p.add_argument("--out", metavar="OUT", help="output image (default: EFFECT's name with .png, here)")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    try:
+        args = parser().parse_args(argv)  # usage errors: argparse prints them and exits 2
+        if args.frames is not None and args.frames > MAX_FRAMES:
+            parser().error(f"--frames is at most {MAX_FRAMES}")
+    except SystemExit as exit_:
+        return int(exit_.code or 0)
+    try:
+        for line in run(args):
+            print(line)
+    except RenderFailure as failure:
+        print(f"shazzam-render: {failure}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def run(args: argparse.Namespace) -> list[str]:
+    """Do the work; returns the lines to print. Raises RenderFailure."""
+    metadata, shader = _compile(Path(args.effect), args.profile)
+    inputs = [_load(path) for path in args.input]
+    samplers = sorted(metadata.samplers, key=lambda s: s.register)
+    if len(inputs) > len(samplers):
+        raise RenderFailure(f"{args.effect}: the effect has {len(samplers)} input(s), {len(inputs)} --input given")
+    size = args.size or ((inputs[0].shape[1], inputs[0].shape[0]) if inputs else DEFAULT_SIZE)
+    fixed = _parse_sets(metadata, args.set)
+
+    from .context import ContextError, create_context  # GL only once the inputs are known good
+    from .effect import Renderer, ShaderBuildError
+    from .health import health
+
+    try:
+        ctx = create_context()
+    except ContextError as exc:
+        raise RenderFailure(str(exc)) from None
+    try:
+        renderer = Renderer(ctx)
+        effect = renderer.effect(shader, metadata)
+    except ShaderBuildError as exc:
+        raise RenderFailure(f"{args.effect}: {' '.join(str(exc).split())}") from None
+    if samplers:
+        first = inputs[0] if inputs else checkerboard(size[0], size[1], cell=max(8, min(size) // 16))
+        effect.set_input(samplers[0].register, first)
+        for info, image in zip(samplers[1:], inputs[1:], strict=False):
+            effect.set_input(info.register, image)
+    for name, value in fixed.items():
+        effect.set(name, value)
+
+    out = Path(args.out) if args.out else Path(Path(args.effect).stem + ".png")
+    times: list[tuple[Path, float | None]]
+    if args.frames is not None:
+        times = [(out.with_name(f"{out.stem}-{i:04d}{out.suffix}"), i * args.duration / args.frames) for i in range(args.frames)]
+    else:
+        times = [(out, args.time)]
+    lines = []
+    for path, t in times:
+        if t is not None:
+            for constant in metadata.constants:
+                if constant.name not in fixed:
+                    effect.set(constant.name, animate(constant, t, args.duration))
+        pixels = effect.render(size, float_output=args.float)
+        try:
+            save_image(path, pixels)
+        except ImageError as exc:
+            raise RenderFailure(str(exc)) from None
+        lines.append(f"wrote {path} ({size[0]}x{size[1]}{', float' if args.float else ''})")
+        if args.health:
+            report = health(effect, size)
+            lines.append(
+                f"health {path}: {report.nan_count} NaN, {report.inf_count} infinite, "
+                f"{report.out_of_range_count} out of [0,1] pixels of {size[0] * size[1]}"
+            )
+    return lines
+
+
+def _compile(path: Path, profile: str):
+    """The effect's metadata and GLSL; compile errors become one fxc-style line each."""
+    from shazzam.compiler.driver import compile_file
+
+    compilation = compile_file(path, profile=profile)
+    errors = [d for d in compilation.diagnostics if d.is_error]
+    if errors or compilation.module is None:
+        raise RenderFailure("\n".join(d.format().splitlines()[0] for d in errors) or f"{path}: compilation failed")
+
+    from shazzam.compiler.back.glsl import emit_glsl
+    from shazzam.compiler.diagnostics import Diagnostics
+    from shazzam.compiler.effect import effect_metadata
+
+    diags = Diagnostics()
+    metadata = effect_metadata(compilation, diags=diags)
+    shader = emit_glsl(compilation.module, diags=diags) if metadata is not None else None
+    errors = diags.errors
+    if errors or metadata is None or shader is None:
+        raise RenderFailure("\n".join(d.format().splitlines()[0] for d in errors) or f"{path}: no effect metadata")
+    return metadata, shader
+
+
+def _load(path: str) -> np.ndarray:
+    try:
+        return load_image(path)
+    except ImageError as exc:
+        raise RenderFailure(str(exc)) from None
+
+
+def _parse_sets(metadata, assignments: list[tuple[str, str]]) -> dict[str, tuple[float, ...]]:
+    from shazzam.compiler.values import parse_user_value
+
+    values: dict[str, tuple[float, ...]] = {}
+    for name, text in assignments:
+        constant = metadata.constant(name)
+        if constant is None:
+            known = ", ".join(c.property_name for c in metadata.constants) or "none"
+            raise RenderFailure(f"--set {name}: unknown parameter (parameters: {known})")
+        try:
+            values[constant.name] = parse_user_value(text, constant.dotnet_type)
+        except ValueError as exc:
+            raise RenderFailure(f"--set {name}: {exc}") from None
+    return values
+
+
+if __name__ == "__main__":
+    sys.exit(main())
