@@ -1,0 +1,1036 @@
+"""The parser: preprocessed tokens -> `ast.TranslationUnit`.
+
+Recursive descent over an index-based token cursor, one pass, precedence climbing for binary
+operators. The only context it keeps is C's: the set of names that denote types (built-ins, then
+structs and typedefs as they are declared), which tells a cast `(float3)x` from a parenthesised
+expression, a constructor `float4(...)` from a call, and a declaration from an expression statement.
+
+Errors are fxc's `X3000: syntax error: unexpected token 'x'`. A syntax error aborts the innermost
+statement (or struct field, or top-level declaration) by raising `_Abort`; the enclosing loop then
+skips to a synchronisation point (a `;` or `}` that balances what the aborted construct opened, or
+the start of the next line when the construct was plainly left unfinished) and carries on, so that
+independent errors are all reported and nothing cascades. A second error on the same token is never
+reported, which keeps a truncated file (the user is typing) down to one "unexpected end of file".
+"""
+
+from __future__ import annotations
+
+from ..diagnostics import Diagnostics
+from ..source import Span
+from . import ast
+from .tokens import Token, TokenKind
+
+_IDENT = TokenKind.IDENT
+_PUNCT = TokenKind.PUNCT
+_EOF = TokenKind.EOF
+
+_SCALARS = (
+    "bool", "int", "uint", "dword", "half", "float", "double",
+    "min16float", "min10float", "min16int", "min12int", "min16uint",
+)
+_OBJECT_TYPES = (
+    "void", "vector", "matrix", "string",
+    "sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE", "sampler_state",
+    "SamplerState", "SamplerComparisonState",
+    "texture", "Texture", "texture1D", "texture2D", "texture3D", "textureCUBE",
+    "Texture1D", "Texture2D", "Texture3D", "TextureCube",
+)
+
+
+def _builtin_types() -> frozenset[str]:
+    names = set(_OBJECT_TYPES)
+    for s in _SCALARS:
+        names.add(s)
+        for n in "1234":
+            names.add(s + n)
+            names.update(f"{s}{n}x{m}" for m in "1234")
+    return frozenset(names)
+
+
+BUILTIN_TYPES = _builtin_types()
+"""Every built-in type name the parser knows before any struct or typedef is declared."""
+
+_TEMPLATED = frozenset({"vector", "matrix", "Texture1D", "Texture2D", "Texture3D", "TextureCube"})
+_SAMPLER_TYPES = frozenset(
+    {"sampler", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE", "SamplerState", "SamplerComparisonState"}
+)
+_INTERPOLATION = frozenset({"nointerpolation", "linear", "centroid", "noperspective", "sample"})
+# Keywords: always qualifiers, never names.
+_HARD_QUALIFIERS = frozenset(
+    {"static", "const", "uniform", "extern", "inline", "row_major", "column_major", "in", "out", "inout"}
+)
+# Words that old shaders also use as variable names (`float4 sample = ...`): qualifiers only when
+# a type or another qualifier follows.
+_SOFT_QUALIFIERS = frozenset({"volatile", "shared", "precise"}) | _INTERPOLATION
+_DECL_QUALIFIERS = frozenset(
+    {"static", "const", "uniform", "extern", "inline", "row_major", "column_major", "volatile", "shared", "precise"}
+) | _INTERPOLATION
+_PARAM_MODIFIERS = frozenset(
+    {"in", "out", "inout", "uniform", "const", "precise", "row_major", "column_major"}
+) | _INTERPOLATION
+_FIELD_QUALIFIERS = frozenset({"const", "precise", "row_major", "column_major"}) | _INTERPOLATION
+_RESERVED = _HARD_QUALIFIERS | frozenset(
+    {
+        "if", "else", "for", "while", "do", "switch", "case", "default", "break", "continue", "return",
+        "discard", "struct", "typedef", "true", "false", "register", "sampler_state",
+    }
+)
+_TECHNIQUE = frozenset({"technique", "technique10", "technique11"})
+
+_BINARY_PRECEDENCE = {
+    "||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6,
+    "<": 7, ">": 7, "<=": 7, ">=": 7, "<<": 8, ">>": 8, "+": 9, "-": 9, "*": 10, "/": 10, "%": 10,
+}
+_SHIFT_PRECEDENCE = 8  # template sizes: `vector<float, 3>` must not read `>` as greater-than
+_ASSIGN_OPS = frozenset({"=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="})
+_PREFIX_OPS = frozenset({"-", "+", "!", "~", "++", "--"})
+_CLOSERS = {")": "(", "]": "["}
+
+MAX_NESTING = 64
+"""Statements and parenthesised expressions nest at most this deep: far beyond real shaders, well
+inside Python's recursion limit."""
+
+
+def parse(tokens: list[Token], diags: Diagnostics) -> ast.TranslationUnit:
+    """The syntax tree of a preprocessed token stream; syntax errors go to `diags`, never raise."""
+    return _Parser(tokens, diags).unit()
+
+
+class _Abort(Exception):
+    """A syntax error was reported: unwind to the nearest recovery point."""
+
+
+class _Parser:
+    def __init__(self, tokens: list[Token], diags: Diagnostics) -> None:
+        self.diags = diags
+        self.toks = self._clean(tokens)
+        self.pos = 0
+        self.types: set[str] = set(BUILTIN_TYPES)
+        self.depth = 0
+        self.error_pos = -1  # token index of the latest error (reported or suppressed)
+        self.items: list[ast.TopLevel] = []
+
+    # ------------------------------------------------------------------ cursor and errors
+    def _clean(self, tokens: list[Token]) -> list[Token]:
+        """Drop NEWLINE tokens; a directive line left in (no preprocessor ran) is one error."""
+        out: list[Token] = []
+        directive: Span | None = None  # the latest token of a directive line being dropped
+        for t in tokens:
+            kind = t.kind
+            if kind is _EOF:
+                out.append(t)
+                break
+            if kind is TokenKind.NEWLINE:
+                directive = None
+                continue
+            if directive is not None:
+                if t.span.file is directive.file and "\n" not in t.span.file.text[directive.end : t.span.start]:
+                    directive = t.span
+                    continue
+                directive = None
+            if kind is TokenKind.HASH:
+                self.diags.error("X3000", "unexpected preprocessor directive", t.span)
+                directive = t.span
+                continue
+            out.append(t)
+        if not out or out[-1].kind is not _EOF:
+            last = out[-1] if out else (tokens[-1] if tokens else None)
+            if last is None:
+                return []
+            end = last.span.end
+            out.append(Token(_EOF, "", Span(last.span.file, end, end)))
+        return out
+
+    def _next(self) -> Token:
+        t = self.toks[self.pos]
+        if t.kind is not _EOF:
+            self.pos += 1
+        return t
+
+    def _at(self, text: str) -> bool:
+        # Token texts cannot collide across kinds (strings keep their quotes), so text alone decides.
+        return self.toks[self.pos].text == text
+
+    def _peek(self, k: int) -> Token:
+        return self.toks[min(self.pos + k, len(self.toks) - 1)]
+
+    def _prev(self) -> Token:
+        return self.toks[self.pos - 1] if self.pos > 0 else self.toks[0]
+
+    def _accept(self, text: str) -> Token | None:
+        t = self.toks[self.pos]
+        if t.text == text and t.kind is not _EOF:
+            self.pos += 1
+            return t
+        return None
+
+    def _expect(self, text: str) -> Token:
+        t = self.toks[self.pos]
+        if t.text == text and t.kind is not _EOF:
+            self.pos += 1
+            return t
+        raise self._unexpected()
+
+    def _unexpected(self) -> _Abort:
+        t = self.toks[self.pos]
+        if t.kind is _EOF:
+            message = "syntax error: unexpected end of file"
+        elif t.kind is TokenKind.INT:
+            message = "syntax error: unexpected integer constant"
+        elif t.kind is TokenKind.FLOAT:
+            message = "syntax error: unexpected float constant"
+        elif t.kind is TokenKind.STRING:
+            message = "syntax error: unexpected string constant"
+        else:
+            message = f"syntax error: unexpected token '{t.text}'"
+        return self._fail("X3000", message)
+
+    def _fail(self, code: str, message: str) -> _Abort:
+        """Report an error at the current token (once per token) and return the abort to raise."""
+        if self.pos != self.error_pos:
+            self.diags.error(code, message, self.toks[self.pos].span)
+            self.error_pos = self.pos
+        return _Abort()
+
+    def _enter(self) -> None:
+        self.depth += 1
+        if self.depth > MAX_NESTING:
+            raise self._fail("SZ0100", f"statements or expressions nested more than {MAX_NESTING} levels deep")
+
+    def _first_on_line(self, i: int) -> bool:
+        if i == 0:
+            return True
+        a, b = self.toks[i - 1].span, self.toks[i].span
+        return a.file is not b.file or "\n" in a.file.text[a.end : b.start]
+
+    def _recover(self, start: int, *, top_level: bool) -> None:
+        """After an error in the construct that began at token `start`, move to where the next
+        one can begin; always forward, so that no loop can spin."""
+        last = len(self.toks) - 1
+        self.pos = max(self._resync(start, top_level), min(start + 1, last))
+        if self.pos == last:
+            self.error_pos = last  # skipped to the end: "unexpected end of file" would only repeat it
+        if top_level and self.toks[self.pos - 1].text == "}":
+            self._accept(";")
+
+    def _resync(self, start: int, top_level: bool) -> int:
+        """Where to resume: past the `;` or `}` that ends the broken construct (balancing what it
+        opened), before a `}` that closes the enclosing block, or at the error token itself when
+        it starts a fresh line outside any bracket (the construct was plainly left unfinished)."""
+        toks = self.toks
+        err = max(self.error_pos, start)
+        last = len(toks) - 1
+        if (
+            start < err < last
+            and toks[err].kind is _IDENT
+            and self._first_on_line(err)
+            and not self._open_brackets(start, err)
+            and (not top_level or self._starts_top_level(err))
+        ):
+            return err
+        in_for = self._keyword_after_attributes(start) == "for"
+        stack: list[str] = []
+        for i in range(start, last):
+            t = toks[i]
+            if t.kind is not _PUNCT:
+                continue
+            x = t.text
+            if x in ("(", "[", "{"):
+                stack.append(x)
+            elif x in _CLOSERS:
+                if stack and stack[-1] == _CLOSERS[x]:
+                    stack.pop()
+            elif x == "}":
+                if "{" in stack:
+                    while stack.pop() != "{":
+                        pass
+                    if i >= err and "{" not in stack:
+                        return i + 1
+                elif i >= err:
+                    return i + 1 if top_level else i  # a stray `}` at top level is skipped
+            elif x == ";" and i >= err and "{" not in stack and (not stack or not in_for):
+                return i + 1
+        return last
+
+    def _keyword_after_attributes(self, i: int) -> str:
+        toks, last = self.toks, len(self.toks) - 1
+        while i < last and toks[i].text == "[":
+            while i < last and toks[i].text != "]":
+                i += 1
+            i += 1
+        return toks[min(i, last)].text
+
+    def _open_brackets(self, start: int, end: int) -> list[str]:
+        stack: list[str] = []
+        for t in self.toks[start:end]:
+            if t.kind is _PUNCT:
+                if t.text in ("(", "[", "{"):
+                    stack.append(t.text)
+                elif t.text in (")", "]", "}") and stack:
+                    stack.pop()
+        return stack
+
+    def _starts_top_level(self, i: int) -> bool:
+        x = self.toks[i].text
+        return x in self.types or x in _DECL_QUALIFIERS or x in ("struct", "typedef") or x in _TECHNIQUE
+
+    # ------------------------------------------------------------------ the file
+    def unit(self) -> ast.TranslationUnit:
+        if not self.toks:
+            return ast.TranslationUnit([])
+        try:
+            while self.toks[self.pos].kind is not _EOF:
+                start = self.pos
+                self.depth = 0
+                try:
+                    item = self._top_level()
+                    if item is not None:
+                        self.items.append(item)
+                except _Abort:
+                    self._recover(start, top_level=True)
+        except RecursionError:  # MAX_NESTING should make this unreachable; never a traceback
+            self._fail("SZ0100", "shader nested too deeply to parse")
+        return ast.TranslationUnit(self.items)
+
+    def _top_level(self) -> ast.TopLevel | None:
+        t = self.toks[self.pos]
+        if t.kind is _PUNCT and t.text == ";":
+            self.pos += 1
+            return None
+        if t.kind is _IDENT and t.text in _TECHNIQUE:
+            self._skip_technique()
+            return None
+        attrs = self._attributes() if t.text == "[" else []
+        if self._at("typedef"):
+            return self._typedef()
+        quals = self._qualifiers(_DECL_QUALIFIERS)
+        if self._at_struct_definition():
+            return self._struct_decl(t, quals)
+        type_ = self._type()
+        name = self._name()
+        if self._at("("):
+            return self._function(t, attrs, quals, type_, name)
+        return self._var_decl_rest(t, quals, type_, name)
+
+    def _skip_technique(self) -> None:
+        """`technique T < annotations > { pass P { ... } }`: effect-file state, parsed and dropped."""
+        self._next()
+        if self.toks[self.pos].kind is _IDENT:
+            self.pos += 1
+        if self._at("<"):
+            self._annotations()
+        if not self._at("{"):
+            raise self._unexpected()
+        depth = 0
+        while True:
+            t = self.toks[self.pos]
+            if t.kind is _EOF:
+                raise self._unexpected()
+            self.pos += 1
+            if t.text == "{":
+                depth += 1
+            elif t.text == "}":
+                depth -= 1
+                if depth == 0:
+                    break
+        self._accept(";")
+
+    # ------------------------------------------------------------------ declarations
+    def _qualifiers(self, allowed: frozenset[str]) -> list[str]:
+        out: list[str] = []
+        toks = self.toks
+        while True:
+            t = toks[self.pos]
+            if t.kind is not _IDENT or t.text not in allowed:
+                return out
+            if t.text not in _HARD_QUALIFIERS:
+                n = self._peek(1)
+                if n.kind is _EOF:  # being typed: a qualifier as much as anything
+                    pass
+                elif n.kind is not _IDENT or not (n.text in self.types or n.text in allowed or n.text == "struct"):
+                    return out
+            out.append(t.text)
+            self.pos += 1
+
+    def _at_struct_definition(self) -> bool:
+        if not self._at("struct"):
+            return False
+        n = self._peek(1)
+        # `struct S {`, or `struct S` with S not yet a type (there are no forward declarations)
+        return n.text == "{" or (n.kind is _IDENT and (self._peek(2).text == "{" or n.text not in self.types))
+
+    def _type(self) -> ast.TypeName:
+        t = self.toks[self.pos]
+        if t.kind is _IDENT and t.text == "struct":  # `struct S s;`: C's elaborated type name
+            self.pos += 1
+            t = self.toks[self.pos]
+            if t.kind is not _IDENT or t.text not in self.types:
+                raise self._unexpected()
+        if t.kind is not _IDENT or t.text not in self.types:
+            if t.kind is _IDENT and t.text not in _RESERVED:
+                raise self._fail("X3000", f"unrecognized identifier '{t.text}'")
+            raise self._unexpected()
+        self.pos += 1
+        args: list[ast.TypeName | ast.Expr] = []
+        if t.text in _TEMPLATED and self._at("<"):
+            self.pos += 1
+            while True:
+                n = self.toks[self.pos]
+                if n.kind is _IDENT and n.text in self.types:
+                    args.append(self._type())
+                else:
+                    args.append(self._binary(_SHIFT_PRECEDENCE))
+                if not self._accept(","):
+                    break
+            self._expect(">")
+        return ast.TypeName(t.text, t.span.to(self._prev().span), args)
+
+    def _name(self) -> Token:
+        t = self.toks[self.pos]
+        if t.kind is not _IDENT or t.text in _RESERVED or t.text in self.types:
+            raise self._unexpected()
+        self.pos += 1
+        return t
+
+    def _array_dims(self) -> list[ast.Expr | None]:
+        dims: list[ast.Expr | None] = []
+        while self._accept("["):
+            if self._accept("]"):
+                dims.append(None)
+            else:
+                dims.append(self._assign())
+                self._expect("]")
+        return dims
+
+    def _var_decl_rest(self, start: Token, quals: list[str], type_: ast.TypeName, name: Token) -> ast.VarDecl:
+        declarators = [self._declarator(type_, name)]
+        while self._accept(","):
+            declarators.append(self._declarator(type_, self._name()))
+        self._expect(";")
+        return ast.VarDecl(quals, type_, declarators, start.span.to(self._prev().span))
+
+    def _declarator(self, type_: ast.TypeName, name: Token) -> ast.Declarator:
+        dims = self._array_dims()
+        semantic: str | None = None
+        semantic_span: Span | None = None
+        register: ast.RegisterBinding | None = None
+        while self._accept(":"):
+            if self._at("register"):
+                register = self._register()
+            else:
+                s = self._name()
+                semantic, semantic_span = s.text, s.span
+        if self._at("<"):
+            self._annotations()
+        initializer: ast.Expr | None = None
+        if self._accept("="):
+            initializer = self._initializer(allow_string=type_.name == "string")
+        elif self._at("{") and type_.name in _SAMPLER_TYPES:  # D3D10 style: `SamplerState s { ... };`
+            initializer = self._state_block(self.toks[self.pos])
+        return ast.Declarator(
+            name.text, name.span, dims, semantic, semantic_span, register, initializer,
+            name.span.to(self._prev().span),
+        )
+
+    def _register(self) -> ast.RegisterBinding:
+        kw = self._next()
+        self._expect("(")
+        first = self._register_word()
+        profile: str | None = None
+        register = first
+        if self._accept(","):
+            profile, register = first, self._register_word()
+        close = self._expect(")")
+        return ast.RegisterBinding(profile, register, kw.span.to(close.span))
+
+    def _register_word(self) -> str:
+        t = self.toks[self.pos]
+        if t.kind is not _IDENT:
+            raise self._unexpected()
+        self.pos += 1
+        return t.text
+
+    def _annotations(self) -> None:
+        """`< string UIName = "x"; float UIMin = 0; >`: checked for syntax, then dropped."""
+        self._expect("<")
+        while True:
+            t = self.toks[self.pos]
+            if t.text == ">=":  # `float v <...>= 0;` lexes `>=`: split it back into `>` and `=`
+                s = t.span
+                self.toks[self.pos : self.pos + 1] = [
+                    Token(_PUNCT, ">", Span(s.file, s.start, s.start + 1, s.expanded_from), space_before=t.space_before),
+                    Token(_PUNCT, "=", Span(s.file, s.start + 1, s.end, s.expanded_from)),
+                ]
+                t = self.toks[self.pos]
+            if t.text == ">":
+                self.pos += 1
+                return
+            self._qualifiers(_DECL_QUALIFIERS)
+            type_ = self._type()
+            while True:
+                self._name()
+                self._array_dims()
+                self._expect("=")
+                self._initializer(allow_string=type_.name == "string")
+                if not self._accept(","):
+                    break
+            self._expect(";")
+
+    def _initializer(self, *, allow_string: bool = False) -> ast.Expr | None:
+        t = self.toks[self.pos]
+        if t.text == "{":
+            return self._init_list()
+        if t.kind is _IDENT and t.text == "sampler_state":
+            self.pos += 1
+            return self._state_block(t)
+        if allow_string and t.kind is TokenKind.STRING:
+            # A `string` variable (effect-file metadata): the AST has no string values; dropped.
+            while self.toks[self.pos].kind is TokenKind.STRING:
+                self.pos += 1
+            return None
+        return self._assign()
+
+    def _init_list(self) -> ast.InitList:
+        self._enter()
+        open_ = self._expect("{")
+        items: list[ast.Expr] = []
+        while not self._at("}"):
+            item = self._initializer()
+            if item is not None:
+                items.append(item)
+            if not self._accept(","):
+                break
+        close = self._expect("}")
+        self.depth -= 1
+        return ast.InitList(open_.span.to(close.span), items)
+
+    def _state_block(self, start: Token) -> ast.StateBlock:
+        """`{ Texture = <tex>; AddressU = Clamp; }`: names and values kept as their text."""
+        self._expect("{")
+        entries: list[tuple[str, str, Span]] = []
+        toks = self.toks
+        while not self._at("}"):
+            if self._accept(";"):
+                continue
+            first = self.pos
+            while not self._at("="):
+                t = toks[self.pos]
+                if t.kind is _EOF or (t.kind is _PUNCT and t.text in (";", "{", "}")) or self.pos - first > 8:
+                    raise self._unexpected()
+                self.pos += 1
+            if self.pos == first:
+                raise self._unexpected()
+            name_end = self.pos
+            self.pos += 1
+            value_start = self.pos
+            depth = 0
+            while True:
+                t = toks[self.pos]
+                if t.kind is _EOF or (depth == 0 and t.text in (";", "}")):
+                    break
+                if t.text in ("(", "[", "{"):
+                    depth += 1
+                elif t.text in (")", "]", "}"):
+                    depth -= 1
+                self.pos += 1
+            if self.pos == value_start or not self._at(";"):
+                raise self._unexpected()
+            value_end = self.pos
+            self.pos += 1
+            entries.append(
+                (
+                    _join(toks[first:name_end]),
+                    _join(toks[value_start:value_end]),
+                    toks[first].span.to(toks[value_end - 1].span),
+                )
+            )
+        close = self._next()
+        return ast.StateBlock(start.span.to(close.span), entries)
+
+    def _struct_body(self) -> ast.StructDecl:
+        kw = self._expect("struct")
+        name: str | None = None
+        if self.toks[self.pos].kind is _IDENT:
+            name = self._name().text
+            self.types.add(name)  # known from here on, as in C
+        self._expect("{")
+        fields: list[ast.StructField] = []
+        while not self._at("}"):
+            if self.toks[self.pos].kind is _EOF:
+                raise self._unexpected()
+            start, depth = self.pos, self.depth
+            try:
+                self._struct_fields(fields)
+            except _Abort:
+                self.depth = depth
+                self._recover(start, top_level=False)
+        close = self._next()
+        return ast.StructDecl(name, fields, kw.span.to(close.span))
+
+    def _struct_fields(self, fields: list[ast.StructField]) -> None:
+        start = self.toks[self.pos]
+        quals = self._qualifiers(_FIELD_QUALIFIERS)
+        type_ = self._type()
+        while True:
+            name = self._name()
+            dims = self._array_dims()
+            semantic: str | None = None
+            while self._accept(":"):
+                if self._at("register"):
+                    self._register()
+                else:
+                    semantic = self._name().text
+            fields.append(ast.StructField(quals, type_, name.text, dims, semantic, start.span.to(self._prev().span)))
+            if not self._accept(","):
+                break
+        self._expect(";")
+
+    def _struct_decl(self, start: Token, quals: list[str]) -> ast.StructDecl:
+        decl = self._struct_body()
+        t = self.toks[self.pos]
+        if t.text == ";":
+            self.pos += 1
+        elif t.kind is _IDENT and t.text not in _RESERVED and t.text not in self.types:
+            type_ = ast.TypeName(decl.name or "", decl.span)
+            decl.variables = self._var_decl_rest(start, quals, type_, self._name())
+        else:
+            self._unexpected()  # the common missing `;`: reported, but the struct itself is kept
+        decl.span = start.span.to(self._prev().span)
+        return decl
+
+    def _typedef(self) -> ast.TypedefDecl:
+        kw = self._expect("typedef")
+        quals = self._qualifiers(frozenset({"const"}))
+        type_: ast.TypeName | ast.StructDecl = self._struct_body() if self._at_struct_definition() else self._type()
+        names: list[tuple[str, list[ast.Expr | None], Span]] = []
+        while True:
+            name = self._name()
+            dims = self._array_dims()
+            names.append((name.text, dims, name.span.to(self._prev().span)))
+            self.types.add(name.text)
+            if not self._accept(","):
+                break
+        self._expect(";")
+        return ast.TypedefDecl(quals, type_, names, kw.span.to(self._prev().span))
+
+    def _function(
+        self, start: Token, attrs: list[ast.Attribute], modifiers: list[str], return_type: ast.TypeName, name: Token
+    ) -> ast.FunctionDecl:
+        self._expect("(")
+        params: list[ast.Param] = []
+        if self._at("void") and self._peek(1).text == ")":
+            self.pos += 1
+        if not self._at(")"):
+            while True:
+                params.append(self._param())
+                if not self._accept(","):
+                    break
+        self._expect(")")
+        semantic: str | None = None
+        semantic_span: Span | None = None
+        if self._accept(":"):
+            s = self._name()
+            semantic, semantic_span = s.text, s.span
+        body: ast.Block | None = None
+        if not self._accept(";"):
+            body = self._block()
+        return ast.FunctionDecl(
+            attrs, modifiers, return_type, name.text, name.span, params, semantic, semantic_span, body,
+            start.span.to(self._prev().span),
+        )
+
+    def _param(self) -> ast.Param:
+        start = self.toks[self.pos]
+        modifiers = self._qualifiers(_PARAM_MODIFIERS)
+        type_ = self._type()
+        t = self.toks[self.pos]
+        if t.kind is _IDENT and t.text not in _RESERVED and t.text not in self.types:
+            self.pos += 1
+            name, name_span = t.text, t.span
+        else:  # a prototype may leave its parameters unnamed
+            name, name_span = "", type_.span
+        dims = self._array_dims()
+        semantic: str | None = None
+        semantic_span: Span | None = None
+        while self._accept(":"):
+            if self._at("register"):
+                self._register()  # `uniform sampler2D s : register(s0)`: the checker reads globals only
+            else:
+                s = self._name()
+                semantic, semantic_span = s.text, s.span
+        if self._at("<"):
+            self._annotations()
+        default = self._initializer() if self._accept("=") else None
+        return ast.Param(
+            modifiers, type_, name, name_span, dims, semantic, semantic_span, default,
+            start.span.to(self._prev().span),
+        )
+
+    def _attributes(self) -> list[ast.Attribute]:
+        """`[unroll]`, `[unroll(8)]`, `[numthreads(8, 8, 1)]`, `[loop][fastopt]`."""
+        out: list[ast.Attribute] = []
+        while self._at("["):
+            open_ = self._next()
+            pending: list[tuple[str, list[ast.Expr]]] = []
+            while True:
+                name = self._register_word()
+                args: list[ast.Expr] = []
+                if self._accept("("):
+                    if not self._at(")"):
+                        args.append(self._assign())
+                        while self._accept(","):
+                            args.append(self._assign())
+                    self._expect(")")
+                pending.append((name, args))
+                if not self._accept(","):
+                    break
+            close = self._expect("]")
+            out.extend(ast.Attribute(n, a, open_.span.to(close.span)) for n, a in pending)
+        return out
+
+    # ------------------------------------------------------------------ statements
+    def _block(self) -> ast.Block:
+        open_ = self._expect("{")
+        body: list[ast.Stmt] = []
+        self._statements_until_brace(body)
+        return ast.Block(open_.span.to(self._prev().span), body)
+
+    def _statements_until_brace(self, body: list[ast.Stmt]) -> None:
+        """Statements up to and including the closing `}`; each error recovered on its own."""
+        toks = self.toks
+        while True:
+            t = toks[self.pos]
+            if t.kind is _PUNCT and t.text == "}":
+                self.pos += 1
+                return
+            if t.kind is _EOF:
+                self._unexpected()  # report only: the block ends with the file
+                return
+            start, depth = self.pos, self.depth
+            try:
+                body.append(self._statement())
+            except _Abort:
+                self.depth = depth
+                self._recover(start, top_level=False)
+
+    def _statement(self) -> ast.Stmt:
+        self._enter()
+        try:
+            return self._statement_inner()
+        finally:
+            self.depth -= 1
+
+    def _statement_inner(self) -> ast.Stmt:
+        t = self.toks[self.pos]
+        attrs: list[ast.Attribute] = []
+        if t.text == "[":
+            attrs = self._attributes()
+            t = self.toks[self.pos]
+        if t.kind is _PUNCT:
+            if t.text == "{":
+                return self._block()
+            if t.text == ";":
+                self.pos += 1
+                return ast.Empty(t.span)
+        elif t.kind is _IDENT:
+            x = t.text
+            if x == "if":
+                return self._if(attrs)
+            if x == "for":
+                return self._for(attrs)
+            if x == "while":
+                return self._while(attrs)
+            if x == "do":
+                return self._do(attrs)
+            if x == "switch":
+                return self._switch(attrs)
+            if x in ("break", "continue", "discard"):
+                self.pos += 1
+                end = self._expect(";")
+                cls = ast.Break if x == "break" else ast.Continue if x == "continue" else ast.Discard
+                return cls(t.span.to(end.span))
+            if x == "return":
+                self.pos += 1
+                value = None if self._at(";") else self._expr()
+                end = self._expect(";")
+                return ast.Return(t.span.to(end.span), value)
+            if self._starts_decl():
+                decl = self._local_decl()
+                return ast.DeclStmt(decl.span, decl)
+            if x not in _RESERVED and self._peek(1).kind is _IDENT:
+                raise self._fail("X3000", f"unrecognized identifier '{x}'")
+        expr = self._expr()
+        end = self._expect(";")
+        return ast.ExprStmt(t.span.to(end.span), expr)
+
+    def _starts_decl(self) -> bool:
+        t = self.toks[self.pos]
+        if t.kind is not _IDENT:
+            return False
+        x = t.text
+        if x in self.types:
+            return self.toks[self._after_type(self.pos)].text != "("  # `float4(...)` starts an expression
+        if x in ("struct", "typedef") or x in _HARD_QUALIFIERS:
+            return True
+        if x in _SOFT_QUALIFIERS:
+            n = self._peek(1)
+            return n.kind is _IDENT and (n.text in self.types or n.text in _DECL_QUALIFIERS)
+        return False
+
+    def _local_decl(self) -> ast.VarDecl | ast.StructDecl | ast.TypedefDecl:
+        start = self.toks[self.pos]
+        if start.text == "typedef":
+            return self._typedef()
+        quals = self._qualifiers(_DECL_QUALIFIERS)
+        if self._at_struct_definition():
+            return self._struct_decl(start, quals)
+        type_ = self._type()
+        return self._var_decl_rest(start, quals, type_, self._name())
+
+    def _paren_condition(self) -> ast.Expr:
+        self._expect("(")
+        cond = self._expr()
+        self._expect(")")
+        return cond
+
+    def _if(self, attrs: list[ast.Attribute]) -> ast.If:
+        kw = self._next()
+        cond = self._paren_condition()
+        then = self._statement()
+        otherwise = self._statement() if self._accept("else") else None
+        return ast.If(kw.span.to(self._prev().span), cond, then, otherwise, attrs)
+
+    def _for(self, attrs: list[ast.Attribute]) -> ast.For:
+        kw = self._next()
+        self._expect("(")
+        init: ast.Stmt | None = None
+        t = self.toks[self.pos]
+        if t.text == ";":
+            self.pos += 1
+        elif self._starts_decl():
+            decl = self._local_decl()
+            init = ast.DeclStmt(decl.span, decl)
+        else:
+            e = self._expr()
+            init = ast.ExprStmt(t.span.to(self._expect(";").span), e)
+        cond = None if self._at(";") else self._expr()
+        self._expect(";")
+        step = None if self._at(")") else self._expr()
+        self._expect(")")
+        body = self._statement()
+        return ast.For(kw.span.to(self._prev().span), init, cond, step, body, attrs)
+
+    def _while(self, attrs: list[ast.Attribute]) -> ast.While:
+        kw = self._next()
+        cond = self._paren_condition()
+        body = self._statement()
+        return ast.While(kw.span.to(self._prev().span), cond, body, attrs)
+
+    def _do(self, attrs: list[ast.Attribute]) -> ast.DoWhile:
+        kw = self._next()
+        body = self._statement()
+        self._expect("while")
+        cond = self._paren_condition()
+        end = self._expect(";")
+        return ast.DoWhile(kw.span.to(end.span), body, cond, attrs)
+
+    def _switch(self, attrs: list[ast.Attribute]) -> ast.Switch:
+        kw = self._next()
+        selector = self._paren_condition()
+        self._expect("{")
+        cases: list[ast.Case] = []
+        toks = self.toks
+        while True:
+            t = toks[self.pos]
+            if t.kind is _PUNCT and t.text == "}":
+                self.pos += 1
+                break
+            if t.kind is _EOF:
+                self._unexpected()
+                break
+            start, depth = self.pos, self.depth
+            try:
+                if t.kind is _IDENT and t.text in ("case", "default"):
+                    labels: list[ast.Expr | None] = []
+                    while self._at("case") or self._at("default"):
+                        if self._next().text == "case":
+                            labels.append(self._cond())
+                        else:
+                            labels.append(None)
+                        self._expect(":")
+                    cases.append(ast.Case(labels, [], t.span.to(self._prev().span)))
+                elif not cases:
+                    raise self._unexpected()
+                else:
+                    stmt = self._statement()
+                    case = cases[-1]
+                    case.body.append(stmt)
+                    case.span = case.span.to(stmt.span)
+            except _Abort:
+                self.depth = depth
+                self._recover(start, top_level=False)
+        return ast.Switch(kw.span.to(self._prev().span), selector, cases, attrs)
+
+    # ------------------------------------------------------------------ expressions
+    def _expr(self) -> ast.Expr:
+        first = self._assign()
+        if not self._at(","):
+            return first
+        exprs = [first]
+        while self._accept(","):
+            exprs.append(self._assign())
+        return ast.Comma(first.span.to(exprs[-1].span), exprs)
+
+    def _assign(self) -> ast.Expr:
+        self._enter()
+        target = self._cond()
+        t = self.toks[self.pos]
+        if t.kind is _PUNCT and t.text in _ASSIGN_OPS:
+            self.pos += 1
+            value = self._assign()  # right-associative
+            target = ast.Assign(target.span.to(value.span), t.text, target, value)
+        self.depth -= 1
+        return target
+
+    def _cond(self) -> ast.Expr:
+        cond = self._binary(1)
+        if not self._accept("?"):
+            return cond
+        if_true = self._assign()
+        self._expect(":")
+        if_false = self._assign()
+        return ast.Conditional(cond.span.to(if_false.span), cond, if_true, if_false)
+
+    def _binary(self, min_prec: int) -> ast.Expr:
+        left = self._unary()
+        toks = self.toks
+        while True:
+            t = toks[self.pos]
+            if t.kind is not _PUNCT:
+                return left
+            prec = _BINARY_PRECEDENCE.get(t.text)
+            if prec is None or prec < min_prec:
+                return left
+            self.pos += 1
+            right = self._binary(prec + 1)
+            left = ast.Binary(left.span.to(right.span), t.text, left, right)
+
+    def _unary(self) -> ast.Expr:
+        # Prefix operators and casts are gathered in a loop (not by recursion) so that `- - - x`
+        # or a chain of casts costs no stack.
+        prefixes: list[tuple[Token, ast.TypeName | None, list[ast.Expr | None]]] = []
+        toks = self.toks
+        while True:
+            t = toks[self.pos]
+            if t.kind is not _PUNCT:
+                break
+            if t.text in _PREFIX_OPS:
+                self.pos += 1
+                prefixes.append((t, None, []))
+            elif t.text == "(" and self._at_cast():
+                self.pos += 1
+                type_ = self._type()
+                dims = self._array_dims()
+                self._expect(")")
+                prefixes.append((t, type_, dims))
+            else:
+                break
+        expr = self._postfix()
+        for t, type_, dims in reversed(prefixes):
+            span = t.span.to(expr.span)
+            if type_ is None:
+                expr = ast.Unary(span, t.text, expr)
+            else:
+                expr = ast.Cast(span, type_, [d for d in dims if d is not None], expr)
+        return expr
+
+    def _at_cast(self) -> bool:
+        """At `(`: a type name follows, and after the type comes `)` or `[` (not a constructor's `(`)."""
+        t = self._peek(1)
+        if t.kind is not _IDENT or t.text not in self.types:
+            return False
+        return self.toks[self._after_type(self.pos + 1)].text in (")", "[")
+
+    def _after_type(self, i: int) -> int:
+        """Index of the token after the type name at `i`, template arguments included (a scan,
+        not a parse: only to decide between a type and an expression)."""
+        toks = self.toks
+        last = len(toks) - 1
+        i += 1
+        if i < last and toks[i].text == "<" and toks[i - 1].text in _TEMPLATED:
+            while i < last and toks[i].text != ">":
+                i += 1
+            i += 1
+        return min(i, last)
+
+    def _postfix(self) -> ast.Expr:
+        expr = self._primary()
+        toks = self.toks
+        while True:
+            t = toks[self.pos]
+            if t.kind is not _PUNCT:
+                return expr
+            x = t.text
+            if x == ".":
+                self.pos += 1
+                name = self._register_word()  # any word: swizzles, fields
+                member = toks[self.pos - 1]
+                expr = ast.Member(expr.span.to(member.span), expr, name, member.span)
+            elif x == "[":
+                self.pos += 1
+                index = self._expr()
+                close = self._expect("]")
+                expr = ast.Index(expr.span.to(close.span), expr, index)
+            elif x in ("++", "--"):
+                self.pos += 1
+                expr = ast.Unary(expr.span.to(t.span), x, expr, postfix=True)
+            else:
+                return expr
+
+    def _primary(self) -> ast.Expr:
+        t = self.toks[self.pos]
+        kind = t.kind
+        if kind is TokenKind.INT:
+            self.pos += 1
+            return ast.IntLiteral(t.span, int(t.value or 0), t.suffix)
+        if kind is TokenKind.FLOAT:
+            self.pos += 1
+            return ast.FloatLiteral(t.span, float(t.value or 0.0), t.suffix)
+        if kind is _IDENT:
+            x = t.text
+            if x in self.types and x != "sampler_state":
+                type_ = self._type()
+                args = self._call_args()
+                return ast.Construct(t.span.to(self._prev().span), type_, args)
+            if x == "true" or x == "false":
+                self.pos += 1
+                return ast.BoolLiteral(t.span, x == "true")
+            if x in _RESERVED:
+                raise self._unexpected()
+            self.pos += 1
+            if self._at("("):
+                args = self._call_args()
+                return ast.Call(t.span.to(self._prev().span), x, t.span, args)
+            return ast.Name(t.span, x)
+        if kind is _PUNCT and t.text == "(":
+            self.pos += 1
+            inner = self._expr()
+            close = self._expect(")")
+            inner.span = t.span.to(close.span)  # so that enclosing spans cover the parentheses
+            return inner
+        raise self._unexpected()
+
+    def _call_args(self) -> list[ast.Expr]:
+        self._expect("(")
+        args: list[ast.Expr] = []
+        if not self._at(")"):
+            args.append(self._assign())
+            while self._accept(","):
+                args.append(self._assign())
+        self._expect(")")
+        return args
+
+
+def _join(tokens: list[Token]) -> str:
+    """Token texts as written, one space where the source had whitespace."""
+    return "".join((" " + t.text) if t.space_before and i else t.text for i, t in enumerate(tokens))
