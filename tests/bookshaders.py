@@ -34,6 +34,21 @@ BOOK_ERRORS: dict[str, str] = {
     "ch8_example_8_21": "returns 'conv0' where the variable is 'convo' (undeclared identifier)",
 }
 
+# Shaders that compile but where fxc warns X3206 (implicit truncation of vector type).
+BOOK_WARNINGS: dict[str, str] = {
+    "ch8_example_8_21": "float4 results stored into float3x3 elements (currentPixels._11 = ...)",
+    "ch8_example_8_28": "float3 initialised from tex2D's float4",
+}
+
+# Shazzam tag mistakes (the HLSL is unaffected: `///` lines are comments to the compiler).
+BOOK_TAG_MISTAKES: dict[str, str] = {
+    "ch8_example_8_21": "'<minValue>0,0/minValue>' and '<minValue>0/minValue>': the closing tags lack '<'",
+    "ch8_example_8_23": "float Offset gets float2 values ('0,0', '1,1', '0.9,0.6')",
+    "ch8_example_8_24": "'<minValue>0/<minValue>': a second opening tag instead of a closing one",
+    "ch8_example_8_28": "'<minValue>0/<minValue>' twice: a second opening tag instead of a closing one",
+    "ch8_example_8_29": "'<maxLength>' is no Shazzam tag (meant <maxValue>)",
+}
+
 
 @dataclass(frozen=True)
 class BookShader:

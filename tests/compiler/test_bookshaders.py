@@ -4,6 +4,8 @@ from collections import Counter
 
 from bookshaders import (
     BOOK_ERRORS,
+    BOOK_TAG_MISTAKES,
+    BOOK_WARNINGS,
     BookShader,
     book_shaders,
     extract_listings,
@@ -72,9 +74,16 @@ def test_listings_split_by_page_breaks_come_back_whole():
     assert gloom.count("register(") == 5
 
 
-def test_every_known_book_error_names_an_extracted_shader():
+def test_every_known_book_mistake_names_an_extracted_shader():
     names = {s.name for s in book_shaders()}
-    assert set(BOOK_ERRORS) <= names
+    assert set(BOOK_ERRORS) | set(BOOK_WARNINGS) | set(BOOK_TAG_MISTAKES) <= names
+
+
+def test_the_tag_mistakes_listed_are_in_the_text():
+    shaders = {s.name: s.source for s in book_shaders()}
+    for name in ("ch8_example_8_24", "ch8_example_8_28"):
+        assert "0/<minValue>" in shaders[name]
+    assert "<maxLength>" in shaders["ch8_example_8_29"]
 
 
 def test_every_book_shader_preprocesses_without_errors():
