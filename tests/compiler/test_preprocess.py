@@ -509,3 +509,50 @@ def test_a_shader_with_tags_and_macros_comes_through():
     )
     result = out(text)
     assert "lerp ( c . rgb , dot ( ( c ) . rgb , float3 ( 0.3 , 0.59 , 0.11 ) ) , Amount )" in result
+
+
+# ------------------------------------------------------------------ robustness
+def test_a_guarded_header_is_not_read_again():
+    reads: list[str] = []
+
+    def read(path: Path) -> str:
+        reads.append(path.as_posix())
+        return "#ifndef H\n#define H\nh\n#endif\n"
+
+    diags = Diagnostics()
+    tokens = preprocess(SourceFile("m.fx", '#include "h.fxh"\n#include "h.fxh"'), diags, read_file=read)
+    assert [t.text for t in tokens[:-1]] == ["h"]
+    assert reads == ["h.fxh"]
+
+
+def test_an_include_in_a_skipped_group_is_not_read():
+    def read(path: Path) -> str:
+        raise AssertionError(f"read {path}")
+
+    diags = Diagnostics()
+    preprocess(SourceFile("m.fx", '#if 0\n#include "x.fxh"\n#endif\n'), diags, read_file=read)
+    assert len(diags) == 0
+
+
+def test_a_bad_command_line_define_is_a_diagnostic():
+    _, diags = run("x", defines={"+X": "2"})
+    assert [(d.code, d.span.file.name) for d in diags.errors] == [("SZ1007", "<command-line>")]
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_random_directive_soup_never_raises_and_keeps_the_output_contract(seed):
+    import random
+
+    pieces = [
+        "#define ", "#undef ", "#if ", "#ifdef ", "#elif ", "#else", "#endif", "#include ", "#line ",
+        "#pragma ", "#error ", "#", "##", "A", "F", "(", ")", ",", "...", "__VA_ARGS__", "defined",
+        "1", "0", '"a.fxh"', "<", ">", "\n", "\n", " ", "+", "/", "?", ":", "__LINE__", "x", "'", "\\\n", "/*",
+    ]  # fmt: skip
+    files = {"a.fxh": '#define A F(\nA 1)\n#include "a.fxh"\n'}
+    rng = random.Random(seed)
+    for _ in range(250):
+        text = "".join(rng.choice(pieces) + rng.choice(("", " ")) for _ in range(rng.randint(1, 30)))
+        tokens, _ = run(text, files)
+        kinds = [t.kind for t in tokens]
+        assert kinds[-1] is TokenKind.EOF and kinds.count(TokenKind.EOF) == 1, text
+        assert TokenKind.NEWLINE not in kinds and TokenKind.HASH not in kinds, text
