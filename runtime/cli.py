@@ -168,19 +168,26 @@ def _compile(path: Path, profile: str):
     compilation = compile_file(path, profile=profile)
     errors = [d for d in compilation.diagnostics if d.is_error]
     if errors or compilation.module is None:
-        raise RenderFailure("\n".join(d.format().splitlines()[0] for d in errors) or f"{path}: compilation failed")
+        raise RenderFailure(_first_lines(errors) or f"{path}: compilation failed")
 
     from shazzam.compiler.back.glsl import emit_glsl
-    from shazzam.compiler.diagnostics import Diagnostics
+    from shazzam.compiler.diagnostics import CompileError, Diagnostics
     from shazzam.compiler.effect import effect_metadata
 
     diags = Diagnostics()
     metadata = effect_metadata(compilation, diags=diags)
-    shader = emit_glsl(compilation.module, diags=diags) if metadata is not None else None
-    errors = diags.errors
-    if errors or metadata is None or shader is None:
-        raise RenderFailure("\n".join(d.format().splitlines()[0] for d in errors) or f"{path}: no effect metadata")
+    if diags.has_errors or metadata is None:
+        raise RenderFailure(_first_lines(diags.errors) or f"{path}: no effect metadata")
+    try:
+        shader = emit_glsl(compilation.module)
+    except CompileError as exc:
+        raise RenderFailure(_first_lines(exc.diagnostics) or f"{path}: cannot translate to GLSL") from None
     return metadata, shader
+
+
+def _first_lines(diagnostics) -> str:
+    """Each error's own line (fxc's format), without its notes."""
+    return "\n".join(d.format().splitlines()[0] for d in diagnostics if d.is_error)
 
 
 def _load(path: str) -> np.ndarray:
