@@ -241,7 +241,7 @@ class _Preprocessor:
         for c in conds:
             self.diags.error(UNTERMINATED_CONDITIONAL, "unterminated conditional directive", c.span)
         if guard is not None and guard_state != 2:
-            del self.guards[_file_key(file)]
+            self.guards.pop(_file_key(file), None)
         self.active_files.pop()
         return eof
 
