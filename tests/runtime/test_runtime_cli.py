@@ -1,0 +1,149 @@
+"""shazzam-render: outputs, animation frames, health, and its exit codes (0 done, 1 problem, 2 usage)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from shazzam.runtime.cli import main
+from shazzam.runtime.images import load_image, premultiply, save_image
+
+PASS_THROUGH = """
+sampler2D input : register(s0);
+float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(input, uv); }
+"""
+
+TINT = """
+/// <summary>How much of the tint.</summary>
+/// <minValue>0</minValue>
+/// <maxValue>1</maxValue>
+/// <defaultValue>0.5</defaultValue>
+float Amount : register(c0);
+/// <defaultValue>#FFFF0000</defaultValue>
+float4 Tint : register(c1);
+sampler2D input : register(s0);
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    float4 c = tex2D(input, uv);
+    return lerp(c, Tint * c.a, Amount);
+}
+"""
+
+DIVIDE = """
+float Zero : register(c0);
+float4 main(float2 uv : TEXCOORD) : COLOR { return uv.x < 0.5 ? Zero / Zero : 0.5; }
+"""
+
+
+@pytest.fixture
+def effect_file(tmp_path):
+    def write(text: str, name: str = "effect.fx") -> str:
+        path = tmp_path / name
+        path.write_text(text)
+        return str(path)
+
+    return write
+
+
+@pytest.fixture
+def photo(tmp_path) -> tuple[str, np.ndarray]:
+    straight = np.random.default_rng(5).integers(0, 256, (12, 20, 4), dtype=np.uint8)
+    straight[:4, :, 3] = 255
+    image = premultiply(straight)
+    path = tmp_path / "photo.png"
+    save_image(path, image)
+    return str(path), load_image(path)
+
+
+def test_pass_through_writes_the_input_back_bit_exactly(effect_file, photo, tmp_path, capsys):
+    out = tmp_path / "out.png"
+    assert main([effect_file(PASS_THROUGH), "--input", photo[0], "--out", str(out)]) == 0
+    assert np.array_equal(load_image(out), photo[1])
+    assert "wrote" in capsys.readouterr().out
+
+
+def test_set_changes_a_parameter_with_wpf_value_text(effect_file, photo, tmp_path):
+    out = tmp_path / "tinted.png"
+    args = [effect_file(TINT), "--input", photo[0], "--out", str(out), "--set", "Amount=1", "--set", "Tint=#FF0000FF"]
+    assert main(args) == 0
+    pixels = load_image(out)
+    opaque = pixels[:4]
+    assert (opaque[..., 2] == 255).all() and (opaque[..., 0] == 0).all()
+
+
+def test_without_input_s0_reads_a_checkerboard_at_the_output_size(effect_file, tmp_path):
+    out = tmp_path / "board.png"
+    assert main([effect_file(PASS_THROUGH), "--size", "64x32", "--out", str(out)]) == 0
+    pixels = load_image(out)
+    assert pixels.shape == (32, 64, 4)
+    assert len(np.unique(pixels[..., 0])) == 2 and (pixels[..., 3] == 255).all()
+
+
+def test_frames_write_one_animation_period(effect_file, photo, tmp_path):
+    out = tmp_path / "anim.png"
+    args = [effect_file(TINT), "--input", photo[0], "--out", str(out), "--frames", "4", "--duration", "2"]
+    assert main(args) == 0
+    frames = [load_image(tmp_path / f"anim-{i:04d}.png") for i in range(4)]
+    assert np.array_equal(frames[0], photo[1])  # t=0: Amount at its minimum, 0
+    assert (frames[2][:4, :, 0] == 255).all()  # t=1 s, half the period: Amount at 1, full red tint
+    assert not (tmp_path / "anim-0004.png").exists()
+
+
+def test_time_renders_the_animation_at_that_moment(effect_file, photo, tmp_path):
+    out = tmp_path / "t.png"
+    assert main([effect_file(TINT), "--input", photo[0], "--out", str(out), "--time", "1", "--duration", "2"]) == 0
+    assert (load_image(out)[:4, :, 0] == 255).all()
+
+
+def test_health_counts_nan_from_a_division_by_zero(effect_file, tmp_path, capsys):
+    out = tmp_path / "h.png"
+    assert main([effect_file(DIVIDE), "--size", "10x2", "--out", str(out), "--health"]) == 0
+    assert "10 NaN, 0 infinite" in capsys.readouterr().out
+
+
+def test_float_output_keeps_values_outside_0_1(effect_file, tmp_path):
+    shader = "float4 main(float2 uv : TEXCOORD) : COLOR { return float4(2.0, -1.0, 0.25, 1.0); }"
+    out = tmp_path / "f.exr"
+    assert main([effect_file(shader), "--size", "3x2", "--float", "--out", str(out)]) == 0
+    np.testing.assert_allclose(load_image(out)[0, 0], [2.0, -1.0, 0.25, 1.0])
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--set", "Nope=1"], "--set Nope: unknown parameter"),
+        (["--set", "Amount=lots"], "--set Amount:"),
+        (["--input", "missing.png"], "missing.png: no such file"),
+    ],
+)
+def test_problems_exit_1_with_one_line(effect_file, tmp_path, capsys, extra, message):
+    code = main([effect_file(TINT), "--out", str(tmp_path / "x.png"), *extra])
+    err = capsys.readouterr().err
+    assert code == 1
+    assert message in err and len(err.strip().splitlines()) == 1
+
+
+def test_compile_errors_exit_1_in_fxc_format(effect_file, capsys):
+    path = effect_file("float4 main(float2 uv : TEXCOORD) : COLOR { return floa4(uv, 0, 1); }", "bad.fx")
+    assert main([path]) == 1
+    err = capsys.readouterr().err
+    assert "bad.fx(1," in err and "error X" in err
+
+
+def test_too_many_inputs_exit_1(effect_file, photo, capsys):
+    assert main([effect_file(PASS_THROUGH), "--input", photo[0], "--input", photo[0]]) == 1
+    assert "1 input(s), 2 --input given" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [[], ["e.fx", "--size", "12"], ["e.fx", "--time", "1", "--frames", "3"], ["e.fx", "--profile", "ps_4_0"],
+     ["e.fx", "--set", "novalue"], ["e.fx", "--frames", "0"]],
+)  # fmt: skip
+def test_usage_errors_exit_2(argv, capsys):
+    assert main(argv) == 2
+    assert "usage: shazzam-render" in capsys.readouterr().err
+
+
+def test_missing_effect_file_exits_1(tmp_path, capsys):
+    assert main([str(tmp_path / "none.fx")]) == 1
+    assert "X1507" in capsys.readouterr().err
