@@ -2,6 +2,7 @@
 
 from collections import Counter
 
+import pytest
 from bookshaders import (
     BOOK_ERRORS,
     BOOK_TAG_MISTAKES,
@@ -94,3 +95,8 @@ def test_every_book_shader_preprocesses_without_errors():
         failures += [d.format() for d in diags.errors]
         assert any(t.is_ident("main") for t in tokens), shader.name
     assert failures == []
+
+
+def test_a_missing_book_skips_instead_of_failing(tmp_path):
+    with pytest.raises(pytest.skip.Exception, match="the book is not at"):
+        book_shaders(tmp_path / "repo")
