@@ -1,0 +1,218 @@
+"""Operators, swizzles, indexing, members, l-values and error recovery."""
+
+import pytest
+
+from shazzam.compiler import ir
+from shazzam.compiler.driver import compile_hlsl
+from shazzam.compiler.types import MatrixType, ScalarKind, ScalarType, VectorType
+
+F = ScalarKind.FLOAT
+BOOL = ScalarKind.BOOL
+
+
+def shader(body: str, pre: str = "", profile: str = "ps_2_0"):
+    """`body` inside main; main's first body line is line 3 + the number of lines in `pre`."""
+    return compile_hlsl(f"{pre}\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{{\n{body}\n}}\n", profile=profile)
+
+
+def located(c) -> list[tuple[int, int, str, str]]:
+    return [(d.span.line, d.span.column, d.code, d.message) for d in c.diagnostics if d.span is not None]
+
+
+def init_of(c, name: str) -> ir.Expr:
+    assert c.ok, [d.format() for d in c.diagnostics]
+    for s in c.module.entry.body.body:
+        if isinstance(s, ir.Declare) and s.var.name == name:
+            return s.init
+    raise AssertionError(name)
+
+
+@pytest.mark.parametrize(
+    ("decls", "expected"),
+    [
+        ("int a = 1; float b = 2;", ScalarType(F)),
+        ("int a = 1; uint b = 2;", ScalarType(ScalarKind.UINT)),
+        ("half a = 1; float b = 2;", ScalarType(F)),
+        ("bool a = true; int b = 2;", ScalarType(ScalarKind.INT)),
+        ("bool a = true; bool b = false;", ScalarType(ScalarKind.INT)),
+        ("float a = 1; double b = 2;", ScalarType(ScalarKind.DOUBLE)),
+        ("float a = 1; float3 b = 2;", VectorType(F, 3)),
+        ("int a = 1; float2x2 b = 2;", MatrixType(F, 2, 2)),
+    ],
+)
+def test_binary_arithmetic_uses_the_highest_kind_and_splats_scalars(decls, expected):
+    r = init_of(shader(f"{decls} {expected} r = a + b; return 1;"), "r")
+    assert isinstance(r, ir.Binary) and r.type == expected
+    assert r.left.type == r.right.type == expected
+
+
+def test_int_literal_is_int_and_float_literal_is_float():
+    c = shader("float r = 1 + 2; float s = 1.5 * 2; half h = 1.0h; return 1;")
+    r = init_of(c, "r")
+    assert isinstance(r, ir.Convert) and r.operand.type == ScalarType(ScalarKind.INT)
+    assert init_of(c, "s").type == ScalarType(F)
+    assert init_of(c, "h").type == ScalarType(ScalarKind.HALF)
+
+
+def test_different_vector_sizes_truncate_to_the_smaller_with_a_warning():
+    c = shader("float2 a = uv; float3 b = uv.xyx;\nfloat2 r = a + b;\nreturn 1;")
+    r = init_of(c, "r")
+    assert r.type == VectorType(F, 2) and isinstance(r.right, ir.Convert)
+    assert r.right.mode is ir.ConvertMode.TRUNCATE
+    assert located(c) == [(5, 16, "X3206", "implicit truncation of vector type")]
+
+
+def test_vector_with_matrix_is_a_type_mismatch():
+    c = shader("float3 a = 1; float3x3 m = 1;\nfloat3 r = a + m;\nreturn 1;")
+    assert [(line, code) for line, _, code, _ in located(c)] == [(5, "X3020")]
+
+
+def test_comparisons_give_bool_shaped_results():
+    r = init_of(shader("float3 a = uv.xyx; bool3 r = a < 0.5; return 1;"), "r")
+    assert isinstance(r, ir.Binary) and r.type == VectorType(BOOL, 3) and r.left.type == VectorType(F, 3)
+
+
+def test_logical_operators_convert_both_sides_to_bool():
+    r = init_of(shader("float a = uv.x; int b = 2; bool r = a && b; return 1;"), "r")
+    assert r.type == ScalarType(BOOL) and r.left.type == r.right.type == ScalarType(BOOL)
+
+
+def test_not_converts_component_wise_to_bool():
+    r = init_of(shader("float2 a = uv; bool2 r = !a; return 1;"), "r")
+    assert isinstance(r, ir.Unary) and r.type == VectorType(BOOL, 2)
+
+
+def test_bit_operators_need_integers():
+    c = shader("float f = 1;\nint i = f & 3;\nreturn 1;")
+    assert located(c) == [(5, 9, "X3082", "int or unsigned int type required")]
+
+
+def test_float_remainder_is_allowed():
+    r = init_of(shader("float r = uv.x % 0.25; return 1;"), "r")
+    assert isinstance(r, ir.Binary) and r.op == "%" and r.type == ScalarType(F)
+
+
+def test_compound_assignment_becomes_assign_of_binary():
+    c = shader("float4 c = 0; c *= 2; return c;")
+    assert c.ok
+    stmt = c.module.entry.body.body[1]
+    assert isinstance(stmt, ir.ExprStmt) and isinstance(stmt.expr, ir.Assign)
+    value = stmt.expr.value
+    assert isinstance(value, ir.Binary) and value.op == "*" and value.left is stmt.expr.target
+
+
+def test_postfix_increment_yields_the_old_value():
+    c = shader("int i = 0; int j = i++; return j;")
+    j = init_of(c, "j")
+    assert isinstance(j, ir.Assign) and j.yields_old and isinstance(j.value, ir.Binary)
+
+
+@pytest.mark.parametrize(
+    ("expr", "components", "type_"),
+    [
+        ("v.zyx", (2, 1, 0), VectorType(F, 3)),
+        ("v.a", (3,), ScalarType(F)),
+        ("v.rrgg", (0, 0, 1, 1), VectorType(F, 4)),
+        ("f.xxx", (0, 0, 0), VectorType(F, 3)),
+        ("f.r", (0,), ScalarType(F)),
+    ],
+)
+def test_swizzles(expr, components, type_):
+    r = init_of(shader(f"float4 v = uv.xyxy; float f = uv.x; {type_} r = {expr}; return 1;"), "r")
+    assert isinstance(r, ir.Swizzle) and r.components == components and r.type == type_
+
+
+@pytest.mark.parametrize("bad", ["xyzq", "xg", "xyzwx", "z"])
+def test_invalid_swizzles_are_x3018(bad):
+    c = shader(f"float2 v = uv;\nfloat r = v.{bad};\nreturn 1;")
+    assert located(c) == [(5, 13, "X3018", f"invalid subscript '{bad}'")]
+
+
+@pytest.mark.parametrize("target", ["v.xx", "v.bb", "v.xyx"])
+def test_assignment_to_a_repeated_swizzle_is_rejected(target):
+    c = shader(f"float4 v = 0;\n{target} = 1;\nreturn v;")
+    assert [(line, col, code) for line, col, code, _ in located(c)] == [(5, 1, "X3018")]
+    assert c.errors[0].message.startswith(f"invalid subscript '{target[2:]}'")
+
+
+def test_matrix_element_swizzles_one_and_zero_based():
+    c = shader("float4x4 m = 0; float3 d = m._11_22_33; float2 e = m._m01_m10; return 1;")
+    d = init_of(c, "d")
+    assert isinstance(d, ir.MatrixElements) and d.elements == ((0, 0), (1, 1), (2, 2))
+    assert init_of(c, "e").elements == ((0, 1), (1, 0))
+
+
+def test_matrix_element_out_of_range_is_x3018():
+    c = shader("float2x2 m = 0;\nfloat r = m._33;\nreturn 1;")
+    assert located(c) == [(5, 13, "X3018", "invalid subscript '_33'")]
+
+
+def test_indexing_arrays_vectors_and_matrix_rows():
+    c = shader("float a[3] = {1, 2, 3}; float4 v = 0; float3x4 m = 0; int i = 1;"
+               " float x = a[i]; float y = v[2]; float4 row = m[1]; return 1;")
+    assert init_of(c, "x").type == ScalarType(F)
+    assert init_of(c, "y").type == ScalarType(F)
+    row = init_of(c, "row")
+    assert isinstance(row, ir.Index) and row.type == VectorType(F, 4)
+
+
+def test_constant_index_out_of_bounds_is_an_error():
+    c = shader("float a[3] = {1, 2, 3};\nfloat x = a[3];\nreturn 1;")
+    assert located(c) == [(5, 13, "X3504", "array index out of bounds")]
+
+
+def test_struct_members_and_unknown_members():
+    c = shader("S s = (S)0;\nfloat a = s.a;\nfloat b = s.nope;\nreturn 1;", "struct S { float a; };")
+    assert located(c) == [(6, 13, "X3018", "invalid subscript 'nope'")]
+
+
+def test_writing_a_uniform_is_x3025():
+    c = shader("amount = 2;\nreturn 1;", "float amount;")
+    assert located(c) == [(4, 1, "X3025", "global variables are implicitly constant, "
+                                          "enable compatibility mode to allow modification")]
+
+
+def test_static_globals_and_parameters_are_writable():
+    c = compile_hlsl("static float k = 1;\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n"
+                     "{ k = 2; uv.x = 0; return k; }")
+    assert c.ok
+
+
+def test_const_locals_are_read_only():
+    c = shader("const float k = 1;\nk = 2;\nreturn 1;")
+    assert located(c) == [(5, 1, "X3025", "l-value specifies const object")]
+
+
+def test_increment_of_a_non_lvalue_is_rejected():
+    c = shader("(uv.x + 1)++;\nreturn 1;")
+    assert [code for _, _, code, _ in located(c)] == ["X3025"]
+
+
+def test_vector_condition_selects_per_component():
+    r = init_of(shader("float2 r = uv > 0.5 ? uv : 0; return 1;"), "r")
+    assert isinstance(r, ir.Select)
+    assert r.condition.type == VectorType(BOOL, 2) and r.if_false.type == VectorType(F, 2)
+
+
+def test_scalar_condition_stays_scalar():
+    r = init_of(shader("float3 r = uv.x > 0.5 ? 1 : uv.xyx; return 1;"), "r")
+    assert r.condition.type == ScalarType(BOOL) and r.type == VectorType(F, 3)
+
+
+def test_undeclared_identifier_reports_once_without_cascades():
+    c = shader("float4 c = undefinedThing * 2 + tex2D(nothere, uv).r;\nc.q = 1;\nreturn c;")
+    assert located(c) == [
+        (4, 12, "X3004", "undeclared identifier 'undefinedThing'"),
+        (4, 39, "X3004", "undeclared identifier 'nothere'"),
+        (5, 3, "X3018", "invalid subscript 'q'"),
+    ]
+
+
+def test_uses_of_a_badly_declared_variable_stay_silent():
+    c = shader("float3 v = float4(1, 2);\nfloat r = v.x + v.y;\nreturn r;")
+    assert [code for _, _, code, _ in located(c)] == ["X3014"]
+
+
+def test_error_type_from_a_bad_call_does_not_cascade_into_the_assignment():
+    c = shader("float2 a = lerp(uv);\nreturn a.xyxy;")
+    assert [(line, code) for line, _, code, _ in located(c)] == [(4, "X3013")]
