@@ -1,0 +1,81 @@
+// Profile: ps_3_0
+/// <class>ValueNoiseEffect</class>
+/// <description>Soft cloudy noise: random values on a grid, smoothly interpolated and summed over several octaves (fractal value noise).</description>
+
+/// <summary>Size of the largest features: grid cells across the element's height.</summary>
+/// <minValue>1</minValue>
+/// <maxValue>64</maxValue>
+/// <defaultValue>4</defaultValue>
+float Scale : register(c0);
+
+/// <summary>Number of octaves summed (1 to 6); more adds finer detail.</summary>
+/// <minValue>1</minValue>
+/// <maxValue>6</maxValue>
+/// <defaultValue>5</defaultValue>
+float Octaves : register(c1);
+
+/// <summary>Offset of the pattern; animate it to drift the clouds.</summary>
+/// <minValue>0,0</minValue>
+/// <maxValue>100,100</maxValue>
+/// <defaultValue>0,0</defaultValue>
+float2 Offset : register(c2);
+
+/// <summary>Colour of the low values.</summary>
+/// <defaultValue>#FF1B263B</defaultValue>
+float4 LowColor : register(c3);
+
+/// <summary>Colour of the high values.</summary>
+/// <defaultValue>#FFE0E1DD</defaultValue>
+float4 HighColor : register(c4);
+
+/// <summary>Width / height of the element, so the features are not stretched.</summary>
+/// <minValue>0.25</minValue>
+/// <maxValue>4</maxValue>
+/// <defaultValue>1.3333</defaultValue>
+float AspectRatio : register(c5);
+
+sampler2D input : register(s0);
+
+float hash(float2 cell)
+{
+    float2 p = frac(cell * float2(0.1031, 0.1137));
+    p += dot(p, p.yx + 19.19);
+    return frac((p.x + p.y) * p.x);
+}
+
+// One octave: bilinear interpolation of the four corner values with a
+// smoothstep-shaped weight, so the result has no visible grid creases.
+float value_noise(float2 p)
+{
+    float2 i = floor(p);
+    float2 f = frac(p);
+    float2 w = f * f * (3.0 - 2.0 * f);
+    float a = hash(i);
+    float b = hash(i + float2(1, 0));
+    float c = hash(i + float2(0, 1));
+    float d = hash(i + float2(1, 1));
+    return lerp(lerp(a, b, w.x), lerp(c, d, w.x), w.y);
+}
+
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    float2 p = uv * float2(AspectRatio, 1.0) * Scale + Offset;
+    // Fractal sum: each octave doubles the frequency and halves the weight.
+    // A fixed loop of 6 with a weight of 0 past Octaves keeps the loop static.
+    float sum = 0;
+    float norm = 0;
+    float amplitude = 0.5;
+    for (int o = 0; o < 6; o++)
+    {
+        float on = saturate(Octaves - o);
+        sum += value_noise(p) * amplitude * on;
+        norm += amplitude * on;
+        amplitude *= 0.5;
+        // Rotate a little between octaves so grid axes do not line up.
+        p = float2(p.x * 1.6 - p.y * 1.2, p.x * 1.2 + p.y * 1.6) + 5.3;
+    }
+    float v = sum / max(norm, 0.0001);
+    float4 col = lerp(LowColor, HighColor, v);
+    float a = col.a * tex2D(input, uv).a;
+    return float4(col.rgb * a, a);
+}
