@@ -72,6 +72,8 @@ def effect_metadata(
     `class_name`, when given, overrides `<class>`. Warnings and errors go to `diags`.
     """
     module, source = _unpack(compilation)
+    # Declarations the checker already warned about (WPF's register limits): not said twice.
+    said = {(id(d.span.file), d.span.start) for d in getattr(compilation, "diagnostics", ()) if d.span}
     cache: dict[int, FileTags] = {}
     header = _file_tags(source, cache, diags).class_tags
     profile = module.profile
@@ -88,12 +90,12 @@ def effect_metadata(
     for var in module.uniforms:
         tags = _declaration_tags(var, cache, diags)
         if isinstance(var.type, SamplerType):
-            info = _sampler(var, tags, profile, diags)
+            info = _sampler(var, tags, profile, said, diags)
             if info:
                 samplers.append(info)
                 spans[info.property_name] = var.span
         elif not isinstance(var.type, TextureType):  # effect-file textures have no value
-            const = _constant(var, tags, profile, target, diags)
+            const = _constant(var, tags, profile, target, said, diags)
             if const:
                 constants.append(const)
                 spans[const.property_name] = var.span
@@ -204,15 +206,17 @@ def _location(span: Span | None) -> Location | None:
     return Location(span.file.name, span.line, span.column) if span else None
 
 
-def _register_ok(var: ir.Variable, profile: str, diags: Diagnostics) -> bool:
+def _register_ok(var: ir.Variable, profile: str, said: set, diags: Diagnostics) -> bool:
     reg = var.register
     if reg is None:
         diags.warning(W_NOT_SETTABLE, f"'{var.name}' has no register; it gets no property", var.span)
         return False
     limit = _LIMITS.get(profile, _LIMITS["ps_3_0"]).get(reg.kind)
+    if var.span is not None and (id(var.span.file), var.span.start) in said:
+        limit = -1  # the checker has said it
     if limit is None:
         diags.warning(W_REGISTER_RANGE, f"'{var.name}' is on {reg}: WPF has no {reg.kind} registers for {profile}", var.span)
-    elif reg.index >= limit:
+    elif reg.index >= limit >= 0:
         diags.warning(
             W_REGISTER_RANGE,
             f"'{var.name}' is on {reg}: WPF accepts {reg.kind}0..{reg.kind}{limit - 1} for {profile}",
@@ -227,20 +231,20 @@ def _register_ok(var: ir.Variable, profile: str, diags: Diagnostics) -> bool:
     return True
 
 
-def _sampler(var: ir.Variable, tags: TagSet, profile: str, diags: Diagnostics) -> SamplerInfo | None:
-    if not _register_ok(var, profile, diags):
+def _sampler(var: ir.Variable, tags: TagSet, profile: str, said: set, diags: Diagnostics) -> SamplerInfo | None:
+    if not _register_ok(var, profile, said, diags):
         return None
     assert var.register is not None
     return SamplerInfo(var.name, var.register.index, var.type.hlsl_name, tags.value("summary") or "", _location(var.span))
 
 
-def _constant(var: ir.Variable, tags: TagSet, profile: str, target: str, diags: Diagnostics) -> ConstantInfo | None:
+def _constant(var: ir.Variable, tags: TagSet, profile: str, target: str, said: set, diags: Diagnostics) -> ConstantInfo | None:
     t = var.type
     if isinstance(t, MatrixType | ArrayType | StructType):
         what = "a matrix" if isinstance(t, MatrixType) else "an array" if isinstance(t, ArrayType) else "a struct"
         diags.warning(W_NOT_SETTABLE, f"'{var.name}' is {what} ({t}): no dependency property can set it, so it gets none", var.span)
         return None
-    if not isinstance(t, ScalarType | VectorType) or not _register_ok(var, profile, diags):
+    if not isinstance(t, ScalarType | VectorType) or not _register_ok(var, profile, said, diags):
         if not isinstance(t, ScalarType | VectorType):
             diags.warning(W_NOT_SETTABLE, f"'{var.name}' ({t}) gets no property", var.span)
         return None

@@ -89,8 +89,11 @@ def read_tags(source: SourceFile, diags: Diagnostics) -> FileTags:
         params: list[Tag] = []
         for tag in _parse_block(source, first, line - 1, diags):
             target = class_tags if tag.name in CLASS_TAGS else params
-            if any(t.name == tag.name for t in target):
-                diags.warning(W_DUPLICATE_TAG, f"duplicate tag <{tag.name}> ignored (the first one counts)", tag.span)
+            first = next((t for t in target if t.name == tag.name), None)
+            if first is not None:
+                hint = "; a parameter's text goes in <summary>" if tag.name == "description" else ""
+                where = f"the one on line {first.span.line} counts"
+                diags.warning(W_DUPLICATE_TAG, f"a second <{tag.name}> tag is ignored ({where}{hint})", tag.span)
             else:
                 target.append(tag)
         blocks[line - 1] = TagSet(tuple(params))
@@ -156,7 +159,9 @@ def _parse_block(source: SourceFile, first: int, last: int, diags: Diagnostics) 
         elif self_closing:  # `<summary/>`: an empty value
             tags.append(Tag(name, "", span(lt, after)))
         elif end < 0:
-            hint = f" (is '/<{name}>' meant to be '</{name}>'?)" if f"/<{name}>" in text[opening.end() :] else ""
+            rest = text[opening.end() : text.find("\n", opening.end())]
+            typo = next((t for t in (f"/<{name}>", f"/{name}>", f"<{name}/>") if t in rest), None)
+            hint = f" (is '{typo}' meant to be '</{name}>'?)" if typo else ""
             diags.warning(W_UNCLOSED_TAG, f"tag <{name}> is not closed: expected </{name}>{hint}", span(lt, opening.end()))
         else:
             tags.append(Tag(name, _tidy(decode_entities(text[opening.end() : end])), span(lt, after)))
