@@ -297,7 +297,7 @@ class _Parser:
         if t.kind is _PUNCT and t.text == ";":
             self.pos += 1
             return None
-        if t.kind is _IDENT and t.text in _TECHNIQUE:
+        if t.kind is _IDENT and (t.text in _TECHNIQUE or t.text.lower() == "technique"):  # fxc: any case
             self._skip_technique()
             return None
         attrs = self._attributes() if t.text == "[" else []
@@ -383,7 +383,7 @@ class _Parser:
                 if not self._accept(","):
                     break
             self._expect(">")
-        return ast.TypeName(t.text, t.span.to(self._prev().span), args)
+        return ast.TypeName(t.text, _cover(t.span, self._prev().span), args)
 
     def _name(self) -> Token:
         t = self.toks[self.pos]
@@ -407,7 +407,7 @@ class _Parser:
         while self._accept(","):
             declarators.append(self._declarator(type_, self._name()))
         self._expect(";")
-        return ast.VarDecl(quals, type_, declarators, start.span.to(self._prev().span))
+        return ast.VarDecl(quals, type_, declarators, _cover(start.span, self._prev().span))
 
     def _declarator(self, type_: ast.TypeName, name: Token) -> ast.Declarator:
         dims = self._array_dims()
@@ -429,7 +429,7 @@ class _Parser:
             initializer = self._state_block(self.toks[self.pos])
         return ast.Declarator(
             name.text, name.span, dims, semantic, semantic_span, register, initializer,
-            name.span.to(self._prev().span),
+            _cover(name.span, self._prev().span),
         )
 
     def _register(self) -> ast.RegisterBinding:
@@ -441,7 +441,7 @@ class _Parser:
         if self._accept(","):
             profile, register = first, self._register_word()
         close = self._expect(")")
-        return ast.RegisterBinding(profile, register, kw.span.to(close.span))
+        return ast.RegisterBinding(profile, register, _cover(kw.span, close.span))
 
     def _register_word(self) -> str:
         t = self.toks[self.pos]
@@ -502,7 +502,7 @@ class _Parser:
                 break
         close = self._expect("}")
         self.depth -= 1
-        return ast.InitList(open_.span.to(close.span), items)
+        return ast.InitList(_cover(open_.span, close.span), items)
 
     def _state_block(self, start: Token) -> ast.StateBlock:
         """`{ Texture = <tex>; AddressU = Clamp; }`: names and values kept as their text."""
@@ -541,11 +541,11 @@ class _Parser:
                 (
                     _join(toks[first:name_end]),
                     _join(toks[value_start:value_end]),
-                    toks[first].span.to(toks[value_end - 1].span),
+                    _cover(toks[first].span, toks[value_end - 1].span),
                 )
             )
         close = self._next()
-        return ast.StateBlock(start.span.to(close.span), entries)
+        return ast.StateBlock(_cover(start.span, close.span), entries)
 
     def _struct_body(self) -> ast.StructDecl:
         kw = self._expect("struct")
@@ -565,7 +565,7 @@ class _Parser:
                 self.depth = depth
                 self._recover(start, top_level=False)
         close = self._next()
-        return ast.StructDecl(name, fields, kw.span.to(close.span))
+        return ast.StructDecl(name, fields, _cover(kw.span, close.span))
 
     def _struct_fields(self, fields: list[ast.StructField]) -> None:
         start = self.toks[self.pos]
@@ -580,7 +580,7 @@ class _Parser:
                     self._register()
                 else:
                     semantic = self._name().text
-            fields.append(ast.StructField(quals, type_, name.text, dims, semantic, start.span.to(self._prev().span)))
+            fields.append(ast.StructField(quals, type_, name.text, dims, semantic, _cover(start.span, self._prev().span)))
             if not self._accept(","):
                 break
         self._expect(";")
@@ -595,7 +595,7 @@ class _Parser:
             decl.variables = self._var_decl_rest(start, quals, type_, self._name())
         else:
             self._unexpected()  # the common missing `;`: reported, but the struct itself is kept
-        decl.span = start.span.to(self._prev().span)
+        decl.span = _cover(start.span, self._prev().span)
         return decl
 
     def _typedef(self) -> ast.TypedefDecl:
@@ -606,12 +606,12 @@ class _Parser:
         while True:
             name = self._name()
             dims = self._array_dims()
-            names.append((name.text, dims, name.span.to(self._prev().span)))
+            names.append((name.text, dims, _cover(name.span, self._prev().span)))
             self.types.add(name.text)
             if not self._accept(","):
                 break
         self._expect(";")
-        return ast.TypedefDecl(quals, type_, names, kw.span.to(self._prev().span))
+        return ast.TypedefDecl(quals, type_, names, _cover(kw.span, self._prev().span))
 
     def _function(
         self, start: Token, attrs: list[ast.Attribute], modifiers: list[str], return_type: ast.TypeName, name: Token
@@ -636,7 +636,7 @@ class _Parser:
             body = self._block()
         return ast.FunctionDecl(
             attrs, modifiers, return_type, name.text, name.span, params, semantic, semantic_span, body,
-            start.span.to(self._prev().span),
+            _cover(start.span, self._prev().span),
         )
 
     def _param(self) -> ast.Param:
@@ -663,7 +663,7 @@ class _Parser:
         default = self._initializer() if self._accept("=") else None
         return ast.Param(
             modifiers, type_, name, name_span, dims, semantic, semantic_span, default,
-            start.span.to(self._prev().span),
+            _cover(start.span, self._prev().span),
         )
 
     def _attributes(self) -> list[ast.Attribute]:
@@ -685,7 +685,7 @@ class _Parser:
                 if not self._accept(","):
                     break
             close = self._expect("]")
-            out.extend(ast.Attribute(n, a, open_.span.to(close.span)) for n, a in pending)
+            out.extend(ast.Attribute(n, a, _cover(open_.span, close.span)) for n, a in pending)
         return out
 
     # ------------------------------------------------------------------ statements
@@ -693,7 +693,7 @@ class _Parser:
         open_ = self._expect("{")
         body: list[ast.Stmt] = []
         self._statements_until_brace(body)
-        return ast.Block(open_.span.to(self._prev().span), body)
+        return ast.Block(_cover(open_.span, self._prev().span), body)
 
     def _statements_until_brace(self, body: list[ast.Stmt]) -> None:
         """Statements up to and including the closing `}`; each error recovered on its own."""
@@ -748,12 +748,12 @@ class _Parser:
                 self.pos += 1
                 end = self._expect(";")
                 cls = ast.Break if x == "break" else ast.Continue if x == "continue" else ast.Discard
-                return cls(t.span.to(end.span))
+                return cls(_cover(t.span, end.span))
             if x == "return":
                 self.pos += 1
                 value = None if self._at(";") else self._expr()
                 end = self._expect(";")
-                return ast.Return(t.span.to(end.span), value)
+                return ast.Return(_cover(t.span, end.span), value)
             if self._starts_decl():
                 decl = self._local_decl()
                 return ast.DeclStmt(decl.span, decl)
@@ -761,7 +761,7 @@ class _Parser:
                 raise self._fail("X3000", f"unrecognized identifier '{x}'")
         expr = self._expr()
         end = self._expect(";")
-        return ast.ExprStmt(t.span.to(end.span), expr)
+        return ast.ExprStmt(_cover(t.span, end.span), expr)
 
     def _starts_decl(self) -> bool:
         t = self.toks[self.pos]
@@ -798,7 +798,7 @@ class _Parser:
         cond = self._paren_condition()
         then = self._statement()
         otherwise = self._statement() if self._accept("else") else None
-        return ast.If(kw.span.to(self._prev().span), cond, then, otherwise, attrs)
+        return ast.If(_cover(kw.span, self._prev().span), cond, then, otherwise, attrs)
 
     def _for(self, attrs: list[ast.Attribute]) -> ast.For:
         kw = self._next()
@@ -812,19 +812,19 @@ class _Parser:
             init = ast.DeclStmt(decl.span, decl)
         else:
             e = self._expr()
-            init = ast.ExprStmt(t.span.to(self._expect(";").span), e)
+            init = ast.ExprStmt(_cover(t.span, self._expect(";").span), e)
         cond = None if self._at(";") else self._expr()
         self._expect(";")
         step = None if self._at(")") else self._expr()
         self._expect(")")
         body = self._statement()
-        return ast.For(kw.span.to(self._prev().span), init, cond, step, body, attrs)
+        return ast.For(_cover(kw.span, self._prev().span), init, cond, step, body, attrs)
 
     def _while(self, attrs: list[ast.Attribute]) -> ast.While:
         kw = self._next()
         cond = self._paren_condition()
         body = self._statement()
-        return ast.While(kw.span.to(self._prev().span), cond, body, attrs)
+        return ast.While(_cover(kw.span, self._prev().span), cond, body, attrs)
 
     def _do(self, attrs: list[ast.Attribute]) -> ast.DoWhile:
         kw = self._next()
@@ -832,7 +832,7 @@ class _Parser:
         self._expect("while")
         cond = self._paren_condition()
         end = self._expect(";")
-        return ast.DoWhile(kw.span.to(end.span), body, cond, attrs)
+        return ast.DoWhile(_cover(kw.span, end.span), body, cond, attrs)
 
     def _switch(self, attrs: list[ast.Attribute]) -> ast.Switch:
         kw = self._next()
@@ -858,18 +858,18 @@ class _Parser:
                         else:
                             labels.append(None)
                         self._expect(":")
-                    cases.append(ast.Case(labels, [], t.span.to(self._prev().span)))
+                    cases.append(ast.Case(labels, [], _cover(t.span, self._prev().span)))
                 elif not cases:
                     raise self._unexpected()
                 else:
                     stmt = self._statement()
                     case = cases[-1]
                     case.body.append(stmt)
-                    case.span = case.span.to(stmt.span)
+                    case.span = _cover(case.span, stmt.span)
             except _Abort:
                 self.depth = depth
                 self._recover(start, top_level=False)
-        return ast.Switch(kw.span.to(self._prev().span), selector, cases, attrs)
+        return ast.Switch(_cover(kw.span, self._prev().span), selector, cases, attrs)
 
     # ------------------------------------------------------------------ expressions
     def _expr(self) -> ast.Expr:
@@ -879,7 +879,7 @@ class _Parser:
         exprs = [first]
         while self._accept(","):
             exprs.append(self._assign())
-        return ast.Comma(first.span.to(exprs[-1].span), exprs)
+        return ast.Comma(_cover(first.span, exprs[-1].span), exprs)
 
     def _assign(self) -> ast.Expr:
         self._enter()
@@ -888,7 +888,7 @@ class _Parser:
         if t.kind is _PUNCT and t.text in _ASSIGN_OPS:
             self.pos += 1
             value = self._assign()  # right-associative
-            target = ast.Assign(target.span.to(value.span), t.text, target, value)
+            target = ast.Assign(_cover(target.span, value.span), t.text, target, value)
         self.depth -= 1
         return target
 
@@ -899,7 +899,7 @@ class _Parser:
         if_true = self._assign()
         self._expect(":")
         if_false = self._assign()
-        return ast.Conditional(cond.span.to(if_false.span), cond, if_true, if_false)
+        return ast.Conditional(_cover(cond.span, if_false.span), cond, if_true, if_false)
 
     def _binary(self, min_prec: int) -> ast.Expr:
         left = self._unary()
@@ -913,7 +913,7 @@ class _Parser:
                 return left
             self.pos += 1
             right = self._binary(prec + 1)
-            left = ast.Binary(left.span.to(right.span), t.text, left, right)
+            left = ast.Binary(_cover(left.span, right.span), t.text, left, right)
 
     def _unary(self) -> ast.Expr:
         # Prefix operators and casts are gathered in a loop (not by recursion) so that `- - - x`
@@ -937,7 +937,7 @@ class _Parser:
                 break
         expr = self._postfix()
         for t, type_, dims in reversed(prefixes):
-            span = t.span.to(expr.span)
+            span = _cover(t.span, expr.span)
             if type_ is None:
                 expr = ast.Unary(span, t.text, expr)
             else:
@@ -975,15 +975,15 @@ class _Parser:
                 self.pos += 1
                 name = self._register_word()  # any word: swizzles, fields
                 member = toks[self.pos - 1]
-                expr = ast.Member(expr.span.to(member.span), expr, name, member.span)
+                expr = ast.Member(_cover(expr.span, member.span), expr, name, member.span)
             elif x == "[":
                 self.pos += 1
                 index = self._expr()
                 close = self._expect("]")
-                expr = ast.Index(expr.span.to(close.span), expr, index)
+                expr = ast.Index(_cover(expr.span, close.span), expr, index)
             elif x in ("++", "--"):
                 self.pos += 1
-                expr = ast.Unary(expr.span.to(t.span), x, expr, postfix=True)
+                expr = ast.Unary(_cover(expr.span, t.span), x, expr, postfix=True)
             else:
                 return expr
 
@@ -1001,7 +1001,7 @@ class _Parser:
             if x in self.types and x != "sampler_state":
                 type_ = self._type()
                 args = self._call_args()
-                return ast.Construct(t.span.to(self._prev().span), type_, args)
+                return ast.Construct(_cover(t.span, self._prev().span), type_, args)
             if x == "true" or x == "false":
                 self.pos += 1
                 return ast.BoolLiteral(t.span, x == "true")
@@ -1010,13 +1010,13 @@ class _Parser:
             self.pos += 1
             if self._at("("):
                 args = self._call_args()
-                return ast.Call(t.span.to(self._prev().span), x, t.span, args)
+                return ast.Call(_cover(t.span, self._prev().span), x, t.span, args)
             return ast.Name(t.span, x)
         if kind is _PUNCT and t.text == "(":
             self.pos += 1
             inner = self._expr()
             close = self._expect(")")
-            inner.span = t.span.to(close.span)  # so that enclosing spans cover the parentheses
+            inner.span = _cover(t.span, close.span)  # so that enclosing spans cover the parentheses
             return inner
         raise self._unexpected()
 
@@ -1029,6 +1029,23 @@ class _Parser:
                 args.append(self._assign())
         self._expect(")")
         return args
+
+
+def _cover(a: Span, b: Span) -> Span:
+    """The span from `a` to `b`. Tokens out of one macro expansion stay in the macro body; mixing
+    expanded and written tokens covers the macro's use site instead, never the text in between."""
+    if a.expanded_from is None and b.expanded_from is None:
+        return a.to(b)
+    site_a, site_b = _use_site(a), _use_site(b)
+    if site_a == site_b:
+        return a.to(b)
+    return site_a.to(site_b)
+
+
+def _use_site(s: Span) -> Span:
+    while s.expanded_from is not None:
+        s = s.expanded_from
+    return s
 
 
 def _join(tokens: list[Token]) -> str:

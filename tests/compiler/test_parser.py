@@ -7,6 +7,7 @@ from shazzam.compiler.diagnostics import Diagnostics
 from shazzam.compiler.front import ast
 from shazzam.compiler.front.lexer import tokenize
 from shazzam.compiler.front.parser import BUILTIN_TYPES, parse
+from shazzam.compiler.front.preprocess import preprocess
 from shazzam.compiler.front.tokens import Token, TokenKind
 from shazzam.compiler.source import SourceFile, Span
 
@@ -103,6 +104,11 @@ def test_vector_and_matrix_templates_keep_their_arguments() -> None:
     assert sexpr(v.type) == "vector<float,3>"
     assert sexpr(m.type) == "matrix<half,2,3>"
     assert v.type.span.text == "vector<float, 3>"
+
+
+def test_d3d10_texture_templates_parse_as_types() -> None:
+    (t,) = parse_ok("Texture2D<float4> tex : register(t0);").items
+    assert isinstance(t, ast.VarDecl) and sexpr(t.type) == "Texture2D<float4>"
 
 
 def test_template_arguments_accept_constant_arithmetic_without_reading_greater_than() -> None:
@@ -286,6 +292,11 @@ def test_technique_and_pass_blocks_are_ignored() -> None:
         "technique10 { pass { } };\ntechnique11 U { }\nfloat after;"
     )
     assert [type(i).__name__ for i in unit.items] == ["FunctionDecl", "VarDecl"]
+
+
+def test_technique_keyword_is_case_insensitive_as_in_fxc() -> None:
+    unit = parse_ok("Technique T { pass { } }\nTECHNIQUE { }\nfloat a;")
+    assert [type(i).__name__ for i in unit.items] == ["VarDecl"]
 
 
 def test_stray_semicolons_at_top_level_are_allowed() -> None:
@@ -474,6 +485,20 @@ def test_expression_spans_cover_exactly_their_source() -> None:
 def test_parenthesised_expression_span_includes_the_parentheses() -> None:
     e = expr_of("(a + b) * c")
     assert isinstance(e, ast.Binary) and e.left.span.text == "(a + b)" and e.span.text == "(a + b) * c"
+
+
+def test_spans_mixing_macro_and_written_tokens_cover_the_use_site() -> None:
+    source = SourceFile("m.fx", "#define ONE 1.0\n#define TWICE(x) (x * 2)\nfloat b;\nfloat a = b + ONE;\nfloat c = TWICE(b);\n")
+    diags = Diagnostics()
+    unit = parse(preprocess(source, diags), diags)
+    assert len(diags) == 0
+    _, a, c = unit.items
+    assert isinstance(a, ast.VarDecl) and isinstance(c, ast.VarDecl)
+    init = a.declarators[0].initializer
+    assert init is not None and init.span.text == "b + ONE" and init.span.line == 4
+    whole = c.declarators[0].initializer  # all of it out of the macro body: the body text, and where used
+    assert isinstance(whole, ast.Binary) and whole.span.text == "(x * 2)"
+    assert whole.span.expanded_from is not None and whole.span.expanded_from.line == 5
 
 
 def test_node_positions_are_line_and_column_of_the_source() -> None:
