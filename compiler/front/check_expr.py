@@ -549,7 +549,7 @@ def _user_cost(f: FunctionInfo, args: list[ir.Expr]) -> int | None:
         c = conversion_cost(a.type, p.type)
         if c is None:
             return None
-        if p.direction is not ir.Direction.IN and (c != 0 or lvalue_problem(a) is not None):
+        if p.direction is not ir.Direction.IN and c != 0:
             return None
         cost += c
     return cost
@@ -559,8 +559,12 @@ def _user_call(ctx: Ctx, f: FunctionInfo, args: list[ir.Expr], e: ast.Call) -> i
     fn = f.function
     out: list[ir.Expr] = []
     for i, p in enumerate(fn.params):
-        if i < len(args):
-            out.append(args[i] if p.direction is not ir.Direction.IN else coerce(ctx, args[i], p.type))
+        if i < len(args) and p.direction is not ir.Direction.IN:
+            if not _require_out_arg(ctx, args[i]):
+                return error_expr(e.span)
+            out.append(args[i])
+        elif i < len(args):
+            out.append(coerce(ctx, args[i], p.type))
         else:
             default = f.defaults[i]
             assert default is not None
@@ -583,12 +587,23 @@ def _intrinsic_call(ctx: Ctx, m: Match, args: list[ir.Expr], e: ast.Call) -> ir.
     converted = []
     for i, (a, t) in enumerate(zip(args, m.param_types, strict=True)):
         if i in intr.out_args:
-            if not require_lvalue(ctx, a):
+            if not _require_out_arg(ctx, a):
                 return error_expr(e.span)
             converted.append(a)
         else:
             converted.append(coerce(ctx, a, t))
     return ir.IntrinsicCall(m.result, e.span, intr.name, converted, intr.out_args)
+
+
+def _require_out_arg(ctx: Ctx, a: ir.Expr) -> bool:
+    problem = lvalue_problem(a)
+    if problem is None:
+        return True
+    if problem[1] == "l-value specifies const object" and not isinstance(a, ir.VarRef):
+        ctx.diags.error("X3025", "out parameters require l-value arguments", a.span)
+    else:
+        ctx.diags.error(problem[0], problem[1], a.span)
+    return False
 
 
 def _misplaced(ctx: Ctx, e: ast.Expr) -> ir.Expr:

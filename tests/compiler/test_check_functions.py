@@ -93,9 +93,14 @@ def test_out_and_inout_parameters_take_lvalues():
     assert [p.direction for p in params] == [ir.Direction.IN, ir.Direction.OUT, ir.Direction.INOUT]
 
 
-def test_out_argument_that_is_not_an_lvalue_matches_no_overload():
+def test_out_argument_must_be_an_lvalue():
     src = "void f(out float a) { a = 1; }\n" + MAIN + "{\nf(uv.x + 1);\nreturn 1;\n}"
-    assert [(line, code) for line, _, code, _ in located(compile_hlsl(src))] == [(4, "X3013")]
+    assert located(compile_hlsl(src)) == [(4, 3, "X3025", "out parameters require l-value arguments")]
+
+
+def test_out_argument_must_not_be_a_uniform():
+    src = "float k;\nvoid f(out float a) { a = 1; }\n" + MAIN + "{\nf(k);\nreturn 1;\n}"
+    assert [(line, col, code) for line, col, code, _ in located(compile_hlsl(src))] == [(5, 3, "X3025")]
 
 
 def test_default_parameter_values_fill_missing_arguments():
