@@ -185,14 +185,17 @@ def name_problems(class_name: str, namespace: str, constants: list[str], sampler
         if not IDENTIFIER.match(name):
             problems.append((name, f"property name {name!r} is not an identifier ([A-Za-z_][A-Za-z0-9_]*)"))
             continue
-        for member in (name, name + "Property"):
+        members = (name, name + "Property")  # the CLR property and its dependency property field
+        for member in members:
             low = member.lower()
             if low in INHERITED_MEMBERS:
                 problems.append((name, f"property {name!r} would hide ShaderEffect's member {member!r}: rename it"))
-            elif low in seen:
-                what = seen[low]
-                problems.append((name, f"property {name!r} clashes with {what} (Visual Basic ignores case): rename one"))
-            seen.setdefault(low, f"{member!r}")
+                break
+            if low in seen:
+                problems.append((name, f"property {name!r} clashes with {seen[low]} (Visual Basic ignores case): rename one"))
+                break
+        for member in members:
+            seen.setdefault(member.lower(), repr(member))
     return problems
 
 
