@@ -11,7 +11,6 @@ import functools
 
 import moderngl
 import numpy as np
-
 from shazzam.compiler.back.glsl import GlslShader, emit_glsl
 from shazzam.compiler.driver import compile_hlsl
 
