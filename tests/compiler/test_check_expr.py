@@ -1,7 +1,6 @@
 """Operators, swizzles, indexing, members, l-values and error recovery."""
 
 import pytest
-
 from shazzam.compiler import ir
 from shazzam.compiler.driver import compile_hlsl
 from shazzam.compiler.types import MatrixType, ScalarKind, ScalarType, VectorType

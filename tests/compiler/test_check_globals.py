@@ -1,7 +1,6 @@
 """Globals (kinds, registers, WPF's limits), the entry point and profile rules."""
 
 import pytest
-
 from shazzam.compiler import consteval, ir
 from shazzam.compiler.driver import compile_hlsl
 

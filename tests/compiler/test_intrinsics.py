@@ -1,7 +1,6 @@
 """The intrinsic table: every pixel-shader intrinsic of the book, argument promotion, mul, profiles."""
 
 import pytest
-
 from shazzam.compiler import ir
 from shazzam.compiler.driver import compile_hlsl
 from shazzam.compiler.front.intrinsics import INTRINSICS, UNAVAILABLE
@@ -9,12 +8,17 @@ from shazzam.compiler.types import MatrixType, ScalarKind, ScalarType, VectorTyp
 
 F = ScalarKind.FLOAT
 
-BOOK_INTRINSICS = """abs acos all any asin atan atan2 ceil clamp clip cos cosh cross D3DCOLORtoUBYTE4 ddx ddy
-degrees determinant distance dot exp exp2 faceforward floor fmod frac frexp fwidth isfinite isinf isnan
-ldexp length lerp lit log log10 log2 max min modf mul normalize pow radians reflect refract round rsqrt
-saturate sign sin sincos sinh smoothstep sqrt step tan tanh transpose trunc
-tex1D tex1Dbias tex1Dgrad tex1Dlod tex1Dproj tex2D tex2Dbias tex2Dgrad tex2Dlod tex2Dproj
-tex3D tex3Dbias tex3Dgrad tex3Dlod tex3Dproj texCUBE texCUBEbias texCUBEgrad texCUBElod texCUBEproj""".split()
+BOOK_INTRINSICS = [
+    "abs", "acos", "all", "any", "asin", "atan", "atan2", "ceil", "clamp", "clip", "cos", "cosh",
+    "cross", "D3DCOLORtoUBYTE4", "ddx", "ddy", "degrees", "determinant", "distance", "dot", "exp",
+    "exp2", "faceforward", "floor", "fmod", "frac", "frexp", "fwidth", "isfinite", "isinf", "isnan",
+    "ldexp", "length", "lerp", "lit", "log", "log10", "log2", "max", "min", "modf", "mul", "normalize",
+    "pow", "radians", "reflect", "refract", "round", "rsqrt", "saturate", "sign", "sin", "sincos",
+    "sinh", "smoothstep", "sqrt", "step", "tan", "tanh", "transpose", "trunc", "tex1D", "tex1Dbias",
+    "tex1Dgrad", "tex1Dlod", "tex1Dproj", "tex2D", "tex2Dbias", "tex2Dgrad", "tex2Dlod", "tex2Dproj",
+    "tex3D", "tex3Dbias", "tex3Dgrad", "tex3Dlod", "tex3Dproj", "texCUBE", "texCUBEbias", "texCUBEgrad",
+    "texCUBElod", "texCUBEproj",
+]
 
 
 def shader(body: str, pre: str = "", profile: str = "ps_2_0"):
