@@ -195,7 +195,10 @@ class _Parser:
     def _enter(self) -> None:
         self.depth += 1
         if self.depth > MAX_NESTING:
-            raise self._fail("SZ0100", f"statements or expressions nested more than {MAX_NESTING} levels deep")
+            raise self._too_deep()
+
+    def _too_deep(self) -> _Abort:
+        return self._fail("SZ0100", f"statements or expressions nested more than {MAX_NESTING} levels deep")
 
     def _first_on_line(self, i: int) -> bool:
         if i == 0:
@@ -882,7 +885,9 @@ class _Parser:
         return ast.Comma(_cover(first.span, exprs[-1].span), exprs)
 
     def _assign(self) -> ast.Expr:
-        self._enter()
+        self.depth += 1
+        if self.depth > MAX_NESTING:
+            raise self._too_deep()
         target = self._cond()
         t = self.toks[self.pos]
         if t.kind is _PUNCT and t.text in _ASSIGN_OPS:
@@ -902,24 +907,35 @@ class _Parser:
         return ast.Conditional(_cover(cond.span, if_false.span), cond, if_true, if_false)
 
     def _binary(self, min_prec: int) -> ast.Expr:
-        left = self._unary()
+        """Operator precedence with explicit stacks (no call per operator): left-associative,
+        every operator of precedence >= `min_prec`."""
         toks = self.toks
-        while True:
-            t = toks[self.pos]
-            if t.kind is not _PUNCT:
-                return left
-            prec = _BINARY_PRECEDENCE.get(t.text)
-            if prec is None or prec < min_prec:
-                return left
+        left = self._unary()
+        t = toks[self.pos]
+        prec = _BINARY_PRECEDENCE.get(t.text)  # texts cannot collide across token kinds
+        if prec is None or prec < min_prec:
+            return left
+        operands = [left]
+        ops: list[tuple[int, str]] = []
+        while prec is not None and prec >= min_prec:
+            while ops and ops[-1][0] >= prec:
+                _reduce(operands, ops.pop()[1])
+            ops.append((prec, t.text))
             self.pos += 1
-            right = self._binary(prec + 1)
-            left = ast.Binary(_cover(left.span, right.span), t.text, left, right)
+            operands.append(self._unary())
+            t = toks[self.pos]
+            prec = _BINARY_PRECEDENCE.get(t.text)
+        while ops:
+            _reduce(operands, ops.pop()[1])
+        return operands[0]
 
     def _unary(self) -> ast.Expr:
         # Prefix operators and casts are gathered in a loop (not by recursion) so that `- - - x`
         # or a chain of casts costs no stack.
-        prefixes: list[tuple[Token, ast.TypeName | None, list[ast.Expr | None]]] = []
         toks = self.toks
+        if toks[self.pos].kind is not _PUNCT:
+            return self._postfix()
+        prefixes: list[tuple[Token, ast.TypeName | None, list[ast.Expr | None]]] = []
         while True:
             t = toks[self.pos]
             if t.kind is not _PUNCT:
@@ -1031,10 +1047,18 @@ class _Parser:
         return args
 
 
+def _reduce(operands: list[ast.Expr], op: str) -> None:
+    right = operands.pop()
+    left = operands[-1]
+    operands[-1] = ast.Binary(_cover(left.span, right.span), op, left, right)
+
+
 def _cover(a: Span, b: Span) -> Span:
     """The span from `a` to `b`. Tokens out of one macro expansion stay in the macro body; mixing
     expanded and written tokens covers the macro's use site instead, never the text in between."""
     if a.expanded_from is None and b.expanded_from is None:
+        if a.file is b.file and a.start <= b.start and a.end <= b.end:  # the usual case, made cheap
+            return Span(a.file, a.start, b.end)
         return a.to(b)
     site_a, site_b = _use_site(a), _use_site(b)
     if site_a == site_b:
