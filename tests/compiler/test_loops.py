@@ -1,0 +1,96 @@
+"""Static loop trip counts (compiler.loops) and fxc's ps_2_0 unrolling rule."""
+
+import pytest
+from shazzam.compiler import ir
+from shazzam.compiler.diagnostics import Diagnostics
+from shazzam.compiler.driver import compile_hlsl
+from shazzam.compiler.loops import check_loops, loop_bounds
+
+
+def module(body: str, prelude: str = "", profile: str = "ps_3_0") -> ir.Module:
+    src = f"{prelude}\nfloat4 main(float2 uv : TEXCOORD) : COLOR {{\n float s = 0;\n{body}\n return s; }}\n"
+    comp = compile_hlsl(src, "Loops.fx", profile=profile)
+    errors = [d.format() for d in comp.diagnostics if d.is_error]
+    assert comp.module is not None and not errors, errors
+    return comp.module
+
+
+def bounds(body: str, prelude: str = "") -> list[int | None]:
+    """Trip counts of the loops in source order (outer loops before the loops they contain)."""
+    found = loop_bounds(module(body, prelude))
+    return [found[loop] for loop in sorted(found, key=lambda s: s.span.start)]
+
+
+@pytest.mark.parametrize(
+    "loop,trips",
+    [
+        ("for (int i = 0; i < 10; i++) s += i;", 10),
+        ("for (int i = 0; i <= 10; i++) s += i;", 11),
+        ("for (int i = 10; i > 0; i--) s += i;", 10),
+        ("for (int i = 10; i >= 0; i -= 3) s += i;", 4),
+        ("for (int i = 1; i < 100; i *= 2) s += i;", 7),
+        ("for (int i = 0; i != 8; i += 2) s += i;", 4),
+        ("for (int i = 5; i < 3; i++) s += i;", 0),
+        ("for (float x = 0; x < 1; x += 0.1) s += x;", 10),  # float32: ten steps of 0.1f exceed 1
+        ("for (float x = 0.5; x <= 2.5; x += 0.5) s += x;", 5),
+        ("int i; for (i = 0; i < 6; ++i) s += i;", 6),
+        ("for (int i = 0; i < 4; i++) { if (s > 2) break; s += i; }", 4),
+    ],
+)
+def test_canonical_counting_loops_have_their_trip_count(loop, trips):
+    assert bounds(loop) == [trips]
+
+
+def test_bounds_may_be_folded_const_globals():
+    assert bounds("for (int i = 0; i < TAPS; i++) s += i;", "static const int TAPS = 7;") == [7]
+
+
+def test_an_inner_bound_on_the_outer_counter_takes_its_largest_value():
+    assert bounds("for (int i = 0; i < 4; i++) for (int j = 0; j < i; j++) s += j;") == [4, 3]
+
+
+@pytest.mark.parametrize(
+    "loop",
+    [
+        "for (int i = 0; i < 10; i++) { i += 1; s += i; }",  # counter written in the body
+        "for (int i = 0; i < uv.x * 10; i++) s += i;",  # bound not constant
+        "for (int i = 0; i < 10; i--) s += i;",  # never terminates
+        "for (int i = 0; ; i++) { if (i > 3) break; s += i; }",  # no condition
+        "while (s < 10) s += uv.x;",
+        "int n = 0; while (true) { n++; if (n > 3) break; }",
+    ],
+)
+def test_loops_without_a_static_bound_get_none(loop):
+    assert bounds(loop)[0] is None
+
+
+def test_while_and_do_loops_counting_a_variable_set_just_before():
+    assert bounds("int n = 0; while (n < 5) { s += n; n++; }") == [5]
+    assert bounds("int n = 3; do { s += n; n += 1; } while (n < 3);") == [1]
+    assert bounds("while (false) s += 1;") == [0]
+
+
+def test_ps_2_0_reports_x3511_for_a_loop_it_cannot_unroll():
+    mod = module("for (int i = 0; i < uv.x * 10; i++) s += i;", profile="ps_2_0")
+    diags = Diagnostics()
+    check_loops(mod, diags)
+    [err] = diags.errors
+    assert err.code == "X3511"
+    assert err.location()[1:] == (4, 1)
+    assert "unable to unroll loop" in err.message
+
+
+def test_ps_2_0_accepts_bounded_loops_and_ps_3_0_accepts_any():
+    diags = Diagnostics()
+    check_loops(module("for (int i = 0; i < 8; i++) s += i;", profile="ps_2_0"), diags)
+    check_loops(module("while (s < 10) s += uv.x;"), diags)
+    assert len(diags) == 0
+
+
+def test_the_glsl_caps_only_the_loops_without_a_bound():
+    from shazzam.compiler.back.glsl import LOOP_CAP, emit_glsl
+
+    src = emit_glsl(module("for (int i = 0; i < 8; i++) s += i; while (s < 100) s += uv.x;")).source
+    assert src.count(f"< {LOOP_CAP}") == 1
+    assert f"while ((l_s < 100.0) && (shz_loop0++ < {LOOP_CAP}))" in src
+    assert "for (; (l_i < 8); l_i = (l_i + 1))" in src
