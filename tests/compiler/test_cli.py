@@ -1,0 +1,162 @@
+"""shazzam-compile: exit codes, the output layout, stderr in fxc's form, --json, --check, fxc."""
+
+import json
+import re
+import sys
+from pathlib import Path
+
+import pytest
+from shazzam.compiler.cli import main
+from shazzam.compiler.metadata import EffectMetadata
+
+GOOD = """/// <description>Tints the input</description>
+sampler2D input : register(s0);
+/// <summary>The tint</summary>
+/// <defaultValue>Navy</defaultValue>
+float4 tint : register(c0);
+/// <maxLength>3</maxLength>
+float amount : register(c1);
+float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(input, uv) * tint * amount; }
+"""
+BAD = "float4 main(float2 uv : TEXCOORD) : COLOR {\n    return floa4(1, 0, 0, 1);\n}\n"
+FXC_LINE = re.compile(r"^.+\(\d+,\d+\): (error|warning) [A-Z]+\d+: .+$")
+
+
+@pytest.fixture(autouse=True)
+def no_configured_fxc(monkeypatch):
+    monkeypatch.delenv("SHAZZAM_FXC", raising=False)
+
+
+def write(tmp_path: Path, name: str, text: str) -> Path:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_a_good_shader_writes_cs_vb_and_json_into_a_folder_named_after_the_class(tmp_path, capsys):
+    fx = write(tmp_path, "tint.fx", GOOD)
+    assert main([str(fx), "--out", str(tmp_path / "out")]) == 0
+    folder = tmp_path / "out" / "TintEffect"
+    assert sorted(p.name for p in folder.iterdir()) == ["TintEffect.cs", "TintEffect.json", "TintEffect.vb"]
+    meta = EffectMetadata.from_json((folder / "TintEffect.json").read_text(encoding="utf-8"))
+    assert meta.constant("tint").default == (0, 0, 128 / 255, 1)
+    assert "public class TintEffect : ShaderEffect" in (folder / "TintEffect.cs").read_text(encoding="utf-8")
+    assert "Public Class TintEffect" in (folder / "TintEffect.vb").read_text(encoding="utf-8")
+    err = capsys.readouterr().err.splitlines()
+    assert err == [f"{fx}(6,5): warning SZ3001: unknown tag <maxLength> ignored (Shazzam knows <class>, <namespace>, "
+                   "<description>, <target>, <summary>, <minValue>, <maxValue>, <defaultValue>, <type>)"]  # fmt: skip
+
+
+def test_compile_errors_exit_1_in_fxc_form_and_write_nothing(tmp_path, capsys):
+    fx = write(tmp_path, "bad.fx", BAD)
+    assert main([str(fx), "--out", str(tmp_path / "out")]) == 1
+    err = capsys.readouterr().err
+    assert f"{fx}(2,12): error X3004: undeclared identifier 'floa4'" in err
+    assert all(FXC_LINE.match(line) or line.startswith(" ") or ": note:" in line for line in err.splitlines())
+    assert not (tmp_path / "out").exists()
+
+
+def test_check_writes_nothing_and_lang_picks_the_languages(tmp_path):
+    fx = write(tmp_path, "tint.fx", GOOD)
+    assert main([str(fx), "--out", str(tmp_path / "a"), "--check"]) == 0
+    assert not (tmp_path / "a").exists()
+    assert main([str(fx), "--out", str(tmp_path / "b"), "--lang", "vb"]) == 0
+    assert sorted(p.name for p in (tmp_path / "b" / "TintEffect").iterdir()) == ["TintEffect.json", "TintEffect.vb"]
+
+
+def test_json_prints_diagnostics_and_metadata_on_stdout(tmp_path, capsys):
+    good, bad = write(tmp_path, "tint.fx", GOOD), write(tmp_path, "bad.fx", BAD)
+    assert main([str(good), str(bad), "--json", "--check"]) == 1
+    report = json.loads(capsys.readouterr().out)
+    first, second = report["results"]
+    assert (first["ok"], first["metadata"]["class_name"], first["written"]) == (True, "TintEffect", [])
+    assert first["diagnostics"][0] == {
+        "severity": "warning", "code": "SZ3001", "message": first["diagnostics"][0]["message"],
+        "file": str(good), "line": 6, "column": 5,
+    }  # fmt: skip
+    assert (second["ok"], second["metadata"]) == (False, None)
+    assert [(d["code"], d["line"], d["column"]) for d in second["diagnostics"]][0] == ("X3004", 2, 12)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [[], ["x.fx", "--lang", "java"], ["x.fx", "--target", "uwp"], ["x.fx", "--profile", "ps_4_0"], ["x.fx", "--indent", "wide"], ["x.fx", "--define", "=1"]],
+)
+def test_usage_errors_exit_2(args, capsys):
+    with pytest.raises(SystemExit) as e:
+        main(args)
+    assert e.value.code == 2
+    assert "usage: shazzam-compile" in capsys.readouterr().err
+
+
+def test_a_missing_file_is_one_line_and_exit_1(tmp_path, capsys):
+    assert main([str(tmp_path / "nope.fx")]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "X1507" in err[0] and "nope.fx" in err[0]
+
+
+def test_an_unwritable_output_folder_is_one_line_and_exit_1(tmp_path, capsys):
+    fx = write(tmp_path, "tint.fx", GOOD)
+    blocker = write(tmp_path, "file", "not a folder")
+    assert main([str(fx), "--out", str(blocker)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert "Traceback" not in "\n".join(err)
+    assert err[-1].startswith("error SZ3201: cannot write")
+
+
+def test_options_reach_the_wrappers(tmp_path):
+    fx = write(tmp_path, "tint.fx", GOOD)
+    args = [str(fx), "--out", str(tmp_path), "--namespace", "My.Fx", "--indent", "tabs", "--assembly", "Lib", "--folder", "Ps", "--target", "silverlight"]
+    assert main(args) == 0
+    cs = (tmp_path / "TintEffect" / "TintEffect.cs").read_text(encoding="utf-8")
+    assert "namespace My.Fx\n{\n\tusing System;" in cs
+    assert 'new Uri("/Lib;component/Ps/TintEffect.ps", UriKind.Relative)' in cs
+    assert "new PropertyMetadata(" in cs
+
+
+def test_defines_and_includes_reach_the_preprocessor(tmp_path):
+    inc = tmp_path / "inc"
+    inc.mkdir()
+    write(inc, "common.fxh", "float amount : register(c0);\n")
+    fx = write(tmp_path, "defs.fx", '#include "common.fxh"\nsampler2D input : register(s0);\n'
+               "float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(input, uv) * amount * SCALE; }\n")  # fmt: skip
+    assert main([str(fx), "--check", "--include", str(inc)]) == 1  # SCALE undefined
+    assert main([str(fx), "--check", "--include", str(inc), "--define", "SCALE=2"]) == 0
+
+
+def test_two_files_making_one_class_is_an_error(tmp_path, capsys):
+    a = write(tmp_path, "a.fx", "/// <class>Same</class>\n" + GOOD)
+    b = write(tmp_path, "b.fx", "/// <class>Same</class>\n" + GOOD)
+    assert main([str(a), str(b), "--out", str(tmp_path / "out")]) == 1
+    assert "both make class Same" in capsys.readouterr().err
+
+
+def fake_fxc(tmp_path: Path, body: str) -> str:
+    script = write(tmp_path, "fakefxc.py", "import sys\nargs = sys.argv[1:]\n" + body)
+    return f"{sys.executable} {script}"
+
+
+def test_a_configured_fxc_builds_the_ps_file(tmp_path, monkeypatch):
+    fx = write(tmp_path, "tint.fx", GOOD)
+    fxc = fake_fxc(tmp_path, "out = args[args.index('/Fo') + 1]\nopen(out, 'wb').write(' '.join(args[:5]).encode())\n")
+    monkeypatch.setenv("SHAZZAM_FXC", fxc)
+    assert main([str(fx), "--out", str(tmp_path / "out"), "--profile", "ps_3_0"]) == 0
+    ps = tmp_path / "out" / "TintEffect" / "TintEffect.ps"
+    assert ps.read_bytes().startswith(b"/T ps_3_0 /E main /Fo")
+
+
+def test_a_failing_fxc_is_reported_clearly(tmp_path, capsys):
+    fx = write(tmp_path, "tint.fx", GOOD)
+    fxc = fake_fxc(tmp_path, "print('tint.fx(3,1): error X3000: syntax error', file=sys.stderr)\nsys.exit(3)\n")
+    assert main([str(fx), "--out", str(tmp_path / "out"), "--fxc", fxc]) == 1
+    err = capsys.readouterr().err
+    assert "error SZ3202: fxc failed (exit 3)" in err and "X3000: syntax error" in err
+    assert main([str(fx), "--out", str(tmp_path / "out"), "--fxc", str(tmp_path / "no-such-fxc")]) == 1
+    assert "fxc command not found" in capsys.readouterr().err
+
+
+def test_without_fxc_the_ps_file_is_skipped_silently(tmp_path, capsys):
+    fx = write(tmp_path, "plain.fx", "sampler2D input : register(s0);\nfloat4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(input, uv); }\n")
+    assert main([str(fx), "--out", str(tmp_path)]) == 0
+    assert not (tmp_path / "PlainEffect" / "PlainEffect.ps").exists()
+    assert capsys.readouterr().err == ""
