@@ -22,7 +22,7 @@ from . import ir
 from .diagnostics import Diagnostics
 from .types import ScalarKind, ScalarType, VectorType
 
-MAX_TRIPS = 65536  # a counting loop running longer than this is treated as unbounded
+MAX_TRIPS = 4096  # a counting loop running longer than this is treated as unbounded
 UNROLL_LIMIT = 1024  # fxc gives up unrolling after this many iterations
 MAX_COMBINATIONS = 4096  # outer-counter value combinations tried for a nested bound
 

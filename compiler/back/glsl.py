@@ -27,8 +27,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from .. import ir
-from ..diagnostics import CompileError, Diagnostic, Severity
-from ..loops import loop_bounds
+from ..diagnostics import CompileError, Diagnostic, Diagnostics, Severity
+from ..loops import MAX_TRIPS, loop_bounds
 from ..types import (
     ArrayType,
     MatrixType,
@@ -54,7 +54,8 @@ from .glsl_types import (
     vector_name,
 )
 
-LOOP_CAP = 1024  # iterations after which a loop the compiler cannot bound is stopped
+LOOP_CAP = MAX_TRIPS  # iterations after which a loop the compiler cannot bound is stopped (as the
+# numpy reference back end does, so both agree on a capped loop)
 PRECISIONS = ("fp32",)
 
 
@@ -70,14 +71,22 @@ class GlslShader:
     uses_derivatives: bool  # ddx, ddy or fwidth
 
 
-def emit_glsl(module: ir.Module, *, precision: str = "fp32") -> GlslShader:
-    """Translate a checked module. Constructs GLSL cannot express raise CompileError (SZ3100)."""
+def emit_glsl(module: ir.Module, *, precision: str = "fp32", diags: Diagnostics | None = None) -> GlslShader:
+    """Translate a checked module.
+
+    A construct GLSL cannot express is an SZ3100 error: added to `diags` when given (the result is
+    then None), else raised as CompileError.
+    """
     if precision not in PRECISIONS:
         raise ValueError(f"precision {precision!r} is not supported yet (only {', '.join(PRECISIONS)})")
     try:
         return _emit(module, precision)
     except UnsupportedError as e:
-        raise CompileError([Diagnostic(Severity.ERROR, "SZ3100", e.message, e.span)]) from None
+        error = Diagnostic(Severity.ERROR, "SZ3100", e.message, e.span)
+        if diags is None:
+            raise CompileError([error]) from None
+        diags.add(error)
+        return None  # type: ignore[return-value]
 
 
 # --------------------------------------------------------------------------- module context
@@ -228,7 +237,8 @@ class FunctionEmitter:
         counter = unique(f"shz_loop{self.loop_counter}", self.local_taken)
         self.loop_counter += 1
         self.line(f"int {counter} = 0;")
-        capped = f"{counter}++ < {LOOP_CAP}"
+        # Tested before each body: at most LOOP_CAP bodies (a do loop's first body is untested).
+        capped = f"++{counter} < {LOOP_CAP}" if isinstance(s, ir.DoWhile) else f"{counter}++ < {LOOP_CAP}"
         return capped if condition is None else f"{condition} && ({capped})"
 
     def _For(self, s: ir.For) -> None:

@@ -210,8 +210,9 @@ def test_for_while_do_and_switch_loops():
 def test_a_loop_without_a_bound_stops_after_the_iteration_cap_in_ps_3_0():
     from shazzam.compiler.back.glsl import LOOP_CAP
 
-    img = run_hlsl(shader("float n = 0; while (uv.x < 2) { n += 1; } return float4(n, 0, 0, 1);"))
-    np.testing.assert_array_equal(img[..., 0], float(LOOP_CAP))
+    img = run_hlsl(shader("float n = 0; while (uv.x < 2) { n += 1; } float d = 0; do { d += 1; } while (uv.x < 2);"
+                          "float f = 0; for (;;) f += 1; return float4(n, d, f, 1);"))  # fmt: skip
+    np.testing.assert_array_equal(img[..., :3], float(LOOP_CAP))
 
 
 @pytest.mark.parametrize("decl,value", [("float4 p : TEXCOORD0", "p"), ("float4 c : COLOR0", "c")])
