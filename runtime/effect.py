@@ -34,6 +34,7 @@ from typing import Any, Protocol
 import moderngl
 import numpy as np
 from shazzam.compiler.metadata import ConstantInfo, EffectMetadata, SamplerInfo
+from shazzam.compiler.types import SamplerDim
 
 from . import registers
 
@@ -61,6 +62,9 @@ _GL_TEXTURE_WRAP_S = 0x2802
 _GL_TEXTURE_WRAP_T = 0x2803
 _GL_TEXTURE_BORDER_COLOR = 0x1004
 _GL_WRAP = {"clamp": 0x812F, "border": 0x812D, "wrap": 0x2901, "mirror": 0x8370}
+
+
+_NOT_2D = (SamplerDim.D3, SamplerDim.CUBE)
 
 
 class ShaderLike(Protocol):
@@ -334,7 +338,9 @@ class Effect:
         """Draw the effect over the whole of a framebuffer (the editor's own target, say)."""
         ctx = self.renderer.ctx
         self._upload_constants()
-        for register in self.shader.samplers:
+        for register, dim in self.shader.samplers.items():
+            if dim in _NOT_2D:
+                continue  # WPF feeds only 2D inputs; GL reads an incomplete texture there
             bound = self._inputs.get(register)
             texture = bound.texture if bound else self.renderer.blank
             self.renderer._bind(

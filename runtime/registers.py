@@ -2,8 +2,8 @@
 
 From dotnet/wpf ShaderEffect.cs (`ConvertValueToMilColorF`, `ConvertValueToMilColorI`,
 `DetermineShaderConstantType`): every float register gets four components, empty slots are 1
-"to avoid division by zero"; a scalar fills all four; Color is R/255 .. A/255, straight alpha
-(values here are already in shader units, 0..1); an int fills all four components of an i
+"to avoid division by zero"; a scalar fills all four; Color is R/255 .. A/255 from its bytes, straight
+alpha (values here are in shader units, 0..1, and are quantized to bytes as a WPF Color is); an int fills all four components of an i
 register; a bool is one 0/1 on a b register.
 """
 
@@ -46,6 +46,11 @@ def components(name: str, dotnet_type: str, value: object) -> tuple[float, ...]:
                 raise ValueError(f"parameter {name!r} (Boolean) takes 0 or 1 (or a bool), got {item!r}")
             if not _INT32_MIN <= number <= _INT32_MAX:
                 raise ValueError(f"parameter {name!r} (Int32) is out of the 32-bit range: {item!r}")
+        if dotnet_type == "Color":
+            if not 0.0 <= number <= 1.0:
+                raise ValueError(f"parameter {name!r} (Color) takes components in 0..1, got {item!r}")
+            # A WPF Color holds bytes and its register gets byte / 255: quantize the same way.
+            number = math.floor(number * 255.0 + 0.5) / 255.0
         out.append(number)
     return tuple(out)
 

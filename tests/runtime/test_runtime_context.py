@@ -35,6 +35,12 @@ RENDER_SCRIPT = textwrap.dedent(
     image[..., 3] = 255
     effect.set_input("input", image)
     assert np.array_equal(effect.render((10, 6)), image)
+    # Wrap state goes through the back end's own GL entry points: mirrored repeat of u + 1.
+    mirrored = Shader()
+    mirrored.source = Shader.source.replace("shz_uv)", "vec2(shz_uv.x + 1.0, shz_uv.y))")
+    effect = Renderer(ctx).effect(mirrored, meta)
+    effect.set_input("input", image, filter="nearest", address="mirror")
+    assert np.array_equal(effect.render((10, 6))[:, ::-1], image)
     print(backend_of(ctx), ctx.version_code)
     """
 )

@@ -89,7 +89,15 @@ def test_point3d_gives_x_y_z_1_and_point4d_all_four(make_effect):
 
 def test_color_is_not_premultiplied(make_effect):
     info = constant("tint", "Color", 2, (0.0,) * 4)
-    np.testing.assert_allclose(read_register(make_effect, info, (1.0, 0.5, 0.25, 0.5)), [1.0, 0.5, 0.25, 0.5])
+    value = (1.0, 102 / 255, 51 / 255, 128 / 255)
+    np.testing.assert_allclose(read_register(make_effect, info, value), value, atol=1e-7)
+
+
+def test_color_is_quantized_to_bytes_like_a_wpf_color(make_effect):
+    info = constant("tint", "Color", 2, (0.0,) * 4)
+    np.testing.assert_allclose(read_register(make_effect, info, (0.5, 0.0, 1.0, 0.3)), [128 / 255, 0, 1, 77 / 255], atol=1e-7)
+    with pytest.raises(ValueError, match="'Tint' .Color. takes components in 0..1"):
+        read_register(make_effect, info, (1.5, 0.0, 0.0, 1.0))
 
 
 def test_int32_fills_an_int_register_and_boolean_a_bool_register(make_effect):
