@@ -147,3 +147,25 @@ def test_usage_errors_exit_2(argv, capsys):
 def test_missing_effect_file_exits_1(tmp_path, capsys):
     assert main([str(tmp_path / "none.fx")]) == 1
     assert "X1507" in capsys.readouterr().err
+
+
+INT_AND_BOOL = """
+/// <defaultValue>2</defaultValue>
+int Count : register(i0);
+bool Flag : register(b0);
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    float v = Count / 8.0;
+    return Flag ? float4(v, v, v, 1) : float4(0, 0, 0, 1);
+}
+"""
+
+
+def test_ps_3_0_int_and_bool_parameters_reach_their_registers(effect_file, tmp_path):
+    out = tmp_path / "ib.png"
+    path = effect_file(INT_AND_BOOL)
+    assert main([path, "--profile", "ps_3_0", "--size", "2x2", "--out", str(out)]) == 0
+    assert load_image(out)[0, 0].tolist() == [0, 0, 0, 255]  # Flag defaults to false
+    args = [path, "--profile", "ps_3_0", "--size", "2x2", "--out", str(out), "--set", "Flag=true", "--set", "Count=4"]
+    assert main(args) == 0
+    assert load_image(out)[0, 0].tolist() == [128, 128, 128, 255]
