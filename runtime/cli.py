@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -103,8 +103,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-def run(args: argparse.Namespace) -> list[str]:
-    """Do the work; returns the lines to print. Raises RenderFailure."""
+def run(args: argparse.Namespace) -> Iterator[str]:
+    """Do the work, yielding the lines to print as each file is written. Raises RenderFailure."""
     metadata, shader = _compile(Path(args.effect), args.profile)
     inputs = [_load(path) for path in args.input]
     samplers = sorted(metadata.samplers, key=lambda s: s.register)
@@ -132,7 +132,7 @@ def run(args: argparse.Namespace) -> list[str]:
         for info, image in zip(samplers[1:], inputs[1:], strict=False):
             effect.set_input(info.register, image)
     for name, value in fixed.items():
-        effect.set(name, value)
+        _set(effect, name, value)
 
     out = Path(args.out) if args.out else Path(Path(args.effect).stem + ".png")
     times: list[tuple[Path, float | None]]
@@ -140,25 +140,30 @@ def run(args: argparse.Namespace) -> list[str]:
         times = [(out.with_name(f"{out.stem}-{i:04d}{out.suffix}"), i * args.duration / args.frames) for i in range(args.frames)]
     else:
         times = [(out, args.time)]
-    lines = []
     for path, t in times:
         if t is not None:
             for constant in metadata.constants:
                 if constant.name not in fixed:
-                    effect.set(constant.name, animate(constant, t, args.duration))
+                    _set(effect, constant.name, animate(constant, t, args.duration))
         pixels = effect.render(size, float_output=args.float)
         try:
             save_image(path, pixels)
         except ImageError as exc:
             raise RenderFailure(str(exc)) from None
-        lines.append(f"wrote {path} ({size[0]}x{size[1]}{', float' if args.float else ''})")
+        yield f"wrote {path} ({size[0]}x{size[1]}{', float' if args.float else ''})"
         if args.health:
             report = health(effect, size)
-            lines.append(
+            yield (
                 f"health {path}: {report.nan_count} NaN, {report.inf_count} infinite, "
                 f"{report.out_of_range_count} out of [0,1] pixels of {size[0] * size[1]}"
             )
-    return lines
+
+
+def _set(effect, name: str, value: tuple[float, ...]) -> None:
+    try:
+        effect.set(name, value)
+    except ValueError as exc:  # e.g. an animation range a Color cannot hold
+        raise RenderFailure(str(exc)) from None
 
 
 def _compile(path: Path, profile: str):

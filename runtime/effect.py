@@ -220,8 +220,9 @@ class Renderer:
             minify = moderngl.LINEAR if linear else moderngl.NEAREST
         gl_texture.filter = (minify, moderngl.LINEAR if linear else moderngl.NEAREST)
         gl_texture.use(location=unit)
-        # moderngl knows repeat, clamp-to-edge and border only through Sampler objects, and no
-        # mirrored repeat at all: set the texture's wrap state directly, on the unit just bound.
+        # moderngl has no mirrored repeat and keeps border colours in Sampler objects only: set the
+        # texture's wrap state directly, on the unit just bound. (Wrap state belongs to the texture,
+        # so one Texture bound twice in one draw with two address modes gets the last one.)
         gl = self._gl
         gl.active_texture(_GL_TEXTURE0 + unit)
         gl.tex_parameteri(_GL_TEXTURE_2D, _GL_TEXTURE_WRAP_S, _GL_WRAP[address])
