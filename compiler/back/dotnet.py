@@ -87,6 +87,9 @@ FRAMEWORK_TYPES: dict[str, str] = {
     "Vector3D": "System.Windows.Media.Media3D",
     "Point4D": "System.Windows.Media.Media3D",
 }
+# A class or namespace segment of one of these names would capture the wrapper's own references
+# (C# resolves `using System...` inside `namespace X.System` against X.System first).
+_USED_NAMES = frozenset(n.lower() for n in (*FRAMEWORK_TYPES, "System", "Global"))
 WPF_IMPORTS = ("System", "System.Windows", "System.Windows.Media", "System.Windows.Media.Effects", "System.Windows.Media.Media3D")
 SILVERLIGHT_IMPORTS = WPF_IMPORTS[:4]
 SILVERLIGHT_TYPES = frozenset({"Double", "Single", "Point", "Size", "Color"})  # the book's Table 4-1
@@ -173,12 +176,15 @@ def name_problems(class_name: str, namespace: str, constants: list[str], sampler
         problems.append((class_name, f"class name {class_name!r} is not an identifier ([A-Za-z_][A-Za-z0-9_]*)"))
     elif _is_keyword(class_name, contextual=True):
         problems.append((class_name, f"class name {class_name!r} is a C# or Visual Basic keyword"))
+    elif class_name.lower() in _USED_NAMES:
+        problems.append((class_name, f"class name {class_name!r} is a framework name the wrapper itself uses"))
     for seg in namespace.split("."):
         if not IDENTIFIER.match(seg):
             problems.append((namespace, f"namespace {namespace!r} is not a dotted name of identifiers"))
             break
-        if _is_keyword(seg, contextual=True):
-            problems.append((namespace, f"namespace {namespace!r}: {seg!r} is a C# or Visual Basic keyword"))
+        if _is_keyword(seg, contextual=True) or seg.lower() in _USED_NAMES:
+            what = "a C# or Visual Basic keyword" if _is_keyword(seg, contextual=True) else "a framework name the wrapper uses"
+            problems.append((namespace, f"namespace {namespace!r}: {seg!r} is {what}"))
             break
     seen: dict[str, str] = {class_name.lower(): "the class"}
     for name in [*samplers, *constants]:

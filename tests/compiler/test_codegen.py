@@ -164,6 +164,8 @@ def test_keyword_property_names_are_escaped():
     [
         {"class_name": "Evil(){}"},
         {"class_name": "class"},
+        {"class_name": "Point"},
+        {"namespace": "My.System"},
         {"namespace": "A;B"},
         {"namespace": "A.Namespace"},
         {"constants": (const('x"); Evil(); //', "float", "Double", 0, (0.0,)),)},
