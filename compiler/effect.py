@@ -176,17 +176,21 @@ def _class_name(header: TagSet, explicit: str | None, source: SourceFile, diags:
         stem = PurePath(source.name).stem or "Shader"
         return _identifier(stem[:1].upper() + stem[1:] + "Effect")
     name = _identifier(text)
+    why = "is not an identifier"
+    if reason := dotnet.unusable_type_name(name):
+        name, why = name + "Effect", f"is {reason}"
     if name != text:
-        diags.warning(W_RENAMED, f"class name {text!r} is not an identifier; using {name!r}", span)
+        diags.warning(W_RENAMED, f"class name {text!r} {why}; using {name!r}", span)
     return name
 
 
 def _namespace(header: TagSet, default: str | None, diags: Diagnostics) -> str:
     tag = header.get("namespace")
     text, span = (tag.value, tag.span) if tag and tag.value else (default or dotnet.DEFAULT_NAMESPACE, None)
-    ns = ".".join(_identifier(seg) for seg in text.split("."))
+    segments = [_identifier(seg) for seg in text.split(".")]
+    ns = ".".join(seg + "_" if dotnet.unusable_type_name(seg) else seg for seg in segments)
     if ns != text:
-        diags.warning(W_RENAMED, f"namespace {text!r} is not a dotted name of identifiers; using {ns!r}", span)
+        diags.warning(W_RENAMED, f"namespace {text!r} is not a dotted name of usable identifiers; using {ns!r}", span)
     return ns
 
 

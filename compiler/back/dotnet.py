@@ -174,17 +174,14 @@ def name_problems(class_name: str, namespace: str, constants: list[str], sampler
     problems: list[tuple[str, str]] = []
     if not IDENTIFIER.match(class_name):
         problems.append((class_name, f"class name {class_name!r} is not an identifier ([A-Za-z_][A-Za-z0-9_]*)"))
-    elif _is_keyword(class_name, contextual=True):
-        problems.append((class_name, f"class name {class_name!r} is a C# or Visual Basic keyword"))
-    elif class_name.lower() in _USED_NAMES:
-        problems.append((class_name, f"class name {class_name!r} is a framework name the wrapper itself uses"))
+    elif reason := unusable_type_name(class_name):
+        problems.append((class_name, f"class name {class_name!r} is {reason}"))
     for seg in namespace.split("."):
         if not IDENTIFIER.match(seg):
             problems.append((namespace, f"namespace {namespace!r} is not a dotted name of identifiers"))
             break
-        if _is_keyword(seg, contextual=True) or seg.lower() in _USED_NAMES:
-            what = "a C# or Visual Basic keyword" if _is_keyword(seg, contextual=True) else "a framework name the wrapper uses"
-            problems.append((namespace, f"namespace {namespace!r}: {seg!r} is {what}"))
+        if reason := unusable_type_name(seg):
+            problems.append((namespace, f"namespace {namespace!r}: {seg!r} is {reason}"))
             break
     seen: dict[str, str] = {class_name.lower(): "the class"}
     for name in [*samplers, *constants]:
@@ -203,6 +200,15 @@ def name_problems(class_name: str, namespace: str, constants: list[str], sampler
         for member in members:
             seen.setdefault(member.lower(), repr(member))
     return problems
+
+
+def unusable_type_name(name: str) -> str | None:
+    """Why `name` cannot name the class or a namespace segment, or None when it can."""
+    if _is_keyword(name, contextual=True):
+        return "a C# or Visual Basic keyword"
+    if name.lower() in _USED_NAMES:
+        return "a framework name the wrapper itself uses"
+    return None
 
 
 def _is_keyword(name: str, *, contextual: bool = False) -> bool:

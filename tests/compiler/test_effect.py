@@ -206,9 +206,11 @@ def test_a_class_tag_that_is_no_identifier_is_repaired_with_a_warning():
     assert [(d.code, d.location()[1:]) for d in diags] == [(effect.W_RENAMED, (2, 5))]
 
 
-def test_a_keyword_class_or_namespace_is_an_error():
-    _, diags = meta_of("/// <class>Class</class>\n/// <namespace>My.Namespace</namespace>\nfloat a : register(c0);")
-    assert [(d.code, d.is_error, d.location()[1]) for d in diags] == [(effect.E_BAD_NAME, True, 2), (effect.E_BAD_NAME, True, 3)]
+def test_a_keyword_class_or_namespace_is_repaired_with_a_warning():
+    meta, diags = meta_of("/// <class>Error</class>\n/// <namespace>My.Namespace.System</namespace>\nfloat a : register(c0);")
+    assert (meta.class_name, meta.namespace) == ("ErrorEffect", "My.Namespace_.System_")
+    assert [(d.code, d.is_error, d.location()[1]) for d in diags] == [(effect.W_RENAMED, False, 2), (effect.W_RENAMED, False, 3)]
+    assert "keyword" in diags[0].message
 
 
 def test_property_names_that_clash_are_errors():
