@@ -154,6 +154,18 @@ class Renderer:
         self.stats.texture_uploads += 1
         return Texture(gl_texture, is_float)
 
+    def update_texture(self, texture: Texture, image: np.ndarray) -> None:
+        """Overwrite a texture's pixels in place (a video frame, say): same size and kind only.
+        Mipmaps, when the texture has them, are rebuilt at its next use."""
+        h, w = image.shape[:2]
+        is_float = image.dtype != np.uint8
+        if image.ndim != 3 or image.shape[2] != 4 or (w, h) != texture.size or is_float != texture.is_float:
+            kind = "float32" if texture.is_float else "uint8"
+            raise ValueError(f"update_texture needs a {texture.size[0]}x{texture.size[1]} {kind} RGBA image, got {image.shape} {image.dtype}")
+        texture.gl.write(np.ascontiguousarray(image, np.float32 if is_float else np.uint8).tobytes())
+        texture.has_mipmaps = False
+        self.stats.texture_uploads += 1
+
     def program(self, source: str) -> tuple[moderngl.Program, moderngl.VertexArray]:
         """The program for a fragment shader, compiled once per distinct source."""
         cached = self._programs.get(source)

@@ -43,3 +43,16 @@ def classify(pixels: np.ndarray) -> HealthReport:
 def health(effect: Effect, size: tuple[int, int]) -> HealthReport:
     """Render the effect raw at (w, h) and report its numerical health."""
     return classify(effect.render(size, float_output=True))
+
+
+# Overlay colours (premultiplied RGBA8): NaN red, infinity magenta, out of range yellow; a pixel
+# with several problems shows the first of those.
+_OVERLAY = ((NAN, (255, 0, 0, 255)), (INF, (255, 0, 255, 255)), (OUT_OF_RANGE, (255, 255, 0, 255)))
+
+
+def overlay(report: HealthReport) -> np.ndarray:
+    """The health mask as a premultiplied RGBA8 image to draw over the render: healthy pixels clear."""
+    image = np.zeros((*report.mask.shape, 4), np.uint8)
+    for bit, colour in reversed(_OVERLAY):
+        image[(report.mask & bit) != 0] = colour
+    return image

@@ -231,6 +231,19 @@ def test_texture_is_uploaded_once_and_reused(make_effect, renderer):
     assert renderer.stats.texture_uploads == before + 1
 
 
+def test_update_texture_rewrites_pixels_in_place(make_effect, renderer):
+    effect = make_effect(PASS_THROUGH, samplers=1)
+    texture = renderer.texture(random_premultiplied(4, 6, seed=1))
+    effect.set_input("input", texture)
+    effect.render((6, 4))
+    frame = random_premultiplied(4, 6, seed=2)
+    renderer.update_texture(texture, frame)
+    assert np.array_equal(effect.render((6, 4)), frame)
+    assert renderer.stats.texture_uploads == 3  # the blank input, the texture, its update
+    with pytest.raises(ValueError, match="6x4 uint8"):
+        renderer.update_texture(texture, np.zeros((4, 5, 4), np.uint8))
+
+
 def test_constants_are_uploaded_only_when_they_change(make_effect, renderer):
     info = constant("amount", "Double", 0, (0.0,))
     effect = make_effect("shz_color = shz_c[0];", constants=(info,), constant_count=1)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 from runtime_helpers import constant
-from shazzam.runtime.health import INF, NAN, OUT_OF_RANGE, classify, health
+from shazzam.runtime.health import INF, NAN, OUT_OF_RANGE, classify, health, overlay
 
 
 def test_division_by_zero_shows_as_nan_on_the_pixels_it_happens(make_effect):
@@ -37,3 +37,9 @@ def test_classify_flags_every_category_on_one_pixel():
     pixels = np.array([[[np.nan, np.inf, -0.5, 1.0]]], np.float32)
     report = classify(pixels)
     assert report.mask[0, 0] == NAN | INF | OUT_OF_RANGE
+
+
+def test_overlay_colours_problems_and_leaves_healthy_pixels_clear():
+    pixels = np.array([[[np.nan, 0, 0, 1], [np.inf, 0, 0, 1], [2.0, 0, 0, 1], [0.5, 0.5, 0.5, 1], [np.nan, np.inf, 0, 1]]], np.float32)
+    image = overlay(classify(pixels))
+    assert image[0].tolist() == [[255, 0, 0, 255], [255, 0, 255, 255], [255, 255, 0, 255], [0, 0, 0, 0], [255, 0, 0, 255]]
