@@ -1,7 +1,9 @@
 """Effect metadata: the book's Table 6-4 type mapping, defaults, tags, initializers and warnings."""
 
 import pytest
-from shazzam.compiler import effect, ir
+from shazzam.compiler import effect, ir, tags
+from shazzam.compiler.back.csharp import generate_csharp
+from shazzam.compiler.back.vb import generate_vb
 from shazzam.compiler.diagnostics import Diagnostics
 from shazzam.compiler.driver import compile_hlsl
 from shazzam.compiler.effect import effect_metadata
@@ -234,3 +236,26 @@ def test_a_float1_and_vectors_of_other_kinds_map_by_size():
     )
     meta = effect_metadata((module, source), diags=Diagnostics())
     assert [c.dotnet_type for c in meta.constants] == ["Double", "Point"]
+
+
+def test_the_books_tag_mistakes_are_each_reported_and_its_other_shaders_get_no_tag_warnings():
+    from bookshaders import BOOK_ERRORS, BOOK_TAG_MISTAKES, book_shaders
+
+    structural = {tags.W_UNKNOWN_TAG, tags.W_UNCLOSED_TAG, tags.W_STRAY_CLOSING_TAG}
+    value_codes = {effect.W_BAD_VALUE, effect.W_BAD_TYPE_TAG}
+    flagged = set()
+    for shader in book_shaders():
+        diags = Diagnostics()
+        tags.read_tags(SourceFile(f"{shader.name}.fx", shader.source), diags)
+        codes = {d.code for d in diags}
+        if shader.name not in BOOK_ERRORS:  # the rest compile: their values meet their types
+            compilation = compile_hlsl(shader.source, f"{shader.name}.fx", profile="ps_3_0")
+            assert compilation.ok, shader.name
+            meta_diags = Diagnostics()
+            meta = effect_metadata(compilation, diags=meta_diags)
+            codes |= {d.code for d in meta_diags}
+            assert generate_csharp(meta) and generate_vb(meta)
+        if codes & (structural | value_codes):
+            flagged.add(shader.name)
+    # Example 8-18's <summary> runs on over a line without '///' (a syntax error to fxc): unclosed too.
+    assert flagged == set(BOOK_TAG_MISTAKES) | {"ch8_example_8_18"}
