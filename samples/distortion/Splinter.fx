@@ -1,4 +1,4 @@
-// Profile: ps_2_0
+// Profile: ps_3_0
 /// <class>SplinterEffect</class>
 /// <description>Shatters the picture into wedge-shaped shards around a point; each shard is pushed out and turned by its own random amount.</description>
 

@@ -5,7 +5,7 @@
 /// <summary>Distance between dot centres, in units of the element's height.</summary>
 /// <minValue>0.004</minValue>
 /// <maxValue>0.1</maxValue>
-/// <defaultValue>0.018</defaultValue>
+/// <defaultValue>0.03</defaultValue>
 float DotSpacing : register(c0);
 
 /// <summary>Angle of the screen in degrees (printers use 45 for black).</summary>

@@ -43,11 +43,12 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float gx = dot(tex2D(input, uv + float2(px.x, 0)).rgb - tex2D(input, uv - float2(px.x, 0)).rgb, luma);
     float gy = dot(tex2D(input, uv + float2(0, px.y)).rgb - tex2D(input, uv - float2(0, px.y)).rgb, luma);
     float outline = saturate(sqrt(gx * gx + gy * gy) * LineStrength);
-    // Hatching: diagonal lines (x + y = const in pixels) whose width grows
-    // as the picture gets darker, so shadows fill in.
+    // Hatching: diagonal lines (x + y = const in pixels) that appear below
+    // mid-brightness and widen as the picture gets darker, so shadows fill in
+    // while light areas stay clean paper.
     float2 pixel = uv * InputSize;
     float phase = frac((pixel.x + pixel.y) / HatchSpacing);
-    float ink_width = (1.0 - l) * 0.5;
+    float ink_width = saturate(0.65 - l) * 0.8;
     float hatch = step(phase, ink_width) * Hatching;
     float pencil = saturate(1.0 - max(outline, hatch));
     float3 rgb = PaperColor.rgb * pencil;
