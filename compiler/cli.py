@@ -190,7 +190,11 @@ def _result_json(r: FileResult) -> dict[str, Any]:
 
 def _diagnostic_json(d: Diagnostic) -> dict[str, Any]:
     file, line, column = d.location()
-    return {"severity": d.severity.value, "code": d.code, "message": d.message, "file": file, "line": line, "column": column}
+    notes = [
+        {"message": text, "file": span.file.name if span else "", "line": span.line if span else 0, "column": span.column if span else 0}
+        for text, span in d.notes
+    ]
+    return {"severity": d.severity.value, "code": d.code, "message": d.message, "file": file, "line": line, "column": column, "notes": notes}
 
 
 if __name__ == "__main__":

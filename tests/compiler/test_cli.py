@@ -72,7 +72,7 @@ def test_json_prints_diagnostics_and_metadata_on_stdout(tmp_path, capsys):
     assert (first["ok"], first["metadata"]["class_name"], first["written"]) == (True, "TintEffect", [])
     assert first["diagnostics"][0] == {
         "severity": "warning", "code": "SZ3001", "message": first["diagnostics"][0]["message"],
-        "file": str(good), "line": 6, "column": 5,
+        "file": str(good), "line": 6, "column": 5, "notes": [],
     }  # fmt: skip
     assert (second["ok"], second["metadata"]) == (False, None)
     assert [(d["code"], d["line"], d["column"]) for d in second["diagnostics"]][0] == ("X3004", 2, 12)
@@ -160,3 +160,12 @@ def test_without_fxc_the_ps_file_is_skipped_silently(tmp_path, capsys):
     assert main([str(fx), "--out", str(tmp_path)]) == 0
     assert not (tmp_path / "PlainEffect" / "PlainEffect.ps").exists()
     assert capsys.readouterr().err == ""
+
+
+def test_json_diagnostics_carry_their_notes(tmp_path, capsys):
+    fx = write(tmp_path, "clash.fx", "float a : register(c1);\nfloat b : register(c1);\n"
+               "float4 main(float2 uv : TEXCOORD) : COLOR { return a + b; }\n")  # fmt: skip
+    assert main([str(fx), "--json", "--check"]) == 1
+    (result,) = json.loads(capsys.readouterr().out)["results"]
+    error = next(d for d in result["diagnostics"] if d["code"] == "X4500")
+    assert [(n["file"], n["line"]) for n in error["notes"]] == [(str(fx), 1)]
