@@ -224,3 +224,37 @@ def test_hostile_tags_in_a_shader_file_stay_inside_doc_comments(lang):
     carrying = lines_carrying(text, MARKERS)
     assert len(carrying) == 2
     assert all(ln.lstrip().startswith(DOC_PREFIX[lang]) for ln in carrying)
+
+
+def code_lines(text: str, comment: str) -> list[str]:
+    return [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.strip().startswith(comment)]
+
+
+@pytest.mark.parametrize("target", ["wpf", "silverlight"])
+def test_csharp_is_well_formed(target):
+    text = generate_csharp(sample_metadata(target))
+    depth = 0
+    for line in code_lines(text, "//"):
+        assert line.count("(") == line.count(")") and line.count('"') % 2 == 0, line
+        depth += line.count("{") - line.count("}")
+        assert depth >= 0, line
+        if line not in ("{", "}", "get", "set") and not line.startswith(("namespace ", "public class ", "public ")):
+            assert line.endswith(";"), line
+    assert depth == 0
+
+
+@pytest.mark.parametrize("target", ["wpf", "silverlight"])
+def test_vb_is_well_formed(target):
+    text = generate_vb(sample_metadata(target))
+    stack = []
+    openers = {"Namespace": "End Namespace", "Public Class": "End Class", "Public Sub New": "End Sub",
+               "Public Property": "End Property", "Get": "End Get", "Set(": "End Set"}  # fmt: skip
+    for line in code_lines(text, "'"):
+        assert line.count("(") == line.count(")") and line.count('"') % 2 == 0, line
+        if line.startswith("End "):
+            assert stack and stack.pop() == line, line
+            continue
+        opener = next((o for o in openers if line.startswith(o)), None)
+        if opener and not line.startswith("Public Shared"):
+            stack.append(openers[opener])
+    assert stack == []
