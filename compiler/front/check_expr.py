@@ -390,11 +390,15 @@ def check_initializer(ctx: Ctx, init: ast.Expr, t: Type) -> ir.Expr:
     """An initializer for a variable of type `t`: an expression or a `{...}` list."""
     if isinstance(init, ast.InitList):
         items = flatten_init(ctx, init)
-        if items is None:
+        if items is None or is_error(t):
             return error_expr(init.span)
-        have = sum(component_count(x.type) for x in items)
-        if have != component_count(t):
-            ctx.diags.error("X3017", f"initializer does not match type: '{t}' needs {component_count(t)} "
+        need = value_count(t)
+        if need is None:
+            ctx.diags.error("X3017", f"a '{t}' cannot be initialized with an initializer list", init.span)
+            return error_expr(init.span)
+        have = sum(value_count(x.type) or 0 for x in items)
+        if have != need:
+            ctx.diags.error("X3017", f"initializer does not match type: '{t}' needs {need} "
                             f"values, the list has {have}", init.span)
             return error_expr(init.span)
         queue = [(x, 0) for x in items]
@@ -409,6 +413,24 @@ def check_initializer(ctx: Ctx, init: ast.Expr, t: Type) -> ir.Expr:
     return coerce(ctx, x, t)
 
 
+def value_count(t: Type) -> int | None:
+    """Scalar components of a type made only of numbers (arrays and structs of them), else None."""
+    if is_numeric(t):
+        return component_count(t)
+    if isinstance(t, ArrayType):
+        n = value_count(t.element)
+        return None if n is None else n * t.length
+    if isinstance(t, StructType):
+        total = 0
+        for f in t.fields:
+            n = value_count(f.type)
+            if n is None:
+                return None
+            total += n
+        return total
+    return None
+
+
 def flatten_init(ctx: Ctx, init: ast.InitList) -> list[ir.Expr] | None:
     out: list[ir.Expr] = []
     failed = False
@@ -421,7 +443,7 @@ def flatten_init(ctx: Ctx, init: ast.InitList) -> list[ir.Expr] | None:
         x = check_expr(ctx, item)
         if is_error(x.type):
             failed = True
-        elif isinstance(x.type, SamplerType) or not (is_numeric(x.type) or isinstance(x.type, ArrayType | StructType)):
+        elif value_count(x.type) is None:
             ctx.diags.error("X3017", f"'{x.type}' cannot appear in an initializer list", x.span)
             failed = True
         out.append(x)
@@ -483,10 +505,10 @@ def init_list_length(ctx: Ctx, init: ast.Expr, element: Type) -> int | None:
 
     quiet = Ctx(Diagnostics(), ctx.profile, ctx.scopes, ctx.types, ctx.functions, ctx.current)
     items = flatten_init(quiet, init)
-    per = component_count(element) if not is_error(element) else 0
+    per = value_count(element) or 0
     if items is None or per == 0:
         return None
-    total = sum(component_count(x.type) for x in items)
+    total = sum(value_count(x.type) or 0 for x in items)
     return max(1, -(-total // per))
 
 

@@ -214,3 +214,13 @@ def test_zero_cast_of_a_struct_converts_the_scalar_to_every_field():
     init = local(shader("S s = (S)0; return s.c;", "struct S { float4 c; float2 d; int n; };"), "s").init
     assert isinstance(init, ir.Construct) and isinstance(init.type, StructType)
     assert [a.type for a in init.args] == [VectorType(F, 4), VectorType(F, 2), ScalarType(ScalarKind.INT)]
+
+
+def test_initializer_list_for_a_sampler_is_an_error_not_a_crash():
+    c = compile_hlsl("sampler2D s = {1, 2};\nfloat4 main(float2 uv : TEXCOORD) : COLOR { return 1; }")
+    assert [(d.code, d.span.line, d.span.column) for d in c.errors] == [("X3017", 1, 15)]
+
+
+def test_initializer_list_for_a_bad_type_reports_only_the_type():
+    c = shader("vector<float, 9> v = {1, 2};\nreturn 1;")
+    assert [(d.code, d.span.line) for d in c.errors] == [("X3000", 4)]
