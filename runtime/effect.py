@@ -17,6 +17,11 @@ WPF's model, as modelled here:
 - constant registers as WPF fills them (see registers.py); the output is premultiplied, stored as
   RGBA8 (clamped by the target) or, on request, raw in an RGBA32F target.
 
+The renderer's context must be current whenever it is used: moderngl never switches contexts by
+itself (a context from runtime.context is current once made; the editor's is current inside its
+widget's GL callbacks). Do not wrap calls in ``with ctx:``: glcontext's exit leaves no context
+current at all.
+
 Work is done once: programs are cached by GLSL source, a Texture is uploaded once and reused,
 framebuffers are reused per size and format, constants are uploaded only when they changed,
 mipmaps are built only for samplers the shader samples with a level of detail. ``renderer.stats``
