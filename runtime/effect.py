@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, Protocol
@@ -58,7 +59,8 @@ void main() {
 FILTERS = ("linear", "nearest")
 ADDRESS_MODES = ("clamp", "border", "wrap", "mirror")
 DEFAULT_FILTER = "linear"  # WPF SamplingMode.Auto is bilinear in hardware
-DEFAULT_ADDRESS = "clamp"  # WpfGfx sets D3DTADDRESS_CLAMP for every effect sampler
+DEFAULT_ADDRESS = "clamp"
+MAX_FRAMEBUFFERS = 6  # render targets kept for reuse (per size and format)  # WpfGfx sets D3DTADDRESS_CLAMP for every effect sampler
 
 # GL enums for the raw sampler-state calls moderngl does not expose (mirrored repeat).
 _GL_TEXTURE0 = 0x84C0
@@ -143,7 +145,7 @@ class Renderer:
         self.stats = RenderStats()
         self._programs: dict[str, tuple[moderngl.Program, moderngl.VertexArray]] = {}
         self._program_owner: dict[int, int] = {}  # program glo → id of the effect whose constants it holds
-        self._framebuffers: dict[tuple[int, int, bool], moderngl.Framebuffer] = {}
+        self._framebuffers: OrderedDict[tuple[int, int, bool], moderngl.Framebuffer] = OrderedDict()
         self._gl = _GL(ctx)
         self.blank = self.texture(np.zeros((1, 1, 4), np.uint8))  # what an unset input reads
 
@@ -192,15 +194,25 @@ class Renderer:
         """A reused colour-only target: RGBA8, or RGBA32F for raw float output."""
         key = (int(size[0]), int(size[1]), bool(float_output))
         fbo = self._framebuffers.get(key)
-        if fbo is None:
-            w, h = key[0], key[1]
-            if w <= 0 or h <= 0:
-                raise ValueError(f"render size must be positive, got {w}x{h}")
-            colour = self.ctx.texture((w, h), 4, dtype="f4" if float_output else "f1")
-            fbo = self.ctx.framebuffer(color_attachments=[colour])
-            self._framebuffers[key] = fbo
-            self.stats.framebuffers_created += 1
+        if fbo is not None:
+            self._framebuffers.move_to_end(key)
+            return fbo
+        w, h = key[0], key[1]
+        if w <= 0 or h <= 0:
+            raise ValueError(f"render size must be positive, got {w}x{h}")
+        colour = self.ctx.texture((w, h), 4, dtype="f4" if float_output else "f1")
+        fbo = self.ctx.framebuffer(color_attachments=[colour])
+        self._framebuffers[key] = fbo
+        self.stats.framebuffers_created += 1
+        # A window being resized asks for many sizes: keep only the most recently used targets.
+        while len(self._framebuffers) > MAX_FRAMEBUFFERS:
+            _, oldest = self._framebuffers.popitem(last=False)
+            _release_framebuffer(oldest)
         return fbo
+
+    @property
+    def framebuffers_kept(self) -> int:
+        return len(self._framebuffers)
 
     def effect(self, shader: ShaderLike, metadata: EffectMetadata) -> Effect:
         return Effect(self, shader, metadata)
@@ -210,9 +222,7 @@ class Renderer:
             vao.release()
             program.release()
         for fbo in self._framebuffers.values():
-            for attachment in fbo.color_attachments:
-                attachment.release()
-            fbo.release()
+            _release_framebuffer(fbo)
         self.blank.release()
         self._programs.clear()
         self._framebuffers.clear()
@@ -247,6 +257,12 @@ class Renderer:
         if address == "border":
             transparent = (ctypes.c_float * 4)(0.0, 0.0, 0.0, 0.0)
             gl.tex_parameterfv(_GL_TEXTURE_2D, _GL_TEXTURE_BORDER_COLOR, transparent)
+
+
+def _release_framebuffer(fbo: moderngl.Framebuffer) -> None:
+    for attachment in fbo.color_attachments:
+        attachment.release()
+    fbo.release()
 
 
 @dataclass

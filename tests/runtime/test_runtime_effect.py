@@ -280,6 +280,20 @@ def test_framebuffers_are_reused_per_size_and_format(make_effect, renderer):
     assert renderer.stats.framebuffers_created == 3
 
 
+def test_only_the_most_recently_used_framebuffers_are_kept(make_effect, renderer):
+    from shazzam.runtime.effect import MAX_FRAMEBUFFERS
+
+    effect = make_effect("shz_color = vec4(0.25);")
+    for width in range(1, MAX_FRAMEBUFFERS + 4):  # a window being resized
+        effect.render((width, 2))
+    assert renderer.framebuffers_kept == MAX_FRAMEBUFFERS
+    created = renderer.stats.framebuffers_created
+    effect.render((MAX_FRAMEBUFFERS + 3, 2))  # the latest size is still there
+    assert renderer.stats.framebuffers_created == created
+    assert effect.render((1, 2))[0, 0, 0] == 64  # the oldest was released and is made again
+    assert renderer.stats.framebuffers_created == created + 1
+
+
 def test_render_into_a_preallocated_array(make_effect):
     effect = make_effect("shz_color = vec4(1.0, 0.0, 0.0, 1.0);")
     out = np.zeros((3, 5, 4), np.uint8)
