@@ -76,6 +76,9 @@ _RESERVED = _HARD_QUALIFIERS | frozenset(
     }
 )
 _TECHNIQUE = frozenset({"technique", "technique10", "technique11"})
+_STATEMENT_KEYWORDS = frozenset(
+    {"if", "else", "for", "while", "do", "switch", "case", "default", "break", "continue", "return", "discard"}
+)
 
 _BINARY_PRECEDENCE = {
     "||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6,
@@ -185,10 +188,10 @@ class _Parser:
             message = f"syntax error: unexpected token '{t.text}'"
         return self._fail("X3000", message)
 
-    def _fail(self, code: str, message: str) -> _Abort:
+    def _fail(self, code: str, message: str, *notes: tuple[str, Span | None]) -> _Abort:
         """Report an error at the current token (once per token) and return the abort to raise."""
         if self.pos != self.error_pos:
-            self.diags.error(code, message, self.toks[self.pos].span)
+            self.diags.error(code, message, self.toks[self.pos].span, *notes)
             self.error_pos = self.pos
         return _Abort()
 
@@ -210,7 +213,8 @@ class _Parser:
         """After an error in the construct that began at token `start`, move to where the next
         one can begin; always forward, so that no loop can spin."""
         last = len(self.toks) - 1
-        self.pos = max(self._resync(start, top_level), min(start + 1, last))
+        at_least = start if not top_level and self.toks[start].text == "}" else min(start + 1, last)
+        self.pos = max(self._resync(start, top_level), at_least)
         if self.pos == last:
             self.error_pos = last  # skipped to the end: "unexpected end of file" would only repeat it
         if top_level and self.toks[self.pos - 1].text == "}":
@@ -304,6 +308,9 @@ class _Parser:
             self._skip_technique()
             return None
         attrs = self._attributes() if t.text == "[" else []
+        if self._starts_orphan_statement():
+            self._orphan_statements()
+            return None
         if self._at("typedef"):
             return self._typedef()
         quals = self._qualifiers(_DECL_QUALIFIERS)
@@ -314,6 +321,39 @@ class _Parser:
         if self._at("("):
             return self._function(t, attrs, quals, type_, name)
         return self._var_decl_rest(t, quals, type_, name)
+
+    def _starts_orphan_statement(self) -> bool:
+        """A statement where a declaration should be: `while (...)`, `c.r = 1;`, `++i;`, `{`."""
+        t = self.toks[self.pos]
+        if t.kind is _PUNCT:
+            return t.text in ("++", "--", "{")
+        if t.kind is not _IDENT:
+            return False
+        x = t.text
+        if x in _STATEMENT_KEYWORDS:
+            return True
+        if x in self.types or x in _RESERVED or x in _DECL_QUALIFIERS:
+            return False
+        n = self._peek(1).text
+        return n in _ASSIGN_OPS or n in (".", "[", "++", "--")
+
+    def _orphan_statements(self) -> None:
+        """Statements at file level come from a block closed too early (a `{` is missing). After
+        one error, they are read as statements, silently, through the `}` that ends them."""
+        self._unexpected()  # reported; nothing to unwind
+        diags, self.diags = self.diags, Diagnostics()
+        toks = self.toks
+        try:
+            while True:
+                t = toks[self.pos]
+                if t.kind is _EOF or self._at_definition():
+                    return
+                if t.kind is _PUNCT and t.text == "}":
+                    self.pos += 1
+                    return
+                self._recovering_statement()
+        finally:
+            self.diags = diags
 
     def _skip_technique(self) -> None:
         """`technique T < annotations > { pass P { ... } }`: effect-file state, parsed and dropped."""
@@ -555,12 +595,16 @@ class _Parser:
         name: str | None = None
         if self.toks[self.pos].kind is _IDENT:
             name = self._name().text
+        open_ = self._expect("{")
+        if name is not None:
             self.types.add(name)  # known from here on, as in C
-        self._expect("{")
         fields: list[ast.StructField] = []
         while not self._at("}"):
             if self.toks[self.pos].kind is _EOF:
                 raise self._unexpected()
+            if self._at_file_level_start():
+                self._unclosed(open_)
+                return ast.StructDecl(name, fields, _cover(kw.span, self._prev().span))
             start, depth = self.pos, self.depth
             try:
                 self._struct_fields(fields)
@@ -635,8 +679,14 @@ class _Parser:
             s = self._name()
             semantic, semantic_span = s.text, s.span
         body: ast.Block | None = None
-        if not self._accept(";"):
+        if self._at("{"):
             body = self._block()
+        elif not self._accept(";"):
+            t = self.toks[self.pos]
+            if t.kind is not _IDENT or not self._first_on_line(self.pos) or self._at_definition():
+                raise self._unexpected()
+            self._unexpected()  # a statement on the next line: the body's `{` is missing; read it anyway
+            body = self._block_rest(t)
         return ast.FunctionDecl(
             attrs, modifiers, return_type, name.text, name.span, params, semantic, semantic_span, body,
             _cover(start.span, self._prev().span),
@@ -693,28 +743,83 @@ class _Parser:
 
     # ------------------------------------------------------------------ statements
     def _block(self) -> ast.Block:
-        open_ = self._expect("{")
-        body: list[ast.Stmt] = []
-        self._statements_until_brace(body)
-        return ast.Block(_cover(open_.span, self._prev().span), body)
+        return self._block_rest(self._expect("{"))
 
-    def _statements_until_brace(self, body: list[ast.Stmt]) -> None:
-        """Statements up to and including the closing `}`; each error recovered on its own."""
+    def _block_rest(self, open_: Token) -> ast.Block:
+        """The statements of a block whose `{` is `open_`, through its `}`."""
+        body: list[ast.Stmt] = []
         toks = self.toks
         while True:
             t = toks[self.pos]
             if t.kind is _PUNCT and t.text == "}":
                 self.pos += 1
-                return
+                break
             if t.kind is _EOF:
                 self._unexpected()  # report only: the block ends with the file
-                return
-            start, depth = self.pos, self.depth
-            try:
-                body.append(self._statement())
-            except _Abort:
-                self.depth = depth
-                self._recover(start, top_level=False)
+                break
+            if self._at_definition():
+                self._unclosed(open_)
+                break
+            stmt = self._recovering_statement()
+            if stmt is not None:
+                body.append(stmt)
+        return ast.Block(_cover(open_.span, self._prev().span), body)
+
+    def _recovering_statement(self) -> ast.Stmt | None:
+        """A statement, or None after a syntax error in it (reported, and skipped)."""
+        start, depth = self.pos, self.depth
+        try:
+            return self._statement()
+        except _Abort:
+            self.depth = depth
+            self._recover(start, top_level=False)
+            if self._keyword_after_attributes(start) == "if" and self._accept("else"):
+                self._substatement()  # the broken if's else branch: parsed, and dropped with it
+            return None
+
+    def _substatement(self) -> ast.Stmt:
+        """The body of an if/else/loop: a broken one becomes an empty statement, so that the
+        `else` or the rest of the loop after it still parses."""
+        start = self.toks[self.pos]
+        stmt = self._recovering_statement()
+        return stmt if stmt is not None else ast.Empty(_cover(start.span, self._prev().span))
+
+    def _at_definition(self) -> bool:
+        """At a statement start: a `technique`, or `float4 f(` at the start of a line, which only
+        begins a definition at file level; the enclosing block lacks its `}`."""
+        toks = self.toks
+        t = toks[self.pos]
+        if t.kind is not _IDENT:
+            return False
+        if t.text in _TECHNIQUE or t.text.lower() == "technique":
+            return True
+        i = self.pos
+        last = len(toks) - 1
+        while i < last and toks[i].text in _DECL_QUALIFIERS:
+            i += 1
+        return (
+            toks[i].text in self.types
+            and i + 2 <= last
+            and toks[i + 1].kind is _IDENT
+            and toks[i + 2].text == "("
+            and self._first_on_line(self.pos)
+            and t.span.column == 1
+        )
+
+    def _at_file_level_start(self) -> bool:
+        """Inside a struct: a line that starts in column 1 with what only begins file-level code."""
+        t = self.toks[self.pos]
+        if self._at_definition():
+            return True
+        return (
+            t.text in ("typedef", "struct", "[", "static", "uniform", "extern")
+            and self._first_on_line(self.pos)
+            and t.span.column == 1
+        )
+
+    def _unclosed(self, open_: Token) -> None:
+        t = self.toks[self.pos]
+        self._fail("X3000", f"syntax error: unexpected token '{t.text}'", ("this '{' is never closed", open_.span))
 
     def _statement(self) -> ast.Stmt:
         self._enter()
@@ -791,16 +896,43 @@ class _Parser:
         return self._var_decl_rest(start, quals, type_, self._name())
 
     def _paren_condition(self) -> ast.Expr:
-        self._expect("(")
-        cond = self._expr()
-        self._expect(")")
-        return cond
+        """`( expr )` of if/while/switch. A broken condition is skipped to its `)` so that the
+        statement around it still parses (the placeholder is never checked: errors stop that)."""
+        open_at = self.pos
+        open_ = self._expect("(")
+        depth = self.depth
+        try:
+            cond = self._expr()
+            self._expect(")")
+            return cond
+        except _Abort:
+            close = self._matching_paren(open_at)
+            if close is None:
+                raise
+            self.depth = depth
+            self.pos = close + 1
+            return ast.BoolLiteral(_cover(open_.span, self.toks[close].span), False)
+
+    def _matching_paren(self, i: int) -> int | None:
+        toks = self.toks
+        depth = 0
+        for j in range(i, len(toks) - 1):
+            x = toks[j].text
+            if x == "(":
+                depth += 1
+            elif x == ")":
+                depth -= 1
+                if depth == 0:
+                    return j
+            elif x in (";", "{", "}"):
+                return None
+        return None
 
     def _if(self, attrs: list[ast.Attribute]) -> ast.If:
         kw = self._next()
         cond = self._paren_condition()
-        then = self._statement()
-        otherwise = self._statement() if self._accept("else") else None
+        then = self._substatement()
+        otherwise = self._substatement() if self._accept("else") else None
         return ast.If(_cover(kw.span, self._prev().span), cond, then, otherwise, attrs)
 
     def _for(self, attrs: list[ast.Attribute]) -> ast.For:
@@ -820,18 +952,18 @@ class _Parser:
         self._expect(";")
         step = None if self._at(")") else self._expr()
         self._expect(")")
-        body = self._statement()
+        body = self._substatement()
         return ast.For(_cover(kw.span, self._prev().span), init, cond, step, body, attrs)
 
     def _while(self, attrs: list[ast.Attribute]) -> ast.While:
         kw = self._next()
         cond = self._paren_condition()
-        body = self._statement()
+        body = self._substatement()
         return ast.While(_cover(kw.span, self._prev().span), cond, body, attrs)
 
     def _do(self, attrs: list[ast.Attribute]) -> ast.DoWhile:
         kw = self._next()
-        body = self._statement()
+        body = self._substatement()
         self._expect("while")
         cond = self._paren_condition()
         end = self._expect(";")
@@ -840,7 +972,7 @@ class _Parser:
     def _switch(self, attrs: list[ast.Attribute]) -> ast.Switch:
         kw = self._next()
         selector = self._paren_condition()
-        self._expect("{")
+        open_ = self._expect("{")
         cases: list[ast.Case] = []
         toks = self.toks
         while True:
@@ -850,6 +982,9 @@ class _Parser:
                 break
             if t.kind is _EOF:
                 self._unexpected()
+                break
+            if self._at_definition():
+                self._unclosed(open_)
                 break
             start, depth = self.pos, self.depth
             try:
@@ -862,10 +997,13 @@ class _Parser:
                             labels.append(None)
                         self._expect(":")
                     cases.append(ast.Case(labels, [], _cover(t.span, self._prev().span)))
-                elif not cases:
-                    raise self._unexpected()
                 else:
                     stmt = self._statement()
+                    if not cases:  # a statement before any label: reported (once it parsed), then kept
+                        end, self.pos = self.pos, start
+                        self._unexpected()
+                        self.pos = end
+                        cases.append(ast.Case([], [], t.span))
                     case = cases[-1]
                     case.body.append(stmt)
                     case.span = _cover(case.span, stmt.span)

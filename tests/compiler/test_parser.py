@@ -525,7 +525,6 @@ def test_node_positions_are_line_and_column_of_the_source() -> None:
         ("void f() { floa4 a = 1; }", "1:12: X3000: unrecognized identifier 'floa4'"),
         ("void f() { else x; }", "1:12: X3000: syntax error: unexpected token 'else'"),
         ("void f() { case 1: ; }", "1:12: X3000: syntax error: unexpected token 'case'"),
-        ("void f() { switch (a) { x = 1; } }", "1:25: X3000: syntax error: unexpected token 'x'"),
         ("float if;", "1:7: X3000: syntax error: unexpected token 'if'"),
         ("float float4;", "1:7: X3000: syntax error: unexpected token 'float4'"),
         ("float4 main() : COLOR { return 0;", "1:34: X3000: syntax error: unexpected end of file"),
@@ -576,9 +575,86 @@ def test_several_independent_errors_are_reported_without_cascade() -> None:
     assert names[:3] == ["main", "other", "S"]
     main = unit.items[0]
     assert isinstance(main, ast.FunctionDecl) and main.body is not None
-    assert [type(s).__name__ for s in main.body.body] == ["ExprStmt", "Return"]
+    assert [type(s).__name__ for s in main.body.body] == ["If", "ExprStmt", "Return"]
     last = unit.items[-1]
     assert isinstance(last, ast.VarDecl) and last.declarators[0].name == "y"
+
+
+def test_broken_if_condition_still_parses_both_branches() -> None:
+    unit, diags = parse_text("void f() {\n if (a > ) x = 1; else if (b) y = 2; else z = 3;\n w = 4;\n}")
+    assert messages(diags) == ["2:10: X3000: syntax error: unexpected token ')'"]
+    fn = unit.items[0]
+    assert isinstance(fn, ast.FunctionDecl) and fn.body is not None
+    stmt, w = fn.body.body
+    assert isinstance(stmt, ast.If) and isinstance(stmt.otherwise, ast.If) and stmt.otherwise.otherwise is not None
+    assert isinstance(w, ast.ExprStmt)
+
+
+def test_error_in_a_branch_keeps_the_else() -> None:
+    unit, diags = parse_text("void f() { if (a) x = ; else y = 2; while (b) z = ); w = 1; }")
+    assert len(diags) == 2
+    fn = unit.items[0]
+    assert isinstance(fn, ast.FunctionDecl) and fn.body is not None
+    assert [type(s).__name__ for s in fn.body.body] == ["If", "While", "ExprStmt"]
+    first = fn.body.body[0]
+    assert isinstance(first, ast.If) and isinstance(first.then, ast.Empty) and isinstance(first.otherwise, ast.ExprStmt)
+
+
+def test_error_in_if_keyword_position_drops_its_else_too() -> None:
+    _, diags = parse_text("void f() { if a) x = 1; else y = 2; }")
+    assert messages(diags) == ["1:15: X3000: syntax error: unexpected token 'a'"]
+
+
+def test_missing_closing_brace_ends_the_block_at_the_next_function() -> None:
+    unit, diags = parse_text(
+        "float4 f() : COLOR {\n    if (a) {\n        return 1;\n}\nfloat4 main() : COLOR { return 0; }\n"
+        "technique T { pass { } }\n"
+    )
+    assert messages(diags) == ["5:1: X3000: syntax error: unexpected token 'float4'"]
+    (d,) = diags
+    assert d.notes[0][0] == "this '{' is never closed" and d.notes[0][1] is not None and d.notes[0][1].line == 1
+    assert [getattr(i, "name", None) for i in unit.items] == ["f", "main"]
+
+
+def test_missing_opening_brace_of_a_function_body() -> None:
+    unit, diags = parse_text("float4 main() : COLOR\n    float4 c = 1;\n    return c;\n}\nfloat x;")
+    assert messages(diags) == ["2:5: X3000: syntax error: unexpected token 'float4'"]
+    main, x = unit.items
+    assert isinstance(main, ast.FunctionDecl) and main.body is not None and len(main.body.body) == 2
+    assert isinstance(x, ast.VarDecl)
+
+
+def test_statements_left_outside_by_a_missing_opening_brace_are_one_error_more() -> None:
+    unit, diags = parse_text(
+        "void f() {\n    do\n        c = 1;\n    } while (c);\n    c.r = 2;\n    ++c;\n    return;\n}\nfloat g;"
+    )
+    assert messages(diags) == [
+        "4:5: X3000: syntax error: unexpected token '}'",
+        "4:7: X3000: syntax error: unexpected token 'while'",
+    ]
+    assert [type(i).__name__ for i in unit.items] == ["FunctionDecl", "VarDecl"]
+
+
+def test_struct_missing_its_closing_brace_ends_at_the_next_file_level_line() -> None:
+    unit, diags = parse_text("struct S {\n    float a;\n    float b;\ntypedef S T;\nT t;")
+    assert messages(diags) == ["4:1: X3000: syntax error: unexpected token 'typedef'"]
+    s, t, v = unit.items
+    assert isinstance(s, ast.StructDecl) and [f.name for f in s.fields] == ["a", "b"]
+    assert isinstance(t, ast.TypedefDecl) and isinstance(v, ast.VarDecl)
+
+
+def test_statements_before_the_first_case_label_are_one_error() -> None:
+    unit, diags = parse_text("void f() { switch (a) { x = 1; y = 2; case 1: break; } }")
+    assert messages(diags) == ["1:25: X3000: syntax error: unexpected token 'x'"]
+    fn = unit.items[0]
+    assert isinstance(fn, ast.FunctionDecl) and fn.body is not None
+    sw = fn.body.body[0]
+    assert isinstance(sw, ast.Switch) and [len(c.body) for c in sw.cases] == [2, 1]
+
+
+def test_struct_without_body_does_not_declare_a_type() -> None:
+    _, diags = parse_text("void f() {\n    struct c.r = 1;\n    c.g = 2;\n}")
+    assert messages(diags) == ["2:13: X3000: syntax error: unexpected token '.'"]
 
 
 def test_missing_semicolon_before_a_new_line_resumes_on_that_line() -> None:
