@@ -80,7 +80,8 @@ def effect_metadata(
 
     target = _target(header, target, diags)
     if target == "silverlight" and profile != "ps_2_0":
-        diags.warning(W_TARGET, f"Silverlight runs ps_2_0 shaders only, not {profile}", None)
+        where = header.get("target")
+        diags.warning(W_TARGET, f"Silverlight runs ps_2_0 shaders only, not {profile}", where.span if where else None)
     name = _class_name(header, class_name, source, diags)
     ns = _namespace(header, namespace, diags)
 
@@ -150,6 +151,9 @@ def _declaration_tags(var: ir.Variable, cache: dict[int, FileTags], diags: Diagn
 
 
 def _target(header: TagSet, default: str, diags: Diagnostics) -> str:
+    if default.lower() not in ("wpf", "silverlight"):
+        diags.warning(W_TARGET, f"unknown target {default!r} (WPF or Silverlight); using WPF", None)
+        default = "wpf"
     tag = header.get("target")
     if tag is None:
         return default.lower()

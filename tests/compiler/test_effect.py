@@ -259,3 +259,12 @@ def test_the_books_tag_mistakes_are_each_reported_and_its_other_shaders_get_no_t
             flagged.add(shader.name)
     # Example 8-18's <summary> runs on over a line without '///' (a syntax error to fxc): unclosed too.
     assert flagged == set(BOOK_TAG_MISTAKES) | {"ch8_example_8_18"}
+
+
+def test_an_unknown_target_tag_warns_and_silverlight_wants_ps_2_0():
+    meta, diags = meta_of("/// <target>Avalonia</target>\nfloat a : register(c0);", target="silverlight")
+    assert meta.target == "silverlight"
+    assert [(d.code, d.location()[1:]) for d in diags] == [(effect.W_TARGET, (2, 5))]
+    _, diags = meta_of("/// <target>Silverlight</target>\nfloat a : register(c0);", profile="ps_3_0")
+    assert [(d.code, d.location()[1:]) for d in diags] == [(effect.W_TARGET, (2, 5))]
+    assert "ps_2_0" in diags[0].message
