@@ -252,9 +252,10 @@ def _constant(var: ir.Variable, tags: TagSet, profile: str, target: str, said: s
         what = "a matrix" if isinstance(t, MatrixType) else "an array" if isinstance(t, ArrayType) else "a struct"
         diags.warning(W_NOT_SETTABLE, f"'{var.name}' is {what} ({t}): no dependency property can set it, so it gets none", var.span)
         return None
-    if not isinstance(t, ScalarType | VectorType) or not _register_ok(var, profile, said, diags):
-        if not isinstance(t, ScalarType | VectorType):
-            diags.warning(W_NOT_SETTABLE, f"'{var.name}' ({t}) gets no property", var.span)
+    if not isinstance(t, ScalarType | VectorType):
+        diags.warning(W_NOT_SETTABLE, f"'{var.name}' ({t}) gets no property", var.span)
+        return None
+    if not _register_ok(var, profile, said, diags):
         return None
     assert var.register is not None
     default_type = _default_type(var, t, var.register.kind, target, diags)
