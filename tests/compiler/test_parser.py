@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import random
+
 import pytest
 from shazzam.compiler.diagnostics import Diagnostics
 from shazzam.compiler.front import ast
@@ -793,3 +795,45 @@ def test_every_character_prefix_parses_without_exception_and_one_error_at_most()
         unit = parse(tokens, diags)
         assert isinstance(unit, ast.TranslationUnit)
         assert len(diags) <= 1, (SHADER[:n][-60:], messages(diags))
+
+
+# --------------------------------------------------------------------------- fuzzing
+_VOCABULARY = (
+    "float float4 int void struct typedef static const in out if else for while do switch case default "
+    "break return discard true x main tex2D register sampler_state technique vector S linear string "
+    "( ) [ ] { } ; , : . ? = += < > <= == + - * / ! ~ ++ && | << 1 2.5 TEXCOORD c0"
+)
+_WORDS = [*_VOCABULARY.split(), '"s"', "#"]
+
+
+def test_random_token_soup_never_raises_and_always_ends() -> None:
+    rng = random.Random(2026)
+    for _ in range(1500):
+        text = " \n"[rng.randrange(2)].join(rng.choice(_WORDS) for _ in range(rng.randint(1, 40)))
+        source = SourceFile("soup.fx", text)
+        diags = Diagnostics()
+        unit = parse(tokenize(source, Diagnostics()), diags)
+        assert isinstance(unit, ast.TranslationUnit)
+        assert len(diags) <= len(text.split()) + 1
+
+
+def test_one_token_mistakes_give_few_errors() -> None:
+    """Delete, insert or replace one token anywhere in a real shader: a handful of errors at most."""
+    rng = random.Random(7)
+    tokens, _ = lex(SHADER)
+    counts = []
+    for _ in range(600):
+        t = rng.choice(tokens[:-1])
+        word = rng.choice(_VOCABULARY.split())
+        action = rng.randrange(3)
+        if action == 0:
+            text = SHADER[: t.span.start] + SHADER[t.span.end :]
+        elif action == 1:
+            text = SHADER[: t.span.start] + word + " " + SHADER[t.span.start :]
+        else:
+            text = SHADER[: t.span.start] + word + SHADER[t.span.end :]
+        unit, diags = parse_text(text)
+        assert isinstance(unit, ast.TranslationUnit)
+        counts.append(len(diags))
+        assert len(diags) <= 4, (text, messages(diags))
+    assert sum(counts) / len(counts) < 1.5
