@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import os
 import re
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -168,6 +169,35 @@ def test_sample_compiles_without_warnings_for_its_profile(path: Path):
     assert metadata is not None
     assert metadata.profile == declared_profile(path.read_text(encoding="utf-8"))
     emit_glsl(compilation.module)  # the renderer's back end accepts it too
+
+
+@pytest.mark.parametrize("path", SAMPLE_FILES, ids=_id)
+def test_sample_is_accepted_by_the_khronos_reference_compiler(path: Path, tmp_path: Path):
+    """A second opinion on validity: glslang's HLSL front end in DX9 mode."""
+    result = subprocess.run(
+        ["glslangValidator", "-D", "--hlsl-dx9-compatible", "-S", "frag", "-e", "main", "-V",
+         "-o", str(tmp_path / "x.spv"), str(path)],
+        capture_output=True, text=True, timeout=60,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+@pytest.mark.parametrize("path", sorted((SAMPLES / "colour").glob("*.fx")), ids=_id)
+def test_colour_sample_keeps_transparent_pixels_transparent(path: Path, renderer, inputs):
+    """Colour effects work on straight colour and re-premultiply: where the input is fully
+    transparent (and so is its neighbourhood) nothing may appear."""
+    compilation, metadata, diagnostics = compile_sample(path)
+    assert compilation.ok and metadata is not None, describe(diagnostics)
+    effect = renderer.effect(emit_glsl(compilation.module), metadata)
+    effect.set_input(0, inputs[0][1])
+    out = effect.render(SIZE)
+    alpha = inputs[0][0][..., 3]
+    # Pixels whose whole 9x9 neighbourhood is transparent (glows may spill 4 pixels in).
+    padded = np.pad(alpha, 4, constant_values=255)
+    windows = np.lib.stride_tricks.sliding_window_view(padded, (9, 9))
+    clear = windows.max(axis=(2, 3)) == 0
+    assert clear.any()
+    assert int(out[clear].max()) == 0, "something appears where the input is transparent"
 
 
 @pytest.mark.parametrize("path", SAMPLE_FILES, ids=_id)
