@@ -168,8 +168,9 @@ def _assign_registers(ctx: Ctx, globals_: list[ir.Variable]) -> None:
         for i in range(v.register.index, v.register.index + n):
             other = used.get((bank, i))
             if other is not None:
-                ctx.diags.error("X4500", f"overlapping register semantics: '{v.name}' and '{other.name}' both use "
-                                f"register {bank}{i}", v.span, (f"'{other.name}' is declared here", other.span))
+                ctx.diags.error("X4500", f"overlapping register semantics not yet implemented '{bank}{i}'", v.span,
+                                (f"'{v.name}' and '{other.name}' both use register {bank}{i}; "
+                                 f"'{other.name}' is declared here", other.span))
                 break
             used[(bank, i)] = v
         _check_limit(ctx, v, bank, n, limits)
@@ -316,7 +317,7 @@ def _entry_point(ctx: Ctx, name: str) -> FunctionInfo | None:
             if isinstance(p.type, StructType) and p.semantic is None:
                 outputs += _check_struct_io(ctx, fn, p.type, output=True)
             elif p.semantic is None:
-                ctx.diags.error("X3502", f"'{name}': output parameter '{p.name}' missing semantics", p.span)
+                ctx.diags.error("X3503", f"'{name}': output parameter '{p.name}' missing semantics", p.span)
                 outputs += 1
             else:
                 outputs += _check_output(ctx, p.type, p.semantic, p.span)
@@ -358,8 +359,8 @@ def _check_struct_io(ctx: Ctx, fn: ir.Function, st: StructType, *, output: bool)
     count = 0
     for f in st.fields:
         if f.semantic is None:
-            what = "output" if output else "input"
-            ctx.diags.error("X3502", f"'{fn.name}': {what} member '{f.name}' of '{st.name}' missing semantics", fn.span)
+            code, what = ("X3503", "output") if output else ("X3502", "input")
+            ctx.diags.error(code, f"'{fn.name}': {what} member '{f.name}' of '{st.name}' missing semantics", fn.span)
         elif output:
             count += _check_output(ctx, f.type, f.semantic, fn.span)
         else:

@@ -116,11 +116,19 @@ def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> 
         return error_expr(e.span)
     for side in (left, right):
         if not is_numeric(side.type):
-            ctx.diags.error("X3022", f"scalar, vector, or matrix expected (got '{side.type}')", side.span)
+            # fxc's choice of message depends on the operator
+            if op in ("==", "!="):
+                ctx.diags.error("X3020", "type mismatch", e.span, (f"'{side.type}' cannot be compared", side.span))
+            elif op in _BITS:
+                ctx.diags.error("X3082", "int or unsigned int type required", side.span)
+            else:
+                ctx.diags.error("X3022", "scalar, vector, or matrix expected", side.span,
+                                (f"this operand is a '{side.type}'", side.span))
             return error_expr(e.span)
     ct = common_type([left.type, right.type])
     if ct is None:
-        ctx.diags.error("X3020", f"type mismatch between '{left.type}' and '{right.type}'", e.span)
+        ctx.diags.error("X3020", "type mismatch", e.span,
+                        (f"'{left.type}' {op} '{right.type}': a vector meets a matrix", e.span))
         return error_expr(e.span)
     if op in _LOGIC:
         ct = with_kind(ct, ScalarKind.BOOL)
@@ -143,7 +151,7 @@ def _unary(ctx: Ctx, e: ast.Unary) -> ir.Expr:
     if is_error(x.type):
         return error_expr(e.span)
     if not is_numeric(x.type):
-        ctx.diags.error("X3022", f"scalar, vector, or matrix expected (got '{x.type}')", x.span)
+        ctx.diags.error("X3022", "scalar, vector, or matrix expected", x.span, (f"this operand is a '{x.type}'", x.span))
         return error_expr(e.span)
     if e.op in ("++", "--"):
         if not require_lvalue(ctx, x):
@@ -189,20 +197,24 @@ def _conditional(ctx: Ctx, e: ast.Conditional) -> ir.Expr:
     if is_error(cond.type) or is_error(a.type) or is_error(b.type):
         return error_expr(e.span)
     if not is_numeric(cond.type):
-        ctx.diags.error("X3022", f"scalar, vector, or matrix expected (got '{cond.type}')", cond.span)
+        ctx.diags.error("X3020", "conditional must be numeric", cond.span)
         return error_expr(e.span)
     if not (is_numeric(a.type) and is_numeric(b.type)):
         if a.type != b.type:
-            ctx.diags.error("X3020", f"type mismatch between '{a.type}' and '{b.type}'", e.span)
+            ctx.diags.error("X3020", "type mismatch", e.span, (f"the branches are '{a.type}' and '{b.type}'", e.span))
             return error_expr(e.span)
         return ir.Select(a.type, e.span, coerce(ctx, cond, ScalarType(ScalarKind.BOOL)), a, b)
     ct = common_type([a.type, b.type])
-    if ct is not None and not is_scalar_like(cond.type):
-        shaped = common_type([cond.type, ct])
-        ct = None if shaped is None else with_kind(shaped, ct.kind)
     if ct is None:
-        ctx.diags.error("X3020", f"type mismatch between '{a.type}' and '{b.type}'", e.span)
+        ctx.diags.error("X3020", "type mismatch", e.span, (f"the branches are '{a.type}' and '{b.type}'", e.span))
         return error_expr(e.span)
+    if not is_scalar_like(cond.type):
+        # fxc: a vector condition fixes the result's shape; the branches splat to it but never
+        # widen (X3017), and a narrower condition than the branches is an error of its own
+        if not is_scalar_like(ct) and component_count(ct) > component_count(cond.type):
+            ctx.diags.error("X3020", "dimension of conditional does not match value", cond.span)
+            return error_expr(e.span)
+        ct = with_kind(cond.type, ct.kind)
     cond_t = ScalarType(ScalarKind.BOOL) if is_scalar_like(cond.type) else with_kind(ct, ScalarKind.BOOL)
     return ir.Select(ct, e.span, coerce(ctx, cond, cond_t), coerce(ctx, a, ct), coerce(ctx, b, ct))
 
@@ -229,20 +241,33 @@ def lvalue_problem(x: ir.Expr) -> tuple[str, str] | None:
     if isinstance(x, ir.Swizzle | ir.MatrixElements):
         items = x.components if isinstance(x, ir.Swizzle) else x.elements
         if len(set(items)) != len(items):
-            return "X3018", f"invalid subscript '{x.span.text.rsplit('.', 1)[-1] if x.span else ''}': " \
-                            "a component may not appear twice in an assignment target"
+            return "X3025", _REPEATED
         return lvalue_problem(x.base)
     if isinstance(x, ir.Index | ir.Member):
         return lvalue_problem(x.base)
     return "X3025", "l-value specifies const object"
 
 
+# fxc reports a swizzle that repeats a component as a const object; the note says why.
+_REPEATED = "l-value specifies const object"
+_REPEATED_NOTE = "a component appears twice in this swizzle, so it cannot be assigned to"
+
+
 def require_lvalue(ctx: Ctx, x: ir.Expr) -> bool:
     problem = lvalue_problem(x)
     if problem is not None:
-        ctx.diags.error(problem[0], problem[1], x.span)
+        ctx.diags.error(problem[0], problem[1], x.span, *_why(x))
         return False
     return True
+
+
+def _why(x: ir.Expr) -> list[tuple[str, object]]:
+    while isinstance(x, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+        items = x.components if isinstance(x, ir.Swizzle) else getattr(x, "elements", None)
+        if items is not None and len(set(items)) != len(items):
+            return [(_REPEATED_NOTE, x.span)]
+        x = x.base
+    return []
 
 
 # --------------------------------------------------------------------------- members, swizzles, indexing
@@ -621,10 +646,10 @@ def _require_out_arg(ctx: Ctx, a: ir.Expr) -> bool:
     problem = lvalue_problem(a)
     if problem is None:
         return True
-    if problem[1] == "l-value specifies const object" and not isinstance(a, ir.VarRef):
+    if not isinstance(a, ir.VarRef | ir.Const | ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
         ctx.diags.error("X3025", "out parameters require l-value arguments", a.span)
     else:
-        ctx.diags.error(problem[0], problem[1], a.span)
+        ctx.diags.error(problem[0], problem[1], a.span, *_why(a))
     return False
 
 

@@ -81,7 +81,10 @@ def _template(ctx: Ctx, tn: ast.TypeName, const_int: ConstInt) -> Type:
         n = const_int(ctx, a) if isinstance(a, ast.Expr) else None
         if n is None or not 1 <= n <= 4:
             span = a.span if isinstance(a, ast.Expr | ast.TypeName) else tn.span
-            ctx.diags.error("X3000", f"'{tn.name}' dimensions must be literal integers from 1 to 4", span)
+            if tn.name == "vector":
+                ctx.diags.error("X3052", "vector dimension must be between 1 and 4", span)
+            else:
+                ctx.diags.error("X3053", "matrix dimensions must be between 1 and 4", span)
             return ERROR
         sizes.append(n)
     if tn.name == "vector":

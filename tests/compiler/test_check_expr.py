@@ -63,7 +63,22 @@ def test_different_vector_sizes_truncate_to_the_smaller_with_a_warning():
 
 def test_vector_with_matrix_is_a_type_mismatch():
     c = shader("float3 a = 1; float3x3 m = 1;\nfloat3 r = a + m;\nreturn 1;")
-    assert [(line, code) for line, _, code, _ in located(c)] == [(5, "X3020")]
+    assert [(line, col, code, msg) for line, col, code, msg in located(c)] == [(5, 12, "X3020", "type mismatch")]
+
+
+@pytest.mark.parametrize(
+    ("expr", "code", "message"),
+    [
+        ("s + 1", "X3022", "scalar, vector, or matrix expected"),
+        ("s == 1", "X3020", "type mismatch"),
+        ("s << 1", "X3082", "int or unsigned int type required"),
+        ("-s", "X3022", "scalar, vector, or matrix expected"),
+        ("s ? 1 : 0", "X3020", "conditional must be numeric"),
+    ],
+)
+def test_operators_on_samplers_get_fxc_messages(expr, code, message):
+    c = shader(f"float r = {expr};\nreturn r;", "sampler2D s;")
+    assert [(d.code, d.message) for d in c.errors] == [(code, message)]
 
 
 def test_comparisons_give_bool_shaped_results():
@@ -127,11 +142,21 @@ def test_invalid_swizzles_are_x3018(bad):
     assert located(c) == [(5, 13, "X3018", f"invalid subscript '{bad}'")]
 
 
-@pytest.mark.parametrize("target", ["v.xx", "v.bb", "v.xyx"])
-def test_assignment_to_a_repeated_swizzle_is_rejected(target):
-    c = shader(f"float4 v = 0;\n{target} = 1;\nreturn v;")
-    assert [(line, col, code) for line, col, code, _ in located(c)] == [(5, 1, "X3018")]
-    assert c.errors[0].message.startswith(f"invalid subscript '{target[2:]}'")
+@pytest.mark.parametrize("target", ["v.xx", "v.bb", "v.xyx", "m._m00_m00", "m._11_22_11"])
+def test_assignment_to_a_repeated_swizzle_is_rejected_as_fxc_does(target):
+    # glslang accepts `v.bb = x`; fxc calls the target a const object (X3025)
+    c = shader(f"float4 v = 0; float4x4 m = 0;\n{target} = 1;\nreturn v;")
+    assert located(c) == [(5, 1, "X3025", "l-value specifies const object")]
+    assert "appears twice" in c.errors[0].notes[0][0]
+
+
+def test_repeated_swizzle_as_an_out_argument_is_rejected():
+    c = shader("float4 v = 0;\nsincos(uv, v.xy, v.xx);\nreturn v;")
+    assert [(d.code, d.span.line, d.span.column) for d in c.errors] == [("X3025", 5, 18)]
+
+
+def test_repeated_swizzle_is_fine_to_read():
+    assert shader("float4 v = uv.xxyy; return v.xxyy;").ok
 
 
 def test_matrix_element_swizzles_one_and_zero_based():
@@ -191,6 +216,16 @@ def test_vector_condition_selects_per_component():
     r = init_of(shader("float2 r = uv > 0.5 ? uv : 0; return 1;"), "r")
     assert isinstance(r, ir.Select)
     assert r.condition.type == VectorType(BOOL, 2) and r.if_false.type == VectorType(F, 2)
+
+
+def test_vector_condition_narrower_than_the_branches_is_x3020():
+    c = shader("float4 v = 0; bool2 b = true;\nfloat4 r = b ? v : v + 1;\nreturn r;")
+    assert located(c) == [(5, 12, "X3020", "dimension of conditional does not match value")]
+
+
+def test_vector_condition_wider_than_the_branches_cannot_widen_them():
+    c = shader("bool4 b = true;\nfloat4 r = b ? uv : 1;\nreturn r;")
+    assert located(c) == [(5, 16, "X3017", "cannot implicitly convert from 'float2' to 'float4'")]
 
 
 def test_scalar_condition_stays_scalar():

@@ -40,8 +40,9 @@ def test_explicit_registers_are_kept_and_the_rest_fill_the_gaps_in_declaration_o
 
 def test_overlapping_registers_name_both_declarations():
     c = compile_hlsl("float4x4 m : register(c0);\nfloat k : register(c3);\n" + MAIN)
-    assert located(c) == [(2, 7, "X4500", "overlapping register semantics: 'k' and 'm' both use register c3")]
-    assert c.errors[0].notes[0][1].line == 1
+    assert located(c) == [(2, 7, "X4500", "overlapping register semantics not yet implemented 'c3'")]
+    note, span = c.errors[0].notes[0]
+    assert "'k' and 'm' both use register c3" in note and span.line == 1
 
 
 def test_register_of_the_wrong_bank_is_an_error():
@@ -100,6 +101,11 @@ def test_another_entry_name_can_be_chosen():
 def test_entry_without_an_output_semantic():
     c = compile_hlsl("float4 main(float2 uv : TEXCOORD) { return 1; }")
     assert located(c) == [(1, 8, "X3503", "'main': function return value missing semantics")]
+
+
+def test_entry_output_parameter_without_a_semantic():
+    c = compile_hlsl("void main(float2 uv : TEXCOORD, out float4 c) { c = 1; }")
+    assert located(c) == [(1, 44, "X3503", "'main': output parameter 'c' missing semantics")]
 
 
 def test_entry_input_without_a_semantic():

@@ -223,4 +223,10 @@ def test_initializer_list_for_a_sampler_is_an_error_not_a_crash():
 
 def test_initializer_list_for_a_bad_type_reports_only_the_type():
     c = shader("vector<float, 9> v = {1, 2};\nreturn 1;")
-    assert [(d.code, d.span.line) for d in c.errors] == [("X3000", 4)]
+    assert [(d.code, d.message, d.span.line) for d in c.errors] == [
+        ("X3052", "vector dimension must be between 1 and 4", 4)]
+
+
+def test_matrix_template_dimensions_are_checked():
+    c = shader("matrix<float, 1, 8> m = 0;\nreturn 1;")
+    assert [(d.code, d.message) for d in c.errors] == [("X3053", "matrix dimensions must be between 1 and 4")]
