@@ -139,6 +139,8 @@ def resolve(meta: EffectMetadata, options: DotNetOptions) -> Resolved:
     if options.indent != "\t" and options.indent.strip(" "):
         raise UnsafeNameError("indentation must be a tab or spaces")
     namespace = options.namespace or meta.namespace or DEFAULT_NAMESPACE
+    if not all(isinstance(x, str) for x in (meta.class_name, namespace, *(c.name for c in meta.constants), *(s.name for s in meta.samplers))):
+        raise UnsafeNameError("a class, namespace or property name is not text")
     problems = name_problems(meta.class_name, namespace, [c.property_name for c in meta.constants], [s.property_name for s in meta.samplers])
     if problems:
         raise UnsafeNameError(problems[0][1])
@@ -152,8 +154,12 @@ def resolve(meta: EffectMetadata, options: DotNetOptions) -> Resolved:
         if c.dotnet_type in ("Int32", "Boolean") and not -(2**31) <= c.default[0] < 2**31:
             raise UnsafeNameError(f"{c.property_name}: default out of range")
     for r in (*meta.constants, *meta.samplers):
-        if not isinstance(r.register, int) or not 0 <= r.register < 4096:
+        if type(r.register) is not int or not 0 <= r.register < 4096:
             raise UnsafeNameError(f"{r.property_name}: bad register {r.register!r}")
+        if not isinstance(r.summary, str):
+            raise UnsafeNameError(f"{r.property_name}: the summary is not text")
+    if not isinstance(meta.description, str):
+        raise UnsafeNameError("the description is not text")
     assembly = options.assembly or namespace
     if not _ASSEMBLY.match(assembly):
         raise UnsafeNameError(f"assembly name {assembly!r} may hold only letters, digits, '_', '.' and '-'")

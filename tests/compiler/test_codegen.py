@@ -173,6 +173,10 @@ def test_keyword_property_names_are_escaped():
         {"constants": (const("pixelShader", "float", "Double", 0, (0.0,)),)},
         {"constants": (const("a", "float", "Decimal", 0, (0.0,)),)},
         {"samplers": (SamplerInfo("in\nput", 0, "sampler2D"),)},
+        {"samplers": (SamplerInfo("input", True, "sampler2D"),)},
+        {"samplers": (SamplerInfo("input", 0, "sampler2D", summary=["not", "text"]),)},
+        {"description": 42},
+        {"class_name": 7},
     ],
 )
 @pytest.mark.parametrize("lang", ["cs", "vb"])
