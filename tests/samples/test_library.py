@@ -204,7 +204,7 @@ def test_colour_sample_keeps_transparent_pixels_transparent(path: Path, renderer
 def test_sample_has_class_description_and_full_parameter_tags(path: Path):
     """<class> (ending in Effect) and <description> at class level; every parameter a <summary>
     and a <defaultValue>; numbers and points also a <minValue> and <maxValue> (a Color is
-    picked, not slid, so its range is optional)."""
+    picked, not slid, so its range is optional), with the default inside the range."""
     compilation, metadata, diagnostics = compile_sample(path)
     assert compilation.ok, describe(diagnostics)
     tags = read_tags_of(path)
@@ -222,6 +222,12 @@ def test_sample_has_class_description_and_full_parameter_tags(path: Path):
             needed += ["minValue", "maxValue"]
         missing += [f"{var.name}: <{tag}>" for tag in needed if not (block.value(tag) or "").strip()]
     assert not missing, "missing tags: " + ", ".join(missing)
+    outside = [
+        f"{c.name}: {c.default} not in {c.minimum}..{c.maximum}"
+        for c in metadata.constants
+        if c.dotnet_type != "Color" and not all(lo <= v <= hi for lo, v, hi in zip(c.minimum, c.default, c.maximum, strict=True))
+    ]
+    assert not outside, "defaults outside their range: " + ", ".join(outside)
 
 
 @pytest.mark.parametrize("path", SAMPLE_FILES, ids=_id)
