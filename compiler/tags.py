@@ -89,10 +89,10 @@ def read_tags(source: SourceFile, diags: Diagnostics) -> FileTags:
         params: list[Tag] = []
         for tag in _parse_block(source, first, line - 1, diags):
             target = class_tags if tag.name in CLASS_TAGS else params
-            first = next((t for t in target if t.name == tag.name), None)
-            if first is not None:
+            earlier = next((t for t in target if t.name == tag.name), None)
+            if earlier is not None:
                 hint = "; a parameter's text goes in <summary>" if tag.name == "description" else ""
-                where = f"the one on line {first.span.line} counts"
+                where = f"the one on line {earlier.span.line} counts"
                 diags.warning(W_DUPLICATE_TAG, f"a second <{tag.name}> tag is ignored ({where}{hint})", tag.span)
             else:
                 target.append(tag)
