@@ -11,6 +11,9 @@ skips to a synchronisation point (a `;` or `}` that balances what the aborted co
 the start of the next line when the construct was plainly left unfinished) and carries on, so that
 independent errors are all reported and nothing cascades. A second error on the same token is never
 reported, which keeps a truncated file (the user is typing) down to one "unexpected end of file".
+Missing braces, the one mistake that would otherwise derail everything after it, are recognised
+by what follows them: a function definition in column 1 inside a block (a `}` is missing), a
+statement at file level (a `{` is missing), a function header followed by a statement line.
 """
 
 from __future__ import annotations
@@ -417,6 +420,7 @@ class _Parser:
         args: list[ast.TypeName | ast.Expr] = []
         if t.text in _TEMPLATED and self._at("<"):
             self.pos += 1
+            self._enter()
             while True:
                 n = self.toks[self.pos]
                 if n.kind is _IDENT and n.text in self.types:
@@ -426,6 +430,7 @@ class _Parser:
                 if not self._accept(","):
                     break
             self._expect(">")
+            self.depth -= 1
         return ast.TypeName(t.text, _cover(t.span, self._prev().span), args)
 
     def _name(self) -> Token:

@@ -731,6 +731,11 @@ def test_deep_nesting_is_an_error_not_a_crash() -> None:
     assert isinstance(unit.items[-1], ast.VarDecl) and unit.items[-1].declarators[0].name == "c"
 
 
+def test_deeply_nested_template_arguments_are_an_error_not_a_crash() -> None:
+    _, diags = parse_text("vector<" * 500 + "float" + ">" * 500 + " v;\nfloat ok;")
+    assert [d.code for d in diags] == ["SZ0100"]
+
+
 def test_nesting_within_the_limit_parses() -> None:
     e = expr_of("(" * 40 + "x" + ")" * 40)
     assert sexpr(e) == "x"
@@ -837,3 +842,4 @@ def test_one_token_mistakes_give_few_errors() -> None:
         counts.append(len(diags))
         assert len(diags) <= 4, (text, messages(diags))
     assert sum(counts) / len(counts) < 1.5
+
