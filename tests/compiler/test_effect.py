@@ -268,3 +268,11 @@ def test_an_unknown_target_tag_warns_and_silverlight_wants_ps_2_0():
     _, diags = meta_of("/// <target>Silverlight</target>\nfloat a : register(c0);", profile="ps_3_0")
     assert [(d.code, d.location()[1:]) for d in diags] == [(effect.W_TARGET, (2, 5))]
     assert "ps_2_0" in diags[0].message
+
+
+def test_a_default_value_of_the_wrong_type_warns_at_its_tag():
+    meta, diags = meta_of("/// <summary>Where</summary>\n/// <defaultValue>Red</defaultValue>\nfloat2 centre : register(c0);")
+    (d,) = diags
+    assert (d.code, d.location()) == (effect.W_BAD_VALUE, ("Effect.fx", 3, 5))
+    assert "'Red' is not a Point value" in d.message and "using 0,0" in d.message
+    assert meta.constants[0].default == (0.0, 0.0)
