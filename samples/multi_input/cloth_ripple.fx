@@ -14,13 +14,13 @@ float Time : register(c0);
 /// <summary>How far the folds bend the picture.</summary>
 /// <minValue>0</minValue>
 /// <maxValue>0.1</maxValue>
-/// <defaultValue>0.025</defaultValue>
+/// <defaultValue>0.03</defaultValue>
 float Amplitude : register(c1);
 
 /// <summary>Strength of the light and shadow on the folds.</summary>
 /// <minValue>0</minValue>
-/// <maxValue>4</maxValue>
-/// <defaultValue>1.5</defaultValue>
+/// <maxValue>2</maxValue>
+/// <defaultValue>1</defaultValue>
 float Shading : register(c2);
 
 /// <summary>Size of the folds (higher = more, smaller folds).</summary>
@@ -37,12 +37,14 @@ float4 main(float2 uv : TEXCOORD) : COLOR
 {
     // Stretch the noise sideways: folds in a flag run mostly vertically.
     float2 p = frac(float2(uv.x * 0.5, uv.y) * Scale + float2(Time, Time * 0.25));
-    float texel = 1.0 / 64;
+    // Differences one texel of a 256-pixel map apart, scaled so that a typical fold of a
+    // smooth noise texture has a slope of about 1.
+    float texel = 1.0 / 256;
     float h = tex2D(NoiseMap, p).r;
     float hx = tex2D(NoiseMap, frac(p + float2(texel, 0))).r;
     float hy = tex2D(NoiseMap, frac(p + float2(0, texel))).r;
-    float2 slope = float2(hx - h, hy - h) * 64;
+    float2 slope = float2(hx - h, hy - h) * 16;
     float4 c = tex2D(input, uv + slope * Amplitude);
-    float light = 1 + dot(slope, float2(-0.6, -0.8)) * Shading * 0.1;
+    float light = 1 + dot(slope, float2(-0.6, -0.8)) * Shading * 0.5;
     return float4(saturate(c.rgb * light), c.a);
 }

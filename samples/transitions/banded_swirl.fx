@@ -14,13 +14,13 @@ float Progress : register(c0);
 /// <summary>Number of bands from the centre to the rim.</summary>
 /// <minValue>1</minValue>
 /// <maxValue>40</maxValue>
-/// <defaultValue>12</defaultValue>
+/// <defaultValue>6</defaultValue>
 float Bands : register(c1);
 
 /// <summary>Twist of each band at mid-transition, in radians.</summary>
 /// <minValue>0</minValue>
 /// <maxValue>3</maxValue>
-/// <defaultValue>0.6</defaultValue>
+/// <defaultValue>0.35</defaultValue>
 float Twist : register(c2);
 
 sampler2D input : register(s0);

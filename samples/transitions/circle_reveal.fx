@@ -28,8 +28,9 @@ sampler2D Texture2 : register(s1);
 
 float4 main(float2 uv : TEXCOORD) : COLOR
 {
-    // The farthest corner from the centre is at most this far, so radius 1.5 covers everything.
-    float radius = Progress * (1.5 + Feather);
+    // The circle grows until it reaches the corner farthest from the centre.
+    float2 far = max(Center, 1 - Center);
+    float radius = Progress * (length(far) + Feather);
     float d = distance(uv, Center);
     float reveal = 1 - smoothstep(radius - Feather, radius, d);
     return lerp(tex2D(input, uv), tex2D(Texture2, uv), reveal);

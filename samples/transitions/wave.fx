@@ -20,7 +20,7 @@ float Frequency : register(c1);
 /// <summary>Sideways swing of the waves at mid-transition.</summary>
 /// <minValue>0</minValue>
 /// <maxValue>0.2</maxValue>
-/// <defaultValue>0.05</defaultValue>
+/// <defaultValue>0.02</defaultValue>
 float Amplitude : register(c2);
 
 sampler2D input : register(s0);

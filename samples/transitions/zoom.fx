@@ -33,8 +33,9 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float newScale = lerp(1 / Strength, 1, Progress);
     float2 oldUv = Center + (uv - Center) / oldScale;
     float2 newUv = Center + (uv - Center) / newScale;
-    float4 newColor = tex2D(Texture2, newUv);
+    // The new picture, still smaller than the element, fades in over the old one inside its
+    // own frame only; at Progress 1 its frame is the whole element.
     float2 inside = step(0, newUv) * step(newUv, 1);
-    newColor *= inside.x * inside.y;
-    return lerp(tex2D(input, oldUv), newColor, smoothstep(0.2, 0.8, Progress));
+    float t = smoothstep(0.2, 0.8, Progress) * inside.x * inside.y;
+    return lerp(tex2D(input, oldUv), tex2D(Texture2, newUv), t);
 }
