@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from .back.csharp import generate_csharp
-from .back.dotnet import DotNetOptions, UnsafeNameError
+from .back.dotnet import DotNetOptions, UnsafeNameError, checked_assembly, folder_segments
 from .back.vb import generate_vb
 from .diagnostics import Diagnostic, Diagnostics, Severity
 from .driver import compile_file
@@ -82,8 +82,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--include", action="append", default=[], metavar="DIR", help="#include search folder (repeatable)")
     p.add_argument("--define", action="append", default=[], type=_define, metavar="N=V", help="a macro (repeatable)")
     p.add_argument("--indent", default="4", type=_indent, metavar="tabs|N", help="indentation of the wrappers (default 4)")
-    p.add_argument("--assembly", metavar="A", help="assembly of the pack URI (default: the namespace)")
-    p.add_argument("--folder", default="", metavar="F", help="project folder of the .ps in the pack URI")
+    p.add_argument("--assembly", metavar="A", type=_checked(checked_assembly), help="assembly of the pack URI (default: the namespace)")
+    p.add_argument("--folder", default="", metavar="F", type=_checked(folder_segments), help="project folder of the .ps in the pack URI")
     p.add_argument("--fxc", metavar="CMD", default=os.environ.get("SHAZZAM_FXC") or None,
                    help="fxc command line to also build <Class>.ps (default $SHAZZAM_FXC; none: skipped)")  # fmt: skip
     return p
@@ -102,6 +102,19 @@ def _define(text: str) -> tuple[str, str]:
     if not name.strip():
         raise argparse.ArgumentTypeError(f"a define is NAME or NAME=VALUE, not {text!r}")
     return name.strip(), value if "=" in text else "1"
+
+
+def _checked(check):
+    """An argparse type that keeps the text once `check` accepts it."""
+
+    def convert(text: str) -> str:
+        try:
+            check(text)
+        except ValueError as e:
+            raise argparse.ArgumentTypeError(str(e)) from None
+        return text
+
+    return convert
 
 
 def _indent(text: str) -> str:

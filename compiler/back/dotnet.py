@@ -160,19 +160,29 @@ def resolve(meta: EffectMetadata, options: DotNetOptions) -> Resolved:
             raise UnsafeNameError(f"{r.property_name}: the summary is not text")
     if not isinstance(meta.description, str):
         raise UnsafeNameError("the description is not text")
-    assembly = options.assembly or namespace
-    if not _ASSEMBLY.match(assembly):
-        raise UnsafeNameError(f"assembly name {assembly!r} may hold only letters, digits, '_', '.' and '-'")
-    segments = [s for s in options.folder.replace("\\", "/").split("/") if s]
-    bad = next((s for s in segments if not _FOLDER_SEGMENT.match(s) or set(s) == {"."}), None)
-    if bad is not None:
-        raise UnsafeNameError(f"folder segment {bad!r} may hold only letters, digits, '_', '.' and '-'")
-    path = "/".join([*segments, f"{meta.class_name}.ps"])
+    assembly = checked_assembly(options.assembly or namespace)
+    path = "/".join([*folder_segments(options.folder), f"{meta.class_name}.ps"])
     if target == "wpf":
         uri, kind, imports = f"pack://application:,,,/{assembly};component/{path}", "Absolute", WPF_IMPORTS
     else:  # Silverlight knows no pack URIs: a relative resource URI
         uri, kind, imports = f"/{assembly};component/{path}", "Relative", SILVERLIGHT_IMPORTS
     return Resolved(meta, namespace, options.indent, target, uri, kind, imports)
+
+
+def checked_assembly(name: str) -> str:
+    """An assembly name for the pack URI, or UnsafeNameError."""
+    if not isinstance(name, str) or not _ASSEMBLY.match(name):
+        raise UnsafeNameError(f"assembly name {name!r} may hold only letters, digits, '_', '.' and '-'")
+    return name
+
+
+def folder_segments(folder: str) -> list[str]:
+    """The project folder of the .ps as URI segments ('/' or '\\' between them), or UnsafeNameError."""
+    segments = [s for s in str(folder).replace("\\", "/").split("/") if s]
+    bad = next((s for s in segments if not _FOLDER_SEGMENT.match(s) or set(s) == {"."}), None)
+    if bad is not None:
+        raise UnsafeNameError(f"folder segment {bad!r} may hold only letters, digits, '_', '.' and '-'")
+    return segments
 
 
 def name_problems(class_name: str, namespace: str, constants: list[str], samplers: list[str]) -> list[tuple[str, str]]:

@@ -80,7 +80,8 @@ def test_json_prints_diagnostics_and_metadata_on_stdout(tmp_path, capsys):
 
 @pytest.mark.parametrize(
     "args",
-    [[], ["x.fx", "--lang", "java"], ["x.fx", "--target", "uwp"], ["x.fx", "--profile", "ps_4_0"], ["x.fx", "--indent", "wide"], ["x.fx", "--define", "=1"]],
+    [[], ["x.fx", "--lang", "java"], ["x.fx", "--target", "uwp"], ["x.fx", "--profile", "ps_4_0"], ["x.fx", "--indent", "wide"], ["x.fx", "--define", "=1"],
+     ["x.fx", "--assembly", 'A");Evil("'], ["x.fx", "--folder", "../up"]],
 )
 def test_usage_errors_exit_2(args, capsys):
     with pytest.raises(SystemExit) as e:
