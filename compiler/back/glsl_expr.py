@@ -29,6 +29,7 @@ from ..types import (
     VoidType,
     from_shape,
     shape,
+    with_kind,
 )
 from .glsl_types import (
     UnsupportedError,
@@ -134,6 +135,9 @@ class ExprEmitter:
         self.ctx = ctx
         self.names = names
         self.temp = temp
+        # Sub-expressions already evaluated into a temporary, by node identity: `a[i++] += 1` is
+        # Assign(a[i++], a[i++] + 1) with the very same index node twice, evaluated once in HLSL.
+        self.pinned: dict[int, str] = {}
 
     # ----------------------------------------------------------------------- helpers
     def tn(self, t: Type, span=None) -> str:
@@ -174,6 +178,8 @@ class ExprEmitter:
 
     # ----------------------------------------------------------------------- dispatch
     def ex(self, e: ir.Expr) -> str:
+        if id(e) in self.pinned:
+            return self.pinned[id(e)]
         method = getattr(self, "_" + type(e).__name__)
         text = method(e)
         if not isinstance(e, ir.Const | ir.VarRef | ir.Swizzle | ir.Member | ir.Index | ir.MatrixElements):
@@ -312,9 +318,12 @@ class ExprEmitter:
             if is_native_matrix(dst):
                 return f"({self.tn(dst)}(0.0) + {paren(s)})"  # matN(x) would be a diagonal matrix
             return s if gl_size(dst) == 1 else f"{self.tn(dst)}({s})"
-        if mode is ir.ConvertMode.TRUNCATE:
-            return self.convert_kind(self.truncate(x, src, dst), with_shape_of(src, dst), dst_kind)
-        return self.convert_kind(self.reshape(x, src, dst), with_shape_of(src, dst), dst_kind)
+        reshape = self.truncate if mode is ir.ConvertMode.TRUNCATE else self.reshape
+        if not is_native_matrix(src):
+            # Change the kind on the vector side: GLSL only has float matrices.
+            src_kind = with_kind(src, dst_kind)
+            return reshape(self.convert_kind(x, src, dst_kind), src_kind, dst)
+        return self.convert_kind(reshape(x, src, dst), with_shape_of(src, dst), dst_kind)
 
     def truncate(self, x: str, src: Type, dst: Type) -> str:
         """Leading components (vectors) or the top-left block (matrices), in the source's kind."""
@@ -398,6 +407,26 @@ class ExprEmitter:
         return None
 
     def _Assign(self, e: ir.Assign, as_statement: bool = False) -> str:
+        if not has_effects(e.target):
+            return self.assign(e, as_statement)
+        prefix = []
+        pinned = []
+        node = e.target
+        while isinstance(node, ir.Swizzle | ir.Index | ir.Member | ir.MatrixElements):
+            if isinstance(node, ir.Index) and has_effects(node.index) and id(node.index) not in self.pinned:
+                tmp = self.temp(node.index.type)
+                prefix.append(f"{tmp} = {self.ex(node.index)}")
+                self.pinned[id(node.index)] = tmp
+                pinned.append(id(node.index))
+            node = node.base
+        try:
+            text = self.assign(e, as_statement)
+        finally:
+            for key in pinned:
+                del self.pinned[key]
+        return "(" + ", ".join([*reversed(prefix), text]) + ")" if prefix else text
+
+    def assign(self, e: ir.Assign, as_statement: bool) -> str:
         targets = self.matrix_targets(e.target)
         if targets is not None:
             value = self.ex(e.value)

@@ -118,3 +118,9 @@ def test_matrix_operators_and_intrinsics_are_component_wise():
     p, q, s = a * b, np.fmod(a, b), np.abs(b) + np.maximum(a, b)
     expect = np.stack([p[..., 0, 1], q[..., 1, 0], s[..., 0, 0], p[..., 1, 1] + s[..., 1, 1]], axis=-1)
     np.testing.assert_allclose(img, expect, rtol=1e-5, atol=1e-6)
+
+
+def test_an_int_vector_reshapes_into_a_float_matrix():
+    img = run_hlsl("float4 main(float2 uv : TEXCOORD) : COLOR { int4 iv = int4(1, 2, 3, uv.x * 8);"
+                   "float2x2 m = (float2x2)iv; return float4(m[0], m._21, m._22); }")  # fmt: skip
+    np.testing.assert_array_equal(img, np.stack([np.ones_like(U), 2 + 0 * U, 3 + 0 * U, np.trunc(U * 8)], -1))

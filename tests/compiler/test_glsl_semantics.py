@@ -239,3 +239,14 @@ def test_struct_output_writes_its_color0_field():
                    "o.c = float4(uv, 0.5, 1); return o; }")  # fmt: skip
     u, v = uv_grid()
     np.testing.assert_allclose(img, channels(u, v, 0.5, 1.0), atol=TOL)
+
+
+def test_compound_assignment_evaluates_a_side_effecting_index_once():
+    img = run_hlsl(shader("float a[3] = { 1, 2, 3 }; int i = 0; a[i++] += 10; float v = a[i++];"
+                          "return float4(a[0], v, i, a[2]);"))  # fmt: skip
+    np.testing.assert_array_equal(img, channels(11.0, 2.0, 2.0, 3.0))
+
+
+def test_a_conditional_evaluates_both_branches_with_their_side_effects():
+    img = run_hlsl(shader("float k = 0; float j = (uv.x > 0) ? (k += 1) : (k += 2); return float4(k, j, 0, 0);"))
+    np.testing.assert_array_equal(img, channels(3.0, 1.0, 0.0, 0.0))
