@@ -6,9 +6,13 @@ Generated from metadata alone; byte-stable (same metadata and options, same text
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from ..metadata import ConstantInfo, EffectMetadata
 from . import dotnet
 from .dotnet import DotNetOptions, Resolved
+
+TypeNamer = Callable[[str], str]  # framework type name -> how the code spells it
 
 _CS_TYPES = {"Double": "double", "Single": "float", "Int32": "int", "Boolean": "bool"}
 
@@ -54,7 +58,7 @@ def generate_csharp(meta: EffectMetadata, options: DotNetOptions | None = None) 
     return "".join((r.indent * level + text).rstrip() + "\n" for level, text in out)
 
 
-def _constructor(r: Resolved, t) -> list[tuple[int, str]]:
+def _constructor(r: Resolved, t: TypeNamer) -> list[tuple[int, str]]:
     uri = dotnet.string_literal(r.uri, '\\"')
     lines = [
         (2, f"public {r.meta.class_name}()"),
@@ -85,11 +89,11 @@ def _property(name: str, type_name: str, doc: list[str]) -> list[tuple[int, str]
     ]
 
 
-def _type(c: ConstantInfo, t) -> str:
+def _type(c: ConstantInfo, t: TypeNamer) -> str:
     return _CS_TYPES.get(c.dotnet_type) or t(c.dotnet_type)
 
 
-def _default(c: ConstantInfo, t) -> str:
+def _default(c: ConstantInfo, t: TypeNamer) -> str:
     v = c.default
     kind = c.dotnet_type
     if kind == "Double":

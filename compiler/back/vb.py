@@ -5,9 +5,13 @@ Generated from metadata alone; byte-stable (same metadata and options, same text
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from ..metadata import ConstantInfo, EffectMetadata
 from . import dotnet
 from .dotnet import DotNetOptions, Resolved
+
+TypeNamer = Callable[[str], str]  # framework type name -> how the code spells it
 
 _VB_TYPES = {"Double": "Double", "Single": "Single", "Int32": "Integer", "Boolean": "Boolean"}
 
@@ -52,7 +56,7 @@ def generate_vb(meta: EffectMetadata, options: DotNetOptions | None = None) -> s
     return "".join((r.indent * level + text).rstrip() + "\n" for level, text in out)
 
 
-def _constructor(r: Resolved, t) -> list[tuple[int, str]]:
+def _constructor(r: Resolved, t: TypeNamer) -> list[tuple[int, str]]:
     uri = dotnet.string_literal(r.uri, '""')
     # The local is not called `pixelShader`: VB ignores case, and that is the inherited property.
     lines = [
@@ -81,7 +85,7 @@ def _property(name: str, type_name: str, doc: list[str]) -> list[tuple[int, str]
     ]
 
 
-def _type(c: ConstantInfo, t) -> str:
+def _type(c: ConstantInfo, t: TypeNamer) -> str:
     return _VB_TYPES.get(c.dotnet_type) or t(c.dotnet_type)
 
 
@@ -90,7 +94,7 @@ def _vb_double(v: float) -> str:
     return (text if any(ch in text for ch in ".E") else text + ".0") + "R"
 
 
-def _default(c: ConstantInfo, t) -> str:
+def _default(c: ConstantInfo, t: TypeNamer) -> str:
     v = c.default
     kind = c.dotnet_type
     if kind == "Double":
