@@ -26,7 +26,8 @@ float4 main(float2 uv : TEXCOORD) : COLOR
 {
     float2 d = (uv - 0.5) * float2(AspectRatio, 1.0);
     float r = length(d) / Radius;
-    float hue = atan2(-d.y, d.x) / 6.2831853 + 0.5;
+    // Hue 0 (red) to the right, increasing anticlockwise on screen (y grows downwards).
+    float hue = frac(atan2(-d.y, d.x) / 6.2831853 + 1.0);
     float3 pure = saturate(abs(frac(hue + float3(0.0, 2.0 / 3.0, 1.0 / 3.0)) * 6.0 - 3.0) - 1.0);
     // HSL: the chroma available shrinks towards black and white,
     // C = (1 - |2L - 1|) S, centred on the lightness.

@@ -26,7 +26,8 @@ float4 main(float2 uv : TEXCOORD) : COLOR
 {
     float2 d = (uv - 0.5) * float2(AspectRatio, 1.0);
     float r = length(d) / Radius;
-    float hue = atan2(-d.y, d.x) / 6.2831853 + 0.5;
+    // Hue 0 (red) to the right, increasing anticlockwise on screen (y grows downwards).
+    float hue = frac(atan2(-d.y, d.x) / 6.2831853 + 1.0);
     // Fully saturated colour of this hue: each channel is a trapezoid wave
     // over the hue circle, offset by a third of a turn.
     float3 pure = saturate(abs(frac(hue + float3(0.0, 2.0 / 3.0, 1.0 / 3.0)) * 6.0 - 3.0) - 1.0);
