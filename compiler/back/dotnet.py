@@ -153,6 +153,8 @@ def resolve(meta: EffectMetadata, options: DotNetOptions) -> Resolved:
             raise UnsafeNameError(f"{c.property_name}: bad default value {c.default!r}")
         if c.dotnet_type in ("Int32", "Boolean") and not -(2**31) <= c.default[0] < 2**31:
             raise UnsafeNameError(f"{c.property_name}: default out of range")
+        if c.dotnet_type == "Size" and min(c.default) < 0:  # WPF's Size constructor would throw
+            raise UnsafeNameError(f"{c.property_name}: a Size cannot be negative")
     for r in (*meta.constants, *meta.samplers):
         if type(r.register) is not int or not 0 <= r.register < 4096:
             raise UnsafeNameError(f"{r.property_name}: bad register {r.register!r}")

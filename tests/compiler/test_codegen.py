@@ -172,6 +172,8 @@ def test_keyword_property_names_are_escaped():
         {"constants": (const("a", "float", "Double", 0, (float("nan"),)),)},
         {"constants": (const("pixelShader", "float", "Double", 0, (0.0,)),)},
         {"constants": (const("a", "float", "Decimal", 0, (0.0,)),)},
+        {"constants": (const("a", "float2", "Size", 0, (-1.0, 0.0)),)},
+        {"constants": (const("a", "float2", "Point", 0, (1.0,)),)},
         {"samplers": (SamplerInfo("in\nput", 0, "sampler2D"),)},
         {"samplers": (SamplerInfo("input", True, "sampler2D"),)},
         {"samplers": (SamplerInfo("input", 0, "sampler2D", summary=["not", "text"]),)},
