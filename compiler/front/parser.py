@@ -391,9 +391,8 @@ class _Parser:
                 return out
             if t.text not in _HARD_QUALIFIERS:
                 n = self._peek(1)
-                if n.kind is _EOF:  # being typed: a qualifier as much as anything
-                    pass
-                elif n.kind is not _IDENT or not (n.text in self.types or n.text in allowed or n.text == "struct"):
+                follows_type = n.kind is _IDENT and (n.text in self.types or n.text in allowed or n.text == "struct")
+                if not follows_type and n.kind is not _EOF:  # at the end (being typed) it may be either
                     return out
             out.append(t.text)
             self.pos += 1
