@@ -26,7 +26,7 @@ def generate_csharp(meta: EffectMetadata, options: DotNetOptions | None = None) 
         return f"global::{dotnet.FRAMEWORK_TYPES[name]}.{name}" if name in hidden else name
 
     cls = meta.class_name
-    out: list[tuple[int, str]] = [(0, line) for line in dotnet.header("//")]
+    out: list[tuple[int, str]] = [(0, line) for line in dotnet.header("//", meta.source_file)]
     out += [(0, ""), (0, f"namespace {r.namespace}"), (0, "{")]
     out += [(1, f"using {ns};") for ns in r.imports]
     out += [(0, "")]

@@ -25,7 +25,7 @@ def generate_vb(meta: EffectMetadata, options: DotNetOptions | None = None) -> s
         return f"Global.{dotnet.FRAMEWORK_TYPES[name]}.{name}" if name in hidden else name
 
     cls = meta.class_name
-    out: list[tuple[int, str]] = [(0, line) for line in dotnet.header("'")]
+    out: list[tuple[int, str]] = [(0, line) for line in dotnet.header("'", meta.source_file)]
     out += [(0, "")] + [(0, f"Imports {ns}") for ns in r.imports]
     out += [(0, ""), (0, f"Namespace {r.namespace}"), (0, "")]
     out += [(1, line) for line in dotnet.doc_comment("'''", meta.description)]
