@@ -223,6 +223,7 @@ def _function(ctx: Ctx, d: ast.FunctionDecl) -> None:
     fn.return_semantic = d.return_semantic.upper() if d.return_semantic else None
     fn.is_inline = "inline" in d.modifiers
     ctx.current, ctx.loop_depth, ctx.switch_depth = info, 0, 0
+    ctx.dynamic.clear()
     ctx.push()
     try:
         for p in params:

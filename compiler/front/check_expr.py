@@ -27,6 +27,7 @@ from ..types import (
 )
 from . import ast
 from .convert import ERROR, common_type, conversion_cost, convert, error_expr, is_error, is_scalar_like
+from .dynamic import note_assignment
 from .intrinsics import INTRINSICS, UNAVAILABLE, Match, match
 from .scope import Ctx, FunctionInfo
 from .typenames import resolve, with_dims
@@ -187,6 +188,7 @@ def _assign(ctx: Ctx, e: ast.Assign) -> ir.Expr:
     if not is_numeric(target.type) and target.type != value.type:
         ctx.diags.error("X3017", f"cannot convert from '{value.type}' to '{target.type}'", value.span)
         return error_expr(e.span)
+    note_assignment(ctx, target, value)
     return ir.Assign(target.type, e.span, target, coerce(ctx, value, target.type))
 
 
@@ -618,7 +620,11 @@ def _user_call(ctx: Ctx, f: FunctionInfo, args: list[ir.Expr], e: ast.Call) -> i
             out.append(default)
     if ctx.current is not None:
         ctx.current.calls.append(f)
-    return ir.Call(fn.return_type, e.span, fn, out)
+    call = ir.Call(fn.return_type, e.span, fn, out)
+    for a, p in zip(args, fn.params, strict=False):
+        if p.direction is not ir.Direction.IN:
+            note_assignment(ctx, a, call)
+    return call
 
 
 def _intrinsic_call(ctx: Ctx, m: Match, args: list[ir.Expr], e: ast.Call) -> ir.Expr:
@@ -639,7 +645,10 @@ def _intrinsic_call(ctx: Ctx, m: Match, args: list[ir.Expr], e: ast.Call) -> ir.
             converted.append(a)
         else:
             converted.append(coerce(ctx, a, t))
-    return ir.IntrinsicCall(m.result, e.span, intr.name, converted, intr.out_args)
+    call = ir.IntrinsicCall(m.result, e.span, intr.name, converted, intr.out_args)
+    for i in intr.out_args:
+        note_assignment(ctx, converted[i], call)
+    return call
 
 
 def _require_out_arg(ctx: Ctx, a: ir.Expr) -> bool:

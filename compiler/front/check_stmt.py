@@ -24,6 +24,7 @@ from .check_expr import (
     resolve_type,
 )
 from .convert import ERROR, error_expr, is_error, is_scalar_like
+from .dynamic import dynamic_source, note_assignment
 from .scope import Ctx
 
 _BOOL = ScalarType(ScalarKind.BOOL)
@@ -99,6 +100,7 @@ def _local_decl(ctx: Ctx, decl: ast.VarDecl) -> list[ir.Stmt]:
                           semantic=d.semantic.upper() if d.semantic else None, is_const=const)
         if const and init is not None and not is_error(init.type):
             var.initializer = init  # lets consteval fold `const int N = 4; float w[N];`
+        note_assignment(ctx, ir.VarRef(var.type, d.name_span, var), init)
         prev = ctx.declare(var)
         if prev is not None:
             ctx.diags.error("X3003", f"redefinition of '{d.name}'", d.name_span, ("previous declaration", prev.span))
@@ -204,28 +206,13 @@ def _static_loop_check(ctx: Ctx, cond: ir.Expr | None, attrs: tuple[str, ...], s
     the condition depends on a value only known at run time (a uniform)."""
     if ctx.shader_model >= 3 or cond is None:
         return
-    uniform = _uniform_in(cond)
-    if uniform is not None:
-        ctx.diags.error("X3511", f"unable to unroll loop: its condition depends on '{uniform.name}', known only "
+    source = dynamic_source(ctx, cond)
+    if source is not None:
+        ctx.diags.error("X3511", f"unable to unroll loop: its condition depends on {source}, known only "
                         f"at run time; {ctx.profile} has no dynamic loops (use ps_3_0)", cond.span)
     elif "loop" in attrs:
         ctx.diags.error("X3511", f"[loop] asks for a dynamic loop, which {ctx.profile} does not have (use ps_3_0)",
                         span)
-
-
-def _uniform_in(e: ir.Expr) -> ir.Variable | None:
-    if isinstance(e, ir.VarRef):
-        return e.var if e.var.kind is ir.VarKind.UNIFORM else None
-    for child in vars(e).values():
-        if isinstance(child, ir.Expr):
-            found = _uniform_in(child)
-            if found is not None:
-                return found
-        elif isinstance(child, list):
-            for c in child:
-                if isinstance(c, ir.Expr) and (found := _uniform_in(c)) is not None:
-                    return found
-    return None
 
 
 def _for(ctx: Ctx, s: ast.For) -> list[ir.Stmt]:

@@ -30,6 +30,7 @@ class Ctx:
     loop_depth: int = 0
     switch_depth: int = 0
     row_major: set[int] = field(default_factory=set)  # ids of `row_major` uniforms (register counts)
+    dynamic: dict[int, str] = field(default_factory=dict)  # ids of locals set from uniforms (ps_2_x loops)
 
     @property
     def shader_model(self) -> int:

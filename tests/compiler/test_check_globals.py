@@ -164,3 +164,17 @@ def test_texture_globals_have_no_register():
     assert c.ok
     regs = {v.name: v.register for v in c.module.globals}
     assert regs == {"tex": None, "s": ir.Register("s", 0)}
+
+
+def test_a_local_set_from_a_uniform_cannot_bound_a_ps_2_0_loop():
+    src = ("float Count;\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{\nint n = (int)Count;\nint m = 0;\nm = n;\n"
+           "float s = 0;\nfor (int i = 0; i < m; i++) s += i;\nreturn s;\n}")
+    c = compile_hlsl(src)
+    assert [(d.code, d.span.line, d.span.column) for d in c.errors] == [("X3511", 8, 17)]
+    assert "'m' (set from 'n' (set from the uniform 'Count'))" in c.errors[0].message
+    assert compile_hlsl(src, profile="ps_3_0").ok
+
+
+def test_loops_bounded_by_pixel_inputs_are_left_to_the_trip_count_analysis():
+    src = "float4 main(float2 uv : TEXCOORD) : COLOR { float s = 0; while (s < uv.x) s += 0.1; return s; }"
+    assert compile_hlsl(src).ok

@@ -1,0 +1,48 @@
+"""Loops bounded by a uniform: the ps_2_x mistake the checker reports itself.
+
+ps_2_0 has no dynamic flow control, so fxc unrolls every loop; it cannot when the loop's
+condition depends on a uniform (an effect property), directly or through a local variable that
+was assigned from one. The checker records such locals as it goes (`note_assignment`) and asks
+`dynamic_source` about loop conditions. The general rule (a loop without a static trip count,
+say one bounded by a pixel input) is `compiler.loops.check_loops`, which works on the finished
+IR; this early check names the uniform, which is what the user has to change.
+"""
+
+from __future__ import annotations
+
+from .. import ir
+from .scope import Ctx
+
+
+def dynamic_source(ctx: Ctx, e: ir.Expr) -> str | None:
+    """What makes `e` an effect-property value ("the uniform 'n'"), or None."""
+    if isinstance(e, ir.VarRef):
+        v = e.var
+        if v.kind is ir.VarKind.UNIFORM:
+            return f"the uniform '{v.name}'"
+        return ctx.dynamic.get(id(v))
+    for child in vars(e).values():
+        if isinstance(child, ir.Expr):
+            found = dynamic_source(ctx, child)
+            if found is not None:
+                return found
+        elif isinstance(child, list):
+            for c in child:
+                if isinstance(c, ir.Expr) and (found := dynamic_source(ctx, c)) is not None:
+                    return found
+    return None
+
+
+def note_assignment(ctx: Ctx, target: ir.Expr, value: ir.Expr | None) -> None:
+    """After `target = value` (or a declaration), remember a local that now holds a uniform's value."""
+    if ctx.shader_model >= 3 or value is None:
+        return
+    while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+        target = target.base
+    if not isinstance(target, ir.VarRef) or target.var.kind not in (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL):
+        return
+    if id(target.var) in ctx.dynamic:
+        return
+    source = dynamic_source(ctx, value)
+    if source is not None:
+        ctx.dynamic[id(target.var)] = f"'{target.var.name}' (set from {source})"
