@@ -122,9 +122,10 @@ class Document:
         text = read_source(p)
         self._replace(text, text, p)
 
-    def new(self, text: str) -> None:
-        """An unsaved, unnamed document with this text (the new-shader template)."""
-        self._replace(text, "", None)
+    def new(self, text: str, clean: bool = False) -> None:
+        """An unnamed document with this text: unsaved, or `clean` (a sample shown as it ships,
+        which needs Save As only once it is changed)."""
+        self._replace(text, text if clean else "", None)
 
     def recover(self, text: str, path: Path | None) -> None:
         """Text rescued from a crash: shown as unsaved changes to `path` (if it still reads)."""
@@ -154,6 +155,19 @@ class Document:
         if was:
             self.dirty_changed.emit(False)
         return target
+
+    def keep_mine(self) -> None:
+        """The file changed on disk but the user keeps this text: it now differs from the file."""
+        if self.path is None:
+            return
+        try:
+            disk = read_source(self.path)
+        except DocumentError:
+            disk = ""
+        was = self.dirty
+        self.saved_text = disk
+        if self.dirty != was:
+            self.dirty_changed.emit(self.dirty)
 
     def changed_on_disk(self) -> bool:
         """Whether the file now holds something other than what was last opened or saved."""

@@ -1,0 +1,152 @@
+"""The code tabs under the previews: HLSL (editor, find bar, diagnostics list), Tryout, and the
+read-only Generated C#, Generated VB and GLSL views."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtGui import QGuiApplication
+from PySide6.QtWidgets import (
+    QHBoxLayout,
+    QLabel,
+    QPlainTextEdit,
+    QPushButton,
+    QSplitter,
+    QTabWidget,
+    QTreeWidget,
+    QTreeWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
+from shazzam.compiler.diagnostics import Diagnostic
+
+from .code_editor import CodeEditor, Marker, monospace_font
+from .find_replace import FindReplaceBar
+from .highlighter import CodeHighlighter, VbHighlighter
+
+_SEVERITY_COLOURS = {"error": "#c00000", "warning": "#a07000", "note": "#555555"}
+
+
+def markers_for(diagnostics: Sequence[Diagnostic], filename: str) -> list[Marker]:
+    """Editor markers for the diagnostics that point into the edited file itself (not its includes)."""
+    out = []
+    for d in diagnostics:
+        span = d.span
+        if span is None or span.file.origin.name != filename:
+            continue
+        end_line, end_col = span.end_line_col
+        out.append(Marker(span.line, span.column, end_line, end_col, d.severity.value, f"{d.code}: {d.message}"))
+    return out
+
+
+class GeneratedView(QWidget):
+    """Read-only, highlighted code with a Copy button."""
+
+    def __init__(self, language: str, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.text = QPlainTextEdit(self)
+        self.text.setReadOnly(True)
+        self.text.setFont(monospace_font())
+        self.text.setLineWrapMode(QPlainTextEdit.LineWrapMode.NoWrap)
+        self.highlighter = VbHighlighter(self.text.document()) if language == "vbnet" else CodeHighlighter(
+            self.text.document(), language)
+        self.note = QLabel(self)
+        self.copy_button = QPushButton("Copy", self)
+        self.copy_button.clicked.connect(self.copy)
+        top = QHBoxLayout()
+        top.addWidget(self.note, 1)
+        top.addWidget(self.copy_button)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addLayout(top)
+        layout.addWidget(self.text)
+
+    def set_code(self, code: str | None, note: str = "") -> None:
+        if code is not None:  # keep the last good code on screen while the source has errors
+            scroll = self.text.verticalScrollBar().value()
+            self.text.setPlainText(code)
+            self.text.verticalScrollBar().setValue(scroll)
+        self.note.setText(note)
+
+    def code(self) -> str:
+        return self.text.toPlainText()
+
+    def copy(self) -> None:
+        QGuiApplication.clipboard().setText(self.code())
+
+
+class DiagnosticsList(QTreeWidget):
+    activated_at = Signal(int, int)  # line, column
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setHeaderLabels(["", "Code", "Message", "File", "Line", "Col"])
+        self.setRootIsDecorated(False)
+        self.setAlternatingRowColors(True)
+        self.itemClicked.connect(self._activate)
+        self.itemActivated.connect(self._activate)
+
+    def set_diagnostics(self, diagnostics: Sequence[Diagnostic]) -> None:
+        self.clear()
+        for d in diagnostics:
+            file, line, col = d.location()
+            item = QTreeWidgetItem([d.severity.value, d.code, d.message, file, str(line or ""), str(col or "")])
+            item.setForeground(0, _colour(d.severity.value))
+            item.setData(0, Qt.ItemDataRole.UserRole, (line, col))
+            item.setToolTip(2, d.format())
+            self.addTopLevelItem(item)
+        for i in (0, 1, 4, 5):
+            self.resizeColumnToContents(i)
+
+    def _activate(self, item: QTreeWidgetItem, _column: int = 0) -> None:
+        line, col = item.data(0, Qt.ItemDataRole.UserRole)
+        if line:
+            self.activated_at.emit(line, col)
+
+
+def _colour(severity: str):
+    from PySide6.QtGui import QColor
+
+    return QColor(_SEVERITY_COLOURS.get(severity, "#000"))
+
+
+class CodeTabs(QTabWidget):
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.editor = CodeEditor(self)
+        self.editor.enable_completion()
+        self.find_bar = FindReplaceBar(self.editor, self)
+        self.diagnostics = DiagnosticsList(self)
+        self.diagnostics.activated_at.connect(self.editor.highlight_line)
+        hlsl = QWidget(self)
+        split = QSplitter(Qt.Orientation.Vertical, hlsl)
+        split.addWidget(self.editor)
+        split.addWidget(self.diagnostics)
+        split.setStretchFactor(0, 4)
+        split.setStretchFactor(1, 1)
+        split.setSizes([400, 90])
+        self.hlsl_splitter = split
+        layout = QVBoxLayout(hlsl)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(0)
+        layout.addWidget(self.find_bar)
+        layout.addWidget(split)
+        self.tryout_page = QWidget(self)
+        QVBoxLayout(self.tryout_page).setContentsMargins(0, 0, 0, 0)
+        self.csharp = GeneratedView("csharp", self)
+        self.vb = GeneratedView("vbnet", self)
+        self.glsl = GeneratedView("glsl", self)
+        self.addTab(hlsl, "HLSL")
+        self.addTab(self.tryout_page, "Tryout (adjust settings)")
+        self.addTab(self.csharp, "Generated C#")
+        self.addTab(self.vb, "Generated VB")
+        self.addTab(self.glsl, "GLSL")
+        self.hlsl_page = hlsl
+
+    def set_tryout(self, panel: QWidget) -> None:
+        self.tryout_page.layout().addWidget(panel)
+
+    def show_diagnostics(self, diagnostics: Sequence[Diagnostic], filename: str) -> None:
+        self.editor.set_markers(markers_for(diagnostics, filename))
+        self.diagnostics.set_diagnostics(diagnostics)

@@ -1,0 +1,80 @@
+"""The editor's status strip (the book's Figure 6-7): a green "Last compiled at" tip with a busy
+bar while compiling, a yellow "Shader not saved" tip, and a red error tip that jumps to the
+error's line when double-clicked."""
+
+from __future__ import annotations
+
+import datetime as dt
+
+from PySide6.QtCore import Signal
+from PySide6.QtGui import QMouseEvent
+from PySide6.QtWidgets import QHBoxLayout, QLabel, QProgressBar, QWidget
+
+_TIP = "QLabel {{ background: {bg}; color: #000; border: 1px solid {border}; border-radius: 3px; padding: 1px 6px; }}"
+
+
+class _Tip(QLabel):
+    double_clicked = Signal()
+
+    def __init__(self, bg: str, border: str, parent: QWidget) -> None:
+        super().__init__(parent)
+        self.setStyleSheet(_TIP.format(bg=bg, border=border))
+        self.hide()
+
+    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+        self.double_clicked.emit()
+
+
+class StatusStrip(QWidget):
+    error_activated = Signal(int, int)  # 1-based line, column
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.error = _Tip("#ffc9c9", "#d00", self)
+        self.error.setWordWrap(True)
+        self.error.setToolTip("Double-click to go to the error")
+        self.compiled = _Tip("#c9f5c9", "#080", self)
+        self.unsaved = _Tip("#fff3a8", "#b90", self)
+        self.unsaved.setText("Shader not saved")
+        self.busy = QProgressBar(self)
+        self.busy.setRange(0, 0)  # an endless "working" animation
+        self.busy.setMaximumWidth(80)
+        self.busy.setMaximumHeight(12)
+        self.busy.setTextVisible(False)
+        self.busy.hide()
+        layout = QHBoxLayout(self)
+        layout.setContentsMargins(2, 2, 2, 2)
+        layout.addWidget(self.error, 1)
+        layout.addStretch(0)
+        layout.addWidget(self.compiled)
+        layout.addWidget(self.busy)
+        layout.addWidget(self.unsaved)
+        self._error_at: tuple[int, int] | None = None
+        self.error.double_clicked.connect(self._jump)
+
+    def set_compiled(self, when: dt.datetime | None) -> None:
+        if when is None:
+            self.compiled.hide()
+            return
+        self.compiled.setText(f"Last compiled at {when:%H:%M:%S}")
+        self.compiled.show()
+
+    def set_busy(self, busy: bool) -> None:
+        self.busy.setVisible(busy)
+
+    def set_unsaved(self, unsaved: bool) -> None:
+        self.unsaved.setVisible(unsaved)
+
+    def set_error(self, text: str, line: int = 0, column: int = 0) -> None:
+        """Show an error ('' clears it); line/column (1-based, 0 = none) is where a double-click goes."""
+        self._error_at = (line, column) if line > 0 else None
+        self.error.setText(text)
+        self.error.setVisible(bool(text))
+
+    @property
+    def error_text(self) -> str:
+        return self.error.text() if not self.error.isHidden() else ""
+
+    def _jump(self) -> None:
+        if self._error_at is not None:
+            self.error_activated.emit(*self._error_at)

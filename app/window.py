@@ -1,0 +1,710 @@
+"""The main window: Shader Loader and Settings docks on the left, previews top right, code tabs
+and the status strip bottom right, with Shazzam's menus and shortcuts.
+
+The window wires plain models (Document, Settings, CompileState) to their views and to the
+preview engineer's PreviewArea and TryoutPanel (built by injectable factories, so tests can
+use stand-ins). Every user question goes through `Dialogs`, so tests never block on a modal box.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import re
+from collections.abc import Callable
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from PySide6.QtCore import QByteArray, QFileSystemWatcher, QSettings, Qt, QTimer, Signal
+from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence, QShortcut, QShowEvent
+from PySide6.QtWidgets import QDockWidget, QMainWindow, QSplitter, QVBoxLayout, QWidget
+from shazzam.runtime.images import ImageError, premultiply, save_image
+
+from .code_tabs import CodeTabs
+from .compile_controller import CompileController, CompileFn, CompileResult, CompileState
+from .dialogs import Dialogs
+from .document import Document, DocumentError, read_source, write_atomic
+from .generated import run_fxc, write_generated
+from .loader import ShaderLoader
+from .recovery import RecoveryStore
+from .settings import (
+    AppPaths,
+    Settings,
+    build_options,
+    load_settings,
+    samples_folder,
+    save_settings,
+    textures_folder,
+)
+from .settings_panel import SettingsPanel
+from .status import StatusStrip
+
+SHADER_FILTER = "HLSL shaders (*.fx *.fxh *.hlsl);;All files (*)"
+IMAGE_FILTER = "Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.exr *.gif);;All files (*)"
+MEDIA_FILTER = "Media (*.mp4 *.avi *.mkv *.webm *.mov *.mpg);;All files (*)"
+STRETCH_MODES = (("None", "none"), ("Fill", "fill"), ("Uniform", "uniform"), ("UniformToFill", "uniform_to_fill"))
+MAX_RECENT = 10
+
+Factory = Callable[[QWidget], Any]
+
+
+def default_sample_text() -> str:
+    return resources.files(__package__).joinpath("default_sample.fx").read_text(encoding="utf-8")
+
+
+def new_shader_text(class_name: str) -> str:
+    template = resources.files(__package__).joinpath("new_shader.fx").read_text(encoding="utf-8")
+    return template.replace("{class_name}", class_name)
+
+
+def class_name_for(path: Path) -> str:
+    """A C# class name from a file name: 'color modifier.fx' -> 'ColorModifierEffect'."""
+    words = re.findall(r"[A-Za-z0-9]+", path.stem)
+    name = "".join(w[:1].upper() + w[1:] for w in words) or "Custom"
+    if name[0].isdigit():
+        name = "Shader" + name
+    return name if name.endswith("Effect") else name + "Effect"
+
+
+def _default_preview(parent: QWidget) -> Any:
+    from .preview import PreviewArea
+
+    return PreviewArea(parent)
+
+
+def _default_tryout(parent: QWidget) -> Any:
+    from .tryout import TryoutPanel
+
+    return TryoutPanel(parent)
+
+
+class MainWindow(QMainWindow):
+    applied = Signal(object)  # CompileResult, after an Apply wrote its files and set the effect
+
+    def __init__(
+        self,
+        store: QSettings,
+        paths: AppPaths | None = None,
+        dialogs: Dialogs | None = None,
+        preview_factory: Factory | None = None,
+        tryout_factory: Factory | None = None,
+        compile_fn: CompileFn | None = None,
+        compile_delay_ms: int = 400,
+        recovery_delay_ms: int = 1000,
+    ) -> None:
+        super().__init__()
+        self.store = store
+        self.paths = paths or AppPaths.default()
+        self.dialogs = dialogs or Dialogs(self)
+        if self.dialogs.parent is None:
+            self.dialogs.parent = self
+        self.settings = Settings(load_settings(store))
+        self.document = Document()
+        self.state = CompileState()
+        self.controller = CompileController(self.state, compile_fn, compile_delay_ms, self)
+        self.recovery = RecoveryStore(self.paths.recovery)
+        self.effect_removed = False  # F6 until the next F5: typing does not bring the effect back
+        self.last_image = ""
+        self.last_media = ""
+        self._loading = False  # the editor's text is being set from the document
+        self._asking_disk = False
+        self._fullscreen: str | None = None
+        self._saved_layout: QByteArray | None = None
+        self._pending_sizes: list[int] | None = None
+        self.setWindowTitle("Shazzam")
+        self.resize(1280, 860)
+
+        self.previews = (preview_factory or _default_preview)(self)
+        self.tryout = (tryout_factory or _default_tryout)(self)
+        self.tabs = CodeTabs(self)
+        self.tabs.set_tryout(self.tryout)
+        self.editor = self.tabs.editor
+        self.editor.indent_text = self.settings.values.indent
+        self.status = StatusStrip(self)
+        bottom = QWidget(self)
+        layout = QVBoxLayout(bottom)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(0)
+        layout.addWidget(self.tabs)
+        layout.addWidget(self.status)
+        self.bottom = bottom
+        self.splitter = QSplitter(Qt.Orientation.Vertical, self)
+        self.splitter.addWidget(self.previews)
+        self.splitter.addWidget(bottom)
+        self.splitter.setSizes([480, 380])
+        self.setCentralWidget(self.splitter)
+
+        self.loader = ShaderLoader(samples_folder(), self.settings.values.your_folder, self)
+        self.settings_panel = SettingsPanel(self.settings, self)
+        self.loader_dock = self._dock("Shader Loader", self.loader, "loader")
+        self.settings_dock = self._dock("Settings", self.settings_panel, "settings")
+        self.splitDockWidget(self.loader_dock, self.settings_dock, Qt.Orientation.Vertical)
+
+        self.watcher = QFileSystemWatcher(self)
+        self._disk_timer = self._single_shot(300, self._check_disk)
+        self._recovery_timer = self._single_shot(recovery_delay_ms, self._write_recovery)
+
+        self.actions: dict[str, QAction] = {}
+        self._build_menus()
+        self._connect()
+        self.restore_session()
+        self._update_title()
+
+    # ------------------------------------------------------------------ construction
+    def _dock(self, title: str, widget: QWidget, name: str) -> QDockWidget:
+        dock = QDockWidget(title, self)
+        dock.setObjectName(name)
+        dock.setWidget(widget)
+        self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, dock)
+        return dock
+
+    def _single_shot(self, ms: int, slot: Callable[[], None]) -> QTimer:
+        timer = QTimer(self)
+        timer.setSingleShot(True)
+        timer.setInterval(ms)
+        timer.timeout.connect(slot)
+        return timer
+
+    def _action(self, menu: Any, key: str, text: str, slot: Callable[[], Any], shortcut: Any = None) -> QAction:
+        action = QAction(text, self)
+        if shortcut is not None:
+            action.setShortcut(QKeySequence(shortcut))
+        action.triggered.connect(lambda _checked=False: slot())
+        menu.addAction(action)
+        self.actions[key] = action
+        return action
+
+    def _build_menus(self) -> None:
+        bar = self.menuBar()
+        file = bar.addMenu("&File")
+        self._action(file, "new", "New Shader File…", self.new_shader, QKeySequence.StandardKey.New)
+        self._action(file, "open", "Open Shader File…", self.open_dialog, QKeySequence.StandardKey.Open)
+        self._action(file, "save", "Save", self.save, QKeySequence.StandardKey.Save)
+        self._action(file, "save_as", "Save As…", self.save_as, "Ctrl+Shift+S")
+        file.addSeparator()
+        self._action(file, "open_image", "Open Image File…", self.open_image_dialog, "Ctrl+I")
+        self._action(file, "open_media", "Open Media File…", self.open_media_dialog, "Ctrl+M")
+        file.addSeparator()
+        self.recent_menu = file.addMenu("Recent Files")
+        file.addSeparator()
+        self._action(file, "quit", "Exit", self.close, QKeySequence.StandardKey.Quit)
+
+        edit = bar.addMenu("&Edit")
+        self._action(edit, "find", "Find…", self.tabs.find_bar.show_find, QKeySequence.StandardKey.Find)
+        self._action(edit, "replace", "Replace…", self.tabs.find_bar.show_replace, "Ctrl+H")
+        self._action(edit, "find_next", "Find Next", self.tabs.find_bar.find_next, "F3")
+        self._action(edit, "find_previous", "Find Previous",
+                     lambda: self.tabs.find_bar.find_next(backward=True), "Shift+F3")
+
+        tools = bar.addMenu("&Tools")
+        self._action(tools, "apply", "Apply Shader", self.apply, "F5")
+        self._action(tools, "compile", "Compile Shader", self.compile, "F7")
+        self._action(tools, "remove", "Remove Shader", self.remove_effect, "F6")
+        tools.addSeparator()
+        self._action(tools, "screenshot", "Screenshot", self.screenshot, "Ctrl+F2")
+        tools.addSeparator()
+        self._action(tools, "explore_compiled", "Explore Compiled Shaders",
+                     lambda: self._explore(self.paths.output_folder(self.settings.values)))
+        self._action(tools, "explore_screenshots", "Explore Screenshots", lambda: self._explore(self.paths.screenshots))
+        self._action(tools, "explore_textures", "Explore Textures", lambda: self._explore(textures_folder()))
+
+        view = bar.addMenu("&View")
+        self._action(view, "full_image", "Full-Screen Image", lambda: self.set_fullscreen("image"), "F9")
+        self._action(view, "full_code", "Full-Screen Code", lambda: self.set_fullscreen("code"), "F10")
+        view.addSeparator()
+        stretch = view.addMenu("Image Stretch")
+        group = QActionGroup(self)
+        for i, (label, mode) in enumerate(STRETCH_MODES):
+            a = self._action(stretch, f"stretch_{mode}", label, lambda m=mode: self.set_stretch(m), f"Ctrl+F{5 + i}")
+            a.setCheckable(True)
+            group.addAction(a)
+        view.addSeparator()
+        view.addAction(self.loader_dock.toggleViewAction())
+        view.addAction(self.settings_dock.toggleViewAction())
+        self._escape = QShortcut(QKeySequence(Qt.Key.Key_Escape), self, lambda: self.set_fullscreen(None))
+        self._escape.setEnabled(False)
+        self._rebuild_recent()
+
+    def _connect(self) -> None:
+        self.editor.textChanged.connect(self._on_editor_changed)
+        self.document.replaced.connect(self._on_document_replaced)
+        self.document.dirty_changed.connect(self._on_dirty_changed)
+        self.document.path_changed.connect(lambda _p: self._update_title())
+        self.state.busy_changed.connect(self.status.set_busy)
+        self.controller.delivered.connect(self._on_result)
+        self.status.error_activated.connect(self.editor.highlight_line)
+        self.settings.changed.connect(self._on_settings_changed)
+        self.loader.file_activated.connect(self.open_file)
+        self.loader.change_location_requested.connect(self.change_location)
+        self.watcher.fileChanged.connect(self._on_file_changed)
+        self.tryout.value_changed.connect(self.previews.set_parameter)
+        self.tryout.sampler_changed.connect(self.previews.set_sampler_image)
+        self.previews.custom_image_changed.connect(lambda p: self._remember("last_image", p))
+        self.previews.media_changed.connect(lambda p: self._remember("last_media", p))
+        if hasattr(self.tryout, "set_default_duration"):
+            self.tryout.set_default_duration(self.settings.values.animation_seconds)
+
+    # ------------------------------------------------------------------ session
+    def restore_session(self) -> None:
+        s = self.store
+        geometry = s.value("window/geometry")
+        if isinstance(geometry, QByteArray):
+            self.restoreGeometry(geometry)
+        state = s.value("window/state")
+        if isinstance(state, QByteArray):
+            self.restoreState(state)
+        sizes = s.value("window/splitter")
+        if isinstance(sizes, list) and all(str(x).isdigit() for x in sizes):
+            self._pending_sizes = [int(x) for x in sizes]  # applied once the window has its size
+            self.splitter.setSizes(self._pending_sizes)
+        stretch = str(s.value("session/stretch", "uniform"))
+        if f"stretch_{stretch}" in self.actions:
+            self.set_stretch(stretch)
+        for key, setter in (("last_image", self.previews.set_custom_image), ("last_media", self.previews.set_media)):
+            path = str(s.value(f"session/{key}", "") or "")
+            if path and Path(path).is_file():
+                try:
+                    setter(path)
+                    setattr(self, key, path)
+                except (ImageError, OSError, ValueError) as e:
+                    self.statusBar().showMessage(str(e), 8000)
+
+    def save_session(self) -> None:
+        s = self.store
+        s.setValue("window/geometry", self.saveGeometry())
+        s.setValue("window/state", self.saveState())
+        s.setValue("window/splitter", [str(x) for x in self.splitter.sizes()])
+        s.setValue("session/last_file", str(self.document.path) if self.document.path else "")
+        s.setValue("session/last_image", self.last_image)
+        s.setValue("session/last_media", self.last_media)
+        save_settings(s, self.settings.values)
+        s.sync()
+
+    def _remember(self, key: str, path: str) -> None:
+        setattr(self, key, path)
+        self.store.setValue(f"session/{key}", path)
+
+    def start(self, path: str | None = None) -> None:
+        """What `shazzam [file]` shows first: that file, else the last one, else the default sample;
+        then any text a crash left behind is offered back."""
+        last = str(self.store.value("session/last_file", "") or "")
+        opened = False
+        if path:
+            opened = self.open_file(path)
+        elif last and Path(last).is_file():
+            opened = self.open_file(last, quiet=True)
+        if not opened:
+            self.show_default_sample()
+        self.offer_recovery()
+
+    def show_default_sample(self) -> None:
+        self.document.new(default_sample_text(), clean=True)
+
+    # ------------------------------------------------------------------ files
+    def confirm_discard(self) -> bool:
+        """True when the current text may be replaced (saved, discarded, or unchanged)."""
+        if not self.document.dirty:
+            return True
+        answer = self.dialogs.ask("Unsaved changes", f"Save the changes to {self.document.name}?",
+                                  ("Save", "Discard", "Cancel"))
+        if answer == "Save":
+            return self.save()
+        if answer == "Discard":
+            self.recovery.clear()
+            return True
+        return False
+
+    def open_dialog(self) -> bool:
+        path = self.dialogs.open_path("Open Shader File", self._folder(), SHADER_FILTER)
+        return bool(path) and self.open_file(path)
+
+    def open_file(self, path: str, quiet: bool = False) -> bool:
+        if self.document.path is not None and Path(path).absolute() == self.document.path and not self.document.dirty:
+            return True
+        if not self.confirm_discard():
+            return False
+        try:
+            self.document.open(path)
+        except DocumentError as e:
+            if not quiet:
+                self._fail("Cannot open the file", str(e))
+            return False
+        self._opened(self.document.path)
+        return True
+
+    def _opened(self, path: Path | None) -> None:
+        self.recovery.clear()
+        self._watch(path)
+        if path is not None:
+            self._add_recent(str(path))
+            self.store.setValue("session/last_file", str(path))
+
+    def new_shader(self) -> bool:
+        if not self.confirm_discard():
+            return False
+        path = self.dialogs.save_path("New Shader File", self._folder(), SHADER_FILTER)
+        if not path:
+            return False
+        target = Path(path) if Path(path).suffix else Path(path + ".fx")
+        if target.exists() and self.dialogs.ask(
+                "New Shader File", f"{target.name} exists. Replace it with a new shader?", ("Replace", "Cancel")) != "Replace":
+            return False
+        try:
+            write_atomic(target, new_shader_text(class_name_for(target)))
+            self.document.open(target)
+        except DocumentError as e:
+            self._fail("Cannot create the shader", str(e))
+            return False
+        self._opened(self.document.path)
+        return True
+
+    def save(self) -> bool:
+        if self.document.path is None:
+            return self.save_as()
+        return self._save_to(None)
+
+    def save_as(self) -> bool:
+        suggested = str(Path(self._folder()) / self.document.name)
+        path = self.dialogs.save_path("Save Shader As", suggested, SHADER_FILTER)
+        if not path:
+            return False
+        return self._save_to(Path(path) if Path(path).suffix else Path(path + ".fx"))
+
+    def _save_to(self, path: Path | None) -> bool:
+        old = self.document.path
+        try:
+            saved = self.document.save(path)
+        except DocumentError as e:
+            self._fail("Cannot save the file", str(e))
+            return False
+        self.recovery.clear()
+        if saved != old:
+            self._opened(saved)
+            self.compile()  # the file name can change the class name
+        self.statusBar().showMessage(f"Saved {saved}", 4000)
+        return True
+
+    def change_location(self) -> None:
+        folder = self.dialogs.folder("Your Folder", self._folder())
+        if folder:
+            self.settings.update(your_folder=folder)
+
+    def _folder(self) -> str:
+        if self.document.path is not None:
+            return str(self.document.path.parent)
+        return self.loader.folder
+
+    # ------------------------------------------------------------------ recent files
+    def recent_files(self) -> list[str]:
+        value = self.store.value("session/recent", [])
+        if isinstance(value, str):
+            value = [value]
+        return [str(v) for v in (value or [])]
+
+    def _add_recent(self, path: str) -> None:
+        files = [path] + [p for p in self.recent_files() if p != path]
+        self.store.setValue("session/recent", files[:MAX_RECENT])
+        self._rebuild_recent()
+
+    def _rebuild_recent(self) -> None:
+        self.recent_menu.clear()
+        files = self.recent_files()
+        for i, path in enumerate(files):
+            action = self.recent_menu.addAction(f"&{i + 1} {Path(path).name}")
+            action.setToolTip(path)
+            action.triggered.connect(lambda _c=False, p=path: self.open_file(p))
+        self.recent_menu.setEnabled(bool(files))
+
+    # ------------------------------------------------------------------ editing and compiling
+    def _on_document_replaced(self) -> None:
+        self._loading = True
+        try:
+            self.editor.setPlainText(self.document.text)
+            self.editor.set_markers([])
+        finally:
+            self._loading = False
+        self.controller.invalidate()
+        self.effect_removed = False
+        self._update_title()
+        self.compile()
+
+    def _on_editor_changed(self) -> None:
+        if self._loading:
+            return
+        self.document.set_text(self.editor.toPlainText())
+        self.controller.request(self.document.text, self.document.filename, self._options())
+        self._recovery_timer.start()
+
+    def _on_dirty_changed(self, dirty: bool) -> None:
+        self.status.set_unsaved(dirty)
+        self._update_title()
+        if not dirty:
+            self.recovery.clear()
+
+    def _options(self):  # BuildOptions
+        include = (str(self.document.path.parent),) if self.document.path is not None else ()
+        return build_options(self.settings.values, include)
+
+    def compile(self) -> int:
+        return self.controller.compile_now(self.document.text, self.document.filename, self._options())
+
+    def apply(self) -> int:
+        self.effect_removed = False
+        return self.controller.compile_now(self.document.text, self.document.filename, self._options(), apply=True)
+
+    def remove_effect(self) -> None:
+        self.effect_removed = True
+        self.previews.remove_effect()
+        self.statusBar().showMessage("Effect removed (F5 applies it again)", 4000)
+
+    def _on_result(self, result: CompileResult) -> None:
+        self.tabs.show_diagnostics(result.diagnostics, result.filename)
+        if result.internal_error:
+            self.status.set_error(result.internal_error)
+            return
+        errors = result.errors
+        if errors:
+            first = errors[0]
+            _file, line, col = first.location()
+            more = f"  (+{len(errors) - 1} more)" if len(errors) > 1 else ""
+            self.status.set_error(first.format().splitlines()[0] + more, line, col)
+            for view in (self.tabs.csharp, self.tabs.vb, self.tabs.glsl):
+                view.set_code(None, "The source has errors: this is the last good version.")
+            return
+        build = result.build
+        self.status.set_error("")
+        self.status.set_compiled(self.state.compiled_at)
+        self.tabs.csharp.set_code(build.csharp)
+        self.tabs.vb.set_code(build.vb)
+        self.tabs.glsl.set_code(build.glsl.source if build.glsl is not None else None)
+        if build.metadata is not None and build.glsl is not None and not self.effect_removed:
+            self._show_effect(build)
+        if result.apply:
+            self._write_files(result)
+            self.applied.emit(result)
+
+    def _show_effect(self, build: Any) -> None:
+        try:
+            self.previews.set_build(build)
+        except Exception as e:  # a GL link failure must not lose the editor
+            self.status.set_error(f"the renderer rejected the shader: {e}")
+            return
+        self.tryout.set_metadata(build.metadata)
+        for name, value in self.tryout.values().items():
+            self.previews.set_parameter(name, value)
+
+    def _write_files(self, result: CompileResult) -> None:
+        build = result.build
+        output = self.paths.output_folder(self.settings.values)
+        try:
+            files = write_generated(build, output)
+            message = f"Applied {build.metadata.class_name}: files in {output / build.metadata.class_name}"
+            fxc = self.settings.values.fxc_command
+            if fxc:
+                folder = output / build.metadata.class_name
+                source = folder / f"{build.metadata.class_name}.fx"
+                write_atomic(source, result.text)
+                error = run_fxc(fxc, source, result.options.profile, result.options.entry,
+                                folder / f"{build.metadata.class_name}.ps")
+                if error:
+                    self.status.set_error(f"fxc: {error.splitlines()[0]}")
+                    message += " (fxc failed)"
+            self.statusBar().showMessage(message, 6000)
+            self.generated_files = files
+        except DocumentError as e:
+            self._fail("Cannot write the generated files", str(e))
+
+    # ------------------------------------------------------------------ settings
+    def _on_settings_changed(self, names: set[str]) -> None:
+        save_settings(self.store, self.settings.values)
+        v = self.settings.values
+        if "indent_spaces" in names:
+            self.editor.indent_text = v.indent
+        if "animation_seconds" in names and hasattr(self.tryout, "set_default_duration"):
+            self.tryout.set_default_duration(v.animation_seconds)
+        if "your_folder" in names:
+            self.loader.set_folder(v.your_folder)
+        if names & {"target", "namespace", "indent_spaces", "assembly", "shader_folder"}:
+            self.compile()
+
+    # ------------------------------------------------------------------ recovery
+    def _write_recovery(self) -> None:
+        if self.document.dirty:
+            self.recovery.write(self.document.text, self.document.path)
+        else:
+            self.recovery.clear()
+
+    def offer_recovery(self) -> bool:
+        """Offer the newest text a crashed session left behind; True when it was taken back."""
+        entries = self.recovery.pending()
+        if not entries:
+            return False
+        entry = entries[0]
+        when = dt.datetime.fromtimestamp(entry.saved_at).strftime("%Y-%m-%d %H:%M:%S")
+        answer = self.dialogs.ask(
+            "Recover unsaved work",
+            f"Shazzam closed without saving {entry.title} (last change {when}).\nRecover that text?",
+            ("Recover", "Discard"))
+        if answer != "Recover":
+            self.recovery.discard(entry)
+            return False
+        self.document.recover(entry.text, entry.path)
+        self.recovery.discard(entry)
+        self._watch(self.document.path)
+        self._write_recovery()  # it is this session's unsaved work now
+        return True
+
+    # ------------------------------------------------------------------ external changes
+    def _watch(self, path: Path | None) -> None:
+        if self.watcher.files():
+            self.watcher.removePaths(self.watcher.files())
+        if path is not None and path.exists():
+            self.watcher.addPath(str(path))
+
+    def _on_file_changed(self, path: str) -> None:
+        # Editors save by replacing the file, which drops it from the watcher: watch it again.
+        if Path(path).exists() and path not in self.watcher.files():
+            self.watcher.addPath(path)
+        self._disk_timer.start()
+
+    def _check_disk(self) -> None:
+        if self._asking_disk or not self.document.changed_on_disk():
+            return
+        self._asking_disk = True
+        try:
+            extra = "\nYour unsaved changes here would be lost." if self.document.dirty else ""
+            answer = self.dialogs.ask("File changed", f"{self.document.name} was changed by another program. "
+                                      f"Reload it?{extra}", ("Reload", "Keep mine"))
+            if answer == "Reload":
+                try:
+                    self.document.reload()
+                except DocumentError as e:
+                    self._fail("Cannot reload the file", str(e))
+            else:
+                self.document.keep_mine()
+        finally:
+            self._asking_disk = False
+
+    # ------------------------------------------------------------------ images, media, screenshots
+    def open_image_dialog(self) -> bool:
+        path = self.dialogs.open_path("Open Image File", str(textures_folder()), IMAGE_FILTER)
+        return bool(path) and self.open_image(path)
+
+    def open_image(self, path: str) -> bool:
+        try:
+            self.previews.set_custom_image(path)
+        except (ImageError, OSError, ValueError) as e:
+            self._fail("Cannot open the image", str(e))
+            return False
+        self._remember("last_image", path)
+        return True
+
+    def open_media_dialog(self) -> bool:
+        path = self.dialogs.open_path("Open Media File", str(textures_folder()), MEDIA_FILTER)
+        return bool(path) and self.open_media(path)
+
+    def open_media(self, path: str) -> bool:
+        try:
+            self.previews.set_media(path)
+        except (ImageError, OSError, ValueError) as e:
+            self._fail("Cannot open the media file", str(e))
+            return False
+        self._remember("last_media", path)
+        return True
+
+    def screenshot(self) -> Path | None:
+        """Save what the visible preview shows now (mid-animation too) as a PNG."""
+        frame = self.previews.current_frame()
+        if frame is None:
+            self.statusBar().showMessage("Nothing to capture yet", 4000)
+            return None
+        folder = self.paths.screenshots
+        stem = self.state.last_good.build.metadata.class_name if self._good_metadata() else Path(self.document.name).stem
+        base = f"{stem}_{dt.datetime.now():%Y%m%d_%H%M%S}"
+        path = folder / f"{base}.png"
+        n = 1
+        while path.exists():
+            n += 1
+            path = folder / f"{base}_{n}.png"
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            save_image(path, premultiply(frame))  # current_frame is straight alpha
+        except (ImageError, OSError) as e:
+            self._fail("Cannot save the screenshot", str(e))
+            return None
+        self.statusBar().showMessage(f"Screenshot saved: {path}", 6000)
+        return path
+
+    def _good_metadata(self) -> bool:
+        good = self.state.last_good
+        return good is not None and good.build is not None and good.build.metadata is not None
+
+    def _explore(self, folder: Path) -> None:
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            self._fail("Cannot open the folder", f"{folder}: {e.strerror or e}")
+            return
+        self.dialogs.open_folder(folder)
+
+    # ------------------------------------------------------------------ view
+    def set_stretch(self, mode: str) -> None:
+        self.previews.set_stretch(mode)
+        self.actions[f"stretch_{mode}"].setChecked(True)
+        self.store.setValue("session/stretch", mode)
+
+    def set_fullscreen(self, what: str | None) -> None:
+        """'image' shows only the previews, 'code' only the code tabs, None goes back."""
+        if what == self._fullscreen:
+            return
+        if self._fullscreen is None:
+            self._saved_layout = self.saveState()
+            self._was_maximized = self.isMaximized()
+        for dock in (self.loader_dock, self.settings_dock):
+            dock.setVisible(what is None)
+        self.previews.setVisible(what != "code")
+        self.bottom.setVisible(what != "image")
+        self.menuBar().setVisible(what is None)
+        self._fullscreen = what
+        self._escape.setEnabled(what is not None)
+        if what is None:
+            if self._saved_layout is not None:
+                self.restoreState(self._saved_layout)
+            self.showMaximized() if getattr(self, "_was_maximized", False) else self.showNormal()
+        else:
+            self.showFullScreen()
+
+    @property
+    def fullscreen(self) -> str | None:
+        return self._fullscreen
+
+    # ------------------------------------------------------------------ misc
+    def _update_title(self) -> None:
+        star = "*" if self.document.dirty else ""
+        where = f" — {self.document.path.parent}" if self.document.path else ""
+        self.setWindowTitle(f"{self.document.name}{star}{where} — Shazzam")
+
+    def _fail(self, title: str, message: str) -> None:
+        self.statusBar().showMessage(message, 10000)
+        self.dialogs.inform(title, message)
+
+    def showEvent(self, event: QShowEvent) -> None:  # noqa: N802
+        super().showEvent(event)
+        if self._pending_sizes:
+            self.splitter.setSizes(self._pending_sizes)
+            self._pending_sizes = None
+
+    def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802
+        if not self.confirm_discard():
+            event.ignore()
+            return
+        if self._fullscreen is not None:
+            self.set_fullscreen(None)
+        self.save_session()
+        self.recovery.clear()
+        self.controller.invalidate()
+        self.controller.wait(5000)
+        event.accept()
+
+
+__all__ = ["MainWindow", "class_name_for", "default_sample_text", "new_shader_text", "read_source"]

@@ -1,0 +1,354 @@
+"""The editor window with stand-in previews: files, compiling, status, settings, recovery."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from PySide6.QtGui import QKeySequence
+from shazzam.app.document import MAX_BYTES
+from shazzam.app.settings import AppPaths
+from shazzam.app.window import MainWindow, class_name_for
+from shazzam.runtime.images import load_image
+from shell_helpers import SHADER, FakePreview, FakeTryout, ScriptedDialogs, temp_store
+
+
+@pytest.fixture
+def dialogs() -> ScriptedDialogs:
+    return ScriptedDialogs()
+
+
+@pytest.fixture
+def make(tmp_path: Path, qtbot, dialogs: ScriptedDialogs):
+    made: list[MainWindow] = []
+
+    def make_window(**kw) -> MainWindow:
+        w = MainWindow(temp_store(tmp_path), AppPaths(tmp_path / "data"), dialogs, FakePreview, FakeTryout,
+                       compile_delay_ms=30, recovery_delay_ms=30, **kw)
+        qtbot.addWidget(w)
+        made.append(w)
+        return w
+
+    yield make_window
+    for w in made:  # leave without questions
+        w.document.saved_text = w.document.text
+        w.controller.wait()
+
+
+def started(qtbot, w: MainWindow, path: str | None = None) -> MainWindow:
+    with qtbot.waitSignal(w.controller.delivered, timeout=20000):
+        w.start(path)
+    return w
+
+
+def type_text(qtbot, w: MainWindow, text: str) -> None:
+    with qtbot.waitSignal(w.controller.delivered, timeout=20000):
+        w.editor.setPlainText(text)
+
+
+@pytest.fixture
+def shader_file(tmp_path: Path) -> Path:
+    f = tmp_path / "work" / "Gain.fx"
+    f.parent.mkdir()
+    f.write_text(SHADER, encoding="utf-8")
+    return f
+
+
+def test_without_a_file_the_default_sample_is_compiled_and_applied(qtbot, make) -> None:
+    w = started(qtbot, make())
+    assert w.document.path is None and not w.document.dirty
+    assert "RainbowRippleEffect" in w.editor.toPlainText()
+    (build,) = w.previews.builds
+    assert build.ok and w.tryout.metadata.class_name == "RainbowRippleEffect"
+    assert w.previews.parameters["Frequency"] == (18.0,)  # the tryout's values reach the previews
+    assert w.status.compiled.text().startswith("Last compiled at ")
+    assert "class RainbowRippleEffect" in w.tabs.csharp.code()
+    assert "Class RainbowRippleEffect" in w.tabs.vb.code()
+    assert "#version 330" in w.tabs.glsl.code()
+
+
+def test_an_error_is_underlined_and_shown_red_and_the_last_good_effect_stays(qtbot, make) -> None:
+    w = started(qtbot, make())
+    good_cs = w.tabs.csharp.code()
+    broken = w.document.text.replace("return color;", "return colr;")
+    type_text(qtbot, w, broken)
+    line = broken[: broken.index("colr")].count("\n") + 1
+    errors = [m for m in w.editor.markers if m.severity == "error"]
+    assert errors and errors[0].line == line
+    assert f"Untitled.fx({line},12): error X3004: undeclared identifier 'colr'" in w.status.error_text
+    assert len(w.previews.builds) == 1 and w.tabs.csharp.code() == good_cs
+    assert w.status.unsaved.isVisibleTo(w)
+    w.status.error.double_clicked.emit()
+    assert w.editor.cursor_line_column()[0] == line and w.editor.highlighted_line == line
+    type_text(qtbot, w, broken.replace("colr", "color"))
+    assert w.status.error_text == "" and w.editor.markers == [] and len(w.previews.builds) == 2
+
+
+def test_diagnostics_list_click_jumps_to_the_spot(qtbot, make) -> None:
+    w = started(qtbot, make())
+    type_text(qtbot, w, "float4 main(float2 uv : TEXCOORD) : COLOR\n{\n    return undefinedThing;\n}\n")
+    item = w.tabs.diagnostics.topLevelItem(0)
+    assert item.text(1) == "X3004"
+    w.tabs.diagnostics.itemClicked.emit(item, 0)
+    assert w.editor.cursor_line_column() == (3, 12)
+
+
+def test_switching_the_target_recompiles_and_changes_the_csharp(qtbot, make) -> None:
+    w = started(qtbot, make())
+    assert "UIPropertyMetadata" in w.tabs.csharp.code()
+    with qtbot.waitSignal(w.controller.delivered, timeout=20000):
+        w.settings_panel.target.setCurrentIndex(w.settings_panel.target.findData("silverlight"))
+    assert "UIPropertyMetadata" not in w.tabs.csharp.code() and "new PropertyMetadata" in w.tabs.csharp.code()
+    assert w.store.value("settings/target") == "silverlight"
+
+
+def test_namespace_and_indent_settings_reach_the_generated_code(qtbot, make) -> None:
+    w = started(qtbot, make())
+    with qtbot.waitSignal(w.controller.delivered, timeout=20000):
+        w.settings.update(namespace="Acme.Effects", indent_spaces=0)
+    assert "namespace Acme.Effects" in w.tabs.csharp.code()
+    assert "\n\tpublic class" in w.tabs.csharp.code() and w.editor.indent_text == "\t"
+
+
+def test_apply_writes_cs_vb_and_json_into_a_class_folder(qtbot, make, tmp_path: Path) -> None:
+    w = started(qtbot, make())
+    with qtbot.waitSignal(w.applied, timeout=20000):
+        w.actions["apply"].trigger()
+    folder = tmp_path / "data" / "GeneratedShaders" / "RainbowRippleEffect"
+    assert sorted(p.name for p in folder.iterdir()) == [
+        "RainbowRippleEffect.cs", "RainbowRippleEffect.json", "RainbowRippleEffect.vb"]
+
+
+def test_remove_effect_keeps_it_off_until_the_next_apply(qtbot, make) -> None:
+    w = started(qtbot, make())
+    w.actions["remove"].trigger()
+    assert w.previews.removed == 1
+    type_text(qtbot, w, w.document.text + "\n// more\n")
+    assert len(w.previews.builds) == 1
+    with qtbot.waitSignal(w.applied, timeout=20000):
+        w.actions["apply"].trigger()
+    assert len(w.previews.builds) == 2
+
+
+def test_tryout_changes_reach_the_previews(qtbot, make) -> None:
+    w = started(qtbot, make())
+    w.tryout.value_changed.emit("Tint", (0.9,))
+    w.tryout.sampler_changed.emit(1, None)
+    assert w.previews.parameters["Tint"] == (0.9,) and w.previews.samplers == {1: None}
+
+
+def test_save_writes_the_file_and_clears_the_unsaved_tip(qtbot, make, shader_file: Path) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    type_text(qtbot, w, SHADER.replace("* Gain", "* Gain * 0.5"))
+    assert w.document.dirty and "*" in w.windowTitle()
+    w.actions["save"].trigger()
+    assert shader_file.read_text(encoding="utf-8") == SHADER.replace("* Gain", "* Gain * 0.5")
+    assert not w.document.dirty and not w.status.unsaved.isVisibleTo(w)
+
+
+def test_save_as_names_an_untitled_shader(qtbot, make, dialogs, tmp_path: Path) -> None:
+    w = started(qtbot, make())
+    type_text(qtbot, w, SHADER)
+    dialogs.paths.append(str(tmp_path / "Named"))
+    assert w.actions["save"].trigger() is None and w.document.path == tmp_path / "Named.fx"
+    assert (tmp_path / "Named.fx").read_text(encoding="utf-8") == SHADER
+
+
+def test_opening_another_file_with_unsaved_changes_asks_first(qtbot, make, dialogs, shader_file: Path) -> None:
+    w = started(qtbot, make())
+    type_text(qtbot, w, "// my work\n" + SHADER)
+    dialogs.answers.append("Cancel")
+    assert not w.open_file(str(shader_file))
+    assert w.editor.toPlainText().startswith("// my work")
+    dialogs.answers.append("Discard")
+    assert w.open_file(str(shader_file))
+    assert w.editor.toPlainText() == SHADER and dialogs.asked[-1][0] == "Unsaved changes"
+
+
+def test_closing_with_unsaved_changes_can_be_cancelled(qtbot, make, dialogs) -> None:
+    w = started(qtbot, make())
+    w.show()
+    type_text(qtbot, w, "// unsaved\n" + SHADER)
+    dialogs.answers.append("Cancel")
+    assert not w.close()
+    assert w.isVisible()
+
+
+@pytest.mark.parametrize(
+    ("content", "reason"),
+    [(b"float4 main() \xe9\xe8", "not UTF-8"), (b"/" * (MAX_BYTES + 10), "MB"), (b"\x00\x01PNG", "binary")],
+)
+def test_bad_files_give_a_message_and_lose_nothing(qtbot, make, dialogs, tmp_path: Path, content: bytes, reason: str) -> None:
+    w = started(qtbot, make())
+    type_text(qtbot, w, "// keep me\n" + SHADER)
+    bad = tmp_path / "bad.fx"
+    bad.write_bytes(content)
+    dialogs.answers.append("Discard")
+    assert not w.open_file(str(bad))
+    assert reason in dialogs.informed[-1][1] and str(bad) in dialogs.informed[-1][1]
+    assert w.editor.toPlainText().startswith("// keep me")
+
+
+def test_an_unreadable_file_is_reported(qtbot, make, dialogs, tmp_path: Path, monkeypatch) -> None:
+    f = tmp_path / "locked.fx"
+    f.write_text(SHADER, encoding="utf-8")
+    real = Path.read_bytes
+
+    def locked(self: Path) -> bytes:  # chmod 000 means nothing to root, so refuse here
+        if self == f:
+            raise PermissionError(13, "Permission denied", str(self))
+        return real(self)
+
+    monkeypatch.setattr(Path, "read_bytes", locked)
+    w = started(qtbot, make())
+    assert not w.open_file(str(f))
+    assert "permission denied" in dialogs.informed[-1][1] and w.document.path is None
+
+
+def test_unsaved_text_is_recovered_after_a_crash(qtbot, make, dialogs, shader_file: Path) -> None:
+    crashed = started(qtbot, make(), str(shader_file))
+    type_text(qtbot, crashed, SHADER + "// typed just before the crash\n")
+    qtbot.waitUntil(lambda: crashed.recovery.file.exists(), timeout=5000)
+    # The process "dies": nothing is closed or cleaned up. The next start offers the text back.
+    dialogs.answers.append("Recover")
+    w = started(qtbot, make())
+    assert dialogs.asked[-1][0] == "Recover unsaved work" and "Gain.fx" in dialogs.asked[-1][1]
+    assert w.document.text.endswith("// typed just before the crash\n")
+    assert w.document.path == shader_file and w.document.dirty
+    assert not crashed.recovery.file.exists()
+
+
+def test_saving_or_closing_removes_the_recovery_file(qtbot, make, shader_file: Path) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    type_text(qtbot, w, SHADER + "// x\n")
+    qtbot.waitUntil(lambda: w.recovery.file.exists(), timeout=5000)
+    w.save()
+    assert not w.recovery.file.exists()
+
+
+def test_an_external_change_is_offered_for_reload(qtbot, make, dialogs, shader_file: Path) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    dialogs.answers.append("Reload")
+    changed = SHADER.replace("Gain;", "Gain * 0.25;")
+    shader_file.write_text(changed, encoding="utf-8")
+    qtbot.waitUntil(lambda: w.editor.toPlainText() == changed, timeout=5000)
+    assert dialogs.asked[-1][0] == "File changed" and not w.document.dirty
+
+
+def test_keeping_mine_after_an_external_change_marks_the_text_unsaved(qtbot, make, dialogs, shader_file: Path) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    dialogs.answers.append("Keep mine")
+    shader_file.write_text("// theirs\n", encoding="utf-8")
+    qtbot.waitUntil(lambda: bool(dialogs.asked), timeout=5000)
+    assert w.editor.toPlainText() == SHADER and w.document.dirty
+
+
+def test_layout_last_file_and_image_come_back_at_the_next_start(qtbot, make, shader_file: Path) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    image = Path(__file__).resolve().parents[2] / "textures" / "bricks.png"
+    assert w.open_image(str(image))
+    w.set_stretch("fill")
+    w.show()
+    w.splitter.setSizes([300, 500])
+    sizes = w.splitter.sizes()
+    w.settings.update(animation_seconds=9.25)
+    assert w.close()
+    again = started(qtbot, make())
+    assert again.document.path == shader_file
+    assert again.previews.custom_image == str(image) and again.previews.stretch == "fill"
+    again.show()
+    top, bottom = again.splitter.sizes()  # offscreen windows may differ in size: compare the split
+    assert abs(top / (top + bottom) - sizes[0] / sum(sizes)) < 0.02
+    assert again.settings.values.animation_seconds == 9.25 and again.tryout.duration == 9.25
+    assert again.recent_files() == [str(shader_file)]
+
+
+def test_a_bad_image_is_reported_not_raised(qtbot, make, dialogs, tmp_path: Path) -> None:
+    w = started(qtbot, make())
+    assert not w.open_image(str(tmp_path / "missing.png"))
+    assert "no such file" in dialogs.informed[-1][1]
+
+
+def test_screenshot_saves_the_current_frame_as_png(qtbot, make, tmp_path: Path) -> None:
+    w = started(qtbot, make())
+    w.previews.set_parameter("Gain", (2.0,))
+    w.actions["screenshot"].trigger()
+    (png,) = (tmp_path / "data" / "screenshots").glob("RainbowRippleEffect_*.png")
+    image = load_image(png)
+    assert image.shape == (8, 8, 4) and image[0, 0, 0] == 255 and image[0, 0, 3] == 255
+
+
+def test_new_shader_creates_a_file_from_the_template(qtbot, make, dialogs, tmp_path: Path) -> None:
+    w = started(qtbot, make())
+    dialogs.paths.append(str(tmp_path / "color modifier"))
+    with qtbot.waitSignal(w.controller.delivered, timeout=20000):
+        assert w.new_shader()
+    assert w.document.path == tmp_path / "color modifier.fx"
+    assert w.previews.builds[-1].metadata.class_name == "ColorModifierEffect"
+    assert class_name_for(Path("3d-warp.fx")) == "Shader3dWarpEffect"
+
+
+def test_explore_menus_open_the_folders(qtbot, make, dialogs, tmp_path: Path) -> None:
+    w = make()
+    for key in ("explore_compiled", "explore_screenshots", "explore_textures"):
+        w.actions[key].trigger()
+    assert dialogs.opened_folders[:2] == [tmp_path / "data" / "GeneratedShaders", tmp_path / "data" / "screenshots"]
+    assert all(f.is_dir() for f in dialogs.opened_folders)
+
+
+def test_full_screen_image_and_code_and_escape_back(qtbot, make) -> None:
+    w = make()
+    w.show()
+    w.actions["full_image"].trigger()
+    assert w.fullscreen == "image" and w.previews.isVisible() and not w.bottom.isVisible()
+    w.actions["full_code"].trigger()
+    assert w.fullscreen == "code" and not w.previews.isVisible() and w.tabs.isVisible()
+    w._escape.activated.emit()
+    assert w.fullscreen is None and w.previews.isVisible() and w.bottom.isVisible()
+
+
+def test_menus_carry_shazzams_shortcuts(make) -> None:
+    w = make()
+    expected = {"new": "Ctrl+N", "open": "Ctrl+O", "save": "Ctrl+S", "save_as": "Ctrl+Shift+S",
+                "open_image": "Ctrl+I", "open_media": "Ctrl+M", "compile": "F7", "apply": "F5", "remove": "F6",
+                "full_image": "F9", "full_code": "F10", "screenshot": "Ctrl+F2", "find": "Ctrl+F",
+                "replace": "Ctrl+H", "find_next": "F3", "stretch_none": "Ctrl+F5", "stretch_fill": "Ctrl+F6",
+                "stretch_uniform": "Ctrl+F7", "stretch_uniform_to_fill": "Ctrl+F8"}
+    got = {k: w.actions[k].shortcut().toString(QKeySequence.SequenceFormat.PortableText) for k in expected}
+    assert got == expected
+
+
+def test_loader_opens_samples_and_tutorials(qtbot, make) -> None:
+    w = make()
+    files = w.loader.samples.files()
+    assert any(f.endswith("Ripple.fx") for f in files)
+    assert not any("/tutorials/" in f for f in files)
+    ripple = next(f for f in files if f.endswith("Ripple.fx"))
+    with qtbot.waitSignal(w.controller.delivered, timeout=20000):
+        w.loader.samples.file_activated.emit(ripple)
+    assert w.document.path == Path(ripple) and w.previews.builds[-1].ok
+
+
+def test_change_location_sets_your_folder(make, dialogs, tmp_path: Path) -> None:
+    w = make()
+    dialogs.paths.append(str(tmp_path))
+    w.loader.change_button.click()
+    assert w.loader.folder == str(tmp_path) and w.settings.values.your_folder == str(tmp_path)
+
+
+def test_an_internal_compiler_failure_is_a_message_not_a_crash(qtbot, make) -> None:
+    def broken(text, filename, options):
+        raise RuntimeError("boom")
+
+    w = started(qtbot, make(compile_fn=broken))
+    assert "internal compiler error" in w.status.error_text and "boom" in w.status.error_text
+
+
+def test_status_tips_follow_the_book(qtbot, make) -> None:
+    w = started(qtbot, make())
+    assert w.status.compiled.styleSheet().count("#c9f5c9") and w.status.unsaved.text() == "Shader not saved"
+    assert w.status.error.isHidden()
+    assert w.status.busy.isHidden()
+    w.compile()
+    assert not w.status.busy.isHidden()  # visible while the worker runs
+    qtbot.waitUntil(lambda: w.status.busy.isHidden(), timeout=20000)
