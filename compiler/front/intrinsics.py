@@ -46,6 +46,8 @@ class Intrinsic:
     kinds: str = "float"
     out_args: tuple[int, ...] = ()
     min_profile: int = 2  # 3: ps_3_0 only (or ps_2_a/ps_2_b for derivatives)
+    generic: tuple[int, ...] = ()  # positions of T/V/M/Q/S parameters (derived, for speed)
+    shaped: tuple[int, ...] = ()  # positions of T/V/M/Q parameters
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,10 +111,15 @@ _TABLE_SPECS = [
 ]
 
 
+_GENERIC = frozenset("TVMQS")
+
+
 def _build() -> dict[str, tuple[Intrinsic, ...]]:
     table: dict[str, list[Intrinsic]] = {}
     for name, params, result, kinds, out, ps in _TABLE_SPECS:
-        table.setdefault(name, []).append(Intrinsic(name, params, result, kinds, out, ps))
+        generic = tuple(i for i, p in enumerate(params) if p in _GENERIC)
+        shaped = tuple(i for i, p in enumerate(params) if p in "TVMQ")
+        table.setdefault(name, []).append(Intrinsic(name, params, result, kinds, out, ps, generic, shaped))
     table["mul"] = [Intrinsic("mul", ("A", "B"), "mul", "numeric")]
     return {k: tuple(v) for k, v in table.items()}
 
@@ -140,7 +147,6 @@ _FIXED: dict[str, Type] = {
     "i4": VectorType(ScalarKind.INT, 4),
 }
 _SAMPLERS = {"s1": SamplerDim.D1, "s2": SamplerDim.D2, "s3": SamplerDim.D3, "sC": SamplerDim.CUBE}
-_GENERIC = frozenset("TVMQS")
 
 
 def match(intr: Intrinsic, args: list[Type]) -> Match | None:
@@ -149,7 +155,7 @@ def match(intr: Intrinsic, args: list[Type]) -> Match | None:
         return None
     if intr.name == "mul":
         return match_mul(intr, args)
-    generic = [a for a, p in zip(args, intr.params, strict=True) if p in _GENERIC]
+    generic = [args[i] for i in intr.generic]
     if any(not is_numeric(a) for a in generic):
         return None
     g: Type | None = None
@@ -160,7 +166,7 @@ def match(intr: Intrinsic, args: list[Type]) -> Match | None:
             kind = ScalarKind.FLOAT
         elif intr.kinds == "numeric" and kind is ScalarKind.BOOL:
             kind = ScalarKind.INT
-        shaped = [a for a, p in zip(args, intr.params, strict=True) if p in "TVMQ"]
+        shaped = [args[i] for i in intr.shaped]
         g = common_type(shaped) if shaped else ScalarType(kind)
         if g is None:
             return None
