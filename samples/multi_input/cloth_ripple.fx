@@ -46,5 +46,6 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float2 slope = float2(hx - h, hy - h) * 16;
     float4 c = tex2D(input, uv + slope * Amplitude);
     float light = 1 + dot(slope, float2(-0.6, -0.8)) * Shading * 0.5;
-    return float4(saturate(c.rgb * light), c.a);
+    // Lit folds may brighten, but a premultiplied channel never exceeds alpha.
+    return float4(clamp(c.rgb * light, 0, c.a), c.a);
 }

@@ -43,6 +43,7 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float diffuse = saturate(dot(n, toLight));
     float3 halfway = normalize(toLight + float3(0, 0, 1));
     float glint = pow(saturate(dot(n, halfway)), Shininess) * Specular;
-    // Shading scales the premultiplied colour; the glint is light added on top, within alpha.
-    return float4(saturate(c.rgb * (Ambient + diffuse) + glint * c.a), c.a);
+    // Shading scales the premultiplied colour; the glint is light added on top. A premultiplied
+    // channel may not exceed alpha, so clamp to it.
+    return float4(min(c.rgb * (Ambient + diffuse) + glint * c.a, c.a), c.a);
 }

@@ -48,5 +48,6 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float glow = saturate(1 - abs(field - edge) / EdgeWidth);
     float4 c = lerp(tex2D(input, uv), tex2D(Texture2, uv), burnt);
     float3 ember = EmberColor.rgb * EmberColor.a * glow * (1 - burnt);
-    return float4(c.rgb * (1 - glow * 0.6) + ember * c.a, c.a);
+    // Premultiplied: the embers' light may not push a channel above alpha.
+    return float4(min(c.rgb * (1 - glow * 0.6) + ember * c.a, c.a), c.a);
 }

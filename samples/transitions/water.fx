@@ -42,5 +42,6 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     // A thin bright foam line at the surface.
     float foam = (1 - saturate(abs(depth) * 150)) * 0.35;
     float4 c = lerp(oldColor, newColor, under);
-    return c + foam * c.a;
+    // Foam is light on the surface: it brightens, within alpha, and leaves opacity alone.
+    return float4(min(c.rgb + foam * c.a, c.a), c.a);
 }

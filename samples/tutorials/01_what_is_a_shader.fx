@@ -1,5 +1,6 @@
 /// <class>Lesson01PassThroughEffect</class>
 /// <description>Lesson 1: what a pixel shader is. This one hands every pixel back unchanged.</description>
+// Identity: true
 
 // ---------------------------------------------------------------------------------------------
 // Lesson 1 - What is a shader?
