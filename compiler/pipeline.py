@@ -70,8 +70,9 @@ def build_effect(text: str, filename: str = "Effect.fx", options: BuildOptions |
     if options.glsl:
         build.glsl = emit_glsl(compilation.module, diags=diags)
     if not diags.has_errors:
+        # The namespace option is a default that a <namespace> tag overrides: it went into the
+        # metadata above, so the wrappers take the metadata's.
         dotnet = DotNetOptions(
-            namespace=options.namespace,
             indent=options.indent,
             assembly=options.assembly,
             folder=options.folder,
