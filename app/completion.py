@@ -110,7 +110,10 @@ class Completion:
 
     def show_for(self, prefix: str) -> None:
         if not self.popup_visible():  # the file's own names, refreshed when the popup opens
-            self.model.setStringList(self.words.words(self.editor.toPlainText()))
+            text = self.editor.toPlainText()
+            pos = self.editor.textCursor().position()
+            # ...without the half-typed word itself, which would otherwise complete to itself
+            self.model.setStringList(self.words.words(text[: pos - len(prefix)] + text[pos:]))
         self.completer.setCompletionPrefix(prefix)
         if self.completer.completionCount() == 0 or (
             self.completer.completionCount() == 1 and self.completer.currentCompletion() == prefix
