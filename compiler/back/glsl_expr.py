@@ -433,6 +433,9 @@ class ExprEmitter:
             tmp = self.temp(e.type)
             n = len(targets)
             writes = [f"{t} = {tmp if n == 1 else f'{tmp}.{XYZW[i]}'}" for i, t in enumerate(targets)]
+            if e.yields_old and not as_statement:
+                old = self.temp(e.type)
+                return f"({old} = {self.ex(e.target)}, {tmp} = {value}, {', '.join(writes)}, {old})"
             return f"({tmp} = {value}, {', '.join(writes)}, {tmp})"
         target = self.lvalue(e.target)
         if e.yields_old and not as_statement:

@@ -124,3 +124,9 @@ def test_an_int_vector_reshapes_into_a_float_matrix():
     img = run_hlsl("float4 main(float2 uv : TEXCOORD) : COLOR { int4 iv = int4(1, 2, 3, uv.x * 8);"
                    "float2x2 m = (float2x2)iv; return float4(m[0], m._21, m._22); }")  # fmt: skip
     np.testing.assert_array_equal(img, np.stack([np.ones_like(U), 2 + 0 * U, 3 + 0 * U, np.trunc(U * 8)], -1))
+
+
+def test_post_increment_of_matrix_elements_yields_the_old_values():
+    img = run_hlsl("float4 main(float2 uv : TEXCOORD) : COLOR { float2x2 m = float2x2(1, 2, 3, 4); float a = m._22++;"
+                   "float2 b = m._11_12++; return float4(a, m._22, b.y, m._12); }")  # fmt: skip
+    np.testing.assert_array_equal(img[0, 0], [4, 5, 2, 3])
