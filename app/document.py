@@ -83,6 +83,7 @@ class Document:
         self.path: Path | None = Path(path) if path else None
         self.text = text
         self.saved_text = text if path else ""
+        self.untitled_name = UNTITLED  # the name an unnamed document goes by (a sample's own name)
         self.dirty_changed = Event()
         self.path_changed = Event()
         self.replaced = Event()
@@ -93,7 +94,7 @@ class Document:
 
     @property
     def name(self) -> str:
-        return self.path.name if self.path else UNTITLED
+        return self.path.name if self.path else self.untitled_name
 
     @property
     def filename(self) -> str:
@@ -122,9 +123,10 @@ class Document:
         text = read_source(p)
         self._replace(text, text, p)
 
-    def new(self, text: str, clean: bool = False) -> None:
+    def new(self, text: str, clean: bool = False, name: str = UNTITLED) -> None:
         """An unnamed document with this text: unsaved, or `clean` (a sample shown as it ships,
-        which needs Save As only once it is changed)."""
+        which needs Save As only once it is changed). `name` is what it is called until saved."""
+        self.untitled_name = name
         self._replace(text, text if clean else "", None)
 
     def recover(self, text: str, path: Path | None) -> None:

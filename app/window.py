@@ -111,6 +111,7 @@ class MainWindow(QMainWindow):
         self._fullscreen: str | None = None
         self._saved_layout: QByteArray | None = None
         self._pending_sizes: list[int] | None = None
+        self.generated_files: list[Path] = []  # what the last Apply wrote
         self.setWindowTitle("Shazzam")
         self.resize(1280, 860)
 
@@ -298,7 +299,7 @@ class MainWindow(QMainWindow):
         self.offer_recovery()
 
     def show_default_sample(self) -> None:
-        self.document.new(default_sample_text(), clean=True)
+        self.document.new(default_sample_text(), clean=True, name="RainbowRipple.fx")
 
     # ------------------------------------------------------------------ files
     def confirm_discard(self) -> bool:

@@ -75,7 +75,7 @@ def test_an_error_is_underlined_and_shown_red_and_the_last_good_effect_stays(qtb
     line = broken[: broken.index("colr")].count("\n") + 1
     errors = [m for m in w.editor.markers if m.severity == "error"]
     assert errors and errors[0].line == line
-    assert f"Untitled.fx({line},12): error X3004: undeclared identifier 'colr'" in w.status.error_text
+    assert f"RainbowRipple.fx({line},12): error X3004: undeclared identifier 'colr'" in w.status.error_text
     assert len(w.previews.builds) == 1 and w.tabs.csharp.code() == good_cs
     assert w.status.unsaved.isVisibleTo(w)
     w.status.error.double_clicked.emit()
