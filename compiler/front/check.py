@@ -15,6 +15,7 @@ from ..types import (
     MatrixType,
     SamplerType,
     ScalarKind,
+    ScalarType,
     StructType,
     TextureType,
     Type,
@@ -108,8 +109,8 @@ def register_class(t: Type, sm: int) -> str | None:
     if sm >= 3 and is_numeric(t) and not isinstance(t, MatrixType):
         if t.kind in (ScalarKind.INT, ScalarKind.UINT):
             return "i"
-        if t.kind is ScalarKind.BOOL:
-            return "b"
+        if t.kind is ScalarKind.BOOL and isinstance(t, ScalarType):
+            return "b"  # a b register holds one bool; bool vectors go to float registers
     return "c"
 
 
