@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .. import ir
+from .. import consteval, ir
 from ..types import (
     ArrayType,
     SamplerType,
@@ -353,11 +353,18 @@ def always_returns(s: ir.Stmt) -> bool:
         bodies = [c.body for c in s.cases if c.body]
         return has_default and bool(bodies) and all(
             any(always_returns(x) for x in b) and not any(isinstance(x, ir.Break) for x in b) for b in bodies)
-    if isinstance(s, ir.For):
-        return s.condition is None and not _breaks(s.body)
+    if isinstance(s, ir.For | ir.While):  # a loop that never ends unless it returns
+        return _always_true(s.condition) and not _breaks(s.body)
     if isinstance(s, ir.DoWhile):
-        return always_returns(s.body)
+        return always_returns(s.body) or (_always_true(s.condition) and not _breaks(s.body))
     return False
+
+
+def _always_true(cond: ir.Expr | None) -> bool:
+    if cond is None:
+        return True
+    value = consteval.fold(cond)
+    return value is not None and all(bool(v) for v in value)
 
 
 def _breaks(s: ir.Stmt) -> bool:

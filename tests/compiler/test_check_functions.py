@@ -122,6 +122,17 @@ def test_if_else_switch_default_and_discard_all_end_paths():
     assert compile_hlsl(src).ok
 
 
+def test_endless_loops_that_return_end_every_path():
+    src = ("float f(float a) { for (;;) { if (a > 1) return a; a *= 2; } }\n"
+           "float g(float a) { while (true) { return a; } }\n" + MAIN + "{ return f(uv.x) + g(uv.y); }")
+    assert compile_hlsl(src, profile="ps_3_0").ok
+
+
+def test_a_loop_that_can_break_does_not_end_every_path():
+    src = "float f(float a) { while (true) { if (a > 1) break; return a; } }\n" + MAIN + "{ return f(uv.x); }"
+    assert [d.code for d in compile_hlsl(src, profile="ps_3_0").errors] == ["X3507"]
+
+
 def test_return_value_converts_to_the_return_type_with_a_truncation_warning():
     src = "float f(float2 a)\n{\nreturn a;\n}\n" + MAIN + "{ return f(uv); }"
     c = compile_hlsl(src)
