@@ -9,6 +9,7 @@ from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import (
     QHBoxLayout,
+    QHeaderView,
     QLabel,
     QPlainTextEdit,
     QPushButton,
@@ -84,6 +85,9 @@ class DiagnosticsList(QTreeWidget):
         self.setHeaderLabels(["", "Code", "Message", "File", "Line", "Col"])
         self.setRootIsDecorated(False)
         self.setAlternatingRowColors(True)
+        header = self.header()
+        header.setStretchLastSection(False)
+        header.setSectionResizeMode(2, QHeaderView.ResizeMode.Stretch)  # the message gets the room
         self.itemClicked.connect(self._activate)
         self.itemActivated.connect(self._activate)
 
@@ -96,7 +100,7 @@ class DiagnosticsList(QTreeWidget):
             item.setData(0, Qt.ItemDataRole.UserRole, (line, col))
             item.setToolTip(2, d.format())
             self.addTopLevelItem(item)
-        for i in (0, 1, 4, 5):
+        for i in (0, 1, 3, 4, 5):
             self.resizeColumnToContents(i)
 
     def _activate(self, item: QTreeWidgetItem, _column: int = 0) -> None:

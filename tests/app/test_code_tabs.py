@@ -7,12 +7,11 @@ import time
 
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QGuiApplication, QTextCursor
-from shell_helpers import SHADER
-
 from shazzam.app.code_tabs import CodeTabs, markers_for
 from shazzam.app.compile_controller import CompileController
 from shazzam.app.completion import CompletionWords, word_before
 from shazzam.compiler.pipeline import BuildOptions, build_effect
+from shell_helpers import SHADER
 
 
 def _tabs(qtbot, text: str = "") -> CodeTabs:
