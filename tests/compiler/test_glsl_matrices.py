@@ -130,3 +130,17 @@ def test_post_increment_of_matrix_elements_yields_the_old_values():
     img = run_hlsl("float4 main(float2 uv : TEXCOORD) : COLOR { float2x2 m = float2x2(1, 2, 3, 4); float a = m._22++;"
                    "float2 b = m._11_12++; return float4(a, m._22, b.y, m._12); }")  # fmt: skip
     np.testing.assert_array_equal(img[0, 0], [4, 5, 2, 3])
+
+
+def test_constructor_with_a_matrix_argument_and_shape_changing_casts():
+    img = run_hlsl("float4 main(float2 uv : TEXCOORD) : COLOR {"
+                   "float3x3 m = float3x3(float2x2(1, 2, 3, uv.x), 5, 6, 7, 8, 9);"
+                   "float3x2 b = (float3x2)float2x3(1, 2, 3, 4, 5, uv.y); float4 first = (float4)float4x4("
+                   "1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16); return float4(m._m10 + m._m12, b._m21, first.w, b._m10); }")  # fmt: skip
+    np.testing.assert_allclose(img, np.stack([U + 6, V, 4 + 0 * U, 3 + 0 * U], -1), rtol=1e-6)
+
+
+def test_column_times_row_is_the_outer_product():
+    img = run_hlsl("float4 main(float2 uv : TEXCOORD) : COLOR { float3 v = float3(1, 2, uv.x);"
+                   "float3x3 o = mul((float3x1)v, (float1x3)v); return float4(o._m21, o._m12, o._m22, o._m00); }")  # fmt: skip
+    np.testing.assert_allclose(img, np.stack([2 * U, 2 * U, U * U, 1 + 0 * U], -1), rtol=1e-6)
