@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from PySide6.QtCore import QSettings
 from shazzam.app.document import MAX_BYTES, Document, DocumentError, read_source, write_atomic
-from shazzam.app.generated import write_generated
+from shazzam.app.generated import run_fxc, write_generated
 from shazzam.app.recovery import RecoveryStore
 from shazzam.app.settings import Settings, SettingsValues, build_options, load_settings, save_settings
 from shazzam.compiler import language
@@ -166,3 +166,19 @@ def test_language_words_come_from_the_compiler() -> None:
     names = language.identifiers(SHADER + "// commentWord\n")
     assert "Amount" in names and "input" in names
     assert "commentWord" not in names and "float4" not in names and "tex2D" not in names
+
+
+def test_a_configured_fxc_gets_fxcs_arguments_and_its_errors_come_back(tmp_path: Path) -> None:
+    fxc = tmp_path / "fxc"
+    fxc.write_text('#!/bin/sh\necho "$@" > "$0.args"\nwhile [ "$1" != "/Fo" ]; do shift; done\necho ps > "$2"\n')
+    fxc.chmod(0o755)
+    source, out = tmp_path / "A.fx", tmp_path / "out" / "A.ps"
+    source.write_text(SHADER, encoding="utf-8")
+    assert run_fxc(str(fxc), source, "ps_3_0", "main", out) == ""
+    assert out.read_text() == "ps\n"
+    assert (tmp_path / "fxc.args").read_text().split() == ["/nologo", "/T", "ps_3_0", "/E", "main", "/Fo", str(out), str(source)]
+    bad = tmp_path / "badfxc"
+    bad.write_text("#!/bin/sh\necho 'A.fx(3,1): error X3000: syntax error' >&2\nexit 1\n")
+    bad.chmod(0o755)
+    assert run_fxc(str(bad), source, "ps_2_0", "main", out) == "A.fx(3,1): error X3000: syntax error"
+    assert "could not run" in run_fxc(str(tmp_path / "missing"), source, "ps_2_0", "main", out)
