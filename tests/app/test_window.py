@@ -352,3 +352,17 @@ def test_status_tips_follow_the_book(qtbot, make) -> None:
     w.compile()
     assert not w.status.busy.isHidden()  # visible while the worker runs
     qtbot.waitUntil(lambda: w.status.busy.isHidden(), timeout=20000)
+
+
+def test_settings_panel_edits_the_settings_and_follows_them(make, tmp_path: Path) -> None:
+    w = make()
+    panel = w.settings_panel
+    panel.namespace.setText("Studio.Fx")
+    panel.namespace.editingFinished.emit()
+    panel.indent.setCurrentIndex(panel.indent.findData(2))
+    panel.animation.setValue(4.5)
+    assert (w.settings.values.namespace, w.settings.values.indent_spaces, w.settings.values.animation_seconds) == (
+        "Studio.Fx", 2, 4.5)
+    assert w.editor.indent_text == "  " and w.tryout.duration == 4.5
+    w.settings.update(output_folder=str(tmp_path / "out"), target="wpf_ps3")
+    assert panel.output.text() == str(tmp_path / "out") and panel.target.currentData() == "wpf_ps3"
