@@ -130,6 +130,8 @@ def _explicit_register(ctx: Ctx, var: ir.Variable, binding: ast.RegisterBinding)
         return
     text = binding.register.strip()
     bank, digits = text[:1].lower(), text[1:]
+    if bank == "t" and digits.isdigit() and isinstance(var.type, TextureType):
+        return  # a texture register: D3D9 binds textures through their samplers, so nothing to keep
     if bank not in "cibs" or not digits.isdigit():
         ctx.diags.error("X3530", f"invalid register '{text}'", binding.span)
         return

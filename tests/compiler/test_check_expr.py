@@ -250,3 +250,30 @@ def test_uses_of_a_badly_declared_variable_stay_silent():
 def test_error_type_from_a_bad_call_does_not_cascade_into_the_assignment():
     c = shader("float2 a = lerp(uv);\nreturn a.xyxy;")
     assert [(line, code) for line, _, code, _ in located(c)] == [(4, "X3013")]
+
+
+@pytest.mark.parametrize(
+    ("literal", "kind"),
+    [("1", ScalarKind.INT), ("1u", ScalarKind.UINT), ("1.0", F), ("1.0f", F), ("1.0h", ScalarKind.HALF),
+     ("1.0l", ScalarKind.DOUBLE), ("true", BOOL)],
+)
+def test_literal_types(literal, kind):
+    probe = init_of(shader(f"bool probe = ({literal}) == ({literal}); return 1;"), "probe")
+    assert isinstance(probe, ir.Binary) and probe.left.type == ScalarType(kind)
+
+
+def test_static_locals_and_const_locals():
+    c = shader("static float counter = 0; counter += 1; const int n = 3; float a[n]; a[0] = counter; return a[0];")
+    assert c.ok
+    kinds = [s.var.kind for s in c.module.entry.body.body if isinstance(s, ir.Declare)]
+    assert kinds == [ir.VarKind.STATIC_LOCAL, ir.VarKind.LOCAL, ir.VarKind.LOCAL]
+
+
+def test_switch_labels_must_be_constant_and_distinct():
+    c = shader("int i = 1; int k = 2;\nswitch (i) { case 1: break;\ncase 1: break;\ncase k: break; }\nreturn 1;")
+    assert [(d.code, d.span.line) for d in c.errors] == [("X3066", 6), ("X3020", 7)]
+
+
+def test_comma_operator_gives_the_last_value():
+    r = init_of(shader("float a = 1; float r = (a += 1, a * 2); return r;"), "r")
+    assert isinstance(r, ir.Sequence) and len(r.exprs) == 2

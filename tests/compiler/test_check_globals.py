@@ -183,3 +183,25 @@ def test_loops_bounded_by_pixel_inputs_are_left_to_the_trip_count_analysis():
 def test_bool_vectors_use_float_registers_in_ps_3_0():
     c = compile_hlsl("bool4 mask;\nint4 counts;\n" + MAIN, profile="ps_3_0")
     assert registers(c) == {"mask": ("c0", False), "counts": ("i0", False)}
+
+
+def test_texture_registers_are_accepted_for_textures_only():
+    assert compile_hlsl("texture tex : register(t0);\n" + MAIN).ok
+    c = compile_hlsl("float k : register(t0);\n" + MAIN)
+    assert [(d.code, d.message) for d in c.errors] == [("X3530", "invalid register 't0'")]
+
+
+def test_struct_uniforms_take_one_register_per_field_row():
+    c = compile_hlsl("struct Light { float3 dir; float4x4 m; float2 k[2]; };\nLight light;\nfloat after;\n" + MAIN)
+    assert registers(c) == {"light": ("c0", False), "after": ("c7", False)}
+
+
+def test_row_major_matrices_take_one_register_per_row():
+    c = compile_hlsl("row_major float2x4 a;\nfloat2x4 b;\nfloat after;\n" + MAIN)
+    assert registers(c) == {"a": ("c0", False), "b": ("c2", False), "after": ("c6", False)}
+
+
+def test_struct_declared_with_a_variable():
+    c = compile_hlsl("struct { float4 tint; } settings;\n"
+                     "float4 main(float2 uv : TEXCOORD) : COLOR { return settings.tint; }")
+    assert c.ok and [v.name for v in c.module.uniforms] == ["settings"]
