@@ -1,0 +1,217 @@
+"""The widgets that show rendered frames: placed like WPF's `Image.Stretch`, over a checkerboard.
+
+A view knows the size of its input picture and the stretch mode; from them and its own size it
+computes where the picture goes (`image_rect`) and at what size the effect must render
+(`render_size`, device pixels). The PreviewArea renders and hands back a premultiplied RGBA8
+frame, which the view draws with Qt (premultiplied QImage over a checkerboard brush).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from PySide6.QtCore import QPoint, QRect, QSize, Qt, Signal
+from PySide6.QtGui import (
+    QBrush,
+    QColor,
+    QImage,
+    QMouseEvent,
+    QPainter,
+    QPaintEvent,
+    QPen,
+    QPixmap,
+    QResizeEvent,
+)
+from PySide6.QtWidgets import QSizePolicy, QWidget
+from shazzam.runtime.images import checkerboard
+
+from .render_service import MAX_RENDER_SIDE
+
+STRETCH_MODES = ("none", "fill", "uniform", "uniform_to_fill")
+
+
+def fit_rect(view: tuple[int, int], image: tuple[int, int], mode: str) -> tuple[int, int, int, int]:
+    """(x, y, w, h) of a picture of size ``image`` shown in a view of size ``view``, centred, as
+    WPF's Stretch: none (natural size), fill (the whole view), uniform (fit, aspect kept),
+    uniform_to_fill (cover, aspect kept, the excess clipped)."""
+    if mode not in STRETCH_MODES:
+        raise ValueError(f"stretch must be one of {', '.join(STRETCH_MODES)}, got {mode!r}")
+    vw, vh = max(0, view[0]), max(0, view[1])
+    iw, ih = max(1, image[0]), max(1, image[1])
+    if mode == "fill":
+        return (0, 0, vw, vh)
+    if mode == "none":
+        w, h = iw, ih
+    else:
+        scale = (min if mode == "uniform" else max)(vw / iw, vh / ih)
+        w, h = max(1, round(iw * scale)), max(1, round(ih * scale))
+    return ((vw - w) // 2, (vh - h) // 2, w, h)
+
+
+def qimage_of(frame: np.ndarray) -> QImage:
+    """A QImage viewing a premultiplied RGBA8 array (the caller keeps the array alive)."""
+    h, w = frame.shape[:2]
+    return QImage(frame.data, w, h, 4 * w, QImage.Format.Format_RGBA8888_Premultiplied)
+
+
+def array_of(image: QImage) -> np.ndarray:
+    """A QImage as a premultiplied RGBA8 array (h, w, 4), copied."""
+    rgba = image.convertToFormat(QImage.Format.Format_RGBA8888_Premultiplied)
+    w, h = rgba.width(), rgba.height()
+    data = np.frombuffer(rgba.constBits(), np.uint8, count=rgba.bytesPerLine() * h)
+    return data.reshape(h, rgba.bytesPerLine())[:, : 4 * w].reshape(h, w, 4).copy()
+
+
+def checker_brush(cell: int = 8) -> QBrush:
+    tile = np.ascontiguousarray(checkerboard(2 * cell, 2 * cell, cell))
+    return QBrush(QPixmap.fromImage(qimage_of(tile).copy()))
+
+
+class ImageView(QWidget):
+    """One preview tab: a picture placed by the stretch mode, transparency over a checkerboard."""
+
+    geometry_changed = Signal()  # resized or re-laid out: the frame must be rendered again
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Expanding)
+        self.setMinimumSize(64, 48)
+        self.source_size: tuple[int, int] | None = None
+        self.stretch = "uniform"
+        self.frame: np.ndarray | None = None  # premultiplied RGBA8, render_size()
+        self.message = ""
+        self._qimage: QImage | None = None
+        self._checker = checker_brush()
+
+    def sizeHint(self) -> QSize:
+        return QSize(640, 480)
+
+    # ---- geometry
+    def image_rect(self) -> QRect:
+        """Where the picture is drawn, in widget coordinates (may exceed the widget: clipped)."""
+        if self.source_size is None:
+            return QRect()
+        return QRect(*fit_rect((self.width(), self.height()), self.source_size, self.stretch))
+
+    def render_size(self) -> tuple[int, int]:
+        """The effect's output size: the displayed picture's size in device pixels. A view never
+        laid out (hidden, no size yet) renders the picture at its natural size."""
+        rect = self.image_rect()
+        if self.source_size is None:
+            return (1, 1)
+        if not self.isVisible() or rect.width() < 2 or rect.height() < 2:
+            w, h = self.source_size
+        else:
+            ratio = self.devicePixelRatioF()
+            w, h = round(rect.width() * ratio), round(rect.height() * ratio)
+        return (max(1, min(MAX_RENDER_SIDE, w)), max(1, min(MAX_RENDER_SIDE, h)))
+
+    def set_stretch(self, mode: str) -> None:
+        fit_rect((1, 1), (1, 1), mode)  # validates
+        self.stretch = mode
+        self.geometry_changed.emit()
+
+    def set_source_size(self, size: tuple[int, int] | None) -> None:
+        if size != self.source_size:
+            self.source_size = size
+            self.geometry_changed.emit()
+
+    # ---- content
+    def set_frame(self, frame: np.ndarray | None) -> None:
+        self.frame = frame
+        self._qimage = qimage_of(frame) if frame is not None else None
+        self.update()
+
+    def set_message(self, text: str) -> None:
+        self.message = text
+        self.update()
+
+    def display_frame(self) -> np.ndarray | None:
+        """What this view shows of the effect, premultiplied RGBA8 (Compare joins its halves)."""
+        return self.frame
+
+    # ---- Qt
+    def resizeEvent(self, event: QResizeEvent) -> None:
+        super().resizeEvent(event)
+        self.geometry_changed.emit()
+
+    def showEvent(self, event) -> None:
+        super().showEvent(event)
+        self.geometry_changed.emit()
+
+    def paintEvent(self, event: QPaintEvent) -> None:
+        painter = QPainter(self)
+        painter.fillRect(self.rect(), self.palette().window())
+        rect = self.image_rect()
+        if self._qimage is not None and not rect.isEmpty():
+            painter.fillRect(rect, self._checker)
+            self.draw_frame(painter, rect)
+        if self.message:
+            painter.setPen(QPen(QColor(200, 40, 40)))
+            painter.drawText(self.rect().adjusted(12, 12, -12, -12), Qt.AlignmentFlag.AlignCenter | Qt.TextFlag.TextWordWrap, self.message)
+        painter.end()
+
+    def draw_frame(self, painter: QPainter, rect: QRect) -> None:
+        if self._qimage is not None:
+            painter.drawImage(rect, self._qimage)
+
+
+class CompareView(ImageView):
+    """The picture without the effect left of a draggable vertical line, with the effect right of it."""
+
+    split_changed = Signal(float)
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.split = 0.5  # fraction of the picture's width shown without the effect
+        self.plain: np.ndarray | None = None
+        self._plain_qimage: QImage | None = None
+        self.setCursor(Qt.CursorShape.SplitHCursor)
+
+    def set_frames(self, plain: np.ndarray | None, effect: np.ndarray | None) -> None:
+        self.plain = plain
+        self._plain_qimage = qimage_of(plain) if plain is not None else None
+        self.set_frame(effect)
+
+    def set_split(self, fraction: float) -> None:
+        fraction = min(1.0, max(0.0, fraction))
+        if fraction != self.split:
+            self.split = fraction
+            self.split_changed.emit(fraction)
+            self.update()
+
+    def display_frame(self) -> np.ndarray | None:
+        if self.frame is None or self.plain is None or self.plain.shape != self.frame.shape:
+            return self.frame
+        cut = round(self.split * self.frame.shape[1])
+        return np.concatenate([self.plain[:, :cut], self.frame[:, cut:]], axis=1)
+
+    def draw_frame(self, painter: QPainter, rect: QRect) -> None:
+        if self._qimage is None:
+            return
+        cut_x = rect.x() + round(self.split * rect.width())
+        painter.save()
+        painter.setClipRect(QRect(QPoint(cut_x, rect.top()), QPoint(rect.right(), rect.bottom())))
+        painter.drawImage(rect, self._qimage)
+        painter.restore()
+        if self._plain_qimage is not None:
+            painter.save()
+            painter.setClipRect(QRect(rect.x(), rect.y(), cut_x - rect.x(), rect.height()))
+            painter.drawImage(rect, self._plain_qimage)
+            painter.restore()
+        painter.setPen(QPen(QColor(255, 255, 255), 2))
+        painter.drawLine(cut_x, rect.top(), cut_x, rect.bottom())
+        painter.setPen(QPen(QColor(0, 0, 0), 1))
+        painter.drawLine(cut_x + 1, rect.top(), cut_x + 1, rect.bottom())
+
+    def _drag_to(self, x: float) -> None:
+        rect = self.image_rect()
+        if rect.width() > 0:
+            self.set_split((x - rect.x()) / rect.width())
+
+    def mousePressEvent(self, event: QMouseEvent) -> None:
+        if event.button() == Qt.MouseButton.LeftButton:
+            self._drag_to(event.position().x())
+
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:
+        if event.buttons() & Qt.MouseButton.LeftButton:
+            self._drag_to(event.position().x())

@@ -1,0 +1,292 @@
+"""The preview tabs (the book's Table 6-1): the current effect applied to pictures, live widgets
+and video, each placed by the stretch mode over a checkerboard.
+
+    Custom Image | Sample 1..4 | ColorWheel | Squares | Sample UI | Media | Compare
+
+Rendering goes through one RenderService (one headless runtime context per PreviewArea). Every
+change (a parameter, an input, a new frame, a resize) only schedules a render; a zero-timer
+renders the visible tab once per event-loop turn, however many changes came in between.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import moderngl
+import numpy as np
+from PySide6.QtCore import QTimer, Signal
+from PySide6.QtGui import QDragEnterEvent, QDropEvent
+from PySide6.QtWidgets import QTabWidget, QWidget
+from shazzam.runtime.images import ImageError, checkerboard, load_image, unpremultiply
+
+from .image_view import STRETCH_MODES, CompareView, ImageView
+from .media import MediaSource
+from .render_service import RenderService, TextureSlot
+from .sample_ui import SampleUiView
+from .settings import textures_folder
+
+SAMPLE_UI_POLL_MS = 250  # catches what asks for no repaint (a blinking text cursor)
+
+
+def sample_pictures(folder: Path) -> list[Path]:
+    """The four sample photos: `sample*.png` first, then `photo*.png`, in name order."""
+    found = sorted(folder.glob("sample*.png")) + sorted(folder.glob("photo*.png"))
+    return found[:4]
+
+
+def squares(size: int = 512, cell: int = 32) -> np.ndarray:
+    """Black and white squares, the distortion test pattern."""
+    return checkerboard(size, size, cell, light=1.0, dark=0.0)
+
+
+class _DropView(ImageView):
+    """The Custom Image view: an image file dropped on it replaces the picture."""
+
+    def __init__(self, on_drop: Callable[[str], None], parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self._on_drop = on_drop
+        self.setAcceptDrops(True)
+
+    def dragEnterEvent(self, event: QDragEnterEvent) -> None:
+        if any(url.isLocalFile() for url in event.mimeData().urls()):
+            event.acceptProposedAction()
+
+    def dropEvent(self, event: QDropEvent) -> None:
+        files = [url.toLocalFile() for url in event.mimeData().urls() if url.isLocalFile()]
+        if files:
+            event.acceptProposedAction()
+            self._on_drop(files[0])
+
+
+class _Page:
+    """One tab: its view, its input picture and that picture's texture."""
+
+    def __init__(self, title: str, view: ImageView, image: np.ndarray | None = None, missing: str = "") -> None:
+        self.title = title
+        self.view = view
+        self.image = image
+        self.slot = TextureSlot()
+        self.missing = missing  # shown when there is no picture
+        self.notice = ""  # shown over the picture (a dropped file that could not be read)
+        view.set_source_size(_size_of(image))
+
+    def set_image(self, image: np.ndarray | None) -> None:
+        self.image = image
+        self.view.set_source_size(_size_of(image))
+
+
+def _size_of(image: np.ndarray | None) -> tuple[int, int] | None:
+    return None if image is None else (image.shape[1], image.shape[0])
+
+
+class PreviewArea(QTabWidget):
+    frame_rendered = Signal()
+    custom_image_changed = Signal(str)
+    media_changed = Signal(str)
+    error_occurred = Signal(str)  # a picture or clip that could not be used, a render that failed
+
+    def __init__(self, parent: QWidget | None = None, *, context: moderngl.Context | None = None) -> None:
+        super().__init__(parent)
+        self.service = RenderService(context)
+        self.stretch = "uniform"
+        self._pending = QTimer(self)
+        self._pending.setSingleShot(True)
+        self._pending.setInterval(0)
+        self._pending.timeout.connect(self.render_now)
+        folder = textures_folder()
+        wheel = _load_or_none(folder / "colour_wheel.png")
+        self._pages: list[_Page] = []
+        self.custom = self._add(_Page("Custom Image", _DropView(self._dropped), wheel, "No custom image"))
+        pictures = sample_pictures(folder)
+        for i in range(4):
+            path = pictures[i] if i < len(pictures) else None
+            image = _load_or_none(path) if path else None
+            self._add(_Page(f"Sample {i + 1}", ImageView(), image, f"Sample picture {i + 1} is missing from {folder}"))
+        self._add(_Page("ColorWheel", ImageView(), wheel, f"colour_wheel.png is missing from {folder}"))
+        self._add(_Page("Squares", ImageView(), squares()))
+        self.sample_ui_view = SampleUiView()
+        self.sample_ui = self._add(_Page("Sample UI", self.sample_ui_view))
+        self.sample_ui_view.panel.changed.connect(self._sample_ui_changed)
+        self._ui_poll = QTimer(self)
+        self._ui_poll.setInterval(SAMPLE_UI_POLL_MS)
+        self._ui_poll.timeout.connect(self._sample_ui_changed)
+        self._ui_stale = True
+        self.media = self._add(_Page("Media", ImageView(), None, "No clip loaded"))
+        self.media_source = MediaSource(self)
+        self.media_source.frame_ready.connect(self._media_frame)
+        self.media_source.failed.connect(self._media_failed)
+        self._media_started = False
+        self.compare_view = CompareView()
+        self.compare = self._add(_Page("Compare", self.compare_view, wheel, "No custom image"))
+        self.compare_view.split_changed.connect(lambda _f: self.compare_view.update())
+        self.currentChanged.connect(self._tab_changed)
+
+    def _add(self, page: _Page) -> _Page:
+        self._pages.append(page)
+        self.addTab(page.view, page.title)
+        page.view.geometry_changed.connect(self.schedule)
+        return page
+
+    # ---- the contract (docs: /tmp/app_api.md)
+    def set_build(self, build: Any) -> None:
+        """Apply a successful Build; values of unchanged parameters (name and .NET type) stay.
+        Raises ShaderBuildError when the driver rejects the program (the old effect stays)."""
+        self.service.set_build(build)
+        self.schedule()
+
+    def remove_effect(self) -> None:
+        self.service.remove_effect()
+        self.schedule()
+
+    def set_parameter(self, name: str, value: tuple[float, ...]) -> None:
+        try:
+            self.service.set_parameter(name, tuple(value))
+        except ValueError as exc:
+            self.error_occurred.emit(str(exc))
+            return
+        self.schedule()
+
+    def set_sampler_image(self, register: int, image: np.ndarray | None) -> None:
+        self.service.set_sampler(register, image)
+        self.schedule()
+
+    def set_custom_image(self, path: str) -> None:
+        """Show a picture file on the Custom Image (and Compare) tab; raises ImageError."""
+        image = load_image(path)
+        self.custom.set_image(image)
+        self.compare.set_image(image)
+        self.custom.notice = ""
+        self.custom_image_changed.emit(path)
+        self.schedule()
+
+    def set_media(self, path: str) -> None:
+        """Play a clip on the Media tab, on repeat; raises ImageError when it cannot be opened."""
+        self.media_source.open(path)
+        self.media.set_image(None)
+        self.media.missing = f"Loading {Path(path).name}..."
+        self._media_started = True
+        self._update_media_playback()
+        self.media_changed.emit(path)
+        self.schedule()
+
+    def set_stretch(self, mode: str) -> None:
+        if mode not in STRETCH_MODES:
+            raise ValueError(f"stretch must be one of {', '.join(STRETCH_MODES)}, got {mode!r}")
+        self.stretch = mode
+        for page in self._pages:
+            page.view.set_stretch(mode)
+        self.schedule()
+
+    def current_frame(self) -> np.ndarray | None:
+        """The visible tab's picture as last rendered (straight alpha RGBA8), rendered now if a
+        render is pending; None when the tab has nothing to show."""
+        page = self._pages[self.currentIndex()]
+        if self._pending.isActive() or page.view.frame is None:
+            self.render_now()
+        frame = page.view.display_frame()
+        return None if frame is None else unpremultiply(frame)
+
+    # ---- helpers for the shell and tests
+    def page_titles(self) -> list[str]:
+        return [page.title for page in self._pages]
+
+    def view(self, title: str) -> ImageView:
+        return next(page.view for page in self._pages if page.title == title)
+
+    def show_tab(self, title: str) -> None:
+        self.setCurrentWidget(self.view(title))
+
+    # ---- rendering
+    def schedule(self) -> None:
+        """Render the visible tab at the next turn of the event loop (changes coalesce)."""
+        if not self._pending.isActive():
+            self._pending.start()
+
+    def render_now(self) -> None:
+        self._pending.stop()
+        page = self._pages[self.currentIndex()]
+        if page is self.sample_ui and self._ui_stale:
+            page.set_image(self.sample_ui_view.panel.snapshot())
+            self._ui_stale = False
+        if page.image is None:
+            page.view.set_frame(None)
+            if isinstance(page.view, CompareView):
+                page.view.set_frames(None, None)
+            page.view.set_message(page.missing)
+            return
+        try:
+            self.service.make_current()
+            texture = page.slot.get(self.service.renderer, page.image)
+            size = page.view.render_size()
+            frame = self.service.render(texture, size)
+            if isinstance(page.view, CompareView):
+                page.view.set_frames(self.service.render(texture, size, plain=True), frame)
+            else:
+                page.view.set_frame(frame)
+            page.view.set_message(page.notice)
+        except (moderngl.Error, ValueError, RuntimeError) as exc:
+            page.view.set_message(f"Cannot render: {exc}")
+            self.error_occurred.emit(f"cannot render the preview: {exc}")
+            return
+        self.frame_rendered.emit()
+
+    # ---- events
+    def _tab_changed(self, _index: int) -> None:
+        if self.currentWidget() is self.sample_ui_view:
+            self._ui_stale = True
+            self._ui_poll.start()
+        else:
+            self._ui_poll.stop()
+        self._update_media_playback()
+        self.schedule()
+
+    def _sample_ui_changed(self) -> None:
+        self._ui_stale = True
+        if self.currentWidget() is self.sample_ui_view:
+            self.schedule()
+
+    def _update_media_playback(self) -> None:
+        """The clip plays while its tab is shown (the default clip loads the first time)."""
+        showing = self.currentWidget() is self.media.view
+        if showing and not self._media_started:
+            self._media_started = True
+            default = next(iter(sorted(textures_folder().glob("*.avi"))), None)
+            if default is None:
+                return
+            try:
+                self.media_source.open(str(default))
+            except ImageError as exc:
+                self._media_failed(str(exc))
+                return
+        if showing:
+            self.media_source.play()
+        else:
+            self.media_source.pause()
+
+    def _media_frame(self, image: np.ndarray) -> None:
+        self.media.set_image(image)
+        if self.currentWidget() is self.media.view:
+            self.schedule()
+
+    def _media_failed(self, message: str) -> None:
+        self.media.missing = message
+        self.media.view.set_message(message)
+        self.error_occurred.emit(message)
+
+    def _dropped(self, path: str) -> None:
+        try:
+            self.set_custom_image(path)
+        except ImageError as exc:
+            message = f"Cannot open the dropped file: {exc}"
+            self.custom.notice = message
+            self.custom.view.set_message(message)
+            self.error_occurred.emit(message)
+
+
+def _load_or_none(path: Path) -> np.ndarray | None:
+    try:
+        return load_image(path)
+    except ImageError:
+        return None

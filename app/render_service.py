@@ -1,0 +1,167 @@
+"""The previews' GL side: one headless runtime context, the current effect, and reused textures.
+
+No Qt here. Qt's own GL widgets get no GL under the offscreen platform and a second moderngl
+context inside Qt can crash under EGL, so the previews render with the runtime's headless context
+and show the read-back pixels as images. The context is made current before every use, because
+another PreviewArea (or anything else) may have made its own context current in between.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import moderngl
+import numpy as np
+from shazzam.compiler.metadata import EffectMetadata, SamplerInfo
+from shazzam.compiler.types import SamplerDim
+from shazzam.runtime.context import create_context
+from shazzam.runtime.effect import Effect, Renderer, Texture
+
+MAX_RENDER_SIDE = 4096  # a huge 'none'-stretched image is shown scaled down past this
+
+PASS_THROUGH_GLSL = """#version 330 core
+in vec2 shz_uv;
+out vec4 shz_color;
+uniform sampler2D shz_s0;
+void main() { shz_color = texture(shz_s0, shz_uv); }
+"""
+
+
+@dataclass(frozen=True)
+class _PassThroughShader:
+    """What the previews show without an effect: the input stretched to the output, as WPF draws it."""
+
+    source: str = PASS_THROUGH_GLSL
+    constant_count: int = 0
+    int_count: int = 0
+    bool_count: int = 0
+    samplers: dict[int, SamplerDim] = field(default_factory=lambda: {0: SamplerDim.D2})
+    mipmapped_samplers: frozenset[int] = frozenset()
+
+
+_PASS_THROUGH_META = EffectMetadata(
+    class_name="NoEffect",
+    namespace="",
+    description="the input as it is",
+    target="wpf",
+    profile="ps_2_0",
+    entry="main",
+    source_file="",
+    samplers=(SamplerInfo("input", 0, "sampler2D"),),
+)
+
+
+class TextureSlot:
+    """One view's input picture on the GPU: uploaded when it changes, rewritten in place while its
+    size and kind stay (video frames, Sample UI grabs)."""
+
+    def __init__(self) -> None:
+        self.texture: Texture | None = None
+        self._image: np.ndarray | None = None
+
+    def get(self, renderer: Renderer, image: np.ndarray) -> Texture:
+        if self.texture is not None and image is self._image:
+            return self.texture
+        h, w = image.shape[:2]
+        same_kind = self.texture is not None and self.texture.is_float == (image.dtype != np.uint8)
+        if self.texture is not None and same_kind and self.texture.size == (w, h):
+            renderer.update_texture(self.texture, image)
+        else:
+            self.release()
+            self.texture = renderer.texture(image)
+        self._image = image
+        return self.texture
+
+    def release(self) -> None:
+        if self.texture is not None:
+            self.texture.release()
+        self.texture = None
+        self._image = None
+
+
+class RenderService:
+    """The effect the previews apply, its parameter values and secondary inputs, on one context."""
+
+    def __init__(self, ctx: moderngl.Context | None = None) -> None:
+        self.ctx = ctx if ctx is not None else create_context()
+        self.make_current()
+        self.renderer = Renderer(self.ctx)
+        self._plain = self.renderer.effect(_PassThroughShader(), _PASS_THROUGH_META)
+        self.effect: Effect | None = None
+        self.metadata: EffectMetadata | None = None
+        # Values the user set, by HLSL name, with the .NET type they were set for: a recompiled
+        # effect keeps a value only where the name and the type are unchanged.
+        self._values: dict[str, tuple[str, tuple[float, ...]]] = {}
+        self._samplers: dict[int, Texture] = {}
+
+    def make_current(self) -> None:
+        # Entering without exiting: glcontext's exit would leave no context current at all.
+        self.ctx.__enter__()
+
+    # ---- the effect
+    def set_build(self, build: Any) -> None:
+        """Apply a successful Build (its GLSL and metadata). Raises ShaderBuildError when the GL
+        driver rejects the program; the previous effect then stays."""
+        if build.glsl is None or build.metadata is None:
+            raise ValueError("the build has no shader to apply (it did not compile)")
+        self.make_current()
+        effect = self.renderer.effect(build.glsl, build.metadata)
+        kept: dict[str, tuple[str, tuple[float, ...]]] = {}
+        for constant in build.metadata.constants:
+            old = self._values.get(constant.name)
+            if old is None or old[0] != constant.dotnet_type:
+                continue
+            try:
+                effect.set(constant.name, old[1])
+            except ValueError:
+                continue  # e.g. an Int32 whose register kind changed: start from the default
+            kept[constant.name] = old
+        self._values = kept
+        for register, texture in self._samplers.items():
+            effect.set_input(register, texture)
+        self.effect = effect
+        self.metadata = build.metadata
+
+    def remove_effect(self) -> None:
+        """Show the inputs as they are; the metadata and values stay for the next set_build."""
+        self.effect = None
+
+    def set_parameter(self, name: str, value: tuple[float, ...]) -> None:
+        """Raises ValueError for an unknown name or a value of the wrong shape."""
+        constant = self.metadata.constant(name) if self.metadata is not None else None
+        if constant is None:
+            raise ValueError(f"the effect has no parameter {name!r}")
+        if self.effect is not None:
+            self.effect.set(constant.name, value)
+        self._values[constant.name] = (constant.dotnet_type, tuple(float(v) for v in value))
+
+    def value(self, name: str) -> tuple[float, ...] | None:
+        entry = self._values.get(name)
+        return entry[1] if entry else None
+
+    def set_sampler(self, register: int, image: np.ndarray | None) -> None:
+        """Bind a premultiplied RGBA image to sN (uploaded once, kept across recompiles); None
+        unbinds it, so the sampler reads transparent black."""
+        self.make_current()
+        previous = self._samplers.pop(register, None)
+        if self.effect is not None:
+            self.effect.set_input(register, None)
+        if previous is not None:
+            previous.release()
+        if image is None:
+            return
+        texture = self.renderer.texture(image)
+        self._samplers[register] = texture
+        if self.effect is not None:
+            self.effect.set_input(register, texture)
+
+    # ---- rendering
+    def render(self, texture: Texture, size: tuple[int, int], *, plain: bool = False) -> np.ndarray:
+        """(h, w, 4) premultiplied RGBA8: the effect (or the input as it is, when ``plain`` or
+        without an effect) over ``texture`` as s0, at ``size``."""
+        self.make_current()
+        effect = self._plain if plain or self.effect is None else self.effect
+        effect.set_input(0, texture)
+        w, h = (max(1, min(MAX_RENDER_SIDE, int(v))) for v in size)
+        return effect.render((w, h))
