@@ -30,6 +30,5 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     // The door still covers this pixel if its content comes from its own half.
     float onDoor = step(0, (source - 0.5) * side);
     float2 q = lerp(float2(source, uv.y), float2(uv.x, source), vertical);
-    float4 door = tex2D(input, q) * onDoor;
-    return door + (1 - door.a) * tex2D(Texture2, uv);
+    return lerp(tex2D(Texture2, uv), tex2D(input, q), onDoor);
 }

@@ -43,7 +43,9 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     // Burns from the bottom-left corner, the edge roughened by two octaves of noise.
     float n = Noise(uv * 8) * 0.65 + Noise(uv * 23) * 0.35;
     float field = (uv.x + (1 - uv.y)) * 0.35 + n * 0.3;
-    float edge = Progress * (1 + EdgeWidth) * 1.05 - EdgeWidth * 0.5;
+    // field runs from 0 to 1; the edge starts and ends a glow's width outside that range, so
+    // that no embers show at Progress 0 or 1.
+    float edge = lerp(-EdgeWidth, 1 + EdgeWidth, Progress);
     float burnt = step(field, edge - EdgeWidth * 0.5);
     float glow = saturate(1 - abs(field - edge) / EdgeWidth);
     float4 c = lerp(tex2D(input, uv), tex2D(Texture2, uv), burnt);

@@ -22,9 +22,11 @@ sampler2D Texture2 : register(s1);
 
 float4 main(float2 uv : TEXCOORD) : COLOR
 {
-    // 0 at both ends, 1 in the middle; the block count falls from 512 to MinBlocks and back.
+    // 0 at both ends, 1 in the middle. The block count is MinBlocks in the middle and grows
+    // without bound towards the ends, so that at Progress 0 and 1 the blocks are far smaller
+    // than a pixel and the pictures are shown exactly.
     float coarse = 1 - abs(Progress * 2 - 1);
-    float blocks = lerp(512, MinBlocks, coarse * coarse);
+    float blocks = MinBlocks / max(coarse * coarse, 0.0001);
     float2 q = (floor(uv * blocks) + 0.5) / blocks;
     float t = smoothstep(0.4, 0.6, Progress);
     return lerp(tex2D(input, q), tex2D(Texture2, q), t);

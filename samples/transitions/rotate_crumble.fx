@@ -37,6 +37,6 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     sincos(spin, s, c);
     float2 q = float2(local.x * c - local.y * s, local.x * s + local.y * c) / max(1 - t, 0.0001);
     float inside = step(abs(q.x), 0.5) * step(abs(q.y), 0.5);
-    float4 tile = tex2D(input, (cell + q + 0.5) / Tiles) * inside;
-    return tile + (1 - tile.a) * tex2D(Texture2, uv);
+    // Where the tile still covers the pixel, the old picture; elsewhere the new one.
+    return lerp(tex2D(Texture2, uv), tex2D(input, (cell + q + 0.5) / Tiles), inside);
 }

@@ -25,7 +25,7 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float scale = max(1 - Progress, 0.0001);
     float2 q = Center + (uv - Center) / scale;
     float2 inside = step(0, q) * step(q, 1);
-    float4 top = tex2D(input, q) * (inside.x * inside.y);
-    // The shrinking picture lies over the new one: source-over of premultiplied colours.
-    return top + (1 - top.a) * tex2D(Texture2, uv);
+    // Inside the shrinking frame the old picture, outside it the new one. (Not source-over:
+    // where the old picture is transparent it must stay so, or Progress 0 would not show it.)
+    return lerp(tex2D(Texture2, uv), tex2D(input, q), inside.x * inside.y);
 }

@@ -34,13 +34,16 @@ float4 main(float2 uv : TEXCOORD) : COLOR
                + sin(uv.x * Waves * 15.0 - Progress * 20) * 0.4;
     float surface = level + wave * WaveHeight;
     float under = step(surface, uv.y);
+    // The water's own disturbance (refraction, wobble, foam) fades out at both ends, so the
+    // transition starts and ends on the undistorted pictures.
+    float active = saturate(min(Progress, 1 - Progress) * 20);
     // Under water the new picture is bent a little; just above the line the old one wobbles.
     float depth = uv.y - surface;
-    float2 bent = uv + float2(sin(uv.y * 40 + Progress * 10) * 0.004, 0) * under;
+    float2 bent = uv + float2(sin(uv.y * 40 + Progress * 10) * 0.004, 0) * under * active;
     float4 newColor = tex2D(Texture2, bent);
-    float4 oldColor = tex2D(input, uv + float2(0, wave * 0.01 * saturate(1 + depth * 20)));
+    float4 oldColor = tex2D(input, uv + float2(0, wave * 0.01 * saturate(1 + depth * 20) * active));
     // A thin bright foam line at the surface.
-    float foam = (1 - saturate(abs(depth) * 150)) * 0.35;
+    float foam = (1 - saturate(abs(depth) * 150)) * 0.35 * active;
     float4 c = lerp(oldColor, newColor, under);
     // Foam is light on the surface: it brightens, within alpha, and leaves opacity alone.
     return float4(min(c.rgb + foam * c.a, c.a), c.a);
