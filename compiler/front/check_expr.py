@@ -78,8 +78,12 @@ def resolve_type(ctx: Ctx, tn: ast.TypeName, dims: list[ast.Expr | None] | None 
 
 # --------------------------------------------------------------------------- leaves
 def _int(ctx: Ctx, e: ast.IntLiteral) -> ir.Expr:
-    kind = ScalarKind.UINT if "u" in e.suffix else ScalarKind.INT
-    return ir.Const(ScalarType(kind), e.span, (e.value,))
+    value = e.value
+    kind = ScalarKind.UINT if "u" in e.suffix or value > 0x7FFFFFFF else ScalarKind.INT  # as C: 0xFFFFFFFF is unsigned
+    if value > 0xFFFFFFFF:
+        ctx.diags.warning("SZ1003", f"integer literal {value} does not fit in 32 bits; it is truncated", e.span)
+        value &= 0xFFFFFFFF
+    return ir.Const(ScalarType(kind), e.span, (value,))
 
 
 def _float(ctx: Ctx, e: ast.FloatLiteral) -> ir.Expr:

@@ -277,3 +277,11 @@ def test_switch_labels_must_be_constant_and_distinct():
 def test_comma_operator_gives_the_last_value():
     r = init_of(shader("float a = 1; float r = (a += 1, a * 2); return r;"), "r")
     assert isinstance(r, ir.Sequence) and len(r.exprs) == 2
+
+
+def test_integer_literals_beyond_int_are_unsigned_and_beyond_32_bits_truncated():
+    c = shader("uint a = 0xFFFFFFFF;\nuint b = 0x100000001;\nreturn 1;")
+    a = init_of(c, "a")
+    assert isinstance(a, ir.Const) and a.type == ScalarType(ScalarKind.UINT) and a.value == (0xFFFFFFFF,)
+    assert init_of(c, "b").value == (1,)
+    assert [(d.code, d.span.line) for d in c.warnings] == [("SZ1003", 5)]
