@@ -74,15 +74,19 @@ class GlslShader:
 def emit_glsl(module: ir.Module, *, precision: str = "fp32", diags: Diagnostics | None = None) -> GlslShader:
     """Translate a checked module.
 
-    A construct GLSL cannot express is an SZ3100 error: added to `diags` when given (the result is
-    then None), else raised as CompileError.
+    A construct GLSL cannot express is an SZ3100 error (a back-end bug SZ3199): added to `diags`
+    when given (the result is then None), else raised as CompileError.
     """
     if precision not in PRECISIONS:
         raise ValueError(f"precision {precision!r} is not supported yet (only {', '.join(PRECISIONS)})")
     try:
         return _emit(module, precision)
-    except UnsupportedError as e:
-        error = Diagnostic(Severity.ERROR, "SZ3100", e.message, e.span)
+    except Exception as e:  # noqa: BLE001 (every failure becomes a diagnostic)
+        if isinstance(e, UnsupportedError):
+            error = Diagnostic(Severity.ERROR, "SZ3100", e.message, e.span)
+        else:  # a back-end bug: still a diagnostic, never a traceback in the editor
+            message = f"internal error in the GLSL back end ({type(e).__name__}: {e}); please report this shader"
+            error = Diagnostic(Severity.ERROR, "SZ3199", message, module.entry.span if module.entry else None)
         if diags is None:
             raise CompileError([error]) from None
         diags.add(error)

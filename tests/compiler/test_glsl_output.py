@@ -109,3 +109,16 @@ def test_only_fp32_precision_is_accepted_for_now():
     comp = compile_hlsl("float4 main(float2 uv : TEXCOORD) : COLOR { return uv.xyxy; }", "P.fx")
     with pytest.raises(ValueError):
         emit_glsl(comp.module, precision="fp16")
+
+
+def test_a_back_end_failure_on_a_malformed_module_is_an_internal_error_diagnostic():
+    from shazzam.compiler import ir
+    from shazzam.compiler.types import FLOAT, VectorType
+
+    stray = ir.Variable("stray", FLOAT, ir.VarKind.LOCAL)  # never declared: the IR is inconsistent
+    ret = ir.Return(None, ir.Convert(VectorType(FLOAT.kind, 4), None, ir.VarRef(FLOAT, None, stray), ir.ConvertMode.SPLAT))
+    entry = ir.Function("main", [], VectorType(FLOAT.kind, 4), "COLOR", ir.Block(None, [ret]))
+    diags = Diagnostics()
+    assert emit_glsl(ir.Module(functions=[entry], entry=entry), diags=diags) is None
+    [error] = diags.errors
+    assert error.code == "SZ3199" and "internal error" in error.message
