@@ -302,8 +302,8 @@ class ExprEmitter:
                 key = self.tn(t) if not isinstance(t, ArrayType) else self.tn(t)
                 return f"{self.ctx.helper('shz_sel', key)}({cond}, {a}, {b})"
             return f"({cond} ? {a} : {b})"
-        if t.kind.is_float:  # type: ignore[attr-defined]
-            return f"mix({b}, {a}, {cond})"
+        if t.kind.is_float and not (has_effects(e.if_true) or has_effects(e.if_false)):  # type: ignore[attr-defined]
+            return f"mix({b}, {a}, {cond})"  # an exact per-component select (never a blend)
         return f"{self.ctx.helper('shz_selv', self.tn(t))}({cond}, {a}, {b})"
 
     def _Convert(self, e: ir.Convert) -> str:

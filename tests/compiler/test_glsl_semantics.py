@@ -250,3 +250,9 @@ def test_compound_assignment_evaluates_a_side_effecting_index_once():
 def test_a_conditional_evaluates_both_branches_with_their_side_effects():
     img = run_hlsl(shader("float k = 0; float j = (uv.x > 0) ? (k += 1) : (k += 2); return float4(k, j, 0, 0);"))
     np.testing.assert_array_equal(img, channels(3.0, 1.0, 0.0, 0.0))
+
+
+def test_a_vector_conditional_evaluates_its_branches_in_order():
+    img = run_hlsl(shader("float2 k = 0; bool2 c = bool2(uv.x > 0, uv.x < 0);"
+                          "float2 r = c ? (k += 1) : (k *= 3); return float4(r, k);"))  # fmt: skip
+    np.testing.assert_array_equal(img, channels(1.0, 3.0, 3.0, 3.0))
