@@ -24,9 +24,10 @@ from ..types import (
     is_numeric,
 )
 from . import ast
-from .check_expr import check_expr, check_initializer, coerce, resolve_type
+from .check_expr import check_expr, coerce, resolve_type
 from .check_stmt import always_returns, check_block, declarator_type, declare_struct, declare_typedef
 from .convert import ERROR, is_error
+from .initializers import check_initializer
 from .scope import Ctx, FunctionInfo
 
 PROFILES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")

@@ -17,14 +17,13 @@ from ..types import (
 from . import ast
 from .check_expr import (
     check_expr,
-    check_initializer,
     coerce,
     const_int,
-    init_list_length,
     resolve_type,
 )
 from .convert import ERROR, error_expr, is_error, is_scalar_like
 from .dynamic import dynamic_source, note_assignment
+from .initializers import check_initializer, init_list_length
 from .scope import Ctx
 
 _BOOL = ScalarType(ScalarKind.BOOL)
