@@ -1,5 +1,8 @@
+// Profile: ps_3_0
 /// <class>SphereTextureMapEffect</class>
 /// <description>Wraps a second texture around a lit sphere and floats the globe over the input.</description>
+// ps_3_0: atan2 and asin expand to long polynomial approximations; with the lighting they
+// do not fit ps_2_0's 64 arithmetic instruction slots.
 
 // Texture mapping: for each pixel inside the sphere we work out the point of the sphere it
 // shows, turn that point into longitude/latitude and read the texture there. The input

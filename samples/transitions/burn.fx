@@ -1,5 +1,8 @@
+// Profile: ps_3_0
 /// <class>BurnTransitionEffect</class>
 /// <description>The input burns away from a noisy glowing edge, and the second picture is behind it.</description>
+// ps_3_0: two octaves of value noise (eight sin-based hashes) are far beyond ps_2_0's 64
+// arithmetic instruction slots.
 
 // A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
 // replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).

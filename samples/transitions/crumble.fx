@@ -20,19 +20,21 @@ float Tiles : register(c1);
 sampler2D input : register(s0);
 sampler2D Texture2 : register(s1);
 
-float Hash(float2 p)
+// Two pseudo-random numbers per tile from one sine (sin is the expensive part in ps_2_0).
+float2 Hash2(float2 p)
 {
-    return frac(sin(dot(p, float2(269.5, 183.3))) * 43758.5453);
+    return frac(sin(dot(p, float2(269.5, 183.3))) * float2(43758.5453, 22578.1459));
 }
 
 float4 main(float2 uv : TEXCOORD) : COLOR
 {
     float2 cell = floor(uv * Tiles);
     // Each tile starts to fall at its own time in the first 60% of the transition.
-    float start = Hash(cell) * 0.6;
+    float2 random = Hash2(cell);
+    float start = random.x * 0.6;
     float t = saturate((Progress - start) / 0.4);
     // Falling: the tile's content moves down (we look further up) and drifts sideways.
-    float drift = (Hash(cell + 17.0) - 0.5) * 0.3;
+    float drift = (random.y - 0.5) * 0.3;
     float2 q = uv - float2(drift * t, 1.5 * t * t);
     // Only the tile's own content: outside its cell the falling tile has nothing to show.
     float2 local = q * Tiles - cell;

@@ -1,5 +1,8 @@
+// Profile: ps_3_0
 /// <class>DissolveTransitionEffect</class>
 /// <description>Dissolves the input into the second picture grain by grain, driven by noise.</description>
+// ps_3_0: five sin-based hashes cost about 14 instruction slots each in ps_2_0, more than
+// its 64 arithmetic slots allow.
 
 // A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
 // replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).

@@ -20,19 +20,21 @@ float Tiles : register(c1);
 sampler2D input : register(s0);
 sampler2D Texture2 : register(s1);
 
-float Hash(float2 p)
+// Two pseudo-random numbers per tile from one sine (sin is the expensive part in ps_2_0).
+float2 Hash2(float2 p)
 {
-    return frac(sin(dot(p, float2(41.7, 289.1))) * 43758.5453);
+    return frac(sin(dot(p, float2(41.7, 289.1))) * float2(43758.5453, 22578.1459));
 }
 
 float4 main(float2 uv : TEXCOORD) : COLOR
 {
     float2 cell = floor(uv * Tiles);
     float2 local = frac(uv * Tiles) - 0.5;
-    float start = Hash(cell) * 0.5;
+    float2 random = Hash2(cell);
+    float start = random.x * 0.5;
     float t = saturate((Progress - start) / 0.5);
     // Spin the tile by up to a turn and a half (direction per tile) while it shrinks to nothing.
-    float spin = (Hash(cell + 3.0) > 0.5 ? 1 : -1) * t * 9.424778;
+    float spin = (random.y > 0.5 ? 1 : -1) * t * 9.424778;
     float s, c;
     sincos(spin, s, c);
     float2 q = float2(local.x * c - local.y * s, local.x * s + local.y * c) / max(1 - t, 0.0001);

@@ -39,7 +39,8 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float active = saturate(min(Progress, 1 - Progress) * 20);
     // Under water the new picture is bent a little; just above the line the old one wobbles.
     float depth = uv.y - surface;
-    float2 bent = uv + float2(sin(uv.y * 40 + Progress * 10) * 0.004, 0) * under * active;
+    // (Reusing the surface's wave for the bend keeps this within ps_2_0's instruction budget.)
+    float2 bent = uv + float2(wave * 0.004, 0) * under * active;
     float4 newColor = tex2D(Texture2, bent);
     float4 oldColor = tex2D(input, uv + float2(0, wave * 0.01 * saturate(1 + depth * 20) * active));
     // A thin bright foam line at the surface.

@@ -1,3 +1,4 @@
+// Profile: ps_3_0
 /// <class>Lesson14FilmGrainEffect</class>
 /// <description>Lesson 14: noise. Adds animated film grain made from a hash function and value noise.</description>
 
@@ -12,8 +13,10 @@
 // Natural textures (clouds, grain clumps, marble) need smoother noise. *Value noise* hashes
 // only the corners of a grid and blends between them with a smooth curve; adding a few
 // layers ("octaves") at double the frequency and half the strength gives fractal noise.
-// Each hash costs several instructions, so in ps_2_0 a noise *texture* (lesson 13's idea) is
-// often the better deal; here we stay within budget with one smooth layer and one white one.
+// Hashes are expensive: sin() alone is a macro of about eight instruction slots in ps_2_0, so
+// one hash costs some 14 and the five this shader uses would not fit in ps_2_0's 64. That is
+// why the first line asks for ps_3_0 (lesson 15 says more). In ps_2_0, read a noise *texture*
+// instead (lesson 13's idea): one texture read instead of five hashes.
 // ---------------------------------------------------------------------------------------------
 
 /// <summary>Strength of the grain.</summary>
