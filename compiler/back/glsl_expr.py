@@ -154,10 +154,8 @@ class ExprEmitter:
         """Element (r, c) of a numeric value; vectors are rows, scalars 1x1. `text` must be simple."""
         if is_native_matrix(t):
             return f"{text}[{r}][{c}]"
-        rows, cols = shape(t)
-        size = gl_size(t)
-        index = r * cols + c
-        return text if size == 1 else f"{text}.{XYZW[index]}"
+        cols = shape(t)[1]
+        return text if gl_size(t) == 1 else f"{text}.{XYZW[r * cols + c]}"
 
     def components(self, text: str, t: Type) -> list[str]:
         """All components in row-major order. `text` must be simple."""
@@ -173,7 +171,6 @@ class ExprEmitter:
             return text
         if is_native_matrix(src):
             raise UnsupportedError(f"conversion of {src} to a {dst_kind.hlsl_name} matrix")
-        rows, cols = shape(src)
         return f"{vector_name(dst_kind, gl_size(src))}({text})"
 
     # ----------------------------------------------------------------------- dispatch
@@ -195,7 +192,7 @@ class ExprEmitter:
             pos = 0
             subtypes = [t.element] * t.length if isinstance(t, ArrayType) else [f.type for f in t.fields]
             for st in subtypes:
-                n = len(leaf_types(st)) and sum(gl_count(lt) for lt in leaf_types(st))
+                n = sum(gl_count(lt) for lt in leaf_types(st))
                 parts.append(self.const_text(st, values[pos : pos + n], span))
                 pos += n
             return f"{self.tn(t, span)}({', '.join(parts)})"
@@ -299,8 +296,7 @@ class ExprEmitter:
         t = e.type
         if gl_size_any(e.condition.type) == 1:
             if has_effects(e.if_true) or has_effects(e.if_false):
-                key = self.tn(t) if not isinstance(t, ArrayType) else self.tn(t)
-                return f"{self.ctx.helper('shz_sel', key)}({cond}, {a}, {b})"
+                return f"{self.ctx.helper('shz_sel', self.tn(t))}({cond}, {a}, {b})"
             return f"({cond} ? {a} : {b})"
         if t.kind.is_float and not (has_effects(e.if_true) or has_effects(e.if_false)):  # type: ignore[attr-defined]
             return f"mix({b}, {a}, {cond})"  # an exact per-component select (never a blend)
