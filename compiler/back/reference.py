@@ -282,6 +282,8 @@ class _Evaluator:
         result = self.frame.value
         outs = [self.env[p] for p in fn.params]
         self.frame = outer
+        # A discard (or clip) inside the callee ends the pixel, not just the call.
+        outer.active = outer.active & ~self.discarded
         return result, outs
 
     # ------------------------------------------------------------------ statements
