@@ -31,7 +31,7 @@ def fold(expr: ir.Expr) -> Value | None:
     """The constant value of `expr`, or None if it depends on anything not known at compile time."""
     try:
         return _fold(expr)
-    except (ArithmeticError, ValueError, IndexError):
+    except (ArithmeticError, ValueError, IndexError, RecursionError):
         return None
 
 

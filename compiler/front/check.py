@@ -44,6 +44,14 @@ def check(unit: ast.TranslationUnit, diags: Diagnostics, *, profile: str = "ps_2
     if profile not in PROFILES:
         diags.error("SZ0001", f"unknown profile '{profile}': use ps_2_0 or ps_3_0", None)
         return None
+    try:
+        return _check(unit, diags, profile, entry)
+    except RecursionError:
+        diags.error("SZ0002", "the shader nests expressions or statements too deeply to compile", None)
+        return None
+
+
+def _check(unit: ast.TranslationUnit, diags: Diagnostics, profile: str, entry: str) -> ir.Module | None:
     ctx = Ctx(diags, profile)
     module = ir.Module(profile=profile)
     for item in unit.items:

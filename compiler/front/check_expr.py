@@ -111,9 +111,17 @@ def _name(ctx: Ctx, e: ast.Name) -> ir.Expr:
 
 # --------------------------------------------------------------------------- operators
 def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
-    left = check_expr(ctx, e.left)
-    right = check_expr(ctx, e.right)
-    return binary_op(ctx, e.op, left, right, e)
+    # `a + b + c + ...` nests to the left: walk that spine in a loop, not by recursion, so that
+    # long sums (unrolled filters, generated code) do not hit Python's recursion limit
+    spine = []
+    node: ast.Expr = e
+    while isinstance(node, ast.Binary):
+        spine.append(node)
+        node = node.left
+    left = check_expr(ctx, node)
+    for b in reversed(spine):
+        left = binary_op(ctx, b.op, left, check_expr(ctx, b.right), b)
+    return left
 
 
 def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> ir.Expr:

@@ -16,20 +16,22 @@ from .scope import Ctx
 
 def dynamic_source(ctx: Ctx, e: ir.Expr) -> str | None:
     """What makes `e` an effect-property value ("the uniform 'n'"), or None."""
-    if isinstance(e, ir.VarRef):
-        v = e.var
-        if v.kind is ir.VarKind.UNIFORM:
-            return f"the uniform '{v.name}'"
-        return ctx.dynamic.get(id(v))
-    for child in vars(e).values():
-        if isinstance(child, ir.Expr):
-            found = dynamic_source(ctx, child)
+    stack = [e]  # a loop, not recursion: long generated expressions are fine
+    while stack:
+        x = stack.pop()
+        if isinstance(x, ir.VarRef):
+            v = x.var
+            if v.kind is ir.VarKind.UNIFORM:
+                return f"the uniform '{v.name}'"
+            found = ctx.dynamic.get(id(v))
             if found is not None:
                 return found
-        elif isinstance(child, list):
-            for c in child:
-                if isinstance(c, ir.Expr) and (found := dynamic_source(ctx, c)) is not None:
-                    return found
+            continue
+        for child in vars(x).values():
+            if isinstance(child, ir.Expr):
+                stack.append(child)
+            elif isinstance(child, list):
+                stack.extend(c for c in child if isinstance(c, ir.Expr))
     return None
 
 
