@@ -186,3 +186,32 @@ def test_the_validator_catches_a_mismatch():
     decl = c.module.entry.body.body[0]
     decl.init = decl.init.base  # float2 where a float3 belongs
     assert problems_in(c.module) == ["initializer of v: float2 is not float3"]
+
+
+def test_mutated_samples_never_crash_and_what_compiles_is_well_formed():
+    """Seeded word swaps (types, swizzles, intrinsics, literals) over the sample library: every
+    result is diagnostics or a well-formed module, never an exception."""
+    import random
+    import re
+
+    rng = random.Random(20261212)
+    words = re.compile(r"\b[A-Za-z_]\w*\b|\b\d+(?:\.\d*)?\b")
+    swaps = ["float", "float2", "float3", "float4", "float3x3", "float4x4", "float1x4", "int", "int2", "uint",
+             "bool", "bool3", "half3", "sampler2D", "void", "xyzw", "rgb", "xx", "_m00", "_11_22", "mul",
+             "lerp", "dot", "sincos", "tex2Dlod", "clip", "transpose", "0", "2.5", "3u", "-1", "true"]
+    sources = [p.read_text(encoding="utf-8") for p in sorted(SAMPLES.rglob("*.fx"))][::3]
+    failures = []
+    for _ in range(300):
+        src = rng.choice(sources)
+        for _ in range(rng.randint(1, 3)):
+            m = rng.choice(list(words.finditer(src)))
+            src = src[: m.start()] + rng.choice(swaps) + src[m.end() :]
+        for profile in ("ps_2_0", "ps_3_0"):
+            try:
+                c = compile_hlsl(src, profile=profile)
+            except Exception as exc:  # any exception at all is the failure this test looks for
+                failures.append(f"{type(exc).__name__}: {exc}")
+                continue
+            if c.ok and (found := problems_in(c.module)):
+                failures.append("; ".join(found))
+    assert failures == []
