@@ -50,12 +50,15 @@ def profile_of(text: str) -> str:
     return "ps_3_0" if "ps_3_0" in "\n".join(text.splitlines()[:3]) else "ps_2_0"
 
 
+def checked(path: Path):
+    """The file's checked module, or None when our front end rejects it."""
+    comp = compile_file(path, profile=profile_of(path.read_text(encoding="utf-8-sig")))
+    return comp.module if comp.module is not None and not comp.errors else None
+
+
 def ours(path: Path) -> GlslShader | None:
-    text = path.read_text(encoding="utf-8-sig")
-    comp = compile_file(path, profile=profile_of(text))
-    if comp.module is None or comp.errors:
-        return None
-    return emit_glsl(comp.module)
+    module = checked(path)
+    return emit_glsl(module) if module is not None else None  # a back-end failure fails the test
 
 
 def glslang(path: Path, tmp: Path, prelude: str = FXC_PRELUDE) -> tuple[str | None, str]:
@@ -112,7 +115,7 @@ def inputs() -> dict:
 
 
 def sample_files() -> list[Path]:
-    return sorted(p for p in (ROOT / "samples").glob("**/*.fx") if ours(p) is not None)
+    return sorted(p for p in (ROOT / "samples").glob("**/*.fx") if checked(p) is not None)
 
 
 needs_glslang = pytest.mark.skipif(
