@@ -83,7 +83,7 @@ def _global_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[
     for d in decl.declarators:
         t = declarator_type(ctx, base, d) if not is_error(base) else ERROR
         if isinstance(t, VoidType):
-            ctx.diags.error("X3038", f"'{d.name}': variables cannot be void", d.name_span)
+            ctx.diags.error("SZ1004", f"'{d.name}': variables cannot be void", d.name_span)
             t = ERROR
         init = None
         if d.initializer is not None and not isinstance(d.initializer, ast.StateBlock):
@@ -221,7 +221,7 @@ def _function(ctx: Ctx, d: ast.FunctionDecl) -> None:
         direction = ir.Direction.INOUT if "inout" in p.modifiers or ("in" in p.modifiers and "out" in p.modifiers) \
             else ir.Direction.OUT if "out" in p.modifiers else ir.Direction.IN
         if isinstance(t, VoidType):
-            ctx.diags.error("X3038", f"'{p.name}': function parameters cannot be void", p.name_span)
+            ctx.diags.error("SZ1004", f"'{p.name}': function parameters cannot be void", p.name_span)
             t = ERROR
         params.append(ir.Variable(p.name, t, ir.VarKind.PARAM, p.name_span, direction,
                                   p.semantic.upper() if p.semantic else None, is_const="const" in p.modifiers))

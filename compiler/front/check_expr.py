@@ -357,7 +357,8 @@ def _index(ctx: Ctx, e: ast.Index) -> ir.Expr:
                         e.base.span)
         return error_expr(e.span)
     if not is_scalar_like(index.type):
-        ctx.diags.error("X3120", f"invalid type for index - index must be a scalar, not '{index.type}'", index.span)
+        ctx.diags.error("X3120", "invalid type for index - index must be a scalar, or a vector with the correct "
+                        "number of dimensions", index.span)
         return error_expr(e.span)
     index = coerce(ctx, index, ScalarType(ScalarKind.INT) if index.type.kind is not ScalarKind.UINT
                    else ScalarType(ScalarKind.UINT))

@@ -41,7 +41,7 @@ def declare_struct(ctx: Ctx, d: ast.StructDecl) -> Type:
             continue
         seen.add(f.name)
         if isinstance(t, VoidType):
-            ctx.diags.error("X3038", f"'{f.name}': struct members cannot be void", f.span)
+            ctx.diags.error("SZ1004", f"'{f.name}': struct members cannot be void", f.span)
             t = ERROR
         fields.append(StructField(f.name, t, f.semantic.upper() if f.semantic else None))
     st = StructType(d.name or f"<anonymous struct at line {d.span.line}>", tuple(fields))
@@ -88,7 +88,7 @@ def _local_decl(ctx: Ctx, decl: ast.VarDecl) -> list[ir.Stmt]:
     for d in decl.declarators:
         t = declarator_type(ctx, base, d) if not is_error(base) else ERROR
         if isinstance(t, VoidType):
-            ctx.diags.error("X3038", f"'{d.name}': variables cannot be void", d.name_span)
+            ctx.diags.error("SZ1004", f"'{d.name}': variables cannot be void", d.name_span)
             t = ERROR
         init = None
         if d.initializer is not None:
@@ -207,8 +207,9 @@ def _static_loop_check(ctx: Ctx, cond: ir.Expr | None, attrs: tuple[str, ...], s
         return
     source = dynamic_source(ctx, cond)
     if source is not None:
-        ctx.diags.error("X3511", f"unable to unroll loop: its condition depends on {source}, known only "
-                        f"at run time; {ctx.profile} has no dynamic loops (use ps_3_0)", cond.span)
+        ctx.diags.error("X3511", "unable to unroll loop, loop does not appear to terminate in a timely manner "
+                        f"(its condition depends on {source}, known only at run time; {ctx.profile} has no "
+                        "dynamic loops: use ps_3_0)", cond.span)
     elif "loop" in attrs:
         ctx.diags.error("X3511", f"[loop] asks for a dynamic loop, which {ctx.profile} does not have (use ps_3_0)",
                         span)

@@ -230,3 +230,8 @@ def test_initializer_list_for_a_bad_type_reports_only_the_type():
 def test_matrix_template_dimensions_are_checked():
     c = shader("matrix<float, 1, 8> m = 0;\nreturn 1;")
     assert [(d.code, d.message) for d in c.errors] == [("X3053", "matrix dimensions must be between 1 and 4")]
+
+
+def test_void_variables_and_parameters_are_errors():
+    c = compile_hlsl("void f(void x) { }\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{\nvoid v;\nreturn 1;\n}")
+    assert [(d.code, d.span.line) for d in c.errors] == [("SZ1004", 1), ("SZ1004", 4)]
