@@ -394,18 +394,14 @@ def input_value(semantic: str | None, t: Type, ctx: ModuleContext, flags: dict[s
 
 def to_color(value: str, t: Type) -> str:
     """An output of any numeric shape as the vec4 shz_color: missing components are (0, 0, 0, 1)."""
-    n = gl_size_any(t) if not is_native_matrix(t) else 4
-    kind = t.kind  # type: ignore[attr-defined]
     if is_native_matrix(t):
-        value = f"vec4({value})"
-    elif vector_name(kind, 1) != "float":
+        return f"vec4({value})"  # its first four components, row-major
+    n = gl_size(t)
+    if vector_name(t.kind, 1) != "float":  # type: ignore[attr-defined]
         value = f"{vector_name(ScalarKind.FLOAT, n)}({value})"
-    pad = ["0.0", "0.0", "1.0"][n - 1 :] if n < 4 else []
-    if n == 4 or n > 4:
+    if n >= 4:
         return value
-    if n == 3:
-        return f"vec4({value}, 1.0)"
-    return f"vec4({value}, {', '.join(pad)})"
+    return f"vec4({value}, {', '.join(['0.0', '0.0', '0.0', '1.0'][n:])})"
 
 
 def outputs(semantic: str | None, t: Type, value: str) -> list[tuple[str, str, Type]]:
