@@ -48,14 +48,40 @@ def check_loops(module: ir.Module, diags: Diagnostics) -> None:
     """ps_2_0 has no loop instructions: fxc must unroll every loop, or it fails with X3511."""
     if not module.profile.startswith("ps_2"):
         return
+    live = _reachable_loops(module)
     for loop, trips in loop_bounds(module).items():
-        if trips is None or trips > UNROLL_LIMIT:
+        if loop in live and (trips is None or trips > UNROLL_LIMIT):
             diags.error(
                 "X3511",
                 "unable to unroll loop, loop does not appear to terminate in a timely manner "
                 f"({UNROLL_LIMIT} iterations); ps_2_0 needs loops with a constant trip count",
                 loop.span,
             )
+
+
+def _reachable_loops(module: ir.Module) -> set[Loop]:
+    """Loops of the entry point and the functions it calls: fxc compiles nothing else."""
+    seen: set[int] = set()
+    loops: set[Loop] = set()
+    pending = [module.entry] if module.entry is not None else []
+    while pending:
+        fn = pending.pop()
+        if id(fn) in seen or fn.body is None:
+            continue
+        seen.add(id(fn))
+        stack: list[ir.Stmt] = [fn.body]
+        while stack:
+            s = stack.pop()
+            if isinstance(s, ir.For | ir.While | ir.DoWhile):
+                loops.add(s)
+            exprs = _stmt_exprs(s)
+            while exprs:
+                e = exprs.pop()
+                if isinstance(e, ir.Call):
+                    pending.append(e.function)
+                exprs.extend(_expr_children(e))
+            stack.extend(_child_stmts(s))
+    return loops
 
 
 # --------------------------------------------------------------------------- walking

@@ -94,3 +94,11 @@ def test_the_glsl_caps_only_the_loops_without_a_bound():
     assert src.count(f"< {LOOP_CAP}") == 1
     assert f"while ((l_s < 100.0) && (shz_loop0++ < {LOOP_CAP}))" in src
     assert "for (; (l_i < 8); l_i = (l_i + 1))" in src
+
+
+def test_ps_2_0_ignores_loops_in_functions_the_entry_point_never_calls():
+    prelude = ("float unused(float x) { while (x < 10) x += 1; return x; }\n"
+               "float used(float x) { for (int i = 0; i < x; i++) x -= 0.5; return x; }")  # fmt: skip
+    diags = Diagnostics()
+    check_loops(module("s = used(uv.x);", prelude, profile="ps_2_0"), diags)
+    assert [d.location()[1] for d in diags.errors] == [2]
