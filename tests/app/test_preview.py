@@ -1,0 +1,348 @@
+"""PreviewArea: effects rendered headless into the tabs, stretch, compare, inputs, drops, media."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QMimeData, QPoint, QPointF, Qt, QUrl
+from PySide6.QtGui import QDropEvent
+from PySide6.QtTest import QTest
+from shazzam.app.image_view import fit_rect
+from shazzam.app.media import multimedia
+from shazzam.app.preview import PreviewArea
+from shazzam.app.tryout import TryoutPanel
+from shazzam.compiler.pipeline import BuildOptions, build_effect
+from shazzam.runtime.context import create_context
+from shazzam.runtime.images import ImageError, premultiply, save_image
+
+TEXTURES = Path(__file__).resolve().parents[2] / "textures"
+
+RED = """sampler2D input : register(s0);
+/// <summary>Red channel.</summary>
+/// <minValue>0</minValue>
+/// <maxValue>1</maxValue>
+/// <defaultValue>1</defaultValue>
+float Red : register(c0);
+float4 main(float2 uv : TEXCOORD) : COLOR {
+    float4 c = tex2D(input, uv);
+    return float4(Red * c.a, c.g, c.b, c.a);
+}
+"""
+
+# Red as a float2 (a Point): same name, another .NET type.
+RED_POINT = RED.replace("float Red", "float2 Red").replace("Red * c.a", "Red.x * c.a").replace(
+    "<maxValue>1</maxValue>", "<maxValue>1,1</maxValue>").replace(
+    "<minValue>0</minValue>", "<minValue>0,0</minValue>").replace("<defaultValue>1</defaultValue>", "<defaultValue>1,1</defaultValue>")
+
+SECOND_INPUT = """sampler2D input : register(s0);
+sampler2D overlay : register(s1);
+float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(input, uv) * 0.0 + tex2D(overlay, uv); }
+"""
+
+HALF_RED = """sampler2D input : register(s0);
+float4 main(float2 uv : TEXCOORD) : COLOR { return float4(0.5, 0, 0, 0.5) + tex2D(input, uv) * 0.0; }
+"""
+
+
+def build(text: str, name: str = "Test.fx"):
+    b = build_effect(text, name, BuildOptions())
+    assert b.ok, [d.format() for d in b.diagnostics]
+    return b
+
+
+@pytest.fixture(scope="module")
+def gl():
+    return create_context()
+
+
+@pytest.fixture
+def area(qtbot, gl):
+    preview = PreviewArea(context=gl)
+    qtbot.addWidget(preview)
+    preview.resize(400, 300)
+    preview.show()
+    qtbot.waitExposed(preview)
+    return preview
+
+
+def show(area: PreviewArea, qtbot, title: str) -> None:
+    area.show_tab(title)
+    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
+        area.schedule()
+
+
+def test_tabs_follow_the_book(area):
+    assert area.page_titles() == ["Custom Image", "Sample 1", "Sample 2", "Sample 3", "Sample 4", "ColorWheel",
+                                  "Squares", "Sample UI", "Media", "Compare"]
+
+
+def test_effect_pixels_appear_in_current_frame(area, qtbot):
+    show(area, qtbot, "Squares")
+    plain = area.current_frame()
+    area.set_build(build(RED))
+    frame = area.current_frame()
+    assert frame.dtype == np.uint8 and frame.shape[2] == 4
+    assert (plain[..., 0] < 10).any()  # black squares without the effect
+    assert (frame[..., 0] >= 250).all()  # Red = 1 everywhere with it
+    np.testing.assert_allclose(frame[..., 1].astype(int), plain[..., 1].astype(int), atol=1)
+
+
+def test_the_effect_renders_at_the_displayed_size(area, qtbot):
+    show(area, qtbot, "Squares")
+    rect = area.view("Squares").image_rect()
+    assert area.current_frame().shape[:2] == (rect.height(), rect.width())
+    assert (rect.width(), rect.height()) == area.view("Squares").render_size()
+
+
+def test_parameter_changes_coalesce_into_one_render(area, qtbot):
+    area.set_build(build(RED))
+    show(area, qtbot, "Squares")
+    stats = area.service.renderer.stats
+    renders, uploads = stats.renders, stats.texture_uploads
+    for v in np.linspace(0, 1, 10):
+        area.set_parameter("Red", (float(v),))
+    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
+        pass
+    assert stats.renders == renders + 1
+    assert stats.texture_uploads == uploads  # the picture stays on the GPU
+
+
+def test_a_slider_change_changes_the_rendered_pixels(area, qtbot):
+    tryout = TryoutPanel()
+    qtbot.addWidget(tryout)
+    tryout.value_changed.connect(area.set_parameter)
+    b = build(RED)
+    area.set_build(b)
+    tryout.set_metadata(b.metadata)
+    show(area, qtbot, "Squares")
+    before = area.current_frame()
+    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
+        tryout.row("Red").sliders[0].slider.setValue(0)
+    after = area.current_frame()
+    assert before[..., 0].max() >= 250 and after[..., 0].max() <= 5
+    assert area.service.value("Red") == (0.0,)
+
+
+def test_values_survive_a_recompile_when_name_and_type_stay(area, qtbot):
+    area.set_build(build(RED))
+    area.set_parameter("Red", (0.0,))
+    area.set_build(build(RED.replace("c.g, c.b", "c.g, c.b * 1.0")))
+    show(area, qtbot, "Squares")
+    assert area.service.value("Red") == (0.0,)
+    assert area.current_frame()[..., 0].max() <= 5
+    area.set_build(build(RED_POINT))  # Red is now a Point: back to its default (1, 1)
+    assert area.service.value("Red") is None
+    assert area.current_frame()[..., 0].min() >= 250
+
+
+def test_remove_effect_shows_the_picture_as_it_is(area, qtbot):
+    show(area, qtbot, "Squares")
+    plain = area.current_frame()
+    area.set_build(build(RED))
+    area.remove_effect()
+    np.testing.assert_array_equal(area.current_frame(), plain)
+
+
+def test_current_frame_is_straight_alpha(area, qtbot):
+    area.set_build(build(HALF_RED))
+    show(area, qtbot, "Squares")
+    frame = area.current_frame()
+    assert tuple(frame[0, 0]) == (255, 0, 0, 128)
+
+
+def test_transparent_areas_are_drawn_over_a_checkerboard(area, qtbot):
+    area.set_build(build(HALF_RED.replace("float4(0.5, 0, 0, 0.5)", "float4(0, 0, 0, 0)")))
+    show(area, qtbot, "Squares")
+    view = area.view("Squares")
+    shot = view.grab().toImage()
+    rect = view.image_rect()
+    greys = {shot.pixelColor(rect.x() + dx, rect.y() + 2).red() for dx in range(0, 32)}
+    assert len(greys) == 2 and min(greys) > 100  # light and dark squares, not black
+
+
+def test_second_sampler_reads_transparent_until_an_image_is_set(area, qtbot):
+    area.set_build(build(SECOND_INPUT))
+    show(area, qtbot, "Squares")
+    assert area.current_frame().max() == 0
+    red = np.zeros((4, 4, 4), np.uint8)
+    red[..., 0] = red[..., 3] = 255
+    area.set_sampler_image(1, red)
+    frame = area.current_frame()
+    assert (frame[..., 0] == 255).all() and (frame[..., 3] == 255).all()
+    area.set_sampler_image(1, None)
+    assert area.current_frame().max() == 0
+
+
+def test_a_texture_picked_in_tryout_feeds_s1(area, qtbot):
+    tryout = TryoutPanel()
+    qtbot.addWidget(tryout)
+    tryout.sampler_changed.connect(area.set_sampler_image)
+    b = build(SECOND_INPUT)
+    area.set_build(b)
+    tryout.set_metadata(b.metadata)
+    show(area, qtbot, "Squares")
+    assert area.current_frame().max() == 0
+    assert tryout.sampler_row(1).picker.load(str(TEXTURES / "gradient_horizontal.png"))
+    frame = area.current_frame()
+    assert frame[:, 0, 0].mean() < 20 and frame[:, -1, 0].mean() > 235  # black to white
+
+
+def test_the_input_of_a_sampler_stays_across_recompiles(area, qtbot):
+    area.set_build(build(SECOND_INPUT))
+    white = np.full((2, 2, 4), 255, np.uint8)
+    area.set_sampler_image(1, white)
+    area.set_build(build(SECOND_INPUT.replace("* 0.0", "* 0.0 + 0.0")))
+    show(area, qtbot, "Squares")
+    assert area.current_frame().min() == 255
+
+
+@pytest.mark.parametrize(
+    "mode, expected",
+    [
+        ("none", (100, 50, 200, 200)),
+        ("fill", (0, 0, 400, 300)),
+        ("uniform", (50, 0, 300, 300)),
+        ("uniform_to_fill", (0, -50, 400, 400)),
+    ],
+)
+def test_fit_rect_follows_wpf_stretch(mode, expected):
+    assert fit_rect((400, 300), (200, 200), mode) == expected
+
+
+def test_fit_rect_refuses_unknown_modes():
+    with pytest.raises(ValueError, match="stretch must be one of"):
+        fit_rect((4, 4), (4, 4), "zoom")
+
+
+def test_stretch_modes_change_the_drawn_geometry(area, qtbot):
+    show(area, qtbot, "Squares")  # a 512x512 picture
+    view = area.view("Squares")
+    shapes = {}
+    for mode in ("none", "fill", "uniform", "uniform_to_fill"):
+        area.set_stretch(mode)
+        rect = view.image_rect()
+        shapes[mode] = (rect.width(), rect.height())
+        assert area.current_frame().shape[:2] == (min(rect.height(), 4096), min(rect.width(), 4096))
+    w, h = view.width(), view.height()
+    assert shapes["none"] == (512, 512)
+    assert shapes["fill"] == (w, h)
+    assert shapes["uniform"] == (min(w, h), min(w, h))
+    assert shapes["uniform_to_fill"] == (max(w, h), max(w, h))
+    with pytest.raises(ValueError):
+        area.set_stretch("zoom")
+
+
+def test_compare_shows_the_picture_left_of_the_split_and_the_effect_right(area, qtbot):
+    area.set_build(build(RED.replace("Red * c.a, c.g, c.b", "0.0, 0.0, 0.0")))  # black where opaque
+    show(area, qtbot, "Compare")
+    view = area.view("Compare")
+    wheel = area.current_frame()
+    width = wheel.shape[1]
+    cut = width // 2
+    assert wheel[:, : cut - 1, :3].max() > 200  # the colour wheel's colours
+    assert wheel[:, cut + 1 :, :3].max() == 0
+    rect = view.image_rect()
+    QTest.mousePress(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                     QPoint(rect.x() + rect.width() // 4, rect.center().y()))
+    assert view.split == pytest.approx(0.25, abs=0.01)
+    moved = area.current_frame()
+    assert moved[:, width // 4 + 1 :, :3].max() == 0
+    assert moved[:, : width // 4 - 1, :3].max() > 200
+
+
+def test_dropping_an_image_replaces_the_custom_image(area, qtbot, tmp_path):
+    picture = np.zeros((10, 20, 4), np.uint8)
+    picture[..., 1] = picture[..., 3] = 255
+    path = tmp_path / "green.png"
+    save_image(path, premultiply(picture))
+    show(area, qtbot, "Custom Image")
+    with qtbot.waitSignal(area.custom_image_changed, timeout=1000) as signal:
+        drop(area.view("Custom Image"), path)
+    assert signal.args == [str(path)]
+    rect = area.view("Custom Image").image_rect()
+    assert rect.width() == 2 * rect.height()  # the new picture's 2:1 shape
+    frame = area.current_frame()
+    assert (frame[..., 1] == 255).all()
+
+
+def test_a_corrupt_dropped_image_reports_a_clear_error(area, qtbot, tmp_path):
+    bad = tmp_path / "broken.png"
+    bad.write_bytes(b"\x89PNG\r\n\x1a\nthis is not a picture")
+    show(area, qtbot, "Custom Image")
+    before = area.current_frame()
+    with qtbot.waitSignal(area.error_occurred, timeout=1000) as signal:
+        drop(area.view("Custom Image"), bad)
+    assert "broken.png" in signal.args[0] and "Cannot open the dropped file" in signal.args[0]
+    assert "broken.png" in area.view("Custom Image").message
+    np.testing.assert_array_equal(area.current_frame(), before)
+
+
+def test_set_custom_image_raises_image_error_for_a_missing_file(area, tmp_path):
+    with pytest.raises(ImageError, match="no such file"):
+        area.set_custom_image(str(tmp_path / "nope.png"))
+
+
+def drop(view, path: Path) -> None:
+    mime = QMimeData()
+    mime.setUrls([QUrl.fromLocalFile(str(path))])
+    event = QDropEvent(QPointF(10, 10), Qt.DropAction.CopyAction, mime, Qt.MouseButton.LeftButton,
+                       Qt.KeyboardModifier.NoModifier)
+    view.dropEvent(event)
+
+
+def test_sample_ui_forwards_a_click_to_the_real_button(area, qtbot):
+    area.set_build(build(RED))
+    show(area, qtbot, "Sample UI")
+    view = area.sample_ui_view
+    button = view.panel.button
+    before = area.current_frame()
+    with qtbot.waitSignal(button.clicked, timeout=1000):
+        QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                         view.view_pos(button, button.rect().center()).toPoint())
+    assert view.panel.status.text() == "Clicked 1 time"
+    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
+        pass  # the panel repainted: the preview shows the new label through the effect
+    after = area.current_frame()
+    assert after.shape == before.shape and not np.array_equal(after, before)
+    assert (after[..., 0] >= 250).all()  # seen through the effect (Red = 1)
+
+
+def test_sample_ui_forwards_typing_to_the_text_box(area, qtbot):
+    show(area, qtbot, "Sample UI")
+    view = area.sample_ui_view
+    box = view.panel.text_box
+    box.clear()
+    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                     view.view_pos(box, box.rect().center()).toPoint())
+    QTest.keyClicks(view, "hello")
+    assert box.text() == "hello"
+
+
+def test_media_tab_plays_the_clip_or_says_why_not(area, qtbot):
+    clip = TEXTURES / "clip_bouncing_balls.avi"
+    module, why = multimedia()
+    if module is None:  # QtMultimedia cannot load here (e.g. no libva): the error path must be clear
+        with pytest.raises(ImageError, match="QtMultimedia"):
+            area.set_media(str(clip))
+        with qtbot.waitSignal(area.error_occurred, timeout=1000) as signal:
+            area.show_tab("Media")
+        assert "QtMultimedia" in signal.args[0] and why in signal.args[0]
+        assert "QtMultimedia" in area.view("Media").message
+        assert area.current_frame() is None
+        return
+    with qtbot.waitSignal(area.media_changed, timeout=1000):
+        area.set_media(str(clip))
+    area.show_tab("Media")
+    qtbot.waitUntil(lambda: area.media_source.frames_received >= 3, timeout=10000)
+    first = area.current_frame()
+    assert first is not None and first.shape[2] == 4
+    count = area.media_source.frames_received
+    qtbot.waitUntil(lambda: area.media_source.frames_received > count + 2, timeout=10000)
+    assert not np.array_equal(area.current_frame(), first)  # it plays
+
+
+def test_set_media_refuses_a_missing_file(area, tmp_path):
+    with pytest.raises(ImageError, match="no such file"):
+        area.set_media(str(tmp_path / "missing.avi"))
