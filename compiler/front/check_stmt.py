@@ -80,8 +80,9 @@ def declarator_type(ctx: Ctx, base: Type, d: ast.Declarator) -> Type:
 
 
 # --------------------------------------------------------------------------- locals
-def _local_decl(ctx: Ctx, decl: ast.VarDecl) -> list[ir.Stmt]:
-    base = resolve_type(ctx, decl.type)
+def _local_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[ir.Stmt]:
+    if base is None:
+        base = resolve_type(ctx, decl.type)
     static = "static" in decl.qualifiers
     const = "const" in decl.qualifiers
     out: list[ir.Stmt] = []
@@ -113,20 +114,9 @@ def _decl_stmt(ctx: Ctx, s: ast.DeclStmt) -> list[ir.Stmt]:
         return _local_decl(ctx, d)
     if isinstance(d, ast.StructDecl):
         st = declare_struct(ctx, d)
-        if d.variables is not None:
-            return _local_decl_typed(ctx, d.variables, st)
-        return []
+        return _local_decl(ctx, d.variables, st) if d.variables is not None else []
     declare_typedef(ctx, d)
     return []
-
-
-def _local_decl_typed(ctx: Ctx, decl: ast.VarDecl, t: Type) -> list[ir.Stmt]:
-    ctx.types["\0anon"] = t
-    patched = ast.VarDecl(decl.qualifiers, ast.TypeName("\0anon", decl.type.span), decl.declarators, decl.span)
-    try:
-        return _local_decl(ctx, patched)
-    finally:
-        del ctx.types["\0anon"]
 
 
 # --------------------------------------------------------------------------- statements

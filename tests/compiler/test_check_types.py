@@ -235,3 +235,8 @@ def test_matrix_template_dimensions_are_checked():
 def test_void_variables_and_parameters_are_errors():
     c = compile_hlsl("void f(void x) { }\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{\nvoid v;\nreturn 1;\n}")
     assert [(d.code, d.span.line) for d in c.errors] == [("SZ1004", 1), ("SZ1004", 4)]
+
+
+def test_local_struct_declared_with_a_variable():
+    c = shader("struct P { float a; } p;\np.a = uv.x;\nreturn p.a;")
+    assert isinstance(local(c, "p").var.type, StructType)
