@@ -26,7 +26,16 @@ from ..types import (
     with_kind,
 )
 from . import ast
-from .convert import ERROR, common_type, conversion_cost, convert, error_expr, is_error, is_scalar_like
+from .convert import (
+    ERROR,
+    cast_scalar,
+    common_type,
+    conversion_cost,
+    convert,
+    error_expr,
+    is_error,
+    is_scalar_like,
+)
 from .dynamic import note_assignment
 from .intrinsics import INTRINSICS, UNAVAILABLE, Match, match
 from .scope import Ctx, FunctionInfo
@@ -61,7 +70,7 @@ def const_int(ctx: Ctx, e: ast.Expr) -> int | None:
     return int(v)
 
 
-def coerce(ctx: Ctx, x: ir.Expr, dst: Type, span: object = None) -> ir.Expr:
+def coerce(ctx: Ctx, x: ir.Expr, dst: Type) -> ir.Expr:
     """Implicit conversion of `x` to `dst`; X3017 if HLSL refuses it."""
     out = convert(x, dst, ctx.diags)
     if out is None:
@@ -399,12 +408,11 @@ def numeric_constructor(ctx: Ctx, t: Type, args: list[ir.Expr], span: object) ->
 
 
 def kind_only(x: ir.Expr, kind: ScalarKind) -> ir.Expr:
+    """`x` with its components converted to `kind`, shape unchanged (constructor arguments)."""
     if x.type.kind is kind:
         return x
     t = with_kind(x.type, kind)
     if isinstance(x, ir.Const):
-        from .convert import cast_scalar
-
         return ir.Const(t, x.span, tuple(cast_scalar(v, kind) for v in x.value))
     return ir.Convert(t, x.span, x, ir.ConvertMode.KIND, explicit=True)
 
