@@ -364,7 +364,7 @@ def _check_input(ctx: Ctx, semantic: str, span: Span | None) -> None:
     base = semantic.rstrip("0123456789")
     if base not in _INPUT_SEMANTICS:
         ctx.diags.error("X4502", f"invalid {ctx.profile} input semantic '{semantic}'", span)
-    elif base in ("VPOS", "VFACE") and ctx.shader_model < 3:
+    elif base in ("VPOS", "VFACE", "SV_POSITION") and ctx.shader_model < 3:
         ctx.diags.error("X4502", f"invalid {ctx.profile} input semantic '{semantic}': it needs ps_3_0", span)
 
 

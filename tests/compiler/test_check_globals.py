@@ -128,10 +128,16 @@ def test_entry_point_shapes_fxc_accepts(src):
     assert c.ok, [d.format() for d in c.diagnostics]
 
 
-def test_vpos_needs_ps_3_0():
-    src = "float4 main(float2 pos : VPOS) : COLOR { return pos.x; }"
+@pytest.mark.parametrize("semantic", ["VPOS", "SV_Position", "VFACE"])
+def test_vpos_and_vface_need_ps_3_0(semantic):
+    src = f"float4 main(float2 pos : {semantic}) : COLOR {{ return pos.x; }}"
     assert [d.code for d in compile_hlsl(src).errors] == ["X4502"]
     assert compile_hlsl(src, profile="ps_3_0").ok
+
+
+def test_vertex_semantics_are_not_pixel_inputs():
+    c = compile_hlsl("float4 main(float4 p : POSITION) : COLOR { return p; }")
+    assert [(d.code, d.message) for d in c.errors] == [("X4502", "invalid ps_2_0 input semantic 'POSITION'")]
 
 
 def test_colour_output_must_be_float4():
