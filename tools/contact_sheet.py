@@ -139,9 +139,12 @@ def display_tile(rendered: Rendered, size: tuple[int, int]) -> np.ndarray:
 def compose_sheet(renders: list[Rendered], size: tuple[int, int], columns: int) -> np.ndarray:
     """One RGB image: a heading per category, then its tiles in rows, each with its file name."""
     from PySide6.QtCore import QRect, Qt
-    from PySide6.QtGui import QColor, QFont, QGuiApplication, QImage, QPainter
+    from PySide6.QtGui import QColor, QFont, QImage, QPainter
+    from PySide6.QtWidgets import QApplication
 
-    _app = QGuiApplication.instance() or QGuiApplication(["contact_sheet", "-platform", "offscreen"])
+    # Text needs a Qt application. A QApplication (not just a QGuiApplication), so that a process
+    # that later shows widgets - the editor, pytest-qt - can still use the same instance.
+    _app = QApplication.instance() or QApplication(["contact_sheet", "-platform", "offscreen"])
     w, h = size
     label_h, heading_h, pad = 14, 24, 4
     cell_w, cell_h = w + pad, h + label_h + pad
