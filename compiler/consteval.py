@@ -214,13 +214,23 @@ def _smoothstep(a: float, b: float, x: float) -> float:
     return t * t * (3 - 2 * t)
 
 
+def _log(f: Callable[[float], float]) -> Callable[[float], float]:
+    """fxc's logarithms: of |x| (no NaN for negatives), -inf at zero."""
+    return lambda x: -math.inf if x == 0 else f(abs(x))
+
+
+def _rsqrt(x: float) -> float:
+    return math.inf if x == 0 else 1 / math.sqrt(abs(x))  # fxc's rsq takes |x|
+
+
 _UNARY_MATH: dict[str, Callable[[float], float]] = {
     "abs": abs, "acos": math.acos, "asin": math.asin, "atan": math.atan, "ceil": lambda x: float(math.ceil(x)),
     "cos": math.cos, "cosh": math.cosh, "degrees": math.degrees, "exp": math.exp, "exp2": lambda x: 2.0 ** x,
-    "floor": lambda x: float(math.floor(x)), "frac": lambda x: x - math.floor(x), "log": math.log,
-    "log10": math.log10, "log2": math.log2, "radians": math.radians,
-    "round": lambda x: float(math.floor(x + 0.5)), "rsqrt": lambda x: 1 / math.sqrt(x),
-    "saturate": lambda x: min(max(x, 0.0), 1.0), "sin": math.sin, "sinh": math.sinh, "sqrt": math.sqrt,
+    "floor": lambda x: float(math.floor(x)), "frac": lambda x: x - math.floor(x), "log": _log(math.log),
+    "log10": _log(math.log10), "log2": _log(math.log2), "radians": math.radians,
+    "round": lambda x: float(math.floor(x + 0.5)), "rsqrt": _rsqrt,
+    "saturate": lambda x: min(max(x, 0.0), 1.0), "sin": math.sin, "sinh": math.sinh,
+    "sqrt": lambda x: math.sqrt(abs(x)),  # fxc compiles sqrt to rcp(rsq(|x|))
     "tan": math.tan, "tanh": math.tanh, "trunc": lambda x: float(math.trunc(x)),
     "sign": lambda x: (x > 0) - (x < 0),
 }

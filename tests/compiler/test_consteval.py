@@ -102,3 +102,11 @@ def test_hand_built_ir():
     assert consteval.fold(as_float) == (-2.0, -2.0, -2.0)
     var = ir.Variable("x", ScalarType(F), ir.VarKind.LOCAL)
     assert consteval.fold(ir.VarRef(var.type, None, var)) is None
+
+
+def test_sqrt_rsqrt_and_log_take_the_absolute_value_as_fxc_compiles_them():
+    assert folded("float r = sqrt(-4);") == (2.0,)
+    assert folded("float r = rsqrt(-4);") == (0.5,)
+    assert folded("float r = log2(-8);") == (3.0,)
+    (v,) = folded("float r = log(0);")
+    assert v == -math.inf
