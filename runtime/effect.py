@@ -368,8 +368,11 @@ class Effect:
         fbo.read_into(out, components=4, dtype="f4" if float_output else "f1")
         return out
 
-    def render_to(self, fbo: moderngl.Framebuffer) -> None:
-        """Draw the effect over the whole of a framebuffer (the editor's own target, say)."""
+    def render_to(self, fbo: moderngl.Framebuffer, instances: int = 1) -> None:
+        """Draw the effect over the whole of a framebuffer (the editor's own target, say).
+
+        `instances` > 1 draws it that many times in one call: a GPU-bound workload for timing
+        the shader itself, free of per-call CPU overhead."""
         ctx = self.renderer.ctx
         self._upload_constants()
         for register, dim in self.shader.samplers.items():
@@ -386,7 +389,7 @@ class Effect:
             )
         fbo.use()
         ctx.disable(moderngl.BLEND | moderngl.DEPTH_TEST | moderngl.CULL_FACE)
-        self._vao.render(moderngl.TRIANGLES, vertices=3)
+        self._vao.render(moderngl.TRIANGLES, vertices=3, instances=instances)
         self.renderer.stats.renders += 1
 
     def _upload_constants(self) -> None:

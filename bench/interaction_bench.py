@@ -1,0 +1,76 @@
+"""Table 4: parameter change to new frame at preview size, and editor start to first frame."""
+
+from __future__ import annotations
+
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+import numpy as np
+from corpus import REPO, Shader
+from render_bench import prepare
+from shazzam.runtime.effect import Renderer
+from timing import percentile, table
+
+PREVIEW = (800, 600)
+
+
+def parameter_to_frame(renderer: Renderer, shaders: list[Shader], frames: int) -> tuple[list[float], int]:
+    """Per sample: the median time from `effect.set(...)` to a new frame read back; with counters."""
+    medians = []
+    out = np.empty((PREVIEW[1], PREVIEW[0], 4), np.uint8)
+    programs_before = renderer.stats.programs_compiled
+    for shader in shaders:
+        build, effect, _ = prepare(renderer, shader, PREVIEW)
+        numeric = [c for c in build.metadata.constants if c.dotnet_type in ("Double", "Single")]
+        effect.render(PREVIEW, out=out)
+        times = []
+        for k in range(frames):
+            t = time.perf_counter()
+            if numeric:
+                c = numeric[0]
+                x = c.minimum[0] + (c.maximum[0] - c.minimum[0]) * (k % 10) / 10
+                effect.set(c.name, x)
+            effect.render(PREVIEW, out=out)
+            times.append(time.perf_counter() - t)
+        medians.append(statistics.median(times))
+        effect.set_input(0, None)
+    return medians, renderer.stats.programs_compiled - programs_before
+
+
+def editor_first_frame() -> float | None:
+    """Seconds from process start to the editor's first rendered frame (offscreen), if the app has the hook."""
+    code = (
+        "import time, sys; t0 = time.perf_counter()\n"
+        "from shazzam.app.main import first_frame_seconds\n"
+        "print(first_frame_seconds(t0))\n"
+    )
+    env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
+    try:
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env, cwd=REPO)
+    except subprocess.TimeoutExpired:
+        return None
+    try:
+        return float(done.stdout.strip().splitlines()[-1])
+    except (ValueError, IndexError):
+        return None
+
+
+def run(renderer: Renderer, shaders: list[Shader], frames: int) -> tuple[str, dict]:
+    medians, recompiles = parameter_to_frame(renderer, shaders, frames)
+    start = editor_first_frame()
+    uploads = renderer.stats
+    rows = [
+        [f"parameter change → new frame, {PREVIEW[0]}x{PREVIEW[1]}, median sample", f"{statistics.median(medians) * 1000:.2f} ms"],
+        ["same, p95 over samples", f"{percentile(medians, 95) * 1000:.2f} ms"],
+        ["same, slowest sample", f"{max(medians) * 1000:.2f} ms"],
+        ["programs compiled during the parameter sweeps (one per sample expected)", str(recompiles)],
+        ["editor start → first rendered frame (offscreen)", f"{start:.2f} s" if start is not None else "not measured"],
+    ]
+    text = (
+        f"{frames} parameter changes per sample, each followed by a render and a readback into a preallocated "
+        f"array. Runtime counters after the whole benchmark: {uploads}.\n\n" + table(["measure", "value"], rows)
+    )
+    return text, {"median_ms": statistics.median(medians) * 1000, "start_s": start}

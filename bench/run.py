@@ -1,0 +1,104 @@
+"""The benchmark: one command, a Markdown report of figures measured side by side in one run.
+
+    .venv/bin/python bench/run.py            # writes bench/REPORT.md and bench/accuracy.png
+    .venv/bin/python bench/run.py --quick    # fewer repeats and shaders, for a smoke run
+
+It asserts nothing about time: it measures and prints. GPU figures from a machine with an
+NVIDIA GPU come from `bench/gpu.py` (run there; it writes bench/gpu.json, included here).
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import accuracy_bench  # noqa: E402
+import compile_bench  # noqa: E402
+import interaction_bench  # noqa: E402
+import plot  # noqa: E402
+import render_bench  # noqa: E402
+from corpus import REPO, book, samples  # noqa: E402
+from shazzam.runtime import context  # noqa: E402
+from shazzam.runtime.effect import Renderer  # noqa: E402
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer repeats and shaders")
+    parser.add_argument("--out", default=str(REPO / "bench" / "REPORT.md"))
+    parser.add_argument("--sections", default="1,2,3,4", help="comma-separated table numbers")
+    args = parser.parse_args(argv)
+    sections = {int(s) for s in args.sections.split(",")}
+    started = time.perf_counter()
+    library = samples()
+    shaders = library + book()
+    repeats = 3 if args.quick else 9
+    if args.quick:
+        library = library[::8]
+        shaders = library + book()[:4]
+
+    ctx = context.create_context()
+    renderer = Renderer(ctx)
+    parts = [
+        "# Benchmark report",
+        "",
+        f"Measured {datetime.datetime.now(datetime.UTC):%Y-%m-%d %H:%M} UTC on {platform.node() or 'this machine'}: "
+        f"{os.cpu_count()} CPUs, Python {platform.python_version()}, GL renderer "
+        f"`{ctx.info.get('GL_RENDERER', '?')}` ({context.backend_of(ctx)}). "
+        f"Command: `.venv/bin/python bench/run.py{' --quick' if args.quick else ''}`. "
+        "Every figure below was measured by that run; nothing is edited by hand.",
+    ]
+    results: dict[str, object] = {}
+    if 1 in sections:
+        print("1. compile latency ...", flush=True)
+        text, results["compile"] = compile_bench.run(shaders, repeats=repeats * 3)
+        parts += ["", "## 1. Compile latency", "", text]
+    if 2 in sections:
+        print("2. render time ...", flush=True)
+        text, results["render"] = render_bench.run(renderer, library, repeats, reference_subset=4 if args.quick else 8)
+        parts += ["", "## 2. Render time", "", text, "", _gpu_section()]
+    if 3 in sections:
+        print("3. speed against error ...", flush=True)
+        text, points = accuracy_bench.run(renderer, library, (128, 96) if args.quick else (256, 192), repeats)
+        results["accuracy"] = points
+        png = Path(args.out).with_name("accuracy.png")
+        plot.speed_vs_error(points, png)
+        parts += ["", "## 3. Speed against error", "", text, "", f"![speed against error]({png.name})"]
+    if 4 in sections:
+        print("4. interaction ...", flush=True)
+        text, results["interaction"] = interaction_bench.run(renderer, library, frames=10 if args.quick else 30)
+        parts += ["", "## 4. Interaction", "", text]
+    parts += ["", f"Benchmark wall time: {time.perf_counter() - started:.0f} s.", ""]
+    Path(args.out).write_text("\n".join(parts), encoding="utf-8")
+    Path(args.out).with_suffix(".json").write_text(json.dumps(results, indent=2, default=str), encoding="utf-8")
+    print(f"wrote {args.out}")
+    return 0
+
+
+def _gpu_section() -> str:
+    path = REPO / "bench" / "gpu.json"
+    if not path.exists():
+        return "_No NVIDIA GPU figures: run `bench/gpu.py` on a machine with one (it writes bench/gpu.json)._"
+    data = json.loads(path.read_text(encoding="utf-8"))
+    lines = [
+        f"**On an NVIDIA GPU** ({data['renderer']}, measured {data['date']} by `bench/gpu.py`, GPU time from GL "
+        "timer queries, no readback):",
+        "",
+        "| measure | value |",
+        "| --- | --- |",
+    ]
+    for key, value in data["figures"].items():
+        lines.append(f"| {key} | {value} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
