@@ -36,6 +36,7 @@ from ..types import (
     SamplerType,
     ScalarKind,
     StructType,
+    TextureType,
     Type,
     VectorType,
     VoidType,
@@ -447,8 +448,8 @@ def _emit(module: ir.Module, precision: str) -> GlslShader:
                 sampler_decls.append(f"uniform {sampler_type_name(dim)} shz_s{index};")
             global_names[var] = f"shz_s{var.register.index}"
             continue
-        if var.register is None:
-            continue  # an unused uniform the checker gave no register
+        if var.register is None or var.register.kind not in counts or isinstance(base_t, TextureType):
+            continue  # no value to read: an unused uniform without a register, or a texture object
         kind = var.register.kind
         counts[kind] = max(counts[kind], var.register.index + register_count(var.type))
         global_names[var] = unique(f"g_{clean(var.name)}", ctx.taken)
