@@ -14,7 +14,7 @@
 /// <defaultValue>0.15</defaultValue>
 float Rotation : register(c0);
 
-/// <summary>Radius of the sphere, as a fraction of the picture.</summary>
+/// <summary>Radius of the sphere, as a fraction of the picture's height.</summary>
 /// <minValue>0.05</minValue>
 /// <maxValue>0.5</maxValue>
 /// <defaultValue>0.4</defaultValue>
@@ -26,13 +26,19 @@ float Radius : register(c1);
 /// <defaultValue>0.5,0.5</defaultValue>
 float2 Center : register(c2);
 
+/// <summary>Width over height of the element, so that the sphere stays round.</summary>
+/// <minValue>0.25</minValue>
+/// <maxValue>4</maxValue>
+/// <defaultValue>1.333</defaultValue>
+float AspectRatio : register(c3);
+
 sampler2D input : register(s0);
 /// <summary>The texture wrapped around the sphere (its width is the full longitude range).</summary>
 sampler2D SurfaceTexture : register(s1);
 
 float4 main(float2 uv : TEXCOORD) : COLOR
 {
-    float2 p = (uv - Center) / Radius;
+    float2 p = (uv - Center) * float2(AspectRatio, 1) / Radius;
     float rr = dot(p, p);
     // The sphere's surface point under this pixel: z towards the viewer.
     float z = sqrt(saturate(1 - rr));

@@ -124,10 +124,11 @@ def test_chroma_key_replaces_the_key_colour_and_keeps_the_rest(renderer):
 
 def test_sphere_leaves_the_input_alone_outside_the_globe(renderer):
     image = picture()
-    out = render(renderer, "texture_map", {"input": image, "SurfaceTexture": constant(1, 0, 0, 1)}, Radius=0.2, Center=(0.5, 0.5))
+    out = render(renderer, "texture_map", {"input": image, "SurfaceTexture": constant(1, 0, 0, 1)}, Radius=0.2,
+                 Center=(0.5, 0.5), AspectRatio=W / H)
     y, x = np.mgrid[0:H, 0:W]
-    d = np.hypot((x + 0.5) / W - 0.5, (y + 0.5) / H - 0.5)
-    outside = d > 0.22
+    d = np.hypot(((x + 0.5) / W - 0.5) * W / H, (y + 0.5) / H - 0.5)  # in picture heights: round
+    outside = d > 0.21
     assert np.abs(out[outside] - image[outside]).max() < 1e-5
     centre = out[H // 2, W // 2]
     assert centre[0] > 0.5 and centre[1] < 0.05 and centre[3] > 0.99  # the red texture, lit, opaque
