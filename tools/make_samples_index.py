@@ -123,7 +123,18 @@ def render_thumbnails(entries: list[Entry], root: Path = SAMPLES) -> dict[Path, 
             written[e.path] = target
     finally:
         previewer.release()
+    prune_thumbnails(root, set(written.values()))
     return written
+
+
+def prune_thumbnails(root: Path, keep: set[Path]) -> None:
+    """Delete thumbnails of samples that no longer exist (or no longer render)."""
+    folder = root / "thumbnails"
+    for stale in sorted(set(folder.rglob("*.jpg")) - keep):
+        stale.unlink()
+    for sub in sorted(folder.glob("*"), reverse=True):
+        if sub.is_dir() and not any(sub.iterdir()):
+            sub.rmdir()
 
 
 def _opaque_rgba(rgb):

@@ -93,6 +93,15 @@ def test_index_with_thumbnails_renders_and_links_them(index_tool, library):
     assert thumb.shape[:2] == (index_tool.THUMBNAIL_SIZE[1], index_tool.THUMBNAIL_SIZE[0])
 
 
+def test_index_removes_thumbnails_of_samples_that_are_gone(index_tool, library):
+    assert index_tool.main(["--samples", str(library)]) == 0
+    (library / "maps" / "lookup.fx").unlink()
+    assert index_tool.main(["--samples", str(library)]) == 0
+    assert not (library / "thumbnails" / "maps").exists()
+    assert (library / "thumbnails" / "colour" / "half.jpg").is_file()
+    assert "lookup" not in (library / "README.md").read_text()
+
+
 def test_contact_sheet_draws_every_sample_and_reports_failures(sheet_tool, library, tmp_path, capsys):
     (library / "colour" / "broken.fx").write_text(BROKEN)
     out = tmp_path / "sheet.png"
