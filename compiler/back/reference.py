@@ -11,6 +11,9 @@ inspector (`trace_pixel`). Semantics are HLSL's as fxc compiles them:
 - uniforms are read from the same register file the runtime fills (c, i, b), samplers through
   `reference_sampling` (GL's texel-centre bilinear filtering and address modes).
 Float arithmetic runs in the chosen dtype: float64 by default, float32 or float16 on request.
+Whatever the dtype, the shader's inputs are the float32 values the hardware has (literals, constant
+registers and texture coordinates are rounded to float32 first) and every float result keeps
+float32's range (`reference_math.fit32`): float64 buys precision, never a range a GPU lacks.
 """
 
 from __future__ import annotations
@@ -137,7 +140,7 @@ class _Evaluator:
         self.dtype = dtype
         self.grid = grid
         self.lanes = uv.shape[0]
-        self.uv = uv.astype(dtype)
+        self.uv = _f32(uv).astype(dtype)  # an interpolant is a float32
         self.pixels = pixels.astype(dtype)
         self.env: dict[ir.Variable, Value] = {}
         self.discarded = np.zeros(self.lanes, bool)
@@ -169,7 +172,7 @@ class _Evaluator:
 
     def constant(self, t: Type, comps: tuple) -> Value:
         dt = self.kind_dtype(t.kind)  # type: ignore[attr-defined]
-        arr = np.array(comps, dtype=dt)
+        arr = np.array(comps, dtype=dt) if dt.kind != "f" else _f32(np.array(comps, np.float64)).astype(dt)
         if isinstance(t, ScalarType):
             return np.full(self.lanes, arr[0], dt)
         shape = (t.size,) if isinstance(t, VectorType) else (t.rows, t.cols)  # type: ignore[union-attr]
@@ -200,8 +203,9 @@ class _Evaluator:
         if isinstance(t, MatrixType):
             # D3D's default column_major packing: register k holds column k.
             cols = np.stack([file[index + k][: t.rows] for k in range(t.cols)], axis=1)
+            cols = _f32(cols) if dt.kind == "f" else cols
             return np.broadcast_to(cols.astype(dt), (self.lanes, t.rows, t.cols)).copy()
-        reg = file[index].astype(dt)
+        reg = (_f32(file[index]) if dt.kind == "f" else file[index]).astype(dt)
         if isinstance(t, ScalarType):
             return np.full(self.lanes, reg[0], dt)
         return np.broadcast_to(reg[: t.size], (self.lanes, t.size)).copy()  # type: ignore[union-attr]
@@ -588,6 +592,11 @@ def convert(v: np.ndarray, src: Type, dst: Type, ev: _Evaluator) -> np.ndarray:
             shaped = np.trunc(np.nan_to_num(shaped, nan=0.0, posinf=2**31 - 1, neginf=-(2**31)))
         return shaped.astype(np.int64)
     return shaped.astype(ev.dtype)
+
+
+def _f32(v: np.ndarray) -> np.ndarray:
+    """float64 values as the nearest float32, in float32's range (a float register or literal)."""
+    return reference_math.fit32(np.asarray(v, np.float64).astype(np.float32).astype(np.float64))
 
 
 def _register_count(t: Type) -> int:

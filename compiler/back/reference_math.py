@@ -4,6 +4,12 @@ Where HLSL as compiled by fxc differs from textbook maths, fxc wins, since that 
 `pow(x, y)` is `exp2(y * log2(|x|))`, `sqrt`/`rsqrt`/`log*` take `|x|`, `fmod` and float `%`
 truncate toward zero, integer `/` truncates and `%` keeps the dividend's sign, `round` rounds
 half away from zero (D3D9 hardware), `lerp(a, b, t)` is `a + t * (b - a)`.
+
+Where fxc leaves it to the hardware, the rules of Direct3D 10 and later (the hardware WPF runs on
+today) apply: `min`/`max`/`clamp`/`saturate` return the non-NaN operand (IEEE minNum/maxNum, so
+`saturate(NaN)` is 0), `sign(NaN)` is 0, and every float result has float32's range: beyond
+FLT_MAX it is infinite, below FLT_MIN it is flushed to a zero of the same sign (`fit32`). The
+precision stays the evaluator's (float64 by default); see docs/accuracy.md.
 """
 
 from __future__ import annotations
@@ -20,8 +26,27 @@ if TYPE_CHECKING:
     from .reference import _Evaluator
 
 
+F32_MAX = float(np.finfo(np.float32).max)
+F32_TINY = float(np.finfo(np.float32).tiny)  # the smallest normal float32
+
+
+def fit32(v: Any) -> Any:
+    """A float result as float32 hardware would hold it: overflow to ±inf, denormals to ±0."""
+    if not isinstance(v, np.ndarray) or v.dtype.kind != "f":
+        return v
+    a = np.abs(v)
+    v = np.where(a > F32_MAX, np.copysign(np.inf, v), v)
+    return np.where(a < F32_TINY, np.copysign(0.0, v), v).astype(v.dtype, copy=False)
+
+
 def binary(op: str, a: np.ndarray, b: np.ndarray, operand_type: Type) -> np.ndarray:
     is_int = scalar_kind(operand_type).is_integer
+    if not is_int and op in ("+", "-", "*", "/", "%"):
+        return fit32(_arithmetic(op, a, b, is_int))
+    return _arithmetic(op, a, b, is_int)
+
+
+def _arithmetic(op: str, a: np.ndarray, b: np.ndarray, is_int: bool) -> np.ndarray:
     if op == "+":
         return a + b
     if op == "-":
@@ -82,8 +107,16 @@ def _round(x: np.ndarray) -> np.ndarray:
     return np.sign(x) * np.floor(np.abs(x) + 0.5)
 
 
+def _saturate(x: np.ndarray) -> np.ndarray:
+    return np.fmin(np.fmax(x, 0.0), 1.0)
+
+
+def _sign(x: np.ndarray) -> np.ndarray:
+    return np.sign(np.nan_to_num(x, nan=0.0)).astype(np.int64)
+
+
 def _smoothstep(a: np.ndarray, b: np.ndarray, x: np.ndarray) -> np.ndarray:
-    t = np.clip((x - a) / (b - a), 0.0, 1.0)
+    t = _saturate((x - a) / (b - a))
     return t * t * (3.0 - 2.0 * t)
 
 
@@ -97,7 +130,7 @@ def _refract(i: np.ndarray, n: np.ndarray, eta: np.ndarray) -> np.ndarray:
 
 def _lit(n_l: np.ndarray, n_h: np.ndarray, m: np.ndarray) -> np.ndarray:
     spec = np.where((n_l < 0) | (n_h < 0), 0.0, np.exp2(m * np.log2(np.abs(n_h))))
-    return np.stack([np.ones_like(n_l), np.maximum(n_l, 0.0), spec, np.ones_like(n_l)], axis=1)
+    return np.stack([np.ones_like(n_l), np.fmax(n_l, 0.0), spec, np.ones_like(n_l)], axis=1)
 
 
 def _determinant(m: np.ndarray) -> np.ndarray:
@@ -126,8 +159,8 @@ _UNARY: dict[str, Any] = {
     "radians": np.radians,
     "round": _round,
     "rsqrt": lambda x: 1.0 / np.sqrt(np.abs(x)),
-    "saturate": lambda x: np.clip(x, 0.0, 1.0),
-    "sign": lambda x: np.sign(x).astype(np.int64),
+    "saturate": _saturate,
+    "sign": _sign,
     "sin": np.sin,
     "sinh": np.sinh,
     "sqrt": lambda x: np.sqrt(np.abs(x)),
@@ -140,14 +173,14 @@ _BINARY: dict[str, Any] = {
     "atan2": np.arctan2,
     "fmod": lambda x, y: x - y * np.trunc(x / y),
     "ldexp": lambda x, e: x * np.exp2(e),
-    "max": np.maximum,
-    "min": np.minimum,
+    "max": np.fmax,
+    "min": np.fmin,
     "pow": lambda x, y: np.exp2(y * np.log2(np.abs(x))),
     "step": lambda a, x: (x >= a).astype(x.dtype if x.dtype.kind == "f" else np.float64),
 }
 
 _TERNARY: dict[str, Any] = {
-    "clamp": lambda x, a, b: np.minimum(np.maximum(x, a), b),
+    "clamp": lambda x, a, b: np.fmin(np.fmax(x, a), b),
     "lerp": lambda a, b, t: a + t * (b - a),
     "smoothstep": _smoothstep,
 }
@@ -162,6 +195,9 @@ class Intrinsics:
         self.ev = ev
 
     def call(self, e: ir.IntrinsicCall) -> Any:
+        return fit32(self._call(e))
+
+    def _call(self, e: ir.IntrinsicCall) -> Any:
         ev = self.ev
         name = e.name
         if name in ("sincos", "modf", "frexp"):
@@ -222,8 +258,8 @@ class Intrinsics:
         ev = self.ev
         x = ev.eval(e.args[0])
         if e.name == "sincos":
-            ev.store(e.args[1], np.sin(x))
-            ev.store(e.args[2], np.cos(x))
+            ev.store(e.args[1], fit32(np.sin(x)))
+            ev.store(e.args[2], fit32(np.cos(x)))
             return None
         if e.name == "modf":
             ip = np.trunc(x)

@@ -14,6 +14,7 @@ import numpy as np
 
 ADDRESS_MODES = ("clamp", "border", "wrap", "mirror")
 FILTERS = ("linear", "nearest")
+_FAR = float(2**20)  # coordinates are clipped to this many texture widths: all texels lie inside
 
 
 @dataclass
@@ -83,9 +84,12 @@ def sample_level(img: np.ndarray, uv: np.ndarray, filter: str, address: str) -> 
     h, w = img.shape[:2]
     u = uv[:, 0].astype(np.float64)
     v = uv[:, 1].astype(np.float64)
-    bad = ~(np.isfinite(u) & np.isfinite(v))
-    u = np.where(bad, 0.0, u)
-    v = np.where(bad, 0.0, v)
+    # A NaN coordinate has no texel (D3D9 leaves it undefined): it reads transparent black, so a
+    # NaN shows as a hole. Infinities are far outside and go through the address mode (clamp:
+    # the edge texel), as any finite coordinate would.
+    bad = np.isnan(u) | np.isnan(v)
+    u = np.clip(np.where(bad, 0.0, u), -_FAR, _FAR)
+    v = np.clip(np.where(bad, 0.0, v), -_FAR, _FAR)
     if filter == "nearest":
         out = _fetch(img, np.floor(u * w).astype(np.int64), np.floor(v * h).astype(np.int64), address)
     else:
