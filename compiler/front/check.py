@@ -282,7 +282,8 @@ def _declare_function(ctx: Ctx, d: ast.FunctionDecl, ret: Type, params: list[ir.
 
 
 def _reachable(ctx: Ctx, main: FunctionInfo) -> list[ir.Function]:
-    """Functions the entry point uses, callees before callers; recursion is an error (X3500)."""
+    """Functions the entry point (or a global initializer) uses, callees before callers; recursion is an
+    error (X3500)."""
     order: list[ir.Function] = []
     state: dict[int, int] = {}  # 1: on the DFS stack, 2: done
     reported: set[int] = set()
@@ -305,6 +306,9 @@ def _reachable(ctx: Ctx, main: FunctionInfo) -> list[ir.Function]:
         else:
             order.append(info.function)
 
+    for info in ctx.global_calls:  # functions that global initializers call come first
+        if state.get(id(info)) is None:
+            visit(info)
     visit(main)
     return order
 

@@ -512,8 +512,7 @@ def _user_call(ctx: Ctx, f: FunctionInfo, args: list[ir.Expr], e: ast.Call) -> i
             default = f.defaults[i]
             assert default is not None
             out.append(default)
-    if ctx.current is not None:
-        ctx.current.calls.append(f)
+    (ctx.current.calls if ctx.current is not None else ctx.global_calls).append(f)
     call = ir.Call(fn.return_type, e.span, fn, out)
     for a, p in zip(args, fn.params, strict=False):
         if p.direction is not ir.Direction.IN:

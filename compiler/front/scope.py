@@ -30,6 +30,7 @@ class Ctx:
     loop_depth: int = 0
     switch_depth: int = 0
     row_major: set[int] = field(default_factory=set)  # ids of `row_major` uniforms (register counts)
+    global_calls: list[FunctionInfo] = field(default_factory=list)  # called from global initializers
     dynamic: dict[int, str] = field(default_factory=dict)  # ids of locals set from uniforms (ps_2_x loops)
 
     @property

@@ -179,3 +179,9 @@ def test_loop_attributes_and_unroll_count_reach_the_ir():
     src = MAIN + "{ float s = 0; [unroll(4)] for (int i = 0; i < 4; i++) s += i; return s; }"
     loop = compile_hlsl(src).module.entry.body.body[1]
     assert isinstance(loop, ir.For) and loop.attributes == ("unroll",) and loop.unroll_count == 4
+
+
+def test_functions_called_by_global_initializers_are_kept():
+    src = "float Half(float x) { return x * 0.5; }\nstatic float k = Half(3);\n" + MAIN + "{ return k; }"
+    c = compile_hlsl(src)
+    assert c.ok and [f.name for f in c.module.functions] == ["Half", "main"]
