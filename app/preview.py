@@ -61,12 +61,15 @@ class _DropView(ImageView):
 
 
 class _Page:
-    """One tab: its view, its input picture and that picture's texture."""
+    """One tab: its view, its input picture and that picture's texture. A picture file is read
+    the first time the tab is shown (start-up stays quick)."""
 
-    def __init__(self, title: str, view: ImageView, image: np.ndarray | None = None, missing: str = "") -> None:
+    def __init__(self, title: str, view: ImageView, image: np.ndarray | None = None, missing: str = "",
+                 path: Path | None = None) -> None:
         self.title = title
         self.view = view
         self.image = image
+        self.path = path  # read on first use
         self.slot = TextureSlot()
         self.missing = missing  # shown when there is no picture
         self.notice = ""  # shown over the picture (a dropped file that could not be read)
@@ -74,7 +77,16 @@ class _Page:
 
     def set_image(self, image: np.ndarray | None) -> None:
         self.image = image
+        self.path = None
         self.view.set_source_size(_size_of(image))
+
+    def ensure_loaded(self) -> None:
+        if self.image is None and self.path is not None:
+            path, self.path = self.path, None
+            try:
+                self.set_image(load_image(path))
+            except ImageError as exc:
+                self.missing = str(exc)
 
 
 def _size_of(image: np.ndarray | None) -> tuple[int, int] | None:
@@ -96,14 +108,13 @@ class PreviewArea(QTabWidget):
         self._pending.setInterval(0)
         self._pending.timeout.connect(self.render_now)
         folder = textures_folder()
-        wheel = _load_or_none(folder / "colour_wheel.png")
+        wheel = _load_or_none(folder / "colour_wheel.png")  # shown at once: Custom Image is the first tab
         self._pages: list[_Page] = []
         self.custom = self._add(_Page("Custom Image", _DropView(self._dropped), wheel, "No custom image"))
         pictures = sample_pictures(folder)
         for i in range(4):
             path = pictures[i] if i < len(pictures) else None
-            image = _load_or_none(path) if path else None
-            self._add(_Page(f"Sample {i + 1}", ImageView(), image, f"Sample picture {i + 1} is missing from {folder}"))
+            self._add(_Page(f"Sample {i + 1}", ImageView(), None, f"Sample picture {i + 1} is missing from {folder}", path))
         self._add(_Page("ColorWheel", ImageView(), wheel, f"colour_wheel.png is missing from {folder}"))
         self._add(_Page("Squares", ImageView(), squares()))
         self.sample_ui_view = SampleUiView()
@@ -111,7 +122,7 @@ class PreviewArea(QTabWidget):
         self.sample_ui_view.panel.changed.connect(self._sample_ui_changed)
         self._ui_poll = QTimer(self)
         self._ui_poll.setInterval(SAMPLE_UI_POLL_MS)
-        self._ui_poll.timeout.connect(self._sample_ui_changed)
+        self._ui_poll.timeout.connect(self._poll_sample_ui)
         self._ui_stale = True
         self.media = self._add(_Page("Media", ImageView(), None, "No clip loaded"))
         self.media_source = MediaSource(self)
@@ -207,9 +218,9 @@ class PreviewArea(QTabWidget):
     def render_now(self) -> None:
         self._pending.stop()
         page = self._pages[self.currentIndex()]
+        page.ensure_loaded()
         if page is self.sample_ui and self._ui_stale:
-            page.set_image(self.sample_ui_view.panel.snapshot())
-            self._ui_stale = False
+            self._grab_sample_ui()
         if page.image is None:
             page.view.set_frame(None)
             if isinstance(page.view, CompareView):
@@ -241,6 +252,21 @@ class PreviewArea(QTabWidget):
             self._ui_poll.stop()
         self._update_media_playback()
         self.schedule()
+
+    def _grab_sample_ui(self) -> bool:
+        """Take a new picture of the panel; True when it looks different (else the old array and
+        its texture stay)."""
+        self._ui_stale = False
+        shot = self.sample_ui_view.panel.snapshot()
+        old = self.sample_ui.image
+        if old is not None and old.shape == shot.shape and np.array_equal(old, shot):
+            return False
+        self.sample_ui.set_image(shot)
+        return True
+
+    def _poll_sample_ui(self) -> None:
+        if self.currentWidget() is self.sample_ui_view and self._grab_sample_ui():
+            self.schedule()
 
     def _sample_ui_changed(self) -> None:
         self._ui_stale = True

@@ -346,3 +346,49 @@ def test_media_tab_plays_the_clip_or_says_why_not(area, qtbot):
 def test_set_media_refuses_a_missing_file(area, tmp_path):
     with pytest.raises(ImageError, match="no such file"):
         area.set_media(str(tmp_path / "missing.avi"))
+
+
+def test_video_frames_rewrite_one_texture_in_place(area, qtbot):
+    area._media_started = True  # no default clip: the frames come from the test
+    area.show_tab("Media")
+    frames = [np.zeros((24, 32, 4), np.uint8) for _ in range(2)]
+    frames[0][..., 0] = frames[0][..., 3] = 255
+    frames[1][..., 2] = frames[1][..., 3] = 255
+    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
+        area.media_source.frame_ready.emit(frames[0])
+    texture = area.media.slot.texture
+    assert (area.current_frame()[..., 0] == 255).all()
+    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
+        area.media_source.frame_ready.emit(frames[1])
+    assert area.media.slot.texture is texture  # same size: updated, not uploaded anew
+    frame = area.current_frame()
+    assert (frame[..., 2] == 255).all() and (frame[..., 0] == 0).all()
+    rect = area.view("Media").image_rect()
+    assert rect.width() * 24 == pytest.approx(rect.height() * 32, abs=32)  # the clip's 4:3, uniform
+
+
+def test_an_unchanged_sample_ui_is_not_rendered_again(area, qtbot):
+    show(area, qtbot, "Sample UI")
+    area.current_frame()
+    renders = area.service.renderer.stats.renders
+    area._poll_sample_ui()
+    assert not area._pending.isActive() and area.service.renderer.stats.renders == renders
+    area.sample_ui_view.panel.slider.setValue(90)
+    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
+        pass
+    assert area.service.renderer.stats.renders == renders + 1
+
+
+def test_sample_tabs_show_the_sample_pictures(area, qtbot):
+    from shazzam.app.preview import sample_pictures
+    from shazzam.runtime.images import load_image
+
+    pictures = sample_pictures(TEXTURES)
+    assert len(pictures) == 4
+    for i, path in enumerate(pictures, start=1):
+        show(area, qtbot, f"Sample {i}")
+        h, w = load_image(path).shape[:2]
+        rect = area.view(f"Sample {i}").image_rect()
+        assert abs(rect.width() / rect.height() - w / h) < 0.02
+        frame = area.current_frame()
+        assert frame[..., 3].min() == 255 and frame[..., :3].std() > 10  # an opaque, varied photo
