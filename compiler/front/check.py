@@ -76,6 +76,8 @@ def _check(unit: ast.TranslationUnit, diags: Diagnostics, profile: str, entry: s
 # --------------------------------------------------------------------------- globals
 def _global_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[ir.Variable]:
     if base is None:
+        if decl.type.name == "string" and not decl.type.args:
+            return []  # effect-file metadata (`string Description = "...";`): no value a shader can use
         base = resolve_type(ctx, decl.type)
     q = decl.qualifiers
     static, const = "static" in q, "const" in q

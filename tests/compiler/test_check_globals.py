@@ -211,3 +211,8 @@ def test_struct_declared_with_a_variable():
     c = compile_hlsl("struct { float4 tint; } settings;\n"
                      "float4 main(float2 uv : TEXCOORD) : COLOR { return settings.tint; }")
     assert c.ok and [v.name for v in c.module.uniforms] == ["settings"]
+
+
+def test_string_globals_are_effect_metadata_and_left_out():
+    c = compile_hlsl('string Description = "Tints the picture";\nfloat4 tint;\n' + MAIN)
+    assert c.ok and [v.name for v in c.module.globals] == ["tint"]
