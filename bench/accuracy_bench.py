@@ -25,9 +25,7 @@ TARGETS = ("rgba8", "rgba16f", "rgba32f")
 def _render(effect, size: tuple[int, int], target: str) -> np.ndarray:
     if target == "rgba8":
         return effect.render(size).astype(np.float64) / 255.0
-    raw = effect.render(size, float_output=True).astype(np.float64)
-    if target == "rgba16f":
-        raw = raw.astype(np.float16).astype(np.float64)  # what a half-float target would store
+    raw = effect.render(size, target=target).astype(np.float64)
     return np.clip(np.nan_to_num(raw, nan=0.0), 0.0, 1.0)
 
 
@@ -94,7 +92,7 @@ def run(renderer: Renderer, shaders: list[Shader], size: tuple[int, int], repeat
     text = (
         f"Each sample at {size[0]}x{size[1]} with its defaults on the benchmark's test image; error = |GPU - float64 "
         "reference| after both are clamped (and, for RGBA8, the reference rounded to bytes as the target stores it). "
-        "RGBA16F is the float32 render stored as half floats.\n\n"
+        "Targets are real GL render targets (RGBA16F read back as half floats).\n\n"
         + table(
             ["precision", "target", "median frame (ms)", "max error", "mean error", "samples within 1/255", "worst sample"],
             rows,

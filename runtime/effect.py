@@ -57,6 +57,8 @@ void main() {
 """
 
 FILTERS = ("linear", "nearest")
+# Render targets: what each stores per channel, as moderngl names the texture dtype.
+TARGETS = {"rgba8": "f1", "rgba16f": "f2", "rgba32f": "f4"}
 ADDRESS_MODES = ("clamp", "border", "wrap", "mirror")
 DEFAULT_FILTER = "linear"  # WPF SamplingMode.Auto is bilinear in hardware
 DEFAULT_ADDRESS = "clamp"
@@ -145,7 +147,7 @@ class Renderer:
         self.stats = RenderStats()
         self._programs: dict[str, tuple[moderngl.Program, moderngl.VertexArray]] = {}
         self._program_owner: dict[int, int] = {}  # program glo → id of the effect whose constants it holds
-        self._framebuffers: OrderedDict[tuple[int, int, bool], moderngl.Framebuffer] = OrderedDict()
+        self._framebuffers: OrderedDict[tuple[int, int, str], moderngl.Framebuffer] = OrderedDict()
         self._gl = _GL(ctx)
         self.blank = self.texture(np.zeros((1, 1, 4), np.uint8))  # what an unset input reads
 
@@ -190,9 +192,10 @@ class Renderer:
         self._programs[source] = (program, vao)
         return program, vao
 
-    def framebuffer(self, size: tuple[int, int], float_output: bool = False) -> moderngl.Framebuffer:
-        """A reused colour-only target: RGBA8, or RGBA32F for raw float output."""
-        key = (int(size[0]), int(size[1]), bool(float_output))
+    def framebuffer(self, size: tuple[int, int], float_output: bool = False, target: str | None = None) -> moderngl.Framebuffer:
+        """A reused colour-only target: RGBA8, or RGBA32F for raw float output, or any of TARGETS."""
+        target = _target_name(float_output, target)
+        key = (int(size[0]), int(size[1]), target)
         fbo = self._framebuffers.get(key)
         if fbo is not None:
             self._framebuffers.move_to_end(key)
@@ -200,7 +203,7 @@ class Renderer:
         w, h = key[0], key[1]
         if w <= 0 or h <= 0:
             raise ValueError(f"render size must be positive, got {w}x{h}")
-        colour = self.ctx.texture((w, h), 4, dtype="f4" if float_output else "f1")
+        colour = self.ctx.texture((w, h), 4, dtype=TARGETS[target])
         fbo = self.ctx.framebuffer(color_attachments=[colour])
         self._framebuffers[key] = fbo
         self.stats.framebuffers_created += 1
@@ -257,6 +260,14 @@ class Renderer:
         if address == "border":
             transparent = (ctypes.c_float * 4)(0.0, 0.0, 0.0, 0.0)
             gl.tex_parameterfv(_GL_TEXTURE_2D, _GL_TEXTURE_BORDER_COLOR, transparent)
+
+
+def _target_name(float_output: bool, target: str | None) -> str:
+    if target is None:
+        return "rgba32f" if float_output else "rgba8"
+    if target not in TARGETS:
+        raise ValueError(f"render target must be one of {', '.join(TARGETS)}, got {target!r}")
+    return target
 
 
 def _release_framebuffer(fbo: moderngl.Framebuffer) -> None:
@@ -354,18 +365,27 @@ class Effect:
         raise ValueError(f"unknown input {key!r} (inputs: {known})")
 
     # ---- rendering
-    def render(self, size: tuple[int, int], *, float_output: bool = False, out: np.ndarray | None = None) -> np.ndarray:
+    def render(
+        self,
+        size: tuple[int, int],
+        *,
+        float_output: bool = False,
+        target: str | None = None,
+        out: np.ndarray | None = None,
+    ) -> np.ndarray:
         """Render at (w, h): (h, w, 4) premultiplied RGBA, uint8, or raw float32 (not clamped) when
-        float_output. ``out``, when given, is a preallocated (h, w, 4) array of that type to read into."""
+        float_output. `target` picks the render target by name instead ('rgba8', 'rgba16f' read back
+        as float16, 'rgba32f'). ``out``, when given, is a preallocated (h, w, 4) array of that type."""
         w, h = int(size[0]), int(size[1])
-        fbo = self.renderer.framebuffer((w, h), float_output)
+        target = _target_name(float_output, target)
+        fbo = self.renderer.framebuffer((w, h), target=target)
         self.render_to(fbo)
-        dtype = np.float32 if float_output else np.uint8
+        dtype = {"rgba8": np.uint8, "rgba16f": np.float16, "rgba32f": np.float32}[target]
         if out is None:
             out = np.empty((h, w, 4), dtype)
         elif out.shape != (h, w, 4) or out.dtype != dtype or not out.flags.c_contiguous:
             raise ValueError(f"out must be a contiguous ({h}, {w}, 4) {np.dtype(dtype).name} array")
-        fbo.read_into(out, components=4, dtype="f4" if float_output else "f1")
+        fbo.read_into(out, components=4, dtype=TARGETS[target])
         return out
 
     def render_to(self, fbo: moderngl.Framebuffer, instances: int = 1) -> None:
