@@ -19,6 +19,7 @@ import numpy as np
 from PySide6.QtCore import QTimer, Signal
 from PySide6.QtGui import QDragEnterEvent, QDropEvent
 from PySide6.QtWidgets import QTabWidget, QWidget
+from shazzam.runtime.context import ContextError
 from shazzam.runtime.images import ImageError, checkerboard, load_image, unpremultiply
 
 from .image_view import STRETCH_MODES, CompareView, ImageView
@@ -101,7 +102,12 @@ class PreviewArea(QTabWidget):
 
     def __init__(self, parent: QWidget | None = None, *, context: moderngl.Context | None = None) -> None:
         super().__init__(parent)
-        self.service = RenderService(context)
+        self.gl_error = ""
+        try:
+            self.service: RenderService | None = RenderService(context)
+        except ContextError as exc:  # no OpenGL at all: the editor still works, the previews say why
+            self.service = None
+            self.gl_error = f"No preview: {exc}"
         self.stretch = "uniform"
         self._pending = QTimer(self)
         self._pending.setSingleShot(True)
@@ -144,14 +150,19 @@ class PreviewArea(QTabWidget):
     def set_build(self, build: Any) -> None:
         """Apply a successful Build; values of unchanged parameters (name and .NET type) stay.
         Raises ShaderBuildError when the driver rejects the program (the old effect stays)."""
+        if self.service is None:
+            raise ContextError(self.gl_error)
         self.service.set_build(build)
         self.schedule()
 
     def remove_effect(self) -> None:
-        self.service.remove_effect()
+        if self.service is not None:
+            self.service.remove_effect()
         self.schedule()
 
     def set_parameter(self, name: str, value: tuple[float, ...]) -> None:
+        if self.service is None:
+            return
         try:
             self.service.set_parameter(name, tuple(value))
         except ValueError as exc:
@@ -160,6 +171,8 @@ class PreviewArea(QTabWidget):
         self.schedule()
 
     def set_sampler_image(self, register: int, image: np.ndarray | None) -> None:
+        if self.service is None:
+            return
         self.service.set_sampler(register, image)
         self.schedule()
 
@@ -218,6 +231,9 @@ class PreviewArea(QTabWidget):
     def render_now(self) -> None:
         self._pending.stop()
         page = self._pages[self.currentIndex()]
+        if self.service is None:
+            page.view.set_message(self.gl_error)
+            return
         page.ensure_loaded()
         if page is self.sample_ui and self._ui_stale:
             self._grab_sample_ui()

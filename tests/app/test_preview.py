@@ -392,3 +392,22 @@ def test_sample_tabs_show_the_sample_pictures(area, qtbot):
         assert abs(rect.width() / rect.height() - w / h) < 0.02
         frame = area.current_frame()
         assert frame[..., 3].min() == 255 and frame[..., :3].std() > 10  # an opaque, varied photo
+
+
+def test_without_opengl_the_previews_say_why_and_nothing_crashes(qtbot, monkeypatch):
+    import shazzam.app.preview as preview_module
+    from shazzam.runtime.context import ContextError
+
+    def no_gl(_ctx):
+        raise ContextError("no headless OpenGL 3.3 context could be created")
+
+    monkeypatch.setattr(preview_module, "RenderService", no_gl)
+    area = PreviewArea()
+    qtbot.addWidget(area)
+    area.set_parameter("Red", (0.5,))
+    area.set_sampler_image(1, None)
+    area.remove_effect()
+    assert area.current_frame() is None
+    assert "no headless OpenGL" in area.view("Custom Image").message
+    with pytest.raises(ContextError):
+        area.set_build(build(RED))
