@@ -9,6 +9,7 @@ use stand-ins). Every user question goes through `Dialogs`, so tests never block
 from __future__ import annotations
 
 import datetime as dt
+import json
 import re
 from collections.abc import Callable
 from importlib import resources
@@ -240,6 +241,11 @@ class MainWindow(QMainWindow):
         self.watcher.fileChanged.connect(self._on_file_changed)
         self.tryout.value_changed.connect(self.previews.set_parameter)
         self.tryout.sampler_changed.connect(self.previews.set_sampler_image)
+        self.tryout.sampler_changed.connect(self._remember_texture)
+        for source in (self.previews, self.tryout):  # pictures, clips or textures that could not be used
+            for name in ("error_occurred", "failed"):
+                if hasattr(source, name):
+                    getattr(source, name).connect(lambda m: self.statusBar().showMessage(m, 10000))
         self.previews.custom_image_changed.connect(lambda p: self._remember("last_image", p))
         self.previews.media_changed.connect(lambda p: self._remember("last_media", p))
         if hasattr(self.tryout, "set_default_duration"):
@@ -493,6 +499,41 @@ class MainWindow(QMainWindow):
         self.tryout.set_metadata(build.metadata)
         for name, value in self.tryout.values().items():
             self.previews.set_parameter(name, value)
+        self._restore_textures(build.metadata)
+
+    # ------------------------------------------------------------------ chosen textures
+    def chosen_textures(self) -> dict[str, str]:
+        """Sampler register (as text) -> the texture file last chosen for it in the Tryout tab."""
+        try:
+            value = json.loads(str(self.store.value("session/textures", "{}") or "{}"))
+        except ValueError:
+            return {}
+        return {str(k): str(v) for k, v in value.items()} if isinstance(value, dict) else {}
+
+    def _picker(self, register: int) -> Any:
+        try:
+            return self.tryout.sampler_row(register).picker
+        except (AttributeError, KeyError):
+            return None
+
+    def _remember_texture(self, register: int, _image: object) -> None:
+        picker = self._picker(register)
+        if picker is None:  # that input is gone from the shader: keep its texture for later
+            return
+        textures = self.chosen_textures()
+        if picker.path:
+            textures[str(register)] = str(picker.path)
+        else:
+            textures.pop(str(register), None)
+        self.store.setValue("session/textures", json.dumps(textures))
+
+    def _restore_textures(self, metadata: Any) -> None:
+        textures = self.chosen_textures()
+        for sampler in metadata.samplers:
+            path = textures.get(str(sampler.register))
+            picker = self._picker(sampler.register)
+            if path and picker is not None and not picker.path and Path(path).is_file():
+                picker.load(path)
 
     def _write_files(self, result: CompileResult) -> None:
         build = result.build

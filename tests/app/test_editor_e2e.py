@@ -141,3 +141,21 @@ def test_the_shazzam_command_shows_the_sample_rendered(qtbot, tmp_path: Path) ->
     image = frame(w)
     assert image[..., 3].max() == 255
     w.controller.wait()
+
+
+def test_chosen_textures_come_back_at_the_next_start(qtbot, make) -> None:
+    shader = samples_folder() / "multi_input" / "channel_merge.fx"
+    texture = Path(__file__).resolve().parents[2] / "textures" / "bricks.png"
+    w = make()
+    with qtbot.waitSignal(w.controller.delivered, timeout=30000):
+        w.open_file(str(shader))
+    assert w.tryout.sampler_row(1).picker.load(str(texture))
+    assert w.chosen_textures() == {"1": str(texture)}
+    assert w.close()
+    again = make()
+    fed: list[tuple[int, bool]] = []  # the window passes these on to the previews
+    again.tryout.sampler_changed.connect(lambda register, image: fed.append((register, image is not None)))
+    with qtbot.waitSignal(again.controller.delivered, timeout=30000):
+        again.start()
+    assert again.document.path == shader
+    assert again.tryout.sampler_row(1).picker.path == str(texture) and fed == [(1, True)]
