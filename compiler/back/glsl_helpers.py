@@ -5,6 +5,7 @@ fxc's semantics where GLSL's built-ins differ:
 - `shz_fmod(a, b)` = a - b * trunc(a / b): the sign of a (GLSL `mod` floors);
 - `shz_idiv`/`shz_imod`: integer division truncating toward zero and a remainder with the
   dividend's sign (GLSL leaves `%` undefined for negative operands);
+- `shz_smoothstep`: HLSL's formula, defined (a step) when both edges are equal;
 - `shz_round_away`: round half away from zero. D3D9 has no round instruction; we pick the
   rounding of D3D9-era reference rasterisers (and of C's `round`): 0.5 -> 1, -0.5 -> -1, 2.5 -> 3.
 """
@@ -37,6 +38,18 @@ def idiv(t: str) -> str:
 
 def imod(t: str) -> str:
     return f"{t} shz_imod({t} a, {t} b) {{ return a - b * shz_idiv(a, b); }}"
+
+
+def smoothstep(t: str) -> str:
+    # HLSL's definition, t = saturate((x - a) / (b - a)); GLSL's smoothstep is undefined for
+    # a >= b. With a == b HLSL's t is a step: +inf -> 1, -inf -> 0, 0/0 = NaN saturates to 0.
+    # That case is selected explicitly: llvmpipe's division by an exact zero is not IEEE's.
+    gt = "x > a" if t == "float" else "greaterThan(x, a)"
+    return (
+        f"{t} shz_smoothstep({t} a, {t} b, {t} x) {{ {t} d = b - a; "
+        f"{t} t = mix(clamp((x - a) / d, 0.0, 1.0), {t}({gt}), {_eq_zero(t, 'd')}); "
+        "return t * t * (3.0 - 2.0 * t); }"
+    )
 
 
 def round_away(t: str) -> str:
@@ -111,6 +124,7 @@ HELPERS: dict[str, Callable[[str], str]] = {
     "shz_idiv": idiv,
     "shz_imod": imod,
     "shz_round_away": round_away,
+    "shz_smoothstep": smoothstep,
     "shz_clip": clip,
     "shz_sincos": sincos,
     "shz_frexp": frexp,

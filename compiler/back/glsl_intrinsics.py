@@ -28,7 +28,7 @@ _SIMPLE: dict[str, str] = {
     "sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin", "acos": "acos", "atan": "atan",
     "sinh": "sinh", "cosh": "cosh", "tanh": "tanh", "exp": "exp", "exp2": "exp2",
     "radians": "radians", "degrees": "degrees", "clamp": "clamp", "lerp": "mix", "max": "max",
-    "min": "min", "step": "step", "smoothstep": "smoothstep", "atan2": "atan", "isnan": "isnan",
+    "min": "min", "step": "step", "atan2": "atan", "isnan": "isnan",
     "isinf": "isinf",
 }  # fmt: skip
 _DERIVATIVES = {"ddx": "dFdx", "ddy": "dFdy", "fwidth": "fwidth"}
@@ -52,6 +52,7 @@ def _componentwise_fn(em: ExprEmitter, name: str) -> Fn | None:
         "saturate": lambda a, t: f"clamp({a[0]}, 0.0, 1.0)",
         "fmod": lambda a, t: f"{em.ctx.helper('shz_fmod', em.tn(t[0]))}({a[0]}, {a[1]})",
         "round": lambda a, t: f"{em.ctx.helper('shz_round_away', em.tn(t[0]))}({a[0]})",
+        "smoothstep": lambda a, t: f"{em.ctx.helper('shz_smoothstep', em.tn(t[0]))}({', '.join(a)})",
         "ldexp": lambda a, t: f"({a[0]} * exp2({a[1]}))",
         "mad": lambda a, t: f"({a[0]} * {a[1]} + {a[2]})",
         "rcp": lambda a, t: f"(1.0 / {a[0]})",

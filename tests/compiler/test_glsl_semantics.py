@@ -256,3 +256,11 @@ def test_a_vector_conditional_evaluates_its_branches_in_order():
     img = run_hlsl(shader("float2 k = 0; bool2 c = bool2(uv.x > 0, uv.x < 0);"
                           "float2 r = c ? (k += 1) : (k *= 3); return float4(r, k);"))  # fmt: skip
     np.testing.assert_array_equal(img, channels(1.0, 3.0, 3.0, 3.0))
+
+
+def test_smoothstep_with_equal_edges_is_hlsls_step():
+    u, _ = uv_grid()
+    img = run_hlsl(shader("float e = uv.y * 0 + 0.5625; float2 s = smoothstep(float2(e, 0.25), float2(e, 0.75), uv.xx);"
+                          "return float4(smoothstep(e, e, uv.x), s, smoothstep(e, e, e));"))  # fmt: skip
+    t = np.clip((u - 0.25) / 0.5, 0, 1)
+    np.testing.assert_allclose(img, channels((u > 0.5625) * 1.0, (u > 0.5625) * 1.0, t * t * (3 - 2 * t), 0.0), atol=1e-6)
