@@ -134,10 +134,9 @@ class PreviewArea(QTabWidget):
         self.media_source = MediaSource(self)
         self.media_source.frame_ready.connect(self._media_frame)
         self.media_source.failed.connect(self._media_failed)
-        self._media_started = False
+        self._media_chosen = False
         self.compare_view = CompareView()
         self.compare = self._add(_Page("Compare", self.compare_view, wheel, "No custom image"))
-        self.compare_view.split_changed.connect(lambda _f: self.compare_view.update())
         self.currentChanged.connect(self._tab_changed)
 
     def _add(self, page: _Page) -> _Page:
@@ -146,7 +145,7 @@ class PreviewArea(QTabWidget):
         page.view.geometry_changed.connect(self.schedule)
         return page
 
-    # ---- the contract (docs: /tmp/app_api.md)
+    # ---- the contract with the editor shell (window.py)
     def set_build(self, build: Any) -> None:
         """Apply a successful Build; values of unchanged parameters (name and .NET type) stay.
         Raises ShaderBuildError when the driver rejects the program (the old effect stays)."""
@@ -190,7 +189,7 @@ class PreviewArea(QTabWidget):
         self.media_source.open(path)
         self.media.set_image(None)
         self.media.missing = f"Loading {Path(path).name}..."
-        self._media_started = True
+        self._media_chosen = True
         self._update_media_playback()
         self.media_changed.emit(path)
         self.schedule()
@@ -292,8 +291,8 @@ class PreviewArea(QTabWidget):
     def _update_media_playback(self) -> None:
         """The clip plays while its tab is shown (the default clip loads the first time)."""
         showing = self.currentWidget() is self.media.view
-        if showing and not self._media_started:
-            self._media_started = True
+        if showing and not self._media_chosen:
+            self._media_chosen = True
             default = next(iter(sorted(textures_folder().glob("*.avi"))), None)
             if default is None:
                 return

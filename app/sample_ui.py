@@ -40,6 +40,7 @@ class SampleUiPanel(QWidget):
     def __init__(self) -> None:
         super().__init__(None)
         self.setAttribute(Qt.WidgetAttribute.WA_DontShowOnScreen)
+        self.setAttribute(Qt.WidgetAttribute.WA_QuitOnClose, False)  # closing the editor still quits
         self.setAutoFillBackground(True)  # an opaque picture: the effect sees real pixels everywhere
         self.setWindowTitle("Sample UI")
         layout = QVBoxLayout(self)

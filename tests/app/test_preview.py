@@ -349,7 +349,7 @@ def test_set_media_refuses_a_missing_file(area, tmp_path):
 
 
 def test_video_frames_rewrite_one_texture_in_place(area, qtbot):
-    area._media_started = True  # no default clip: the frames come from the test
+    area._media_chosen = True  # no default clip: the frames come from the test
     area.show_tab("Media")
     frames = [np.zeros((24, 32, 4), np.uint8) for _ in range(2)]
     frames[0][..., 0] = frames[0][..., 3] = 255
@@ -411,3 +411,27 @@ def test_without_opengl_the_previews_say_why_and_nothing_crashes(qtbot, monkeypa
     assert "no headless OpenGL" in area.view("Custom Image").message
     with pytest.raises(ContextError):
         area.set_build(build(RED))
+
+
+QUIT_SCRIPT = """
+from PySide6.QtCore import QTimer
+from PySide6.QtWidgets import QApplication, QMainWindow
+app = QApplication([])
+from shazzam.app.preview import PreviewArea
+window = QMainWindow()
+window.setCentralWidget(PreviewArea())
+window.show()
+QTimer.singleShot(100, window.close)
+QTimer.singleShot(5000, lambda: app.exit(3))  # still running: the hidden Sample UI panel kept it alive
+raise SystemExit(app.exec())
+"""
+
+
+def test_closing_the_last_window_quits_despite_the_hidden_sample_ui_panel():
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
+    result = subprocess.run([sys.executable, "-c", QUIT_SCRIPT], env=env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr[-2000:]
