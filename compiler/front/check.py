@@ -25,7 +25,14 @@ from ..types import (
 )
 from . import ast
 from .check_expr import check_expr, coerce, resolve_type
-from .check_stmt import always_returns, check_block, declarator_type, declare_struct, declare_typedef
+from .check_stmt import (
+    always_returns,
+    check_block,
+    declarator_type,
+    declare_struct,
+    declare_typedef,
+    written_variables,
+)
 from .convert import ERROR, is_error
 from .initializers import check_initializer
 from .scope import Ctx, FunctionInfo
@@ -250,6 +257,12 @@ def _function(ctx: Ctx, d: ast.FunctionDecl) -> None:
         ctx.current = None
     if not isinstance(ret, VoidType) and not is_error(ret) and not always_returns(fn.body):
         ctx.diags.error("X3507", f"'{d.name}': Not all control paths return a value", d.name_span)
+    outs = [p for p in params if p.direction is ir.Direction.OUT and not is_error(p.type)]
+    if outs:
+        written = written_variables(fn.body)
+        for p in outs:
+            if id(p) not in written:
+                ctx.diags.error("X3508", f"'{d.name}': output parameter '{p.name}' never assigned a value", p.span)
 
 
 def _default(ctx: Ctx, p: ast.Param, t: Type) -> ir.Expr:

@@ -185,3 +185,16 @@ def test_functions_called_by_global_initializers_are_kept():
     src = "float Half(float x) { return x * 0.5; }\nstatic float k = Half(3);\n" + MAIN + "{ return k; }"
     c = compile_hlsl(src)
     assert c.ok and [f.name for f in c.module.functions] == ["Half", "main"]
+
+
+def test_an_out_parameter_that_is_never_assigned_is_x3508():
+    src = "void f(float a, out float b, out float c)\n{\nb = a;\n}\n" + MAIN + "{ float b, c; f(1, b, c); return b; }"
+    c = compile_hlsl(src)
+    assert located(c) == [(1, 40, "X3508", "'f': output parameter 'c' never assigned a value")]
+
+
+def test_out_parameters_written_through_swizzles_calls_or_intrinsics_count_as_assigned():
+    src = ("void g(out float x) { x = 1; }\n"
+           "void f(float a, out float4 v, out float s, out float k, out float co) { v.xy = a; g(k); sincos(a, s, co); }\n"
+           + MAIN + "{ float4 v; float s, k, co; f(uv.x, v, s, k, co); return v + s + k + co; }")
+    assert compile_hlsl(src).ok
