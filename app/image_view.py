@@ -8,11 +8,15 @@ frame, which the view draws with Qt (premultiplied QImage over a checkerboard br
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from PySide6.QtCore import QPoint, QRect, QSize, Qt, Signal
 from PySide6.QtGui import (
     QBrush,
     QColor,
+    QDragEnterEvent,
+    QDropEvent,
     QImage,
     QMouseEvent,
     QPainter,
@@ -81,6 +85,22 @@ class ImageView(QWidget):
         self.message = ""
         self._qimage: QImage | None = None
         self._checker = checker_brush()
+        self._on_drop: Callable[[str], None] | None = None
+
+    def set_drop_handler(self, handler: Callable[[str], None]) -> None:
+        """Accept files dropped on the view: ``handler`` gets the first local file's path."""
+        self._on_drop = handler
+        self.setAcceptDrops(True)
+
+    def dragEnterEvent(self, event: QDragEnterEvent) -> None:
+        if self._on_drop is not None and any(url.isLocalFile() for url in event.mimeData().urls()):
+            event.acceptProposedAction()
+
+    def dropEvent(self, event: QDropEvent) -> None:
+        files = [url.toLocalFile() for url in event.mimeData().urls() if url.isLocalFile()]
+        if self._on_drop is not None and files:
+            event.acceptProposedAction()
+            self._on_drop(files[0])
 
     def sizeHint(self) -> QSize:
         return QSize(640, 480)

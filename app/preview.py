@@ -10,14 +10,12 @@ renders the visible tab once per event-loop turn, however many changes came in b
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import moderngl
 import numpy as np
 from PySide6.QtCore import QTimer, Signal
-from PySide6.QtGui import QDragEnterEvent, QDropEvent
 from PySide6.QtWidgets import QTabWidget, QWidget
 from shazzam.runtime.context import ContextError
 from shazzam.runtime.images import ImageError, checkerboard, load_image, unpremultiply
@@ -40,25 +38,6 @@ def sample_pictures(folder: Path) -> list[Path]:
 def squares(size: int = 512, cell: int = 32) -> np.ndarray:
     """Black and white squares, the distortion test pattern."""
     return checkerboard(size, size, cell, light=1.0, dark=0.0)
-
-
-class _DropView(ImageView):
-    """The Custom Image view: an image file dropped on it replaces the picture."""
-
-    def __init__(self, on_drop: Callable[[str], None], parent: QWidget | None = None) -> None:
-        super().__init__(parent)
-        self._on_drop = on_drop
-        self.setAcceptDrops(True)
-
-    def dragEnterEvent(self, event: QDragEnterEvent) -> None:
-        if any(url.isLocalFile() for url in event.mimeData().urls()):
-            event.acceptProposedAction()
-
-    def dropEvent(self, event: QDropEvent) -> None:
-        files = [url.toLocalFile() for url in event.mimeData().urls() if url.isLocalFile()]
-        if files:
-            event.acceptProposedAction()
-            self._on_drop(files[0])
 
 
 class _Page:
@@ -116,7 +95,8 @@ class PreviewArea(QTabWidget):
         folder = textures_folder()
         wheel = _load_or_none(folder / "colour_wheel.png")  # shown at once: Custom Image is the first tab
         self._pages: list[_Page] = []
-        self.custom = self._add(_Page("Custom Image", _DropView(self._dropped), wheel, "No custom image"))
+        self.custom = self._add(_Page("Custom Image", ImageView(), wheel, "No custom image"))
+        self.custom.view.set_drop_handler(self._dropped)
         pictures = sample_pictures(folder)
         for i in range(4):
             path = pictures[i] if i < len(pictures) else None
@@ -131,12 +111,14 @@ class PreviewArea(QTabWidget):
         self._ui_poll.timeout.connect(self._poll_sample_ui)
         self._ui_stale = True
         self.media = self._add(_Page("Media", ImageView(), None, "No clip loaded"))
+        self.media.view.set_drop_handler(self._dropped_clip)
         self.media_source = MediaSource(self)
         self.media_source.frame_ready.connect(self._media_frame)
         self.media_source.failed.connect(self._media_failed)
         self._media_chosen = False
         self.compare_view = CompareView()
         self.compare = self._add(_Page("Compare", self.compare_view, wheel, "No custom image"))
+        self.compare_view.set_drop_handler(self._dropped)
         self.currentChanged.connect(self._tab_changed)
 
     def _add(self, page: _Page) -> _Page:
@@ -180,7 +162,7 @@ class PreviewArea(QTabWidget):
         image = load_image(path)
         self.custom.set_image(image)
         self.compare.set_image(image)
-        self.custom.notice = ""
+        self.custom.notice = self.compare.notice = ""
         self.custom_image_changed.emit(path)
         self.schedule()
 
@@ -321,9 +303,16 @@ class PreviewArea(QTabWidget):
             self.set_custom_image(path)
         except ImageError as exc:
             message = f"Cannot open the dropped file: {exc}"
-            self.custom.notice = message
-            self.custom.view.set_message(message)
+            for page in (self.custom, self.compare):
+                page.notice = message
+                page.view.set_message(message)
             self.error_occurred.emit(message)
+
+    def _dropped_clip(self, path: str) -> None:
+        try:
+            self.set_media(path)
+        except ImageError as exc:
+            self._media_failed(f"Cannot play the dropped file: {exc}")
 
 
 def _load_or_none(path: Path) -> np.ndarray | None:

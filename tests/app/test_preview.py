@@ -435,3 +435,24 @@ def test_closing_the_last_window_quits_despite_the_hidden_sample_ui_panel():
     env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
     result = subprocess.run([sys.executable, "-c", QUIT_SCRIPT], env=env, capture_output=True, text=True, timeout=60)
     assert result.returncode == 0, result.stderr[-2000:]
+
+
+def test_an_image_dropped_on_compare_becomes_the_custom_image(area, qtbot, tmp_path):
+    picture = np.full((8, 8, 4), 255, np.uint8)
+    path = tmp_path / "white.png"
+    save_image(path, picture)
+    show(area, qtbot, "Compare")
+    with qtbot.waitSignal(area.custom_image_changed, timeout=1000):
+        drop(area.view("Compare"), path)
+    assert area.current_frame().min() == 255
+    area.show_tab("Custom Image")
+    assert area.current_frame().min() == 255
+
+
+def test_a_file_dropped_on_media_that_cannot_play_reports_why(area, qtbot, tmp_path):
+    area._media_chosen = True
+    area.show_tab("Media")
+    with qtbot.waitSignal(area.error_occurred, timeout=1000) as signal:
+        drop(area.view("Media"), tmp_path / "gone.avi")
+    assert "Cannot play the dropped file" in signal.args[0] and "gone.avi" in signal.args[0]
+    assert "gone.avi" in area.view("Media").message
