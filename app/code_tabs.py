@@ -4,6 +4,7 @@ read-only Generated C#, Generated VB and GLSL views."""
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QGuiApplication
@@ -91,13 +92,16 @@ class DiagnosticsList(QTreeWidget):
         self.itemClicked.connect(self._activate)
         self.itemActivated.connect(self._activate)
 
-    def set_diagnostics(self, diagnostics: Sequence[Diagnostic]) -> None:
+    def set_diagnostics(self, diagnostics: Sequence[Diagnostic], filename: str = "") -> None:
+        """List them all; only those in `filename` (the edited file, not an include) jump."""
         self.clear()
         for d in diagnostics:
             file, line, col = d.location()
-            item = QTreeWidgetItem([d.severity.value, d.code, d.message, file, str(line or ""), str(col or "")])
+            here = d.span is not None and (not filename or d.span.file.origin.name == filename)
+            item = QTreeWidgetItem([d.severity.value, d.code, d.message, Path(file).name, str(line or ""), str(col or "")])
+            item.setToolTip(3, file)
             item.setForeground(0, _colour(d.severity.value))
-            item.setData(0, Qt.ItemDataRole.UserRole, (line, col))
+            item.setData(0, Qt.ItemDataRole.UserRole, (line, col) if here else (0, 0))
             item.setToolTip(2, d.format())
             self.addTopLevelItem(item)
         for i in (0, 1, 3, 4, 5):
@@ -153,4 +157,4 @@ class CodeTabs(QTabWidget):
 
     def show_diagnostics(self, diagnostics: Sequence[Diagnostic], filename: str) -> None:
         self.editor.set_markers(markers_for(diagnostics, filename))
-        self.diagnostics.set_diagnostics(diagnostics)
+        self.diagnostics.set_diagnostics(diagnostics, filename)

@@ -61,11 +61,6 @@ class Settings:
         if names:
             self.changed.emit(names)
 
-    def __getattr__(self, name: str) -> object:  # settings.target reads settings.values.target
-        if name in ("values", "changed"):
-            raise AttributeError(name)
-        return getattr(self.values, name)
-
 
 def build_options(values: SettingsValues, include_dirs: tuple[str, ...] = ()) -> BuildOptions:
     _label, target, profile = TARGETS.get(values.target, TARGETS["wpf_ps2"])

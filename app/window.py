@@ -473,6 +473,8 @@ class MainWindow(QMainWindow):
         if errors:
             first = errors[0]
             _file, line, col = first.location()
+            if first.span is None or first.span.file.origin.name != result.filename:
+                line = col = 0  # in an included file: nothing in this editor to jump to
             more = f"  (+{len(errors) - 1} more)" if len(errors) > 1 else ""
             self.status.set_error(first.format().splitlines()[0] + more, line, col)
             for view in (self.tabs.csharp, self.tabs.vb, self.tabs.glsl):

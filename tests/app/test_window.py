@@ -366,3 +366,19 @@ def test_settings_panel_edits_the_settings_and_follows_them(make, tmp_path: Path
     assert w.editor.indent_text == "  " and w.tryout.duration == 4.5
     w.settings.update(output_folder=str(tmp_path / "out"), target="wpf_ps3")
     assert panel.output.text() == str(tmp_path / "out") and panel.target.currentData() == "wpf_ps3"
+
+
+def test_an_error_in_an_included_file_is_listed_but_not_marked_here(qtbot, make, tmp_path: Path) -> None:
+    (tmp_path / "helpers.fxh").write_text("float4 shade(float2 uv) { return nothing; }\n", encoding="utf-8")
+    main = tmp_path / "Main.fx"
+    main.write_text('#include "helpers.fxh"\nfloat4 main(float2 uv : TEXCOORD) : COLOR { return shade(uv); }\n',
+                    encoding="utf-8")
+    w = started(qtbot, make(), str(main))
+    assert "helpers.fxh(1,34): error X3004" in w.status.error_text
+    assert w.editor.markers == []
+    item = w.tabs.diagnostics.topLevelItem(0)
+    assert item.text(3) == "helpers.fxh"
+    w.editor.go_to(2, 1)
+    w.tabs.diagnostics.itemClicked.emit(item, 0)
+    w.status.error.double_clicked.emit()
+    assert w.editor.cursor_line_column() == (2, 1)
