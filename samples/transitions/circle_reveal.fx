@@ -32,6 +32,7 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float2 far = max(Center, 1 - Center);
     float radius = Progress * (length(far) + Feather);
     float d = distance(uv, Center);
-    float reveal = 1 - smoothstep(radius - Feather, radius, d);
+    // smoothstep needs distinct edges (equal ones divide by zero): keep a sliver of softness.
+    float reveal = 1 - smoothstep(radius - max(Feather, 0.0001), radius, d);
     return lerp(tex2D(input, uv), tex2D(Texture2, uv), reveal);
 }

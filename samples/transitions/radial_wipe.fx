@@ -32,6 +32,7 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     // Angle clockwise from twelve o'clock, in turns 0..1 (y grows downwards on screen).
     float turn = frac(atan2(p.x, -p.y) / 6.2831853 + 1);
     float edge = Progress * (1 + Feather);
-    float reveal = 1 - smoothstep(edge - Feather, edge, turn);
+    // smoothstep needs distinct edges (equal ones divide by zero): keep a sliver of softness.
+    float reveal = 1 - smoothstep(edge - max(Feather, 0.0001), edge, turn);
     return lerp(tex2D(input, uv), tex2D(Texture2, uv), reveal);
 }

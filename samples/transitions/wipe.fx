@@ -36,6 +36,7 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float span = abs(dir.x) + abs(dir.y);
     float t = (along - start) / span;
     float edge = Progress * (1 + Feather);
-    float reveal = 1 - smoothstep(edge - Feather, edge, t);
+    // smoothstep needs distinct edges (equal ones divide by zero): keep a sliver of softness.
+    float reveal = 1 - smoothstep(edge - max(Feather, 0.0001), edge, t);
     return lerp(tex2D(input, uv), tex2D(Texture2, uv), reveal);
 }

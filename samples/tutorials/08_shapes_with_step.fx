@@ -44,7 +44,8 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float4 c = tex2D(input, uv);
 
     // 1 inside the circle, 0 outside, with a soft rim of width Edge.
-    float inside = 1 - smoothstep(Radius - Edge, Radius, distance(uv, Center));
+    // smoothstep's two edges must differ (equal ones would divide by zero), hence the max().
+    float inside = 1 - smoothstep(Radius - max(Edge, 0.0001), Radius, distance(uv, Center));
 
     // frac() keeps the fractional part, so frac(uv.x * Stripes) runs 0..1 once per stripe;
     // step() turns that ramp into a hard on/off pattern, half on, half off.
