@@ -286,7 +286,9 @@ class TexturePicker(QWidget):
             image = load_image(path)
         except ImageError as exc:
             self.error = str(exc)
-            self.thumb.setToolTip(self.error)
+            if self.image is None:
+                self.thumb.setText("<span style='color:#c03030'>cannot read</span>")
+            self.thumb.setToolTip(f"{self.error}\n(the input is unchanged)")
             self.failed.emit(self.error)
             return False
         self.error = ""

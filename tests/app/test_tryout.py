@@ -312,7 +312,7 @@ def test_a_corrupt_texture_file_fails_clearly(panel, qtbot, tmp_path):
     picker = panel.sampler_row(1).picker
     with qtbot.assertNotEmitted(panel.sampler_changed), qtbot.waitSignal(panel.failed) as signal:
         assert not picker.load(str(bad))
-    assert "bad.png" in signal.args[0]
+    assert "bad.png" in signal.args[0] and "bad.png" in picker.thumb.toolTip() and "cannot read" in picker.thumb.text()
 
 
 def test_a_texture_stays_across_recompiles_and_is_dropped_with_its_sampler(panel, qtbot):
