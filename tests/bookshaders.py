@@ -63,12 +63,15 @@ def book_path(repo_root: str | Path = REPO_ROOT) -> Path:
 
 
 def book_shaders(repo_root: str | Path = REPO_ROOT) -> list[BookShader]:
-    """The book's complete shaders, or pytest.skip when the book is not beside the repository."""
+    """The book's complete shaders, or pytest.skip when the book is not beside the repository.
+
+    The skip works both inside a test and at collection time (a parametrised module skips whole).
+    """
     path = book_path(repo_root)
     if not path.is_file():
         import pytest
 
-        pytest.skip(f"the book is not at {path}")
+        pytest.skip(f"the book is not at {path}", allow_module_level=True)
     return extract_shaders(path.read_text(encoding="utf-8"))
 
 

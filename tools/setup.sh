@@ -28,8 +28,11 @@ python=/usr/bin/python3
 [ -x .venv/bin/python ] || "$python" -m venv .venv
 stamp=.venv/.installed-$(sha1sum pyproject.toml | cut -c1-12)
 if [ ! -f "$stamp" ]; then
-  .venv/bin/python -m pip install -q --upgrade pip
-  .venv/bin/python -m pip install -q -e '.[test]'
+  # pip's build chatter (setuptools' notes on data folders) goes to a log, shown only on failure.
+  if ! { .venv/bin/python -m pip install -q --upgrade pip && .venv/bin/python -m pip install -q -e '.[test]'; } >.venv/pip.log 2>&1; then
+    cat .venv/pip.log
+    exit 1
+  fi
   rm -f .venv/.installed-*
   touch "$stamp"
 fi
