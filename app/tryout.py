@@ -9,7 +9,8 @@ runtime/animation.py) over its own duration; vectors can go round in a circle in
 components a quarter period apart), colours go from one colour to the other.
 
 Values are in shader units (compiler/metadata.py). A recompile keeps the values, ranges,
-durations and animations of the parameters whose name and .NET type did not change.
+durations and animations of the parameters whose name and .NET type did not change; a changed
+`<defaultValue>` (or `<minValue>`/`<maxValue>`) tag wins over the kept value (or range).
 """
 
 from __future__ import annotations
@@ -272,16 +273,16 @@ class ParameterRow(QWidget):
             self.circular_box.setChecked(old.circular_box.isChecked())
         if self.color_to is not None and old.color_to is not None:
             self.color_to.set_value(old.color_to.value)
-        if self.color is not None:
-            self.color.set_value(old._from_color)
-            self._from_color = old._from_color
-        self.set_value(old.value)
+        if old.constant.default == self.constant.default:  # else the new <defaultValue> tag wins
+            if self.color is not None:
+                self.color.set_value(old._from_color)
+                self._from_color = old._from_color
+            self.set_value(old.value)
         if old.duration_edited:
             self.set_duration(old.duration, edited=True)
         if old.animating:
             self.start(now)
             self._t0 = old._t0
-            self._from_color = old._from_color
 
 
 class SamplerRow(QWidget):

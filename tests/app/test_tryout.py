@@ -331,3 +331,9 @@ def test_escape_stops_every_animation(panel, clock, qtbot):
     panel.row("Center").animate_button.setChecked(True)
     qtbot.keyClick(panel, Qt.Key.Key_Escape)
     assert not any(panel.row(n).animating for n in ("Amount", "Center")) and not panel.timer.isActive()
+
+
+def test_a_new_default_tag_wins_over_the_kept_value(panel):
+    panel.row("Amount").sliders[0].slider.setValue(250)
+    panel.set_metadata(metadata(SHADER.replace("<defaultValue>1</defaultValue>", "<defaultValue>1.5</defaultValue>")))
+    assert panel.values()["Amount"] == (1.5,)
