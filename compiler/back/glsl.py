@@ -20,6 +20,12 @@ can clash with a GLSL keyword, built-in or another scope.
 
 Loops `compiler.loops` cannot bound get an extra iteration counter that stops them after
 `LOOP_CAP` iterations, so that no shader can hang the GPU; bounded loops are plain `for`s.
+
+Precision (docs/precision.md): "fp32" is plain GLSL. "fp16" and "fp24" round every float value
+to that format (`shz_round`, see glsl_helpers.rounding): each float expression result, the
+uniforms and inputs as they are read, literals (once, here in Python); integers and bools are
+left alone. Every loop is capped then: a float counter that stops moving (1 + 1/4096 is 1 in
+fp16) must not hang the GPU.
 """
 
 from __future__ import annotations
@@ -35,6 +41,7 @@ from ..types import (
     SamplerDim,
     SamplerType,
     ScalarKind,
+    ScalarType,
     StructType,
     TextureType,
     Type,
@@ -43,10 +50,11 @@ from ..types import (
     shape,
 )
 from .glsl_expr import XYZW, ExprEmitter, gl_size_any
-from .glsl_helpers import DEPENDS, HELPERS
+from .glsl_helpers import DEPENDS, HELPERS, ROUNDED, rounding, rounding_depends
 from .glsl_types import (
     UnsupportedError,
     declaration,
+    float_literal,
     gl_size,
     is_native_matrix,
     sampler_dim,
@@ -54,10 +62,11 @@ from .glsl_types import (
     type_name,
     vector_name,
 )
+from .precision import FORMATS, FloatFormat, quantize_scalar
 
 LOOP_CAP = MAX_TRIPS  # iterations after which a loop the compiler cannot bound is stopped (as the
 # numpy reference back end does, so both agree on a capped loop)
-PRECISIONS = ("fp32",)
+PRECISIONS = ("fp32", "fp24", "fp16")
 
 
 @dataclass(frozen=True)
@@ -79,7 +88,7 @@ def emit_glsl(module: ir.Module, *, precision: str = "fp32", diags: Diagnostics 
     when given (the result is then None), else raised as CompileError.
     """
     if precision not in PRECISIONS:
-        raise ValueError(f"precision {precision!r} is not supported yet (only {', '.join(PRECISIONS)})")
+        raise ValueError(f"unknown precision {precision!r} (one of {', '.join(PRECISIONS)})")
     try:
         return _emit(module, precision)
     except Exception as e:  # noqa: BLE001 (every failure becomes a diagnostic)
@@ -147,9 +156,23 @@ class ModuleContext:
     def __post_init__(self) -> None:
         self.structs = StructNames(self.taken)
 
+    @property
+    def reduced(self) -> FloatFormat | None:
+        """The format floats are rounded to; None in fp32 (nothing is rounded)."""
+        return None if self.precision == "fp32" else FORMATS[self.precision]
+
     def rounded(self, text: str, t: Type) -> str:
-        """The one place every float intermediate passes: fp16/fp24 rounding goes here."""
-        return text
+        """The one place every float intermediate passes: `shz_round(text)` in fp16/fp24."""
+        if self.reduced is None or not is_float_value(t):
+            return text
+        return f"{self.helper('shz_round', type_name(t, self.structs))}({text})"
+
+    def float_text(self, x: float) -> str:
+        """A float literal, rounded once here (not at run time) to the precision's format."""
+        return float_literal(self.constant(x))
+
+    def constant(self, x: float) -> float:
+        return x if self.reduced is None else quantize_scalar(x, self.reduced)
 
     def helper(self, name: str, gl_type: str) -> str:
         """Request helper `name` for a GLSL type; returns the GLSL function name to call."""
@@ -157,7 +180,17 @@ class ModuleContext:
         if key not in self.helpers:
             if name in DEPENDS:
                 self.helper(DEPENDS[name], gl_type)
-            self.helpers[key] = HELPERS[name](gl_type)
+            if name == "shz_round":
+                inner = rounding_depends(gl_type)
+                if inner is not None:
+                    self.helper("shz_round", inner)
+                self.helpers[key] = rounding(gl_type, self.reduced)  # type: ignore[arg-type]
+            elif self.reduced is not None and name in ROUNDED:
+                rounder_type = ROUNDED[name] or gl_type
+                self.helper("shz_round", rounder_type)
+                self.helpers[key] = HELPERS[name](gl_type, lambda text: f"shz_round({text})")
+            else:
+                self.helpers[key] = HELPERS[name](gl_type)
         return "shz_sel" if name == "shz_selv" else name
 
     def field_name(self, name: str) -> str:
@@ -236,8 +269,11 @@ class FunctionEmitter:
             self.block(s.otherwise)
 
     def cap(self, s: ir.Stmt, condition: str | None) -> str | None:
-        """The loop condition, with an iteration cap when the loop has no static bound."""
-        if self.ctx.bounds.get(s) is not None:
+        """The loop condition, with an iteration cap when the loop has no static bound.
+
+        In reduced precision every loop is capped: its static bound was counted in float32.
+        """
+        if self.ctx.bounds.get(s) is not None and self.ctx.reduced is None:
             return condition
         counter = unique(f"shz_loop{self.loop_counter}", self.local_taken)
         self.loop_counter += 1
@@ -290,6 +326,11 @@ class FunctionEmitter:
 
     def _Return(self, s: ir.Return) -> None:
         self.line("return;" if s.value is None else f"return {self.ex.ex(s.value)};")
+
+
+def is_float_value(t: Type) -> bool:
+    """A float scalar, vector or matrix: what precision rounding applies to."""
+    return isinstance(t, ScalarType | VectorType | MatrixType) and t.kind.is_float
 
 
 def zero_value(t: Type, ctx: ModuleContext) -> str:
@@ -349,6 +390,7 @@ def read_registers(t: Type, kind: str, index: int, ctx: ModuleContext) -> str:
         n = gl_size(t)
         value = f"{bank}[{index}]" + ("" if n == 4 else "." + XYZW[:n])
         src = VectorType(ScalarKind.FLOAT if kind == "c" else ScalarKind.INT, n)
+    value = ctx.rounded(value, src)  # a float constant register holds the shader's float format
     if tkind is ScalarKind.BOOL and kind == "c":
         zero = "0.0" if gl_size(t) == 1 else f"{vector_name(ScalarKind.FLOAT, gl_size(t))}(0.0)"
         return f"({value} != {zero})" if gl_size(t) == 1 else f"notEqual({value}, {zero})"
@@ -388,6 +430,8 @@ def input_value(semantic: str | None, t: Type, ctx: ModuleContext, flags: dict[s
     value = comps[0] if n == 1 else f"{vector_name(ScalarKind.FLOAT, n)}({', '.join(comps)})"
     if sem.startswith("TEXCOORD") and n == 2:
         value = "shz_uv"
+    if full[0] != "1.0" and full[0] != "0.0" and n <= 4:  # interpolated or a pixel position
+        value = ctx.rounded(value, VectorType(ScalarKind.FLOAT, n))
     if t.kind is not ScalarKind.FLOAT and vector_name(t.kind, 1) != "float":  # type: ignore[attr-defined]
         value = f"{vector_name(t.kind, n)}({value})"  # type: ignore[attr-defined]
     return value

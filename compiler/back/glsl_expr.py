@@ -7,7 +7,9 @@ a helper function (arguments are evaluated exactly once, left to right). Tempora
 at the top of the enclosing function by `FunctionEmitter`.
 
 Every float result passes through `ModuleContext.rounded`, the one place where reduced-precision
-rounding (fp16/fp24) will be added.
+rounding (fp16/fp24) goes, unless it is already a value of the format (`keeps_format`): a
+variable, a selection from one, a negation, a float-to-float reshape, a call result.
+Float literals are rounded once, in Python.
 """
 
 from __future__ import annotations
@@ -90,6 +92,40 @@ def same_lvalue(a: ir.Expr, b: ir.Expr) -> bool:
     if isinstance(a, ir.Const):
         return a.value == b.value  # type: ignore[attr-defined]
     return False
+
+
+_KEEPS_FORMAT = (
+    ir.Const, ir.VarRef, ir.Swizzle, ir.Member, ir.Index, ir.MatrixElements, ir.Assign, ir.Sequence, ir.Select, ir.Call
+)  # fmt: skip
+
+
+def keeps_format(e: ir.Expr) -> bool:
+    """Whether e's value is already rounded when its operands are (no shz_round needed).
+
+    Literals are rounded in Python; variables hold rounded values; selections, negations and
+    float-to-float reshapes move values unchanged; an assignment, a sequence or a select yields a
+    rounded operand; a user function returns a rounded value (its return expression is rounded);
+    abs, min, max, floor, ... of rounded values are values of the format.
+    """
+    if isinstance(e, _KEEPS_FORMAT):
+        return True
+    if isinstance(e, ir.Unary):
+        return e.op in ("+", "-")
+    if isinstance(e, ir.Convert):
+        return _is_float_kind(e.operand.type)
+    if isinstance(e, ir.Construct):
+        return all(_is_float_kind(a.type) for a in e.args)
+    if isinstance(e, ir.IntrinsicCall) and e.name in _EXACT_INTRINSICS:
+        return all(_is_float_kind(a.type) for a in e.args)
+    return False
+
+
+# Intrinsics whose result is one of their float operands, or an integer no larger than one.
+_EXACT_INTRINSICS = {"abs", "min", "max", "clamp", "saturate", "floor", "ceil", "trunc", "round", "step", "transpose"}
+
+
+def _is_float_kind(t: Type) -> bool:
+    return isinstance(t, ScalarType | VectorType | MatrixType) and t.kind.is_float
 
 
 def is_scalar_like(t: Type) -> bool:
@@ -179,7 +215,7 @@ class ExprEmitter:
             return self.pinned[id(e)]
         method = getattr(self, "_" + type(e).__name__)
         text = method(e)
-        if not isinstance(e, ir.Const | ir.VarRef | ir.Swizzle | ir.Member | ir.Index | ir.MatrixElements):
+        if not keeps_format(e):
             text = self.ctx.rounded(text, e.type)
         return text
 
@@ -197,7 +233,7 @@ class ExprEmitter:
                 pos += n
             return f"{self.tn(t, span)}({', '.join(parts)})"
         kind = t.kind  # type: ignore[attr-defined]
-        lits = [scalar_literal(v, kind) for v in values]
+        lits = [scalar_literal(self.ctx.constant(v) if kind.is_float else v, kind) for v in values]
         if len(lits) == 1 and gl_size_any(t) == 1:
             return lits[0]
         if len(set(lits)) == 1 and not is_native_matrix(t):
@@ -443,7 +479,8 @@ class ExprEmitter:
                 and isinstance(v.right, ir.Const)
                 and set(v.right.value) == {1}
                 and not is_native_matrix(e.type)
-            ):
+                and not (self.ctx.reduced is not None and e.type.kind.is_float)  # type: ignore[attr-defined]
+            ):  # `x++`, unless a float must be rounded after the step
                 return f"({target}{v.op}{v.op})"
             old = self.temp(e.type)
             return f"({old} = {target}, {target} = {self.ex(v)}, {old})"

@@ -8,11 +8,25 @@ fxc's semantics where GLSL's built-ins differ:
 - `shz_smoothstep`: HLSL's formula, defined (a step) when both edges are equal;
 - `shz_round_away`: round half away from zero. D3D9 has no round instruction; we pick the
   rounding of D3D9-era reference rasterisers (and of C's `round`): 0.5 -> 1, -0.5 -> -1, 2.5 -> 3.
+
+In the reduced precision modes (fp16, fp24) `shz_round` (see `rounding`) rounds a float value to
+the format; the helpers of `ROUNDED` then take a rounder `r` and round their own intermediates
+(a hardware shader computes them as separate instructions). The default `r` leaves the text as
+it is, so fp32 helpers are exactly the plain ones.
 """
 
 from __future__ import annotations
 
+import struct
 from collections.abc import Callable
+
+from .precision import FloatFormat
+
+Rounder = Callable[[str], str]
+
+
+def _exact(text: str) -> str:
+    return text
 
 
 def _zero(t: str) -> str:
@@ -27,8 +41,9 @@ def _size(t: str) -> int:
     return int(t[-1]) if t[-1].isdigit() else 1
 
 
-def fmod(t: str) -> str:
-    return f"{t} shz_fmod({t} a, {t} b) {{ return a - b * trunc(a / b); }}"
+def fmod(t: str, r: Rounder = _exact) -> str:
+    quotient = r("a / b")
+    return f"{t} shz_fmod({t} a, {t} b) {{ return a - {r(f'b * trunc({quotient})')}; }}"
 
 
 def idiv(t: str) -> str:
@@ -40,20 +55,21 @@ def imod(t: str) -> str:
     return f"{t} shz_imod({t} a, {t} b) {{ return a - b * shz_idiv(a, b); }}"
 
 
-def smoothstep(t: str) -> str:
+def smoothstep(t: str, r: Rounder = _exact) -> str:
     # HLSL's definition, t = saturate((x - a) / (b - a)); GLSL's smoothstep is undefined for
     # a >= b. With a == b HLSL's t is a step: +inf -> 1, -inf -> 0, 0/0 = NaN saturates to 0.
     # That case is selected explicitly: llvmpipe's division by an exact zero is not IEEE's.
     gt = "x > a" if t == "float" else "greaterThan(x, a)"
+    offset, twice = r("(x - a)"), r("2.0 * t")
     return (
-        f"{t} shz_smoothstep({t} a, {t} b, {t} x) {{ {t} d = b - a; "
-        f"{t} t = mix(clamp((x - a) / d, 0.0, 1.0), {t}({gt}), {_eq_zero(t, 'd')}); "
-        "return t * t * (3.0 - 2.0 * t); }"
+        f"{t} shz_smoothstep({t} a, {t} b, {t} x) {{ {t} d = {r('b - a')}; "
+        f"{t} t = mix(clamp({r(f'{offset} / d')}, 0.0, 1.0), {t}({gt}), {_eq_zero(t, 'd')}); "
+        f"return {r('t * t')} * ({r(f'3.0 - {twice}')}); }}"
     )
 
 
-def round_away(t: str) -> str:
-    return f"{t} shz_round_away({t} x) {{ return sign(x) * floor(abs(x) + 0.5); }}"
+def round_away(t: str, r: Rounder = _exact) -> str:
+    return f"{t} shz_round_away({t} x) {{ return sign(x) * floor({r('abs(x) + 0.5')}); }}"
 
 
 def clip(t: str) -> str:
@@ -61,8 +77,9 @@ def clip(t: str) -> str:
     return f"void shz_clip({t} x) {{ if ({test}) discard; }}"
 
 
-def sincos(t: str) -> str:
-    return f"void shz_sincos({t} x, out {t} s, out {t} c) {{ s = sin(x); c = cos(x); }}"
+def sincos(t: str, r: Rounder = _exact) -> str:
+    # The outputs are stored straight into the caller's variables: they are rounded here.
+    return f"void shz_sincos({t} x, out {t} s, out {t} c) {{ s = {r('sin(x)')}; c = {r('cos(x)')}; }}"
 
 
 def frexp(t: str) -> str:
@@ -74,10 +91,12 @@ def frexp(t: str) -> str:
     )
 
 
-def lit(_t: str) -> str:
+def lit(_t: str, r: Rounder = _exact) -> str:
+    log = r("log2(abs(n_dot_h))")
+    specular = f"exp2({r(f'm * {log}')})"
     return (
         "vec4 shz_lit(float n_dot_l, float n_dot_h, float m) { return vec4(1.0, max(n_dot_l, 0.0), "
-        "(n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : exp2(m * log2(abs(n_dot_h))), 1.0); }"
+        f"(n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : {specular}, 1.0); }}"
     )
 
 
@@ -138,3 +157,81 @@ HELPERS: dict[str, Callable[[str], str]] = {
 
 # Helpers whose text calls another helper of the same type.
 DEPENDS: dict[str, str] = {"shz_imod": "shz_idiv"}
+
+# Helpers with float intermediates: in reduced precision they take a rounder, which rounds values
+# of this GLSL type (None: the helper's own type).
+ROUNDED: dict[str, str | None] = {
+    "shz_fmod": None,
+    "shz_smoothstep": None,
+    "shz_round_away": None,
+    "shz_sincos": None,
+    "shz_lit": "float",
+}
+
+
+# --------------------------------------------------------------------------- precision
+def _bits(x: float) -> int:
+    return struct.unpack("<I", struct.pack("<f", x))[0]
+
+
+def rounding(t: str, fmt: FloatFormat) -> str:
+    """`shz_round` for GLSL type t (float, vecN, matRxC): each component rounded to `fmt`.
+
+    Vectors and matrices round component by component through the scalar function (and matrix
+    columns through the vector one): `rounding_depends` says which must be emitted first.
+    """
+    if t == "float":
+        return _round_scalar(fmt)
+    if t.startswith("vec"):
+        parts = ", ".join(f"shz_round(x.{'xyzw'[i]})" for i in range(_size(t)))
+        return f"{t} shz_round({t} x) {{ return {t}({parts}); }}"
+    columns = int(t[3])
+    parts = ", ".join(f"shz_round(x[{i}])" for i in range(columns))
+    return f"{t} shz_round({t} x) {{ return {t}({parts}); }}"
+
+
+def rounding_depends(t: str) -> str | None:
+    """The shz_round overload the one for t calls (a matrix its column's, a vector the scalar's)."""
+    if t == "float":
+        return None
+    if t.startswith("vec"):
+        return "float"
+    rows = t[5] if "x" in t else t[3]
+    return f"vec{rows}"
+
+
+def _round_scalar(fmt: FloatFormat) -> str:
+    """Round to nearest even on the float32 bits, then the format's range.
+
+    Normal results: add half an ulp of the target (minus one, plus the kept lowest bit, so that
+    ties go to even) and clear the dropped bits; a carry rolls into the exponent as it should.
+    Above the largest finite value: inf. Below the smallest normal: zero (fp24, no denormals), or
+    a multiple of the smallest denormal (fp16), computed from the 24-bit significand shifted right
+    by the distance to that step (capped at 25: everything smaller rounds to zero).
+    """
+    drop = 23 - fmt.mantissa_bits
+    half = (1 << (drop - 1)) - 1
+    mask = 0xFFFFFFFF & ~((1 << drop) - 1)
+    lines = [
+        f"float shz_round(float x) {{  // {fmt.name}: {fmt.mantissa_bits}-bit mantissa, {fmt.exponent_bits}-bit exponent",
+        "    uint b = floatBitsToUint(x);",
+        "    uint a = b & 0x7fffffffu;",
+        "    if (a >= 0x7f800000u) return x;  // inf and NaN are kept",
+        f"    uint r = (a + 0x{half:x}u + ((a >> {drop}u) & 1u)) & 0x{mask:08x}u;  // to nearest, ties to even",
+        f"    if (r > 0x{_bits(fmt.max_finite):08x}u) r = 0x7f800000u;  // overflow: inf",
+    ]
+    if fmt.denormals:
+        step_exp = fmt.min_exponent - fmt.mantissa_bits  # the smallest denormal is 2^step_exp
+        k0 = 150 + step_exp  # a float32 of biased exponent e is sig * 2^(e - 150)
+        lines += [
+            f"    if (a < 0x{_bits(fmt.min_normal):08x}u) {{  // below the smallest normal: a multiple of 2^{step_exp}",
+            "        uint sig = (a & 0x7fffffu) | 0x800000u;",
+            f"        uint k = min({k0}u - (a >> 23), 25u);",
+            "        uint q = (sig + ((1u << (k - 1u)) - 1u) + ((sig >> k) & 1u)) >> k;",
+            f"        r = floatBitsToUint(float(q) * uintBitsToFloat(0x{_bits(2.0**step_exp):08x}u));",
+            "    }",
+        ]
+    else:
+        lines.append(f"    if (r < 0x{_bits(fmt.min_normal):08x}u) r = 0u;  // below the smallest normal: zero")
+    lines += ["    return uintBitsToFloat((b & 0x80000000u) | r);", "}"]
+    return "\n".join(lines)

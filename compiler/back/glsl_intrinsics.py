@@ -6,6 +6,10 @@
 - `fmod` truncates (sign of x), `round` rounds half away from zero (see glsl_helpers);
 - `tex1D*` read row 0.5 of a 2D texture: WPF only binds 2D brushes, so a sampler1D is a sampler2D;
 - `ddx`/`ddy` are dFdx/dFdy: the ABI renders without flipping, so dFdy already has D3D's y-down sign.
+
+In reduced precision (fp16, fp24) the expansions that are several instructions on D3D9 hardware
+round their intermediates too: pow (log, mul, exp), sqrt (rsq, rcp), log10, ldexp, and normalize,
+length and distance, which are spelt out as fxc's dp / rsq / rcp / mul sequences.
 """
 
 from __future__ import annotations
@@ -14,7 +18,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from .. import ir
-from ..types import SamplerDim, ScalarKind, Type, VectorType
+from ..types import SamplerDim, ScalarKind, ScalarType, Type, VectorType
 from .glsl_types import UnsupportedError, gl_size, is_native_matrix, vector_name
 
 if TYPE_CHECKING:
@@ -36,6 +40,7 @@ _LOG10_2 = "0.30102999566398120"
 
 
 def _componentwise_fn(em: ExprEmitter, name: str) -> Fn | None:
+    r = em.ctx.rounded  # the identity in fp32: the text below is then the plain expansion
     if name in _SIMPLE:
         gl = _SIMPLE[name]
         return lambda a, t: f"{gl}({', '.join(a)})"
@@ -45,20 +50,24 @@ def _componentwise_fn(em: ExprEmitter, name: str) -> Fn | None:
     table: dict[str, Fn] = {
         "log": lambda a, t: f"log(abs({a[0]}))",
         "log2": lambda a, t: f"log2(abs({a[0]}))",
-        "log10": lambda a, t: f"(log2(abs({a[0]})) * {_LOG10_2})",
-        "sqrt": lambda a, t: f"(1.0 / inversesqrt(abs({a[0]})))",
+        "log10": lambda a, t: f"({r(f'log2(abs({a[0]}))', t[0])} * {_log10_2(em)})",
+        "sqrt": lambda a, t: f"(1.0 / {r(f'inversesqrt(abs({a[0]}))', t[0])})",
         "rsqrt": lambda a, t: f"inversesqrt(abs({a[0]}))",
-        "pow": lambda a, t: f"exp2({a[1]} * log2(abs({a[0]})))",
+        "pow": lambda a, t: f"exp2({r(a[1] + ' * ' + r(f'log2(abs({a[0]}))', t[0]), t[0])})",
         "saturate": lambda a, t: f"clamp({a[0]}, 0.0, 1.0)",
         "fmod": lambda a, t: f"{em.ctx.helper('shz_fmod', em.tn(t[0]))}({a[0]}, {a[1]})",
         "round": lambda a, t: f"{em.ctx.helper('shz_round_away', em.tn(t[0]))}({a[0]})",
         "smoothstep": lambda a, t: f"{em.ctx.helper('shz_smoothstep', em.tn(t[0]))}({', '.join(a)})",
-        "ldexp": lambda a, t: f"({a[0]} * exp2({a[1]}))",
+        "ldexp": lambda a, t: f"({a[0]} * {r(f'exp2({a[1]})', t[0])})",
         "mad": lambda a, t: f"({a[0]} * {a[1]} + {a[2]})",
         "rcp": lambda a, t: f"(1.0 / {a[0]})",
         "isfinite": lambda a, t: f"{_less(t[0])}(abs({a[0]}), {_vec(t[0])}(uintBitsToFloat(0x7f800000u)))",
     }
     return table.get(name)
+
+
+def _log10_2(em: ExprEmitter) -> str:
+    return _LOG10_2 if em.ctx.reduced is None else em.ctx.float_text(float(_LOG10_2))
 
 
 def _less(t: Type) -> str:
@@ -175,6 +184,35 @@ def _simple_call(gl: str) -> Callable:
     return lambda em, a, t, e: f"{gl}({', '.join(a)})"
 
 
+def _length(em: ExprEmitter, a: list[str], t: list[Type], e: ir.IntrinsicCall) -> str:
+    if em.ctx.reduced is None:
+        return f"length({a[0]})"
+    return em.with_temp(a[0], t[0], lambda x: _rounded_length(em, x))
+
+
+def _rounded_length(em: ExprEmitter, x: str) -> str:
+    """fxc's length: rcp(rsq(dot(x, x))), each step rounded (the caller rounds the last)."""
+    return f"(1.0 / {_rounded_rsq_dot(em, x)})"
+
+
+def _rounded_rsq_dot(em: ExprEmitter, x: str) -> str:
+    r, f = em.ctx.rounded, ScalarType(ScalarKind.FLOAT)
+    square = r(f"dot({x}, {x})", f)
+    return r(f"inversesqrt({square})", f)
+
+
+def _distance(em: ExprEmitter, a: list[str], t: list[Type], e: ir.IntrinsicCall) -> str:
+    if em.ctx.reduced is None:
+        return f"distance({a[0]}, {a[1]})"
+    return em.with_temp(em.ctx.rounded(f"({a[0]} - {a[1]})", t[0]), t[0], lambda d: _rounded_length(em, d))
+
+
+def _normalize(em: ExprEmitter, a: list[str], t: list[Type], e: ir.IntrinsicCall) -> str:
+    if em.ctx.reduced is None:
+        return f"normalize({a[0]})"
+    return em.with_temp(a[0], t[0], lambda x: f"({x} * {_rounded_rsq_dot(em, x)})")
+
+
 def _clip(em: ExprEmitter, a: list[str], t: list[Type], e: ir.IntrinsicCall) -> str:
     if is_native_matrix(t[0]):
         raise UnsupportedError("clip of a matrix is not supported by the GLSL back end", e.span)
@@ -219,9 +257,9 @@ _SPECIAL: dict[str, Callable] = {
     "transpose": _transpose,
     "determinant": _simple_call("determinant"),
     "cross": _simple_call("cross"),
-    "length": _simple_call("length"),
-    "distance": _simple_call("distance"),
-    "normalize": _simple_call("normalize"),
+    "length": _length,
+    "distance": _distance,
+    "normalize": _normalize,
     "reflect": _simple_call("reflect"),
     "refract": _simple_call("refract"),
     "faceforward": _simple_call("faceforward"),

@@ -105,10 +105,10 @@ def test_what_glsl_cannot_express_is_a_diagnostic_not_a_traceback():
     assert [d.code for d in diags] == ["SZ3100"]
 
 
-def test_only_fp32_precision_is_accepted_for_now():
+def test_an_unknown_precision_is_a_value_error_naming_the_known_ones():
     comp = compile_hlsl("float4 main(float2 uv : TEXCOORD) : COLOR { return uv.xyxy; }", "P.fx")
-    with pytest.raises(ValueError):
-        emit_glsl(comp.module, precision="fp16")
+    with pytest.raises(ValueError, match="fp32, fp24, fp16"):
+        emit_glsl(comp.module, precision="fp8")
 
 
 def test_a_back_end_failure_on_a_malformed_module_is_an_internal_error_diagnostic():
