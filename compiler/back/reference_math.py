@@ -61,8 +61,10 @@ def _arithmetic(op: str, a: np.ndarray, b: np.ndarray, is_int: bool) -> np.ndarr
         return a / b
     if op == "%":
         if is_int:
+            # By zero (undefined in D3D9, whose ints are floats): the quotient is 0 and the
+            # remainder the dividend, so that a == (a / b) * b + a % b still holds.
             safe = np.where(b == 0, 1, b)
-            return np.where(b == 0, 0, np.fmod(a, safe))
+            return np.where(b == 0, a, np.fmod(a, safe))
         return a - b * np.trunc(a / b)
     if op == "<":
         return a < b

@@ -228,3 +228,45 @@ def test_sampling_at_a_nan_coordinate_is_a_hole_in_the_reference_and_the_far_edg
     ref, out = both(renderer, "tex2D(input, float2(nan, 0.5))", inputs={0: image})
     assert ref.tolist() == [0, 0, 0, 0]
     assert out.tolist() == [1.0, 0.5, 0.5, 0.5]
+
+
+# --------------------------------------------------------------------------- integer division by zero
+def test_integer_division_by_zero_gives_zero_and_the_remainder_the_dividend(renderer):
+    # Undefined in D3D9 (its ints are floats); both back ends keep a == (a / b) * b + a % b.
+    agree(renderer, "float4((int)(n - 5) / (int)z, (int)(n - 5) % (int)z, 7 / (int)z, 7 % (int)z)", [0, -7, 0, 7])
+
+
+# --------------------------------------------------------------------------- llvmpipe's optimiser
+def test_dividing_by_an_expression_llvmpipe_proves_zero_is_not_ieee_there(renderer):
+    # b - b and b * 0 are 0 for every finite b: Mesa folds them, then folds the division by that
+    # constant zero without IEEE's infinities. The reference keeps IEEE (±inf); on llvmpipe the
+    # results are finite. A shader that divides by a uniform that happens to be 0 is unaffected
+    # (test_dividing_by_zero_gives_signed_infinity_and_zero_over_zero_nan).
+    ref, out = both(renderer, "float4((uv.x + 1) / (n - n), -(uv.x + 1) / (n - n), (uv.x + 1) / (n * 0), 1)")
+    assert ref[:3].tolist() == [math.inf, -math.inf, -math.inf]  # n * 0 is -0 for n = -2
+    assert np.isfinite(out[:3]).all()
+
+
+# --------------------------------------------------------------------------- level of detail
+def _llvmpipe_lod(rho: float) -> float:
+    """llvmpipe's level of detail: half a piecewise-linear log2 of rho squared."""
+    e = math.floor(math.log2(rho * rho))
+    return 0.5 * (e + rho * rho / 2**e - 1)
+
+
+@pytest.mark.parametrize(("dx", "dy"), [((0.2, 0.0), (0.0, 0.1)), ((0.1, 0.1), (0.0, 0.05))])
+def test_explicit_gradients_pick_the_exact_level_in_the_reference_and_an_approximate_one_on_llvmpipe(
+    renderer, dx: tuple[float, float], dy: tuple[float, float]
+):
+    # GL (and D3D) allow an approximate level of detail: llvmpipe's is up to 0.09 levels lower.
+    y, x = np.mgrid[0:16, 0:16]
+    image = np.stack([(x + y) % 2, x / 15, y / 15, np.ones_like(x)], -1).astype(np.float32)
+    grad = build(pixel_shader(f"return tex2Dgrad(input, uv, float2{dx}, float2{dy});", HEADER), "ps_3_0")
+    rho = 16 * max(math.hypot(*dx), math.hypot(*dy))
+
+    def at_level(lod: float) -> np.ndarray:
+        b = build(pixel_shader(f"return tex2Dlod(input, float4(uv, 0, {lod!r}));", HEADER), "ps_3_0")
+        return reference(b, (16, 16), inputs={0: image})
+
+    assert np.allclose(reference(grad, (16, 16), inputs={0: image}), at_level(math.log2(rho)))
+    assert np.allclose(gpu(renderer, grad, (16, 16), inputs={0: image}), at_level(_llvmpipe_lod(rho)), atol=1e-5)
