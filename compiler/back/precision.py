@@ -57,7 +57,8 @@ def quantize(x: np.ndarray | float, fmt: FloatFormat) -> np.ndarray:
     Exact for every float64 input: scaling by powers of two and `rint` (which rounds half to
     even) never round in float64 for these formats.
     """
-    x = np.asarray(x, dtype=np.float64)
+    with np.errstate(invalid="ignore"):  # a signalling NaN stays a NaN
+        x = np.asarray(x, dtype=np.float64)
     finite = np.isfinite(x)
     safe = np.where(finite, x, 0.0)
     _, e = np.frexp(safe)  # safe = m * 2^e with 0.5 <= |m| < 1: the leading bit has weight 2^(e-1)
