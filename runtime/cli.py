@@ -2,7 +2,7 @@
 
     shazzam-render EFFECT.fx --input IMG [--input IMG2 ...] [--set Name=value ...] [--size WxH]
                    [--time T | --frames N] [--duration S] [--float] [--health]
-                   [--profile ps_2_0|ps_3_0] [--out OUT.png]
+                   [--profile ps_2_0|ps_3_0] [--precision fp32|fp24|fp16] [--out OUT.png]
 
 Inputs bind to the effect's samplers in register order (s0, s1, ...). Without --input, s0 reads a
 built-in checkerboard at the output size; any other sampler left without an input reads
@@ -11,7 +11,8 @@ transparent black, as WPF does for a null brush. The output size defaults to the
 N frames of one animation period of --duration S seconds (default 2) as OUT-0000.png, ...;
 parameters given with --set keep their value. --float renders into an RGBA32F target and writes
 float data (EXR, TIFF) or 16-bit PNG; --health prints how many pixels are NaN, infinite or out
-of [0, 1] before clamping.
+of [0, 1] before clamping. --precision fp24 or fp16 renders with every float intermediate rounded
+to that format (ps_2_0's minimum, or `half`), as older GPUs show the effect (docs/precision.md).
 
 Exit status: 0 done, 1 a problem with the effect, an input, a value or the GL context (one line
 on stderr, compile errors in fxc's format), 2 a usage error.
@@ -83,6 +84,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--float", action="store_true", help="render and write float (unclamped) pixels")
     p.add_argument("--health", action="store_true", help="report NaN, infinite and out-of-range pixels")
     p.add_argument("--profile", choices=("ps_2_0", "ps_3_0"), default="ps_2_0", help="shader model (default ps_2_0)")
+    p.add_argument("--precision", choices=("fp32", "fp24", "fp16"), default="fp32",
+                   help="float format of every intermediate (default fp32; fp24: ps_2_0's minimum, fp16: half)")  # fmt: skip
     p.add_argument("--out", metavar="OUT", help="output image (default: EFFECT's name with .png, here)")
     return p
 
@@ -105,7 +108,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def run(args: argparse.Namespace) -> Iterator[str]:
     """Do the work, yielding the lines to print as each file is written. Raises RenderFailure."""
-    metadata, shader = _compile(Path(args.effect), args.profile)
+    metadata, shader = _compile(Path(args.effect), args.profile, args.precision)
     inputs = [_load(path) for path in args.input]
     samplers = sorted(metadata.samplers, key=lambda s: s.register)
     if len(inputs) > len(samplers):
@@ -166,7 +169,7 @@ def _set(effect, name: str, value: tuple[float, ...]) -> None:
         raise RenderFailure(str(exc)) from None
 
 
-def _compile(path: Path, profile: str):
+def _compile(path: Path, profile: str, precision: str = "fp32"):
     """The effect's metadata and GLSL; compile errors become one fxc-style line each."""
     from shazzam.compiler.driver import compile_file
 
@@ -184,7 +187,7 @@ def _compile(path: Path, profile: str):
     if diags.has_errors or metadata is None:
         raise RenderFailure(_first_lines(diags.errors) or f"{path}: no effect metadata")
     try:
-        shader = emit_glsl(compilation.module)
+        shader = emit_glsl(compilation.module, precision=precision)
     except CompileError as exc:
         raise RenderFailure(_first_lines(exc.diagnostics) or f"{path}: cannot translate to GLSL") from None
     return metadata, shader

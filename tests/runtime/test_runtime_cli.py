@@ -107,6 +107,16 @@ def test_float_output_keeps_values_outside_0_1(effect_file, tmp_path):
     np.testing.assert_allclose(load_image(out)[0, 0], [2.0, -1.0, 0.25, 1.0])
 
 
+def test_precision_fp16_renders_what_half_floats_compute(effect_file, tmp_path):
+    # (1 + 1/2048) - 1 is 2^-11 in fp32 (times 2048: full red) and 0 in fp16, where 1 + 1/2048 is 1.
+    shader = "float4 main(float2 uv : TEXCOORD) : COLOR { float one = uv.x * 0 + 1; return float4((one + 1.0 / 2048 - one) * 2048, 0, 0, 1); }"
+    path = effect_file(shader)
+    for precision, red in (("fp32", 255), ("fp24", 255), ("fp16", 0)):
+        out = tmp_path / f"{precision}.png"
+        assert main([path, "--size", "2x2", "--precision", precision, "--out", str(out)]) == 0
+        assert (load_image(out)[..., 0] == red).all(), precision
+
+
 @pytest.mark.parametrize(
     ("extra", "message"),
     [
@@ -137,7 +147,7 @@ def test_too_many_inputs_exit_1(effect_file, photo, capsys):
 @pytest.mark.parametrize(
     "argv",
     [[], ["e.fx", "--size", "12"], ["e.fx", "--time", "1", "--frames", "3"], ["e.fx", "--profile", "ps_4_0"],
-     ["e.fx", "--set", "novalue"], ["e.fx", "--frames", "0"]],
+     ["e.fx", "--set", "novalue"], ["e.fx", "--frames", "0"], ["e.fx", "--precision", "fp8"]],
 )  # fmt: skip
 def test_usage_errors_exit_2(argv, capsys):
     assert main(argv) == 2
