@@ -304,3 +304,41 @@ def test_trace_pixel_ignores_assignments_on_branches_the_pixel_did_not_take():
     _, right = trace(b, (W, H), (6, 0))
     assert [(e.name, e.value) for e in left] == [("r", 0.0), ("r", 1.0)]
     assert [(e.name, e.value) for e in right] == [("r", 0.0), ("r", 2.0)]
+
+
+# --------------------------------------------------------------------------- entry point and registers
+@pytest.mark.parametrize(
+    ("source", "expected"),
+    [
+        ("void main(float2 uv : TEXCOORD, out float4 c : COLOR) { c = float4(0.25, 0.5, uv); }", [0.25, 0.5, 0.75, 0.75]),
+        ("struct O { float4 c : COLOR0; float d : DEPTH; };\nO main(float2 uv : TEXCOORD) { O o; o.c = float4(uv, 0, 1); o.d = 0.5; return o; }",
+         [0.75, 0.75, 0, 1]),
+        # A COLOR input is white (WPF's quad has no vertex colour); VPOS is the integer pixel.
+        ("float4 main(float2 uv : TEXCOORD, float4 col : COLOR0, float2 p : VPOS) : COLOR { return float4(col.xy * 0.5, p / 8); }",
+         [0.5, 0.5, 0.125, 0.125]),
+        ("struct I { float2 uv : TEXCOORD0; float2 p : VPOS; };\nfloat4 main(I i) : COLOR { return float4(i.uv, i.p / 8); }",
+         [0.75, 0.75, 0.125, 0.125]),
+        ("float4 main(float4 uv : TEXCOORD) : COLOR { return uv; }", [0.75, 0.75, 0, 1]),  # (u, v, 0, 1)
+    ],
+)
+def test_entry_point_inputs_and_outputs_by_semantic(source: str, expected: list[float]):
+    assert reference(build(source, "ps_3_0"), (2, 2))[1, 1].tolist() == expected
+
+
+def test_int_and_bool_registers_drive_loops_and_branches():
+    source = (
+        "int Count : register(i0);\nbool Flag : register(b0);\n"
+        "float4 main(float2 uv : TEXCOORD) : COLOR\n{ float s = 0;\n for (int k = 0; k < Count; k++) s += 0.125;\n"
+        " return float4(s, Flag ? 1 : 0, 0, 1); }"
+    )
+    b = build(source, "ps_3_0")
+    assert reference(b, (1, 1), values={"Count": 3, "Flag": True})[0, 0].tolist() == [0.375, 1, 0, 1]
+    assert reference(b, (1, 1), values={"Count": 0, "Flag": False})[0, 0].tolist() == [0, 0, 0, 1]
+
+
+def test_float_literals_and_registers_are_the_float32_values_the_hardware_holds():
+    # 0.1 is not a float32: the shader sees 0.100000001490116..., and so does the reference.
+    b = build(pixel_shader("return float4(0.1, Amount, Amount - 0.1, 1);", "float Amount : register(c0);"))
+    out = reference(b, (1, 1), values={"Amount": 0.1})[0, 0]
+    assert out[0] == out[1] == float(np.float32(0.1)) != 0.1
+    assert out[2] == 0.0
