@@ -1,0 +1,997 @@
+"""Shader-model resource limits: how many D3D9 instruction slots fxc would need for a shader.
+
+We have no fxc, and fxc fails ps_2_0 shaders past the shader model's limits (X5608: more than
+64 arithmetic slots, X5609: more than 32 texture slots, more than 4 levels of dependent texture
+reads, 12 temporaries, 32 constant registers). `estimate` walks the checked IR once, the way fxc
+would lay it out as D3D9 assembly, and gives the counts as data; `check_limits` turns counts past
+the profile's limits into warnings (estimates are never errors). docs/limits.md is the cost model.
+
+The model, in short (limits_costs.py has the per-intrinsic table):
+- arithmetic instructions are 4-wide: one slot per instruction whatever the vector width, one per
+  row for matrices; `a * b + c` is one `mad`; negation, swizzles and `saturate` of a computed value
+  are free modifiers; compile-time constant subexpressions fold away (locals holding constants,
+  loop counters of unrolled loops included); uniform-only math is counted (WPF has no preshader);
+- rcp, rsq, exp, log and sincos are scalar: one instruction per component (division is an rcp per
+  component of the divisor and a mul, sqrt is rsq + rcp, sin is range reduction + 8-slot sincos);
+- every texture read is one texture slot (`clip`/`discard` are texkill, a texture instruction);
+  its dependent depth is one more than the deepest texture read its coordinates come from;
+- ps_2_0 has no flow control: loops unroll (trip counts from `loops.loop_bounds`), `if` runs both
+  sides and merges each written variable with a `cmp`; ps_3_0 keeps loops (body once plus
+  rep/endrep, the executed count multiplies by the trips) and `[branch]`/large ifs;
+- ps_2_0 writes oC0 with a final `mov`; ps_3_0 writes it from the last arithmetic instruction.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+from . import ir
+from .consteval import fold
+from .diagnostics import Diagnostics
+from .front.check import register_count
+from .limits_costs import (
+    VECTOR_INTRINSICS,
+    determinant_slots,
+    dot_slots,
+    intrinsic_slots,
+    pow_slots,
+    vector_slots,
+)
+from .loops import loop_bounds
+from .source import Span
+from .types import (
+    ArrayType,
+    MatrixType,
+    ScalarKind,
+    ScalarType,
+    StructType,
+    Type,
+    VectorType,
+    component_count,
+)
+
+HEAVIEST_LINES = 8
+MAX_DEPTH_PASSES = 6  # extra walks of a loop body to see dependent reads deepen per iteration
+
+
+# --------------------------------------------------------------------------- results
+@dataclass(frozen=True)
+class Limits:
+    """A profile's limits; None where the profile has none."""
+
+    arithmetic: int | None
+    texture: int | None
+    slots: int | None  # arithmetic + texture, for profiles that only limit the sum
+    dependent_depth: int | None
+    temporaries: int
+    constants: int
+    executed: int | None
+
+
+PS_2_0_LIMITS = Limits(arithmetic=64, texture=32, slots=None, dependent_depth=4, temporaries=12,
+                       constants=32, executed=None)
+PS_3_0_LIMITS = Limits(arithmetic=None, texture=None, slots=512, dependent_depth=None, temporaries=32,
+                       constants=224, executed=65535)
+
+
+def limits_for(profile: str) -> Limits:
+    return PS_3_0_LIMITS if profile.startswith("ps_3") else PS_2_0_LIMITS
+
+
+@dataclass(frozen=True)
+class SlotEstimate:
+    """Estimated D3D9 resources of one shader (its entry point and everything it calls)."""
+
+    profile: str
+    arithmetic: int  # arithmetic instruction slots
+    texture: int  # texture instruction slots (texld*, texkill)
+    dependent_depth: int  # longest chain of texture reads feeding texture coordinates
+    temporaries: int  # r# registers, roughly
+    constants: int  # c# registers: the uniforms used plus the literals fxc `def`s
+    executed: int  # instructions executed per pixel (ps_3_0 loops count every iteration)
+    executed_bounded: bool  # False: a ps_3_0 loop has no static trip count, `executed` counts it once
+    functions: tuple[tuple[str, int], ...]  # (function, slots of one inlined call), entry first
+    heaviest: tuple[tuple[Span, int], ...]  # the costliest source lines (whole-line spans), costliest first
+
+    @property
+    def slots(self) -> int:
+        return self.arithmetic + self.texture
+
+
+def estimate(module: ir.Module) -> SlotEstimate:
+    """The estimated instruction slots, dependent-read depth, temporaries and constants of `module`."""
+    return _Estimator(module).run()
+
+
+def check_limits(module: ir.Module, diags: Diagnostics) -> SlotEstimate:
+    """`estimate`, plus a warning for each estimate past the profile's limit (never an error)."""
+    est = estimate(module)
+    lim = limits_for(module.profile)
+    span = module.entry.span if module.entry is not None else None
+    notes = tuple((f"about {n} instruction slots on this line", s) for s, n in est.heaviest[:3])
+    p = module.profile
+    bigger = "" if p.startswith("ps_3") else "; target ps_3_0 (WPF 4+, not Silverlight) for more room"
+    if lim.arithmetic is not None and est.arithmetic > lim.arithmetic:
+        diags.warning("SZ5608", f"estimated {est.arithmetic} arithmetic instruction slots, more than the "
+                      f"{lim.arithmetic} {p} allows (fxc would fail with X5608){bigger}", span, *notes)
+    if lim.texture is not None and est.texture > lim.texture:
+        diags.warning("SZ5609", f"estimated {est.texture} texture instruction slots, more than the "
+                      f"{lim.texture} {p} allows (fxc would fail with X5609){bigger}", span, *notes)
+    if lim.slots is not None and est.slots > lim.slots:
+        diags.warning("SZ5608", f"estimated {est.slots} instruction slots, more than the {lim.slots} "
+                      f"{p} guarantees (fxc would fail with X5608)", span, *notes)
+    if lim.dependent_depth is not None and est.dependent_depth > lim.dependent_depth:
+        diags.warning("SZ5610", f"estimated {est.dependent_depth} levels of dependent texture reads, more "
+                      f"than the {lim.dependent_depth} {p} allows{bigger}", span)
+    if est.temporaries > lim.temporaries:
+        diags.warning("SZ5611", f"estimated {est.temporaries} temporary registers, more than the "
+                      f"{lim.temporaries} {p} has{bigger}", span)
+    if est.constants > lim.constants:
+        diags.warning("SZ5612", f"estimated {est.constants} constant registers (uniforms and literals), "
+                      f"more than the {lim.constants} {p} has{bigger}", span)
+    if lim.executed is not None and est.executed > lim.executed:
+        diags.warning("SZ5613", f"estimated {est.executed} instructions executed per pixel, more than "
+                      f"the {lim.executed} {p} allows", span)
+    return est
+
+
+# --------------------------------------------------------------------------- bookkeeping
+class _Val(NamedTuple):
+    """What the walk knows of an expression's value."""
+
+    const: bool  # a compile-time constant: fxc folds it (a `def`), no instruction
+    depth: int  # dependent-read depth of the deepest texture read it comes from
+    fresh: bool  # made by an arithmetic instruction of its own (a modifier or write mask can attach)
+
+
+CONST = _Val(True, 0, False)
+REG = _Val(False, 0, False)
+
+
+class _Tally:
+    """Slots of one piece of code: static (as laid out) and executed, and which span each came from."""
+
+    __slots__ = ("arith", "tex", "dyn", "spans")
+
+    def __init__(self) -> None:
+        self.arith = 0
+        self.tex = 0
+        self.dyn = 0
+        self.spans: dict[Span, int] = {}
+
+    def add(self, arith: int, tex: int, span: Span | None) -> None:
+        self.arith += arith
+        self.tex += tex
+        self.dyn += arith + tex
+        if span is not None:
+            self.spans[span] = self.spans.get(span, 0) + arith + tex
+
+    def merge(self, other: _Tally, times: int = 1, dyn_times: int | None = None) -> None:
+        self.arith += other.arith * times
+        self.tex += other.tex * times
+        self.dyn += other.dyn * (times if dyn_times is None else dyn_times)
+        for span, n in other.spans.items():
+            self.spans[span] = self.spans.get(span, 0) + n * times
+
+
+class _Frame:
+    """One function being inlined: what its returns give."""
+
+    __slots__ = ("is_entry", "result")
+
+    def __init__(self, is_entry: bool) -> None:
+        self.is_entry = is_entry
+        self.result: _Val | None = None
+
+
+_RETURN = ir.Variable("<return>", ScalarType(ScalarKind.FLOAT), ir.VarKind.LOCAL)  # merges of returns
+_COMPARE = frozenset(("<", ">", "<=", ">="))
+_EQUALITY = frozenset(("==", "!="))
+_TEMP_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL, ir.VarKind.STATIC_GLOBAL)
+Loop = ir.For | ir.While | ir.DoWhile
+
+
+# --------------------------------------------------------------------------- the walk
+class _Estimator:
+    def __init__(self, module: ir.Module) -> None:
+        self.module = module
+        self.sm = 3 if module.profile.startswith("ps_3") else 2
+        self.bounds = loop_bounds(module)
+        self.tally = _Tally()
+        self.const_vars: set[ir.Variable] = {
+            v for v in module.globals
+            if v.kind is ir.VarKind.STATIC_GLOBAL and (v.initializer is None or isinstance(v.initializer, ir.Const))
+        }
+        self.depth: dict[ir.Variable, int] = {}
+        self.computed: set[ir.Variable] = set()  # last written whole by an instruction of its own
+        self.zeros: set[ir.Variable] = set()  # known to hold zero (`float4 sum = 0;`): `sum + x` is x
+        self.max_depth = 0
+        self.memo: dict[tuple, tuple[_Tally, _Val, list[_Val]]] = {}
+        self.calling: set[ir.Function] = set()
+        self.frames: list[_Frame] = []
+        self.counting = True  # False on extra walks that only follow dependent depths
+        self.time = 0
+        self.intervals: dict[ir.Variable, list[int]] = {}
+        self.writes: list[ir.Variable] | None = None  # variables written, while an `if` listens
+        self.literals: set[float] = set()
+        self.folded: dict[int, int] = {}  # id of a folded expression -> components fxc must `def`
+        self.mult = 1  # product of the trip counts of the unrolled loops around
+        self.uniforms: set[ir.Variable] = set()
+        self.fn_slots: dict[str, int] = {}
+        self.bounded = True
+
+    # ------------------------------------------------------------------ driver
+    def run(self) -> SlotEstimate:
+        entry = self.module.entry
+        if entry is not None and entry.body is not None:
+            frame = _Frame(True)
+            self.frames.append(frame)
+            self.calling.add(entry)
+            self.stmt(entry.body)
+            outs = [p for p in entry.params if p.direction is not ir.Direction.IN]
+            if outs and self.sm < 3:
+                self.tally.add(len(outs), 0, entry.span)  # out parameters reach oC#/oDepth by mov
+            self.fn_slots = {entry.name: self.tally.arith + self.tally.tex, **self.fn_slots}
+        t = self.tally
+        uniform_regs = sum(register_count(v.type, "c") for v in self.uniforms
+                           if v.register is not None and v.register.kind == "c")
+        literal_regs = math.ceil((len(self.literals) + sum(self.folded.values())) / 4)
+        return SlotEstimate(
+            profile=self.module.profile,
+            arithmetic=t.arith,
+            texture=t.tex,
+            dependent_depth=self.max_depth,
+            temporaries=self._temporaries(),
+            constants=uniform_regs + literal_regs,
+            executed=t.dyn,
+            executed_bounded=self.bounded,
+            functions=tuple(self.fn_slots.items()),
+            heaviest=_heaviest(t.spans),
+        )
+
+    def emit(self, arith: int, tex: int, span: Span | None) -> None:
+        if arith or tex:
+            self.tally.add(arith, tex, span)
+
+    # ------------------------------------------------------------------ variables
+    def write(self, var: ir.Variable | None, v: _Val, whole: bool, span: Span | None = None,
+              zero: bool = False) -> None:
+        if var is None or var.kind in (ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL):
+            return
+        if zero and whole:
+            self.zeros.add(var)
+        else:
+            self.zeros.discard(var)
+        if self.writes is not None:
+            self.writes.append(var)
+        if v.const and (whole or var in self.const_vars):
+            self.const_vars.add(var)
+        else:
+            if not whole and not v.fresh:
+                self.emit(1, 0, span)  # a partial write of a register or constant is a mov
+            self.const_vars.discard(var)
+            if self.counting and var.kind in _TEMP_KINDS:
+                iv = self.intervals.get(var)
+                if iv is None:
+                    self.intervals[var] = [self.time, self.time]
+                else:
+                    iv[1] = self.time
+        if whole and v.fresh:
+            self.computed.add(var)  # fxc can aim that instruction where the value is wanted
+        elif whole:
+            self.computed.discard(var)
+        self.depth[var] = v.depth if whole else max(v.depth, self.depth.get(var, 0))
+
+    def read(self, var: ir.Variable) -> _Val:
+        kind = var.kind
+        if kind is ir.VarKind.CONST_GLOBAL or var in self.const_vars:
+            return CONST
+        if kind is ir.VarKind.UNIFORM:
+            self.uniforms.add(var)
+            return REG
+        if self.counting:
+            iv = self.intervals.get(var)
+            if iv is not None:
+                iv[1] = self.time
+        return _Val(False, self.depth.get(var, 0), var in self.computed)
+
+    def literal(self, e: ir.Expr) -> None:
+        """A constant operand of a runtime instruction: fxc puts it in a `def` register."""
+        while isinstance(e, ir.Convert):
+            e = e.operand
+        if isinstance(e, ir.Const):
+            self.literals.update(float(x) for x in e.value)
+        else:  # folded: it may differ per unrolled iteration (a loop counter in it)
+            self.folded[id(e)] = max(self.folded.get(id(e), 0), _components(e.type) * self.mult)
+
+    def is_zero(self, e: ir.Expr) -> bool:
+        return _is_zero(e) or (isinstance(e, ir.VarRef) and e.var in self.zeros)
+
+    # ------------------------------------------------------------------ statements
+    def stmt(self, s: ir.Stmt) -> None:
+        if self.counting:
+            self.time += 1
+        handler = _STMTS.get(type(s))
+        if handler is not None:
+            handler(self, s)
+
+    def s_block(self, s: ir.Block) -> None:
+        for inner in s.body:
+            self.stmt(inner)
+
+    def s_declare(self, s: ir.Declare) -> None:
+        if s.init is None:
+            self.const_vars.add(s.var)  # fxc zero-initialises: a constant until written
+            self.zeros.add(s.var)
+            return
+        self.write(s.var, self.expr(s.init), True, s.span, _is_zero(s.init))
+
+    def s_expr(self, s: ir.ExprStmt) -> None:
+        self.expr(s.expr)
+
+    def s_return(self, s: ir.Return) -> None:
+        frame = self.frames[-1]
+        v = self.expr(s.value) if s.value is not None else CONST
+        if self.writes is not None:
+            self.writes.append(_RETURN)
+        r = frame.result
+        frame.result = v if r is None else _Val(r.const and v.const, max(r.depth, v.depth), r.fresh and v.fresh)
+        if frame.is_entry and s.value is not None:
+            outputs = _output_registers(s.value.type)
+            if self.sm < 3 or not v.fresh:
+                self.emit(outputs, 0, s.span)  # ps_2_0 writes oC# only with mov
+
+    def s_discard(self, s: ir.Discard) -> None:
+        self.emit(1, 1, s.span)  # a negative value, then texkill
+
+    def s_break(self, s: ir.Stmt) -> None:
+        if self.sm >= 3 and self.mult == 1:
+            self.emit(1, 0, s.span)
+
+    def s_if(self, s: ir.If) -> None:
+        cond_val, compare = self.condition(s.condition, s.span)
+        if cond_val.const:
+            known = fold(s.condition)
+            if known is not None:
+                chosen = s.then if known[0] else s.otherwise
+                if chosen is not None:
+                    self.stmt(chosen)
+                return
+        before_depth = dict(self.depth)
+        before_const = set(self.const_vars)
+        outer_writes, self.writes = self.writes, []
+        outer_tally = self.tally
+        then_tally = self.tally = _Tally()
+        self.stmt(s.then)
+        then_depth = self.depth
+        else_tally = self.tally = _Tally()
+        if s.otherwise is not None:
+            self.depth = dict(before_depth)
+            self.stmt(s.otherwise)
+        for var, d in then_depth.items():
+            if d > self.depth.get(var, 0):
+                self.depth[var] = d
+        self.tally = outer_tally
+        written, self.writes = self.writes, outer_writes
+        if outer_writes is not None:
+            outer_writes.extend(written)
+        if cond_val.const:  # a constant we could not fold: one side runs, say the dearer
+            self.tally.merge(max(then_tally, else_tally, key=lambda t: t.arith + t.tex))
+            return
+        for var in set(written):
+            self.const_vars.discard(var)
+            if var in before_const:
+                self.write(var, REG, True, s.span)
+        if self._branches(s, then_tally, else_tally):
+            self.emit(3, 0, s.span)  # if_comp (setp/if for other conditions)
+            self.tally.merge(then_tally, 1, 1)
+            self.tally.merge(else_tally, 1, 0)
+            self.tally.dyn += max(else_tally.dyn - then_tally.dyn, 0)  # the dearer side runs
+            self.emit(1 + (s.otherwise is not None), 0, s.span)  # (else,) endif
+            return
+        self.tally.merge(then_tally)
+        self.tally.merge(else_tally)
+        per_var = 2 if compare in _EQUALITY else 1
+        merges = sum(_register_rows(v.type) for v in set(written))
+        self.emit(merges * per_var, 0, s.span)  # one cmp per register the branches wrote
+
+    def _branches(self, s: ir.If, then_tally: _Tally, else_tally: _Tally) -> bool:
+        """Whether fxc keeps a real branch: ps_3_0 only; `[branch]`, or big sides without texture reads."""
+        if self.sm < 3 or "flatten" in s.attributes:
+            return False
+        if "branch" in s.attributes:
+            return True
+        big = then_tally.arith + else_tally.arith >= 8
+        return big and then_tally.tex == 0 and else_tally.tex == 0
+
+    def condition(self, e: ir.Expr, span: Span | None) -> tuple[_Val, str | None]:
+        """A condition feeding cmp or if_comp: a comparison costs the subtraction only."""
+        if isinstance(e, ir.Binary) and (e.op in _COMPARE or e.op in _EQUALITY):
+            left, right = self.expr(e.left), self.expr(e.right)
+            if left.const and right.const:
+                return CONST, e.op
+            self.literal(e.left) if left.const else None
+            self.literal(e.right) if right.const else None
+            if not (_is_zero(e.left) or _is_zero(e.right)):
+                self.emit(_register_rows(e.left.type), 0, e.span or span)
+            return _Val(False, max(left.depth, right.depth), True), e.op
+        return self.expr(e), None
+
+    def s_switch(self, s: ir.Switch) -> None:
+        sel = self.expr(s.selector)
+        if sel.const:
+            known = fold(s.selector)
+            for case in s.cases:
+                if known is not None and (known[0] in case.labels or None in case.labels):
+                    for inner in case.body:
+                        self.stmt(inner)
+                    return
+        outer_writes, self.writes = self.writes, []
+        before = dict(self.depth)
+        merged: dict[ir.Variable, int] = {}
+        for case in s.cases:
+            self.depth = dict(before)
+            self.emit(1, 0, case.span or s.span)  # selector - label
+            for inner in case.body:
+                self.stmt(inner)
+            for var, d in self.depth.items():
+                merged[var] = max(merged.get(var, 0), d)
+        self.depth = merged
+        written, self.writes = self.writes, outer_writes
+        if outer_writes is not None:
+            outer_writes.extend(written)
+        for var in set(written):
+            self.const_vars.discard(var)
+        merges = sum(_register_rows(v.type) for v in set(written)) * len(s.cases)
+        self.emit(merges, 0, s.span)
+
+    def s_loop(self, s: Loop) -> None:
+        if isinstance(s, ir.For):
+            for init in s.init:
+                self.stmt(init)
+        trips = self.bounds.get(s)
+        unroll = self.sm < 3 or "unroll" in s.attributes or (isinstance(s, ir.For) and s.unroll_count is not None)
+        start = self.time
+        if unroll:
+            self._unrolled(s, trips if trips is not None else 1)
+        else:
+            self._kept(s, trips)
+        if self.counting:  # values live across iterations live through the whole loop
+            for iv in self.intervals.values():
+                if iv[0] < start <= iv[1]:
+                    iv[1] = self.time
+
+    def _iteration(self, s: Loop) -> None:
+        if isinstance(s, ir.DoWhile):
+            self.stmt(s.body)
+            self.condition(s.condition, s.span)
+            return
+        if s.condition is not None:
+            self.condition(s.condition, s.span)
+        self.stmt(s.body)
+        for step in s.step if isinstance(s, ir.For) else ():
+            self.expr(step)
+
+    def _walk_into(self, s: Loop, counting: bool) -> _Tally:
+        outer_tally, outer_counting = self.tally, self.counting
+        self.tally, self.counting = _Tally(), counting and outer_counting
+        try:
+            self._iteration(s)
+            return self.tally
+        finally:
+            self.tally, self.counting = outer_tally, outer_counting
+
+    def _unrolled(self, s: Loop, trips: int) -> None:
+        """ps_2_0 (and `[unroll]`): every iteration laid out; the counter is a constant in each."""
+        if trips <= 0:
+            return
+        outer_mult = self.mult
+        self.mult = outer_mult * trips
+        try:
+            self.tally.merge(self._walk_into(s, True))  # the first iteration folds most (x = 0 + ...)
+            if trips > 1:
+                state = self.max_depth, dict(self.depth)
+                self.tally.merge(self._walk_into(s, True), trips - 1)
+                if (self.max_depth, self.depth) != state:
+                    self._follow_depths(s, trips - 2)
+        finally:
+            self.mult = outer_mult
+
+    def _kept(self, s: Loop, trips: int | None) -> None:
+        """ps_3_0 rep/loop: the body once; executed once per iteration."""
+        loop_written: list[ir.Variable] = []
+        outer_writes, self.writes = self.writes, loop_written
+        self._walk_into(s, False)  # which variables the body changes: they are not constants
+        self.writes = outer_writes
+        for var in set(loop_written):
+            if var in self.const_vars:
+                self.write(var, REG, True)
+        if trips is None:
+            self.bounded = False
+        n = trips if trips is not None else 1
+        state = self.max_depth, dict(self.depth)
+        body = self._walk_into(s, True)
+        self.emit(5, 0, s.span)  # rep/loop (3) + endrep/endloop (2)
+        self.tally.dyn += 2 * (n - 1)  # endrep runs every iteration
+        self.tally.merge(body, 1, n)
+        if outer_writes is not None:
+            outer_writes.extend(loop_written)
+        if (self.max_depth, self.depth) != state:
+            self._follow_depths(s, n - 1)
+
+    def _follow_depths(self, s: Loop, passes: int) -> None:
+        """Dependent reads that deepen every iteration (uv = tex2D(s, uv).xy): walk on, uncounted."""
+        for _ in range(min(passes, MAX_DEPTH_PASSES)):
+            before = self.max_depth, dict(self.depth)
+            self._walk_into(s, False)
+            if (self.max_depth, self.depth) == before:
+                return
+
+    # ------------------------------------------------------------------ expressions
+    def expr(self, e: ir.Expr) -> _Val:
+        handler = _EXPRS.get(type(e))
+        return handler(self, e) if handler is not None else REG
+
+    def e_const(self, e: ir.Const) -> _Val:
+        return CONST
+
+    def e_varref(self, e: ir.VarRef) -> _Val:
+        return self.read(e.var)
+
+    def e_select_part(self, e: ir.Swizzle | ir.MatrixElements | ir.Member) -> _Val:
+        return self.expr(e.base)
+
+    def e_index(self, e: ir.Index) -> _Val:
+        base, index = self.expr(e.base), self.expr(e.index)
+        if index.const:
+            return base
+        t = e.base.type
+        root = _root(e.base)
+        if isinstance(t, ArrayType):
+            uniform = root is not None and root.kind is ir.VarKind.UNIFORM
+            n = 1 if uniform and self.sm >= 3 else t.length  # mova, else a cmp per element
+        else:
+            n = t.size if isinstance(t, VectorType) else _register_rows(t)
+        self.emit(n, 0, e.span)
+        return _Val(False, max(base.depth, index.depth), True)
+
+    def e_unary(self, e: ir.Unary) -> _Val:
+        v = self.expr(e.operand)
+        if v.const:
+            return CONST
+        if e.op in ("-", "+"):
+            return v._replace(fresh=False)  # a source modifier
+        self.emit(_register_rows(e.type), 0, e.span)
+        return _Val(False, v.depth, True)
+
+    def e_binary(self, e: ir.Binary) -> _Val:
+        op = e.op
+        if op in ("+", "-"):
+            for mul, other in ((e.left, e.right), (e.right, e.left)):
+                if _is_float_mul(mul):
+                    return self._mad(e, mul, other)
+        left, right = self.expr(e.left), self.expr(e.right)
+        if left.const and right.const:
+            return CONST
+        rows = _register_rows(e.type)
+        if op == "+" and (self.is_zero(e.left) or self.is_zero(e.right)):
+            return right if self.is_zero(e.left) else left
+        if op == "*" and (_is_zero(e.left) or _is_zero(e.right)):
+            return CONST
+        if left.const:
+            self.literal(e.left)
+        if right.const:
+            self.literal(e.right)
+        if op in ("+", "-", "*", "&&", "||"):
+            n = rows
+        elif op == "/":
+            n = rows if right.const else _source_components(e.right) + (0 if _is_one(e.left) else rows)
+            if _is_integer(e.type):
+                n += 3 * rows  # truncation toward zero
+        elif op == "%":
+            n = (5 * rows) if right.const else _source_components(e.right) + 5 * rows
+        elif op in _COMPARE:
+            n = rows * (1 if _is_zero(e.left) or _is_zero(e.right) else 2)  # add, cmp
+        elif op in _EQUALITY:
+            n = rows * (2 if self.sm >= 3 else 3)  # add, abs, cmp
+        else:
+            n = 4 * rows  # integer bit operations emulated in float
+        self.emit(n, 0, e.span)
+        return _Val(False, max(left.depth, right.depth), True)
+
+    def _mad(self, e: ir.Binary, mul: ir.Binary, other: ir.Expr) -> _Val:
+        a, b, c = self.expr(mul.left), self.expr(mul.right), self.expr(other)
+        if _is_zero(mul.left) or _is_zero(mul.right):
+            return c  # x * 0 + c folds to c
+        product_const = a.const and b.const
+        if product_const and c.const:
+            return CONST
+        for x, v in ((mul.left, a), (mul.right, b), (other, c)):
+            if v.const and not (product_const and x is not other):
+                self.literal(x)
+        if product_const:
+            self.literal(mul)
+        self.emit(_register_rows(e.type), 0, e.span)  # one mad (or add/mul when the product folds)
+        return _Val(False, max(a.depth, b.depth, c.depth), True)
+
+    def e_select(self, e: ir.Select) -> _Val:
+        cond, compare = self.condition(e.condition, e.span)
+        t, f = self.expr(e.if_true), self.expr(e.if_false)
+        if cond.const and t.const and f.const:
+            return CONST
+        for x, v in ((e.if_true, t), (e.if_false, f)):
+            if v.const:
+                self.literal(x)
+        per = 2 if compare in _EQUALITY else 1
+        self.emit(per * _register_rows(e.type), 0, e.span)
+        return _Val(False, max(cond.depth, t.depth, f.depth), True)
+
+    def e_convert(self, e: ir.Convert) -> _Val:
+        v = self.expr(e.operand)
+        if v.const or e.mode is not ir.ConvertMode.KIND:
+            return v
+        src, dst = _kind(e.operand.type), _kind(e.type)
+        rows = _register_rows(e.type)
+        if src is not None and dst is not None and src.is_float and dst.is_integer:
+            self.emit(3 * rows, 0, e.span)  # frc, add, cmp: truncation toward zero
+            return _Val(False, v.depth, True)
+        if dst is ScalarKind.BOOL and src is not ScalarKind.BOOL:
+            self.emit(rows, 0, e.span)  # cmp against zero
+            return _Val(False, v.depth, True)
+        return v
+
+    def e_construct(self, e: ir.Construct) -> _Val:
+        vals = [self.expr(a) for a in e.args]
+        if all(v.const for v in vals):
+            return CONST
+        depth = max(v.depth for v in vals)
+        if len(vals) == 1:
+            return vals[0]
+        if isinstance(e.type, ScalarType | VectorType | MatrixType):
+            consts = [a for a, v in zip(e.args, vals, strict=True) if v.const]
+            for a in consts:
+                self.literal(a)
+            # Computed parts are written in place; the result is built in the register of one of
+            # the other sources, and each further source (and the literals, together) is a mov.
+            sources = {_root(a) or id(a) for a, v in zip(e.args, vals, strict=True) if not v.const and not v.fresh}
+            movs = max(len(sources) - 1, 0) + (1 if consts else 0)
+            self.emit(movs, 0, e.span)
+        return _Val(False, depth, True)
+
+    def e_call(self, e: ir.Call) -> _Val:
+        fn = e.function
+        vals: list[_Val | None] = []
+        for arg, p in zip(e.args, fn.params, strict=False):
+            vals.append(None if p.direction is ir.Direction.OUT else self.expr(arg))
+        depth = max((v.depth for v in vals if v is not None), default=0)
+        if fn in self.calling or fn.body is None:
+            return _Val(False, depth, True)
+        key = (fn, tuple(None if v is None else (v.const, v.depth) for v in vals))
+        done = self.memo.get(key)
+        if done is None:
+            done = self.memo[key] = self._inline(fn, vals)
+        tally, result, outs = done
+        self.tally.merge(tally)
+        for arg, p, out in zip(e.args, fn.params, outs, strict=False):
+            if p.direction is not ir.Direction.IN:
+                self.write(_root(arg), out, isinstance(arg, ir.VarRef), arg.span)
+        return result
+
+    def _inline(self, fn: ir.Function, vals: list[_Val | None]) -> tuple[_Tally, _Val, list[_Val]]:
+        outer_tally = self.tally
+        self.tally = _Tally()
+        for p, v in zip(fn.params, vals, strict=False):
+            if v is not None and v.const:
+                self.const_vars.add(p)
+            else:
+                self.const_vars.discard(p)
+            self.depth[p] = v.depth if v is not None else 0
+        frame = _Frame(False)
+        self.frames.append(frame)
+        self.calling.add(fn)
+        try:
+            assert fn.body is not None
+            self.stmt(fn.body)
+        finally:
+            self.frames.pop()
+            self.calling.discard(fn)
+            tally, self.tally = self.tally, outer_tally
+        outs = [_Val(p in self.const_vars, self.depth.get(p, 0), True) for p in fn.params]
+        slots = tally.arith + tally.tex
+        self.fn_slots[fn.name] = max(self.fn_slots.get(fn.name, 0), slots)
+        return tally, frame.result or CONST, outs
+
+    def e_assign(self, e: ir.Assign) -> _Val:
+        v = self.expr(e.value)
+        target = e.target
+        while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Member | ir.Index):
+            if isinstance(target, ir.Index) and not self.expr(target.index).const:
+                t = target.base.type
+                self.emit(t.length if isinstance(t, ArrayType) else _components(t), 0, e.span)
+            target = target.base
+        var = target.var if isinstance(target, ir.VarRef) else None
+        self.write(var, v, isinstance(e.target, ir.VarRef), e.span, _is_zero(e.value))
+        return v
+
+    def e_sequence(self, e: ir.Sequence) -> _Val:
+        v = CONST
+        for x in e.exprs:
+            v = self.expr(x)
+        return v
+
+    def e_intrinsic(self, e: ir.IntrinsicCall) -> _Val:
+        name = e.name
+        if name.startswith("tex"):
+            return self._texture(e)
+        vals: list[_Val] = []
+        for i, a in enumerate(e.args):
+            vals.append(CONST if i in e.out_args else self.expr(a))
+        ins = [v for i, v in enumerate(vals) if i not in e.out_args]
+        depth = max((v.depth for v in ins), default=0)
+        if name == "clip":
+            self.emit(0, 1, e.span)  # texkill
+            return _Val(False, depth, False)
+        if all(v.const for v in ins):
+            for i in e.out_args:
+                self.write(_root(e.args[i]), CONST, isinstance(e.args[i], ir.VarRef))
+            return CONST
+        for i, (a, v) in enumerate(zip(e.args, vals, strict=True)):
+            if v.const and i not in e.out_args:
+                self.literal(a)
+        n = self._intrinsic_slots(e, vals)
+        self.emit(n, 0, e.span)
+        result = _Val(False, depth, n > 0 or (name == "saturate" and vals[0].fresh))
+        for i in e.out_args:
+            self.write(_root(e.args[i]), result._replace(fresh=True), isinstance(e.args[i], ir.VarRef))
+        return result
+
+    def _intrinsic_slots(self, e: ir.IntrinsicCall, vals: list[_Val]) -> int:
+        name = e.name
+        t0 = e.args[0].type if e.args else e.type
+        rows = _register_rows(t0)
+        n = _row_components(t0)
+        if name == "mul":
+            return _mul_slots(e.args[0].type, e.args[1].type)
+        if name in VECTOR_INTRINSICS:
+            return vector_slots(name, _components(t0))
+        if name == "determinant":
+            return determinant_slots(rows)
+        if name == "saturate" or (name == "clamp" and _is_zero(e.args[1]) and _is_one(e.args[2])):
+            return 0 if vals[0].fresh else rows  # _sat on the instruction that made it, else mov_sat
+        if name == "pow":
+            exponent = fold(e.args[1]) if vals[1].const else None
+            k = float(exponent[0]) if exponent and len(set(exponent)) == 1 else None
+            return pow_slots(k, n) * rows
+        if name == "smoothstep" and vals[0].const and vals[1].const:
+            return 4 * rows  # mad_sat with the folded edges, then t * t * (3 - 2t)
+        if name == "fmod" and vals[1].const:
+            return 5 * rows
+        if name == "step" and (_is_zero(e.args[0]) or _is_zero(e.args[1])):
+            return rows  # a single cmp
+        return intrinsic_slots(name, n, self.sm) * rows
+
+    def _texture(self, e: ir.IntrinsicCall) -> _Val:
+        sampler = _root(e.args[0]) if e.args else None
+        if sampler is not None and sampler.kind is ir.VarKind.UNIFORM:
+            self.uniforms.add(sampler)
+        vals = [self.expr(a) for a in e.args[1:]]
+        depth = max((v.depth for v in vals), default=0) + 1
+        self.max_depth = max(self.max_depth, depth)
+        arith = 0
+        if len(e.args) > 1 and self._coordinate_mov(e.args[1], vals[0]):
+            arith += 1
+        for a, v in zip(e.args[1:], vals, strict=True):
+            if v.const:
+                self.literal(a)
+        if e.name.endswith("lod"):
+            arith += 1  # texldl takes 2 slots
+        elif e.name.endswith("grad"):
+            arith += 2  # texldd takes 3 slots
+        self.emit(arith, 1, e.span)
+        return _Val(False, depth, False)
+
+    def _coordinate_mov(self, coord: ir.Expr, v: _Val) -> bool:
+        """texld reads its coordinate from a t# or r# register, unswizzled in ps_2_0."""
+        if v.const:
+            return True
+        while isinstance(coord, ir.Convert) and coord.mode is ir.ConvertMode.TRUNCATE:
+            coord = coord.operand
+        root = _root(coord)
+        if root is not None and root.kind is ir.VarKind.UNIFORM:
+            return True
+        if self.sm < 3 and isinstance(coord, ir.Swizzle):
+            return coord.components != tuple(range(len(coord.components)))
+        return False
+
+    # ------------------------------------------------------------------ temporaries
+    def _temporaries(self) -> int:
+        """Most registers held by live local variables at once (scalars and pairs pack four to one)."""
+        events: list[tuple[int, int, int]] = []
+        for var, (start, end) in self.intervals.items():
+            full, comps = _register_shape(var.type)
+            events.append((start, full, comps))
+            events.append((end + 1, -full, -comps))
+        events.sort()
+        peak = full = comps = 0
+        i = 0
+        while i < len(events):
+            t = events[i][0]
+            while i < len(events) and events[i][0] == t:
+                full += events[i][1]
+                comps += events[i][2]
+                i += 1
+            peak = max(peak, full + math.ceil(comps / 4))
+        busy = self.tally.arith + self.tally.tex > 0
+        return max(peak, 1 if busy else 0)
+
+
+_STMTS = {
+    ir.Block: _Estimator.s_block,
+    ir.Declare: _Estimator.s_declare,
+    ir.ExprStmt: _Estimator.s_expr,
+    ir.Return: _Estimator.s_return,
+    ir.Discard: _Estimator.s_discard,
+    ir.Break: _Estimator.s_break,
+    ir.Continue: _Estimator.s_break,
+    ir.If: _Estimator.s_if,
+    ir.Switch: _Estimator.s_switch,
+    ir.For: _Estimator.s_loop,
+    ir.While: _Estimator.s_loop,
+    ir.DoWhile: _Estimator.s_loop,
+}
+
+_EXPRS = {
+    ir.Const: _Estimator.e_const,
+    ir.VarRef: _Estimator.e_varref,
+    ir.Swizzle: _Estimator.e_select_part,
+    ir.MatrixElements: _Estimator.e_select_part,
+    ir.Member: _Estimator.e_select_part,
+    ir.Index: _Estimator.e_index,
+    ir.Unary: _Estimator.e_unary,
+    ir.Binary: _Estimator.e_binary,
+    ir.Select: _Estimator.e_select,
+    ir.Convert: _Estimator.e_convert,
+    ir.Construct: _Estimator.e_construct,
+    ir.Call: _Estimator.e_call,
+    ir.IntrinsicCall: _Estimator.e_intrinsic,
+    ir.Assign: _Estimator.e_assign,
+    ir.Sequence: _Estimator.e_sequence,
+}
+
+
+# --------------------------------------------------------------------------- helpers
+def _root(e: ir.Expr) -> ir.Variable | None:
+    while isinstance(e, ir.Swizzle | ir.Index | ir.Member | ir.MatrixElements | ir.Convert):
+        e = e.operand if isinstance(e, ir.Convert) else e.base
+    return e.var if isinstance(e, ir.VarRef) else None
+
+
+def _kind(t: Type) -> ScalarKind | None:
+    return t.kind if isinstance(t, ScalarType | VectorType | MatrixType) else None
+
+
+def _is_integer(t: Type) -> bool:
+    k = _kind(t)
+    return k is not None and k.is_integer
+
+
+def _is_float_mul(e: ir.Expr) -> bool:
+    if not (isinstance(e, ir.Binary) and e.op == "*"):
+        return False
+    k = _kind(e.type)
+    return k is not None and k.is_float
+
+
+def _literal_value(e: ir.Expr) -> tuple | None:
+    while isinstance(e, ir.Convert):
+        e = e.operand
+    return e.value if isinstance(e, ir.Const) else None
+
+
+def _is_zero(e: ir.Expr) -> bool:
+    v = _literal_value(e)
+    return v is not None and all(x == 0 for x in v)
+
+
+def _is_one(e: ir.Expr) -> bool:
+    v = _literal_value(e)
+    return v is not None and all(x == 1 for x in v)
+
+
+def _components(t: Type) -> int:
+    try:
+        return component_count(t)
+    except TypeError:
+        return 1
+
+
+def _source_components(e: ir.Expr) -> int:
+    """Components an rcp must work on: a splatted scalar is one."""
+    if isinstance(e, ir.Convert) and e.mode is ir.ConvertMode.SPLAT:
+        return _components(e.operand.type)
+    return _components(e.type)
+
+
+def _register_rows(t: Type) -> int:
+    """Registers (instructions) one vector operation on a value of type `t` needs."""
+    if isinstance(t, MatrixType):
+        return t.rows
+    if isinstance(t, ArrayType):
+        return t.length * _register_rows(t.element)
+    if isinstance(t, StructType):
+        return sum(_register_rows(f.type) for f in t.fields)
+    return 1
+
+
+def _row_components(t: Type) -> int:
+    if isinstance(t, MatrixType):
+        return t.cols
+    if isinstance(t, VectorType):
+        return t.size
+    return 1
+
+
+def _register_shape(t: Type) -> tuple[int, int]:
+    """(whole registers, loose components) a variable needs: float3/float4 take a register, smaller pack."""
+    if isinstance(t, ArrayType):
+        full, comps = _register_shape(t.element)
+        return t.length * (full + (1 if comps else 0)), 0
+    if isinstance(t, StructType):
+        full = comps = 0
+        for f in t.fields:
+            a, b = _register_shape(f.type)
+            full, comps = full + a, comps + b
+        return full, comps
+    if isinstance(t, MatrixType):
+        return t.rows, 0
+    n = _row_components(t)
+    return (1, 0) if n >= 3 else (0, n)
+
+
+def _output_registers(t: Type) -> int:
+    if isinstance(t, StructType):
+        return max(1, sum(1 for f in t.fields if f.semantic))
+    return 1
+
+
+def _mul_slots(a: Type, b: Type) -> int:
+    """mul(a, b): a dp per result component, or a mad per inner component, whichever is fewer."""
+    if _is_scalar_like(a) or _is_scalar_like(b):
+        return _register_rows(b if _is_scalar_like(a) else a)
+    if isinstance(a, VectorType) and isinstance(b, VectorType):
+        return dot_slots(min(a.size, b.size))
+    if isinstance(a, VectorType) and isinstance(b, MatrixType):
+        n = min(a.size, b.rows)
+        return min(b.cols * dot_slots(n), n)
+    if isinstance(a, MatrixType) and isinstance(b, VectorType):
+        n = min(a.cols, b.size)
+        return min(a.rows * dot_slots(n), n)
+    if isinstance(a, MatrixType) and isinstance(b, MatrixType):
+        n = min(a.cols, b.rows)
+        return a.rows * min(b.cols * dot_slots(n), n)
+    return 1
+
+
+def _is_scalar_like(t: Type) -> bool:
+    return isinstance(t, ScalarType) or (isinstance(t, VectorType) and t.size == 1)
+
+
+def _heaviest(spans: dict[Span, int]) -> tuple[tuple[Span, int], ...]:
+    """Slots per source line (macro uses stand for their expansions), costliest first."""
+    lines: dict[tuple[int, int], list] = {}
+    for span, n in spans.items():
+        while span.expanded_from is not None:
+            span = span.expanded_from
+        text = span.file.text
+        start = text.rfind("\n", 0, span.start) + 1
+        key = (id(span.file), start)
+        entry = lines.get(key)
+        if entry is None:
+            end = text.find("\n", span.start)
+            lines[key] = [Span(span.file, start, len(text) if end < 0 else end), n]
+        else:
+            entry[1] += n
+    ranked = sorted(lines.values(), key=lambda x: (-x[1], x[0].start))
+    return tuple((s, n) for s, n in ranked[:HEAVIEST_LINES])
