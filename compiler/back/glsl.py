@@ -430,7 +430,7 @@ def input_value(semantic: str | None, t: Type, ctx: ModuleContext, flags: dict[s
     value = comps[0] if n == 1 else f"{vector_name(ScalarKind.FLOAT, n)}({', '.join(comps)})"
     if sem.startswith("TEXCOORD") and n == 2:
         value = "shz_uv"
-    if full[0] != "1.0" and full[0] != "0.0" and n <= 4:  # interpolated or a pixel position
+    if full[0] not in ("0.0", "1.0") and n <= 4:  # an interpolated value or a pixel position, not a constant
         value = ctx.rounded(value, VectorType(ScalarKind.FLOAT, n))
     if t.kind is not ScalarKind.FLOAT and vector_name(t.kind, 1) != "float":  # type: ignore[attr-defined]
         value = f"{vector_name(t.kind, n)}({value})"  # type: ignore[attr-defined]
