@@ -351,7 +351,7 @@ class _Estimator:
             self.emit(1, 0, s.span)
 
     def s_if(self, s: ir.If) -> None:
-        cond_val, compare = self.condition(s.condition, s.span)
+        cond_val, compare, sub = self.condition(s.condition, s.span, emit=False)
         if cond_val.const:
             known = fold(s.condition)
             if known is not None:
@@ -391,6 +391,7 @@ class _Estimator:
             self.tally.dyn += max(else_tally.dyn - then_tally.dyn, 0)  # the dearer side runs
             self.emit(1 + (s.otherwise is not None), 0, s.span)  # (else,) endif
             return
+        self.emit(sub, 0, s.condition.span or s.span)
         self.tally.merge(then_tally)
         self.tally.merge(else_tally)
         per_var = 2 if compare in _EQUALITY else 1
@@ -406,18 +407,22 @@ class _Estimator:
         big = then_tally.arith + else_tally.arith >= 8
         return big and then_tally.tex == 0 and else_tally.tex == 0
 
-    def condition(self, e: ir.Expr, span: Span | None) -> tuple[_Val, str | None]:
-        """A condition feeding cmp or if_comp: a comparison costs the subtraction only."""
+    def condition(self, e: ir.Expr, span: Span | None, emit: bool = True) -> tuple[_Val, str | None, int]:
+        """A condition feeding cmp: a comparison costs only the subtraction that cmp tests against
+        zero (none against a literal zero); if_comp and break_comp compare by themselves.
+        Gives (value, comparison operator or None, slots of the subtraction, emitted if `emit`)."""
         if isinstance(e, ir.Binary) and (e.op in _COMPARE or e.op in _EQUALITY):
             left, right = self.expr(e.left), self.expr(e.right)
             if left.const and right.const:
-                return CONST, e.op
-            self.literal(e.left) if left.const else None
-            self.literal(e.right) if right.const else None
-            if not (_is_zero(e.left) or _is_zero(e.right)):
-                self.emit(_register_rows(e.left.type), 0, e.span or span)
-            return _Val(False, max(left.depth, right.depth), True), e.op
-        return self.expr(e), None
+                return CONST, e.op, 0
+            for x, v in ((e.left, left), (e.right, right)):
+                if v.const:
+                    self.literal(x)
+            sub = 0 if _is_zero(e.left) or _is_zero(e.right) else _register_rows(e.left.type)
+            if emit:
+                self.emit(sub, 0, e.span or span)
+            return _Val(False, max(left.depth, right.depth), True), e.op, sub
+        return self.expr(e), None, 0
 
     def s_switch(self, s: ir.Switch) -> None:
         sel = self.expr(s.selector)
@@ -463,22 +468,22 @@ class _Estimator:
                 if iv[0] < start <= iv[1]:
                     iv[1] = self.time
 
-    def _iteration(self, s: Loop) -> None:
-        if isinstance(s, ir.DoWhile):
-            self.stmt(s.body)
-            self.condition(s.condition, s.span)
-            return
-        if s.condition is not None:
-            self.condition(s.condition, s.span)
+    def _iteration(self, s: Loop, test: bool) -> None:
+        """One pass of the loop; `test`: evaluate the condition (rep needs none; break_comp
+        compares by itself, an unrolled counter folds)."""
+        if s.condition is not None and not isinstance(s, ir.DoWhile):
+            self.condition(s.condition, s.span, emit=test)
         self.stmt(s.body)
         for step in s.step if isinstance(s, ir.For) else ():
             self.expr(step)
+        if isinstance(s, ir.DoWhile):
+            self.condition(s.condition, s.span, emit=test)
 
-    def _walk_into(self, s: Loop, counting: bool) -> _Tally:
+    def _walk_into(self, s: Loop, counting: bool, test: bool = True) -> _Tally:
         outer_tally, outer_counting = self.tally, self.counting
         self.tally, self.counting = _Tally(), counting and outer_counting
         try:
-            self._iteration(s)
+            self._iteration(s, test)
             return self.tally
         finally:
             self.tally, self.counting = outer_tally, outer_counting
@@ -512,8 +517,8 @@ class _Estimator:
             self.bounded = False
         n = trips if trips is not None else 1
         state = self.max_depth, dict(self.depth)
-        body = self._walk_into(s, True)
-        self.emit(5, 0, s.span)  # rep/loop (3) + endrep/endloop (2)
+        body = self._walk_into(s, True, test=False)
+        self.emit(5 if trips is not None else 8, 0, s.span)  # rep (3) + endrep (2), or loop, break_comp, endloop
         self.tally.dyn += 2 * (n - 1)  # endrep runs every iteration
         self.tally.merge(body, 1, n)
         if outer_writes is not None:
@@ -617,7 +622,7 @@ class _Estimator:
         return _Val(False, max(a.depth, b.depth, c.depth), True)
 
     def e_select(self, e: ir.Select) -> _Val:
-        cond, compare = self.condition(e.condition, e.span)
+        cond, compare, _ = self.condition(e.condition, e.span)
         t, f = self.expr(e.if_true), self.expr(e.if_false)
         if cond.const and t.const and f.const:
             return CONST
@@ -887,6 +892,9 @@ def _is_float_mul(e: ir.Expr) -> bool:
 def _literal_value(e: ir.Expr) -> tuple | None:
     while isinstance(e, ir.Convert):
         e = e.operand
+    if isinstance(e, ir.Construct):  # float2(0, 0): literal components
+        parts = [_literal_value(a) for a in e.args]
+        return None if any(p is None for p in parts) else tuple(x for p in parts for x in p)
     return e.value if isinstance(e, ir.Const) else None
 
 

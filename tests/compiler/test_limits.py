@@ -1,0 +1,307 @@
+"""The instruction-slot estimator (compiler.limits) against D3D9 counts derived by hand.
+
+Each hand count is what fxc emits for the shader, instruction by instruction, in the comment
+beside it (ps_2_0 slot costs: texld 1 texture slot; add/mul/mad/dp3/dp4/cmp/min/max/frc/rcp/
+rsq/exp/log/mov 1; dp2add/lrp 2; sincos 8). The estimator models fxc, so approximate counts
+are asserted within 25% (and one slot), exact ones exactly.
+"""
+
+from pathlib import Path
+
+import pytest
+from shazzam.compiler import ir
+from shazzam.compiler.diagnostics import Diagnostics, Severity
+from shazzam.compiler.driver import compile_hlsl
+from shazzam.compiler.limits import SlotEstimate, check_limits, estimate
+from shazzam.compiler.pipeline import BuildOptions, build_effect
+
+SAMPLES = Path(__file__).resolve().parents[2] / "samples"
+
+PRELUDE = """
+sampler2D input : register(s0);
+sampler2D map : register(s1);
+float Gain : register(c0);
+float Bias : register(c1);
+float2 Step : register(c2);
+float4 Tint : register(c3);
+"""
+
+
+def module(body: str, profile: str = "ps_2_0", prelude: str = PRELUDE) -> ir.Module:
+    src = f"{prelude}\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{{\n{body}\n}}\n"
+    comp = compile_hlsl(src, "Limits.fx", profile=profile)
+    errors = [d.format() for d in comp.diagnostics if d.is_error]
+    assert comp.module is not None and not errors, errors
+    return comp.module
+
+
+def est(body: str, profile: str = "ps_2_0", prelude: str = PRELUDE) -> SlotEstimate:
+    return estimate(module(body, profile, prelude))
+
+
+def warnings(body: str, profile: str = "ps_2_0", prelude: str = PRELUDE) -> list[str]:
+    diags = Diagnostics()
+    check_limits(module(body, profile, prelude), diags)
+    assert all(d.severity is Severity.WARNING for d in diags)
+    return [d.code for d in diags]
+
+
+def near(value: int, hand: int) -> bool:
+    """Within 25% of the hand count (and at least one slot either way for tiny shaders)."""
+    return abs(value - hand) <= max(1, round(hand * 0.25))
+
+
+# --------------------------------------------------------------------------- exact small shaders
+def test_pass_through_is_one_texld_and_one_mov():
+    e = est("return tex2D(input, uv);")
+    assert (e.arithmetic, e.texture, e.dependent_depth) == (1, 1, 1)
+
+
+def test_grayscale_dot_is_texld_dp3_and_mov():
+    # texld r0, t0, s0 / dp3 r0.xyz, r0, c4 (written in place) / mov oC0, r0
+    e = est("float4 c = tex2D(input, uv);\n"
+            "float g = dot(c.rgb, float3(0.299, 0.587, 0.114));\n"
+            "return float4(g, g, g, c.a);")
+    assert (e.arithmetic, e.texture) == (2, 1)
+
+
+def test_multiply_add_fuses_into_one_mad():
+    # texld / mad r0, r0, c0.x, c1.x / mov oC0
+    assert est("return tex2D(input, uv) * Gain + Bias;").arithmetic == 2
+
+
+def test_division_by_a_uniform_is_a_reciprocal_per_component_and_a_mul():
+    # float: rcp r1.x, c0.x / mul / mov = 3; float4: four rcp, mul, mov = 6
+    assert est("return tex2D(input, uv) / Gain;").arithmetic == 3
+    assert est("return tex2D(input, uv) / Tint;").arithmetic == 6
+
+
+def test_division_by_a_literal_is_a_single_mul():
+    assert est("return tex2D(input, uv) / 9.0;").arithmetic == 2
+
+
+def test_pow_is_scalar_log_and_exp_per_component_around_one_mul():
+    # texld / log r1.x, r0.x / log r1.y / log r1.z / mul r1.xyz, r1, c0.x / exp x3 / mov oC0
+    e = est("float4 c = tex2D(input, uv); c.rgb = pow(c.rgb, Gain); return c;")
+    assert e.arithmetic == 8
+    # a literal square is a mul
+    assert est("float4 c = tex2D(input, uv); c.rgb = pow(c.rgb, 2); return c;").arithmetic == 2
+
+
+def test_mul_by_a_4x4_matrix_is_four_dot_products():
+    e = est("return mul(tex2D(input, uv), M);", prelude=PRELUDE + "float4x4 M : register(c4);\n")
+    assert e.arithmetic == 5  # 4 x dp4, mov
+
+
+def test_constant_subexpressions_fold_away():
+    # (0.5 * 2 - 0.25) is a literal: add r0, r0, c / mov
+    assert est("return tex2D(input, uv) + (0.5 * 2.0 - 0.25);").arithmetic == 2
+
+
+# --------------------------------------------------------------------------- approximate shaders
+def test_sin_is_range_reduction_plus_an_eight_slot_sincos():
+    # mul r0.x, t0.x, c0.x / mad, frc, mad (range reduction) / sincos (8) / mov r0.w, c / mov oC0
+    e = est("float w = sin(uv.x * Gain); return float4(w, w, w, 1);")
+    assert near(e.arithmetic, 14)
+
+
+def test_length_is_a_dot_rsq_and_rcp():
+    # add r0.xy, t0, -c / dp2add (2) / rsq / rcp / mov r0.w / mov oC0
+    e = est("float d = length(uv - 0.5); return float4(d.xxx, 1);")
+    assert near(e.arithmetic, 7)
+
+
+def test_three_by_three_box_blur():
+    # 8 x add (coordinates; the centre tap reads t0 as it is), 9 x texld, 8 x add (sum),
+    # mul (1/9), mov oC0
+    taps = "\n".join(f"sum += tex2D(input, uv + float2({x}, {y}) * Step);"
+                     for y in (-1, 0, 1) for x in (-1, 0, 1))
+    e = est(f"float4 sum = 0;\n{taps}\nreturn sum / 9;")
+    assert e.texture == 9
+    assert near(e.arithmetic, 18)
+    assert e.dependent_depth == 1
+
+
+def test_unrolled_loop_counts_every_iteration_and_folds_the_counter():
+    # 16 taps: (float2(x, y) - 1.5) is a literal per tap: mad for each coordinate, texld,
+    # 15 adds, then mul and mov
+    e = est("float4 sum = 0;\n"
+            "for (int y = 0; y < 4; y++)\n"
+            "    for (int x = 0; x < 4; x++)\n"
+            "        sum += tex2D(input, uv + (float2(x, y) - 1.5) * Step);\n"
+            "return sum / 16;")
+    assert e.texture == 16
+    assert near(e.arithmetic, 16 + 15 + 2)
+
+
+def test_if_in_ps_2_0_runs_both_sides_and_merges_with_cmp():
+    # texld / add r1.x, t0.x, -c0.x / add r2.xyz, -r0, c(1) / cmp r0.xyz, r1.x, r2, r0 / mov oC0
+    e = est("float4 c = tex2D(input, uv);\nif (uv.x > Gain) c.rgb = 1 - c.rgb;\nreturn c;")
+    assert near(e.arithmetic, 4)
+    assert e.texture == 1
+
+
+def test_conditional_operator_reads_both_textures_and_selects_with_cmp():
+    # texld x2 / add r0.x, t0.x, -c / cmp / mov oC0
+    e = est("return uv.x > 0.5 ? tex2D(input, uv) : tex2D(map, uv);")
+    assert e.texture == 2
+    assert near(e.arithmetic, 3)
+
+
+def test_user_functions_are_inlined_at_every_call():
+    prelude = PRELUDE + "float luma(float3 c) { return dot(c, float3(0.3, 0.59, 0.11)); }\n"
+    e = est("float a = luma(tex2D(input, uv).rgb);\nfloat b = luma(tex2D(map, uv).rgb);\n"
+            "return float4(a, b, 0, 1);", prelude=prelude)
+    assert e.texture == 2
+    assert near(e.arithmetic, 4)  # two dp3, mov of the literals, mov oC0
+    assert dict(e.functions)["luma"] == 1
+
+
+def test_a_branchy_colour_shader_fits_in_a_hand_count():
+    # texld / dp3 (luma) / add (luma - Bias) / cmp (select) / lrp (2) / mul (alpha) / mov
+    e = est("float4 c = tex2D(input, uv);\n"
+            "float l = dot(c.rgb, float3(0.3, 0.59, 0.11));\n"
+            "float3 target = l > Bias ? Tint.rgb : c.rgb;\n"
+            "c.rgb = lerp(c.rgb, target * c.a, Gain);\n"
+            "return c;")
+    assert near(e.arithmetic, 7)
+
+
+# --------------------------------------------------------------------------- dependent reads
+def test_displacement_is_a_second_level_dependent_read():
+    e = est("float2 offset = tex2D(map, uv).rg - 0.5;\nreturn tex2D(input, uv + offset * Gain);")
+    assert e.dependent_depth == 2
+    assert e.texture == 2
+
+
+def test_dependent_reads_deepen_through_local_variables_and_loop_iterations():
+    chain = est("float2 p = uv;\nfor (int i = 0; i < 5; i++) p = tex2D(map, p).rg;\n"
+                "return tex2D(input, p);")
+    assert chain.dependent_depth == 6
+    assert warnings("float2 p = uv;\nfor (int i = 0; i < 5; i++) p = tex2D(map, p).rg;\n"
+                    "return tex2D(input, p);") == ["SZ5610"]
+
+
+def test_reads_at_independent_coordinates_stay_at_depth_one():
+    e = est("float4 a = tex2D(input, uv);\nfloat4 b = tex2D(map, uv * 2);\nreturn a * b;")
+    assert e.dependent_depth == 1
+
+
+# --------------------------------------------------------------------------- limits
+def test_a_33_tap_blur_exceeds_the_ps_2_0_texture_slots():
+    body = ("float4 sum = 0;\nfor (int i = -16; i <= 16; i++)\n"
+            "    sum += tex2D(input, uv + float2(i, 0) * Step);\nreturn sum / 33;")
+    e = est(body)
+    assert e.texture == 33
+    assert "SZ5609" in warnings(body)
+    assert "SZ5609" not in warnings(body, "ps_3_0")  # ps_3_0 keeps the loop: one texld
+
+
+def test_twenty_iterations_of_four_operations_exceed_64_arithmetic_slots_only_in_ps_2_0():
+    body = ("float4 c = tex2D(input, uv);\n"
+            "for (int i = 0; i < 20; i++) {\n"
+            "    c = c * Gain + Bias;\n"
+            "    c = max(c, Tint);\n"
+            "    c = min(c, 1);\n"
+            "    c *= 0.95;\n"
+            "}\nreturn c;")
+    ps2 = est(body)
+    assert near(ps2.arithmetic, 20 * 4 + 1)  # every iteration unrolled, then mov oC0
+    assert warnings(body) == ["SZ5608"]
+    ps3 = est(body, "ps_3_0")
+    # rep (3), the body once (4), the counter's add, endrep (2); min writes oC0 directly
+    assert near(ps3.arithmetic, 3 + 4 + 1 + 2)
+    assert ps3.executed >= 20 * 4
+    assert warnings(body, "ps_3_0") == []
+
+
+def test_ps_3_0_warns_past_512_slots_when_a_loop_is_unrolled():
+    body = ("float4 c = tex2D(input, uv);\n[unroll] for (int i = 0; i < 200; i++) {\n"
+            "    c = c * Gain + Bias;\n    c = max(c, Tint);\n    c = frac(c);\n}\nreturn c;")
+    assert est(body, "ps_3_0").arithmetic >= 512
+    assert warnings(body, "ps_3_0") == ["SZ5608"]
+
+
+def test_many_live_values_need_many_temporaries():
+    reads = "\n".join(f"float4 t{i} = tex2D(input, uv + float2({i}, 0) * Step);" for i in range(14))
+    total = " + ".join(f"t{i} * {i + 1}.0" for i in range(14))
+    e = est(f"{reads}\nreturn ({total}) / 105;")
+    assert e.temporaries >= 12
+    assert est("return tex2D(input, uv) * Gain;").temporaries <= 2
+
+
+def test_uniforms_and_literals_share_the_32_constant_registers():
+    prelude = PRELUDE + "float4 K[28] : register(c4);\n"
+    sums = " + ".join(f"K[{i}] * {i + 0.5}" for i in range(28))
+    body = f"return tex2D(input, uv) * ({sums});"
+    e = est(body, prelude=prelude)
+    assert e.constants == 28 + 28 // 4  # K (the unused uniforms take none), 28 literals in 7 defs
+    assert "SZ5612" in warnings(body, prelude=prelude)
+
+
+def test_warning_names_estimate_limit_and_ps_3_0_at_the_entry_point():
+    body = "float4 c = tex2D(input, uv);\n" + "c = sin(c);\n" * 3 + "return c;"
+    diags = Diagnostics()
+    result = check_limits(module(body), diags)
+    [d] = list(diags)
+    assert d.code == "SZ5608" and d.severity is Severity.WARNING
+    assert "estimated" in d.message and f"{result.arithmetic}" in d.message
+    assert "64" in d.message and "ps_3_0" in d.message
+    assert d.span is not None and d.span.text == "main"
+    assert d.notes and d.notes[0][1].text == "c = sin(c);"  # the costliest line
+
+
+def test_shaders_within_limits_get_no_warning():
+    assert warnings("float4 c = tex2D(input, uv);\nreturn c * Tint + sin(uv.x * Gain);") == []
+
+
+def test_heaviest_lines_point_at_the_costliest_source_line():
+    e = est("float4 c = tex2D(input, uv);\n"
+            "c.rgb = sin(c.rgb);\n"
+            "return c * Gain;")
+    span, slots = e.heaviest[0]
+    assert span.text.strip() == "c.rgb = sin(c.rgb);"
+    assert slots == 3 + 3 * 8
+    assert all(a >= b for (_, a), (_, b) in zip(e.heaviest, e.heaviest[1:], strict=False))
+
+
+def test_texture_kill_counts_as_a_texture_instruction():
+    e = est("float4 c = tex2D(input, uv);\nclip(c.a - 0.5);\nreturn c;")
+    assert e.texture == 2
+
+
+# --------------------------------------------------------------------------- the sample library
+def _profile(text: str) -> str:
+    first = text.splitlines()[0] if text else ""
+    return "ps_3_0" if first.replace(" ", "").lower() == "//profile:ps_3_0" else "ps_2_0"
+
+
+SAMPLE_FILES = sorted(SAMPLES.glob("**/*.fx"))
+
+
+def test_every_ps_2_0_sample_is_within_the_ps_2_0_limits(capsys):
+    assert SAMPLE_FILES
+    over = []
+    for path in SAMPLE_FILES:
+        text = path.read_text(encoding="utf-8")
+        profile = _profile(text)
+        build = build_effect(text, path.name, BuildOptions(profile=profile, languages=(), glsl=False))
+        module = build.compilation.module
+        assert module is not None and build.ok, [d.format() for d in build.diagnostics if d.is_error]
+        diags = Diagnostics()
+        e = check_limits(module, diags)
+        with capsys.disabled():
+            print(f"{path.relative_to(SAMPLES)} {profile}: {e.arithmetic} arithmetic, {e.texture} texture, "
+                  f"depth {e.dependent_depth}, {e.temporaries} temps, {e.constants} constants, "
+                  f"{e.executed} executed")
+        if profile == "ps_2_0" and list(diags):
+            over.append((str(path.relative_to(SAMPLES)), [d.message for d in diags]))
+    assert over == []
+
+
+@pytest.mark.parametrize("path", SAMPLE_FILES[:1])
+def test_estimate_is_a_pure_function_of_the_module(path):
+    text = path.read_text(encoding="utf-8")
+    m = compile_hlsl(text, path.name, profile=_profile(text)).module
+    assert m is not None
+    assert estimate(m) == estimate(m)
