@@ -80,16 +80,18 @@ def render(
             obj.release()
 
 
-def compile_glsl(hlsl: str, profile: str = "ps_3_0", entry: str = "main") -> GlslShader:
+def compile_glsl(hlsl: str, profile: str = "ps_3_0", entry: str = "main", precision: str = "fp32") -> GlslShader:
     """HLSL text -> GlslShader, failing the test with the diagnostics if it does not compile."""
     comp = compile_hlsl(hlsl, "Test.fx", profile=profile, entry=entry)
     errors = [d.format() for d in comp.diagnostics if d.is_error]
     assert comp.module is not None and not errors, "\n".join(errors)
-    return emit_glsl(comp.module)
+    return emit_glsl(comp.module, precision=precision)
 
 
-def run_hlsl(hlsl: str, profile: str = "ps_3_0", size: tuple[int, int] = (8, 8), **kwargs) -> np.ndarray:
-    return render(compile_glsl(hlsl, profile), size, **kwargs)
+def run_hlsl(
+    hlsl: str, profile: str = "ps_3_0", size: tuple[int, int] = (8, 8), precision: str = "fp32", **kwargs
+) -> np.ndarray:
+    return render(compile_glsl(hlsl, profile, precision=precision), size, **kwargs)
 
 
 def uv_grid(size: tuple[int, int] = (8, 8)) -> tuple[np.ndarray, np.ndarray]:

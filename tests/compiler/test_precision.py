@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from glsl_harness import VERTEX, gl_context, render
+from glsl_harness import VERTEX, gl_context, render, run_hlsl
 from shazzam.compiler.back.glsl import emit_glsl
 from shazzam.compiler.back.glsl_helpers import rounding
 from shazzam.compiler.back.precision import FP16, FP24, FP32, quantize
@@ -26,10 +26,6 @@ def module(hlsl: str, profile: str = "ps_3_0"):
     errors = [d.format() for d in comp.diagnostics if d.is_error]
     assert comp.module is not None and not errors, "\n".join(errors)
     return comp.module
-
-
-def run(hlsl: str, precision: str, size=(8, 8), **kwargs) -> np.ndarray:
-    return render(emit_glsl(module(hlsl), precision=precision), size, **kwargs)
 
 
 def shader(body: str, prelude: str = "") -> str:
@@ -160,14 +156,14 @@ ONE_PLUS = shader("float one = pos.x * 0 + 1; return float4(one + 1 / Step - one
      ("fp24", 2**16, 2.0**-16), ("fp24", 2**18, 0.0), ("fp32", 2**18, 2.0**-18)],
 )  # fmt: skip
 def test_one_plus_a_small_step_keeps_or_loses_the_step_as_the_format_does(precision, step, expected):
-    img = run(ONE_PLUS, precision, constants=[[step] * 4])
+    img = run_hlsl(ONE_PLUS, precision=precision, constants=[[step] * 4])
     assert img[0, 0, 0] == expected
 
 
 @pytest.mark.parametrize(("precision", "fmt"), [("fp16", FP16), ("fp24", FP24)])
 def test_arithmetic_is_rounded_after_every_operation_as_numpy_does_in_float32_then_the_format(precision, fmt):
     body = "float x = pos.x * 0.1 + pos.y * 0.3; float y = x * x - 1.7 * x; return float4(x, y, y * 3.3 + 2048.7, 1);"
-    img = run(shader(body), precision, size=(16, 16))
+    img = run_hlsl(shader(body), precision=precision, size=(16, 16))
 
     def q(v):
         return quantize(np.asarray(v, np.float32), fmt).astype(np.float32)
@@ -188,14 +184,17 @@ def test_every_float_output_of_a_busy_shader_is_a_value_of_the_format():
         "float4 c = tex2D(input, uv); float s, k; sincos(uv.x * 7, s, k);"
         "float3 w = mul(float3(uv, 1), Warp); float l = length(w) + distance(uv, w.xy);"
         "float3 n = normalize(w + 0.1); float p = pow(uv.y + 0.01, Amount) + sqrt(uv.x) + log10(uv.y + 1);"
-        "return float4(c.r * s + k, l * n.x, p + smoothstep(0.1, 0.9, uv.x) + fmod(uv.y * 5, 0.7), lerp(c.g, n.y, 0.3));"
+        "float2x3 m = float2x3(uv.xyx * 0.3, uv.yxy * 0.7); float3x2 mt = transpose(m) * 1.3;"
+        "float3 mv = mul(float2(1.1, 0.9), m) + mul(mt, uv).xyx;"
+        "return float4(c.r * s + k, l * n.x + mv.y, p + smoothstep(0.1, 0.9, uv.x) + fmod(uv.y * 5, 0.7),"
+        "              lerp(c.g, n.y, 0.3) + mv.z);"
     )
     texture = np.random.default_rng(2).random((16, 16, 4)).astype(np.float32)
     constants = [[1.7] * 4, [0.9, 0.1, 0.2, 0], [0.3, 1.1, 0.4, 0], [0.5, 0.6, 1.3, 0]]
-    exact = run(shader(body, prelude), "fp32", (16, 16), constants=constants, textures={0: texture})
+    exact = run_hlsl(shader(body, prelude), precision="fp32", size=(16, 16), constants=constants, textures={0: texture})
     assert not same_floats(quantize(exact, FP16), exact)  # the fp32 answer is not already fp16
     for precision, fmt, tolerance in (("fp16", FP16, 2.0**-7), ("fp24", FP24, 2.0**-13)):
-        img = run(shader(body, prelude), precision, (16, 16), constants=constants, textures={0: texture})
+        img = run_hlsl(shader(body, prelude), precision=precision, size=(16, 16), constants=constants, textures={0: texture})
         assert same_floats(quantize(img, fmt), img), precision
         np.testing.assert_allclose(img, exact, rtol=tolerance, atol=tolerance)
 
@@ -205,27 +204,27 @@ def test_textures_and_constant_registers_are_read_in_the_format():
     body = "return float4(tex2D(input, uv).r - 1, Value - 1, 0, 1);"
     prelude = "sampler2D input : register(s0); float Value : register(c0);"
     for precision, expected in (("fp32", 2.0**-11), ("fp16", 0.0)):
-        img = run(shader(body, prelude), precision, constants=[[1 + 2**-11] * 4], textures={0: texture})
+        img = run_hlsl(shader(body, prelude), precision=precision, constants=[[1 + 2**-11] * 4], textures={0: texture})
         assert img[0, 0, 0] == expected and img[0, 0, 1] == expected, precision
 
 
 def test_integer_arithmetic_is_not_rounded():
     body = "int n = int(pos.x) * 0 + 2001; int m = n * 3 + 2; return float4(m - 6004, float(m) - 6004, 0, 1);"
-    img = run(shader(body), "fp16")
+    img = run_hlsl(shader(body), precision="fp16")
     assert img[0, 0, 0] == 1.0  # 6005 as an int; as fp16 it is 6004
     assert img[0, 0, 1] == 0.0  # the conversion to float rounds
 
 
 def test_post_increment_of_a_float_is_rounded():
     body = "float f = pos.x * 0 + 2048; float old = f++; return float4(f - old, 0, 0, 1);"
-    assert run(shader(body), "fp32")[0, 0, 0] == 1.0
-    assert run(shader(body), "fp16")[0, 0, 0] == 0.0  # 2049 rounds to 2048 (ties to even)
+    assert run_hlsl(shader(body), precision="fp32")[0, 0, 0] == 1.0
+    assert run_hlsl(shader(body), precision="fp16")[0, 0, 0] == 0.0  # 2049 rounds to 2048 (ties to even)
 
 
 def test_a_float_loop_that_stalls_in_fp16_stops_at_the_loop_cap_instead_of_hanging():
     body = "int n = 0; for (float f = 2048; f < 2050; f += 1) n++; return float4(n / 4096.0, 0, 0, 1);"
-    assert run(shader(body), "fp32")[0, 0, 0] == 2 / 4096
-    assert run(shader(body), "fp16")[0, 0, 0] == 1.0
+    assert run_hlsl(shader(body), precision="fp32")[0, 0, 0] == 2 / 4096
+    assert run_hlsl(shader(body), precision="fp16")[0, 0, 0] == 1.0
 
 
 def test_literals_are_rounded_once_at_emit_time_not_at_run_time():
