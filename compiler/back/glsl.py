@@ -82,7 +82,7 @@ class GlslShader:
 
 
 def emit_glsl(module: ir.Module, *, precision: str = "fp32", diags: Diagnostics | None = None) -> GlslShader:
-    """Translate a checked module.
+    """Translate a checked module; `precision` is "fp32", "fp24" or "fp16" (docs/precision.md).
 
     A construct GLSL cannot express is an SZ3100 error (a back-end bug SZ3199): added to `diags`
     when given (the result is then None), else raised as CompileError.

@@ -1,7 +1,8 @@
 """How HLSL types and constants are spelt in GLSL 330.
 
 The representation every other part of the GLSL back end relies on:
-- half, float and double are GLSL `float` (D3D9 pixel shaders have one float precision);
+- half, float and double are GLSL `float` (D3D9 pixel shaders have one float precision; the
+  fp24/fp16 precision modes round all three alike, see docs/precision.md);
 - a one-component vector (`float1`) is a GLSL scalar;
 - an HLSL R x C float matrix is GLSL `matRxC`: R columns of C components, so GLSL column i is
   HLSL row i, `m[i]` is row i in both languages and `m[i][j]` is element (i, j) in both. The GLSL
