@@ -19,6 +19,7 @@ from typing import Any
 from PySide6.QtCore import QByteArray, QFileSystemWatcher, QSettings, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence, QShortcut, QShowEvent
 from PySide6.QtWidgets import QDockWidget, QMainWindow, QSplitter, QVBoxLayout, QWidget
+from shazzam.runtime.context import ContextError
 from shazzam.runtime.images import ImageError, premultiply, save_image
 
 from .code_tabs import CodeTabs
@@ -495,8 +496,10 @@ class MainWindow(QMainWindow):
     def _show_effect(self, build: Any) -> None:
         try:
             self.previews.set_build(build)
-        except Exception as e:  # a GL link failure must not lose the editor
-            self.status.set_error(f"the renderer rejected the shader: {e}")
+        except ContextError as e:  # no OpenGL here: the Tryout tab and the code still work
+            self.status.set_error(f"The previews cannot show the effect: {e}")
+        except Exception as e:  # a driver that rejects the program: the old effect stays
+            self.status.set_error(f"The previews cannot show the effect: {e}")
             return
         self.tryout.set_metadata(build.metadata)
         for name, value in self.tryout.values().items():

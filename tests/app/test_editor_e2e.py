@@ -159,3 +159,13 @@ def test_chosen_textures_come_back_at_the_next_start(qtbot, make) -> None:
         again.start()
     assert again.document.path == shader
     assert again.tryout.sampler_row(1).picker.path == str(texture) and fed == [(1, True)]
+
+
+def test_without_opengl_the_editor_still_compiles_and_says_why(qtbot, monkeypatch, tmp_path: Path) -> None:
+    monkeypatch.setenv("SHAZZAM_GL", "no-such-backend")
+    w = make_window(parse_args(["--sample", "--settings", str(tmp_path / "s.ini"), "--data-dir", str(tmp_path / "d")]))
+    qtbot.addWidget(w)
+    qtbot.waitUntil(lambda: w.state.last_good is not None, timeout=30000)
+    assert "class RainbowRippleEffect" in w.tabs.csharp.code() and "Phase" in w.tryout.values()
+    assert "previews cannot show the effect" in w.status.error_text and "SHAZZAM_GL" in w.status.error_text
+    w.controller.wait()
