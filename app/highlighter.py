@@ -67,7 +67,8 @@ class CodeHighlighter(QSyntaxHighlighter):
             self.setFormat(0, end + 2, self._comment)
             start = end + 2
         pos = start
-        for ttype, value in self._lexer.get_tokens(text[start:]):
+        # Lex the line with its newline: some lexers (C#, VB) only end a // comment at one.
+        for ttype, value in self._lexer.get_tokens(text[start:] + "\n"):
             fmt = self._style(ttype, value)
             if ttype in Token.Error and value == "/":
                 fmt = None

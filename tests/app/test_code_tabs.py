@@ -156,3 +156,21 @@ def test_requests_are_debounced_into_one_compile(qtbot) -> None:
             controller.request(f"// {i}", "a.fx", BuildOptions())
     controller.wait()
     assert calls == ["// 4"]
+
+
+def _colour_at(view, block: int, column: int) -> str:
+    layout = view.text.document().findBlockByNumber(block).layout()
+    for r in layout.formats():
+        if r.start <= column < r.start + r.length:
+            return r.format.foreground().color().name()
+    return ""
+
+
+def test_generated_code_colours_comments_and_keywords(qtbot) -> None:
+    tabs = _tabs(qtbot)
+    tabs.csharp.set_code("// made by this tool from a file\npublic class Foo { }\n")
+    tabs.vb.set_code("' made by this tool\nPublic Class Foo\nEnd Class\n")
+    comment = _colour_at(tabs.csharp, 0, 0)
+    assert comment and _colour_at(tabs.csharp, 0, 8) == comment  # 'by' inside the comment
+    assert _colour_at(tabs.csharp, 1, 0) not in ("", comment)  # 'public' is a keyword
+    assert _colour_at(tabs.vb, 0, 7) == _colour_at(tabs.vb, 0, 0) != ""
