@@ -1,8 +1,13 @@
 """The type checker: `ast.TranslationUnit` -> `ir.Module`, with HLSL's (fxc's) rules.
 
 Top-level work lives here: globals and their registers, functions (overloads, prototypes,
-recursion, control paths) and the entry point. Expressions are in check_expr.py, statements in
-check_stmt.py, conversions in convert.py and the intrinsic table in intrinsics.py.
+recursion, control paths, out parameters) and the entry point. The rest of the checker:
+- check_expr.py: expressions, swizzles, l-values, calls and overload resolution;
+- initializers.py: `{...}` lists; check_stmt.py: statements, locals, struct and typedef declarations;
+- convert.py: implicit/explicit conversions and their costs; intrinsics.py: the intrinsic table;
+- typenames.py: written types; dynamic.py: ps_2_x loops bounded by uniforms; scope.py: the state.
+Diagnostics use fxc's codes and wording where fxc has them (SZ#### otherwise), and an expression
+that failed has the ERROR type, which keeps one mistake to one message.
 """
 
 from __future__ import annotations
