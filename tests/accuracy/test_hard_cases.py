@@ -270,3 +270,16 @@ def test_explicit_gradients_pick_the_exact_level_in_the_reference_and_an_approxi
 
     assert np.allclose(reference(grad, (16, 16), inputs={0: image}), at_level(math.log2(rho)))
     assert np.allclose(gpu(renderer, grad, (16, 16), inputs={0: image}), at_level(_llvmpipe_lod(rho)), atol=1e-5)
+
+
+# --------------------------------------------------------------------------- discard
+def test_a_discarded_pixel_is_transparent_black_whatever_was_rendered_before(renderer):
+    # WPF renders an effect into a cleared intermediate, so a discarded pixel is (0, 0, 0, 0);
+    # the reference says so. The GPU path must not show what an earlier render left behind.
+    white = build(pixel_shader("return float4(1, 1, 1, 1);"))
+    holes = build(pixel_shader("if (uv.x < 0.5) discard;\nreturn float4(0.5, 0.5, 0.5, 0.5);"))
+    gpu(renderer, white, (4, 2))
+    out = gpu(renderer, holes, (4, 2))
+    ref = reference(holes, (4, 2))
+    assert ref[:, :2].tolist() == [[[0, 0, 0, 0]] * 2] * 2
+    assert out.tolist() == ref.tolist()
