@@ -136,6 +136,8 @@ class MainWindow(QMainWindow):
         self.splitter.addWidget(bottom)
         self.splitter.setSizes([480, 380])
         self.setCentralWidget(self.splitter)
+        # A status bar of constant height from the start, so a message never resizes the previews.
+        self.statusBar().setMinimumHeight(self.statusBar().fontMetrics().height() + 10)
 
         self.loader = ShaderLoader(samples_folder(), self.settings.values.your_folder, self)
         self.settings_panel = SettingsPanel(self.settings, self)

@@ -111,6 +111,20 @@ def test_screenshot_saves_what_the_preview_shows(qtbot, make, tmp_path: Path) ->
     assert np.abs(saved.astype(int) - shown.astype(int)).max() <= 1
 
 
+def test_screenshot_works_while_a_parameter_animates(qtbot, make, tmp_path: Path) -> None:
+    w = make()
+    with qtbot.waitSignal(w.controller.delivered, timeout=30000):
+        w.start()
+    qtbot.wait(200)  # let the window settle to its size, so both shots have one
+    w.tryout.row("Phase").animate_button.setChecked(True)
+    first = w.screenshot()
+    qtbot.wait(150)
+    second = w.screenshot()
+    assert first is not None and second is not None and first != second
+    a, b = load_image(first), load_image(second)
+    assert a.shape == b.shape and not np.array_equal(a, b)  # the picture moved between the shots
+
+
 def test_save_then_recover_after_a_simulated_crash(qtbot, make, dialogs, tmp_path: Path) -> None:
     path = tmp_path / "Mine.fx"
     path.write_text(RIPPLE.read_text(encoding="utf-8"), encoding="utf-8")

@@ -105,8 +105,9 @@ def test_switching_the_target_recompiles_and_changes_the_csharp(qtbot, make) -> 
 def test_namespace_and_indent_settings_reach_the_generated_code(qtbot, make) -> None:
     w = started(qtbot, make())
     with qtbot.waitSignal(w.controller.delivered, timeout=20000):
-        w.settings.update(namespace="Acme.Effects", indent_spaces=0)
+        w.settings.update(namespace="Acme.Effects", indent_spaces=0, assembly="AcmeLib", shader_folder="Fx")
     assert "namespace Acme.Effects" in w.tabs.csharp.code()
+    assert "/AcmeLib;component/Fx/RainbowRippleEffect.ps" in w.tabs.csharp.code()
     assert "\n\tpublic class" in w.tabs.csharp.code() and w.editor.indent_text == "\t"
 
 
@@ -382,3 +383,15 @@ def test_an_error_in_an_included_file_is_listed_but_not_marked_here(qtbot, make,
     w.tabs.diagnostics.itemClicked.emit(item, 0)
     w.status.error.double_clicked.emit()
     assert w.editor.cursor_line_column() == (2, 1)
+
+
+def test_apply_runs_a_configured_fxc_on_the_current_text(qtbot, make, tmp_path: Path) -> None:
+    fxc = tmp_path / "fxc"
+    fxc.write_text('#!/bin/sh\nwhile [ "$1" != "/Fo" ]; do shift; done\ncp "$3" "$2"\n')
+    fxc.chmod(0o755)
+    w = started(qtbot, make())
+    w.settings.update(fxc_command=str(fxc), output_folder=str(tmp_path / "out"))
+    with qtbot.waitSignal(w.applied, timeout=20000):
+        w.actions["apply"].trigger()
+    ps = tmp_path / "out" / "RainbowRippleEffect" / "RainbowRippleEffect.ps"
+    assert ps.read_text(encoding="utf-8") == w.document.text and w.status.error_text == ""
