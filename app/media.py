@@ -59,6 +59,11 @@ class MediaSource(QObject):
         if self._playing:
             self._player.play()
 
+    @property
+    def player(self) -> Any:
+        """The QMediaPlayer, once a clip was opened (None before)."""
+        return self._player
+
     def play(self) -> None:
         self._playing = True
         if self._player is not None:

@@ -341,6 +341,16 @@ def test_media_tab_plays_the_clip_or_says_why_not(area, qtbot):
     count = area.media_source.frames_received
     qtbot.waitUntil(lambda: area.media_source.frames_received > count + 2, timeout=10000)
     assert not np.array_equal(area.current_frame(), first)  # it plays
+    player = area.media_source.player
+    player.setPlaybackRate(4.0)  # the 4 s clip ends within a second: it must start again
+    positions = [player.position()]
+
+    def wrapped() -> bool:
+        positions.append(player.position())
+        return positions[-1] < max(positions) - 500
+
+    qtbot.waitUntil(wrapped, timeout=10000)
+    assert area.media_source.frames_received > count
 
 
 def test_set_media_refuses_a_missing_file(area, tmp_path):
