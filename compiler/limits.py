@@ -49,6 +49,7 @@ from .types import (
     StructType,
     Type,
     VectorType,
+    VoidType,
     component_count,
 )
 
@@ -100,14 +101,17 @@ class SlotEstimate:
         return self.arithmetic + self.texture
 
 
-def estimate(module: ir.Module) -> SlotEstimate:
-    """The estimated instruction slots, dependent-read depth, temporaries and constants of `module`."""
-    return _Estimator(module).run()
+def estimate(module: ir.Module, bounds: dict[Loop, int | None] | None = None) -> SlotEstimate:
+    """The estimated instruction slots, dependent-read depth, temporaries and constants of `module`.
+
+    `bounds`: `loops.loop_bounds(module)` when the caller has it already (else it is computed)."""
+    return _Estimator(module, bounds).run()
 
 
-def check_limits(module: ir.Module, diags: Diagnostics) -> SlotEstimate:
+def check_limits(module: ir.Module, diags: Diagnostics,
+                 bounds: dict[Loop, int | None] | None = None) -> SlotEstimate:
     """`estimate`, plus a warning for each estimate past the profile's limit (never an error)."""
-    est = estimate(module)
+    est = estimate(module, bounds)
     lim = limits_for(module.profile)
     span = module.entry.span if module.entry is not None else None
     notes = tuple((f"about {n} instruction slots on this line", s) for s, n in est.heaviest[:3])
@@ -179,13 +183,15 @@ class _Tally:
 class _Frame:
     """One function being inlined: what its returns give."""
 
-    __slots__ = ("is_entry", "result")
+    __slots__ = ("is_entry", "result", "span")
 
     def __init__(self, is_entry: bool) -> None:
         self.is_entry = is_entry
         self.result: _Val | None = None
+        self.span: Span | None = None  # of the last return
 
 
+_MISSING = object()
 _RETURN = ir.Variable("<return>", ScalarType(ScalarKind.FLOAT), ir.VarKind.LOCAL)  # merges of returns
 _COMPARE = frozenset(("<", ">", "<=", ">="))
 _EQUALITY = frozenset(("==", "!="))
@@ -195,10 +201,10 @@ Loop = ir.For | ir.While | ir.DoWhile
 
 # --------------------------------------------------------------------------- the walk
 class _Estimator:
-    def __init__(self, module: ir.Module) -> None:
+    def __init__(self, module: ir.Module, bounds: dict[Loop, int | None] | None) -> None:
         self.module = module
         self.sm = 3 if module.profile.startswith("ps_3") else 2
-        self.bounds = loop_bounds(module)
+        self.bounds = loop_bounds(module) if bounds is None else bounds
         self.tally = _Tally()
         self.const_vars: set[ir.Variable] = {
             v for v in module.globals
@@ -221,6 +227,9 @@ class _Estimator:
         self.uniforms: set[ir.Variable] = set()
         self.fn_slots: dict[str, int] = {}
         self.bounded = True
+        self.versions: dict[ir.Variable, int] = {}  # writes so far: keys of expressions over them
+        self.keys: dict[int, object] = {}  # id(expr) -> its key, for the current versions
+        self.seen: dict[object, _Val] = {}  # key -> value of an expression already computed
 
     # ------------------------------------------------------------------ driver
     def run(self) -> SlotEstimate:
@@ -230,9 +239,15 @@ class _Estimator:
             self.frames.append(frame)
             self.calling.add(entry)
             self.stmt(entry.body)
+            # ps_2_0 writes oC#/oDepth only with mov (once, after the flattened returns merge);
+            # ps_3_0 aims the last instruction at them, unless the value was not computed.
+            result = frame.result
+            returns = result is not None and not isinstance(entry.return_type, VoidType)
+            if returns and (self.sm < 3 or not result.fresh):
+                self.tally.add(_output_registers(entry.return_type), 0, frame.span)
             outs = [p for p in entry.params if p.direction is not ir.Direction.IN]
             if outs and self.sm < 3:
-                self.tally.add(len(outs), 0, entry.span)  # out parameters reach oC#/oDepth by mov
+                self.tally.add(len(outs), 0, entry.span)
             self.fn_slots = {entry.name: self.tally.arith + self.tally.tex, **self.fn_slots}
         t = self.tally
         uniform_regs = sum(register_count(v.type, "c") for v in self.uniforms
@@ -266,6 +281,8 @@ class _Estimator:
             self.zeros.discard(var)
         if self.writes is not None:
             self.writes.append(var)
+        self.versions[var] = self.versions.get(var, 0) + 1
+        self.keys.clear()
         if v.const and (whole or var in self.const_vars):
             self.const_vars.add(var)
         else:
@@ -338,10 +355,7 @@ class _Estimator:
             self.writes.append(_RETURN)
         r = frame.result
         frame.result = v if r is None else _Val(r.const and v.const, max(r.depth, v.depth), r.fresh and v.fresh)
-        if frame.is_entry and s.value is not None:
-            outputs = _output_registers(s.value.type)
-            if self.sm < 3 or not v.fresh:
-                self.emit(outputs, 0, s.span)  # ps_2_0 writes oC# only with mov
+        frame.span = s.span
 
     def s_discard(self, s: ir.Discard) -> None:
         self.emit(1, 1, s.span)  # a negative value, then texkill
@@ -536,8 +550,70 @@ class _Estimator:
 
     # ------------------------------------------------------------------ expressions
     def expr(self, e: ir.Expr) -> _Val:
-        handler = _EXPRS.get(type(e))
-        return handler(self, e) if handler is not None else REG
+        t = type(e)
+        handler = _EXPRS.get(t)
+        if handler is None:
+            return REG
+        if t in _CSE_NODES and self.counting:
+            # fxc computes a repeated pure expression once (tex2D(input, uv) written twice is
+            # one texld): the same operation on the same variable versions costs nothing again.
+            k = self.key(e)
+            if k is not None:
+                hit = self.seen.get(k)
+                if hit is not None:
+                    return hit
+                v = handler(self, e)
+                if not v.const:
+                    self.seen[k] = v._replace(fresh=False)
+                return v
+        return handler(self, e)
+
+    def key(self, e: ir.Expr) -> object:
+        """A structural key of a pure expression over the current variable versions, or None."""
+        cached = self.keys.get(id(e), _MISSING)
+        if cached is not _MISSING:
+            return cached
+        k = self._make_key(e)
+        self.keys[id(e)] = k
+        return k
+
+    def _make_key(self, e: ir.Expr) -> object:
+        t = type(e)
+        if t is ir.Const:
+            return ("c", e.value, e.type)
+        if t is ir.VarRef:
+            return ("v", id(e.var), self.versions.get(e.var, 0))
+        parts: list[object]
+        if t is ir.Swizzle:
+            parts = ["s", e.components, e.base]
+        elif t is ir.MatrixElements:
+            parts = ["m", e.elements, e.base]
+        elif t is ir.Member:
+            parts = ["f", e.field, e.base]
+        elif t is ir.Index:
+            parts = ["i", e.base, e.index]
+        elif t is ir.Unary:
+            parts = ["u", e.op, e.operand]
+        elif t is ir.Binary:
+            parts = ["b", e.op, e.type, e.left, e.right]
+        elif t is ir.Select:
+            parts = ["?", e.condition, e.if_true, e.if_false]
+        elif t is ir.Convert:
+            parts = ["x", e.mode, e.type, e.operand]
+        elif t is ir.Construct:
+            parts = ["n", e.type, *e.args]
+        elif t is ir.IntrinsicCall and not e.out_args:
+            parts = ["t", e.name, e.type, *e.args]
+        else:
+            return None  # assignments, calls: not pure (or not worth it)
+        out: list[object] = []
+        for p in parts:
+            if isinstance(p, ir.Expr):
+                p = self.key(p)
+                if p is None:
+                    return None
+            out.append(p)
+        return tuple(out)
 
     def e_const(self, e: ir.Const) -> _Val:
         return CONST
@@ -687,7 +763,9 @@ class _Estimator:
     def _inline(self, fn: ir.Function, vals: list[_Val | None]) -> tuple[_Tally, _Val, list[_Val]]:
         outer_tally = self.tally
         self.tally = _Tally()
+        self.keys.clear()
         for p, v in zip(fn.params, vals, strict=False):
+            self.versions[p] = self.versions.get(p, 0) + 1
             if v is not None and v.const:
                 self.const_vars.add(p)
             else:
@@ -831,6 +909,8 @@ class _Estimator:
         busy = self.tally.arith + self.tally.tex > 0
         return max(peak, 1 if busy else 0)
 
+
+_CSE_NODES = frozenset((ir.Binary, ir.Unary, ir.IntrinsicCall, ir.Select, ir.Convert, ir.Construct, ir.Index))
 
 _STMTS = {
     ir.Block: _Estimator.s_block,

@@ -167,6 +167,37 @@ def test_a_branchy_colour_shader_fits_in_a_hand_count():
     assert near(e.arithmetic, 7)
 
 
+def test_matches_an_fxc_listing_published_with_its_source():
+    # A published fxc listing of lerp(tex2D(s, uv + offset), 0.5, saturate((length(uv - 0.5)
+    # - 0.4) * 10)) reports "approximately 11 instruction slots used (1 texture, 10 arithmetic)".
+    prelude = PRELUDE + "float2 Offset : register(c4);\n"
+    e = est("return lerp(tex2D(input, uv + Offset), 0.5, saturate((length(uv - 0.5) - 0.4) * 10));",
+            prelude=prelude)
+    assert e.texture == 1
+    assert near(e.arithmetic, 10)
+
+
+def test_a_repeated_texture_read_or_expression_is_computed_once():
+    # fxc's common subexpressions: one texld, one dp3... here texld / add / mov
+    assert est("return tex2D(input, uv).r + tex2D(input, uv).g;").texture == 1
+    once = est("float a = length(uv - 0.5);\nreturn tex2D(input, uv) * a;")
+    twice = est("float a = length(uv - 0.5);\nfloat b = length(uv - 0.5);\nreturn tex2D(input, uv) * a * b;")
+    assert twice.arithmetic == once.arithmetic + 1  # only the extra mul
+
+
+def test_returns_in_both_branches_merge_with_one_cmp_and_one_mov():
+    # texld x2 / add r0.x, t0.x, -c (the condition) / cmp / mov oC0
+    e = est("if (uv.x < 0.5) return tex2D(input, uv);\nreturn tex2D(map, uv);")
+    assert (e.arithmetic, e.texture) == (3, 2)
+
+
+def test_the_loop_trip_counts_can_be_passed_in():
+    from shazzam.compiler.loops import loop_bounds
+
+    m = module("float4 s = 0;\nfor (int i = 0; i < 3; i++) s += tex2D(input, uv * i);\nreturn s;")
+    assert estimate(m, loop_bounds(m)) == estimate(m)
+
+
 # --------------------------------------------------------------------------- dependent reads
 def test_displacement_is_a_second_level_dependent_read():
     e = est("float2 offset = tex2D(map, uv).rg - 0.5;\nreturn tex2D(input, uv + offset * Gain);")
