@@ -214,6 +214,7 @@ class ParameterRow(QWidget):
         self.animate_button.blockSignals(True)
         self.animate_button.setChecked(True)
         self.animate_button.blockSignals(False)
+        self._timer_follows()
 
     def stop(self) -> None:
         if not self.animating:
@@ -224,15 +225,19 @@ class ParameterRow(QWidget):
         self.animate_button.blockSignals(False)
         if self.kind == "Color":
             self.set_value(self._from_color, emit=True)
+        self._timer_follows()
+
+    def _timer_follows(self) -> None:
+        panel = self._panel()
+        if panel is not None:
+            panel.update_timer()
 
     def _toggled(self, on: bool) -> None:
-        panel = self._panel()
         if on:
+            panel = self._panel()
             self.start(panel.clock() if panel is not None else time.monotonic())
         else:
             self.stop()
-        if panel is not None:
-            panel.update_timer()
 
     def _panel(self) -> TryoutPanel | None:
         w = self.parentWidget()

@@ -337,3 +337,12 @@ def test_a_new_default_tag_wins_over_the_kept_value(panel):
     panel.row("Amount").sliders[0].slider.setValue(250)
     panel.set_metadata(metadata(SHADER.replace("<defaultValue>1</defaultValue>", "<defaultValue>1.5</defaultValue>")))
     assert panel.values()["Amount"] == (1.5,)
+
+
+def test_moving_the_slider_of_an_animating_row_stops_it_and_the_timer(panel):
+    row = panel.row("Amount")
+    row.animate_button.setChecked(True)
+    assert panel.timer.isActive()
+    row.sliders[0].slider.setValue(100)
+    assert not row.animating and not row.animate_button.isChecked() and not panel.timer.isActive()
+    assert panel.values()["Amount"] == (0.2,)
