@@ -11,6 +11,7 @@ from .diagnostics import Diagnostic, Diagnostics
 from .front.check import check
 from .front.parser import parse
 from .front.preprocess import preprocess
+from .loops import check_loops
 from .source import SourceFile
 
 MAX_SOURCE_BYTES = 4 * 1024 * 1024
@@ -54,7 +55,18 @@ def compile_hlsl(
         unit = parse(tokens, diags)
         if not diags.has_errors:
             module = check(unit, diags, profile=profile, entry=entry)
+    if module is not None:
+        _check_unrolling(module, diags)
     return Compilation(source, module, list(diags))
+
+
+def _check_unrolling(module: ir.Module, diags: Diagnostics) -> None:
+    """ps_2_0 loops must unroll (X3511). The checker already reports loops bounded by a uniform,
+    at the loop's span: those are not said twice."""
+    said = {(d.span.file.origin, d.span.start) for d in diags if d.code == "X3511" and d.span}
+    found = Diagnostics()
+    check_loops(module, found)
+    diags.extend(d for d in found if d.span is None or (d.span.file.origin, d.span.start) not in said)
 
 
 def compile_file(

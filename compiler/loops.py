@@ -19,6 +19,7 @@ import math
 import struct
 
 from . import ir
+from .consteval import fold
 from .diagnostics import Diagnostics
 from .types import ScalarKind, ScalarType, VectorType
 
@@ -345,6 +346,10 @@ def _eval(e: ir.Expr, state: dict[ir.Variable, Value]) -> Value:
     if isinstance(e, ir.VarRef):
         if e.var in state:
             return state[e.var]
+        if e.var.is_const and e.var.initializer is not None:  # `const float N = 2;` inside a function
+            folded = fold(e.var.initializer)
+            if folded is not None and len(folded) == 1:
+                return _cast(folded[0], kind)
         raise _NotConstant
     if isinstance(e, ir.Convert):
         return _cast(_eval(e.operand, state), kind)

@@ -183,7 +183,9 @@ def test_a_local_set_from_a_uniform_cannot_bound_a_ps_2_0_loop():
 
 def test_loops_bounded_by_pixel_inputs_are_left_to_the_trip_count_analysis():
     src = "float4 main(float2 uv : TEXCOORD) : COLOR { float s = 0; while (s < uv.x) s += 0.1; return s; }"
-    assert compile_hlsl(src).ok
+    # The checker says nothing; compiler.loops finds no constant trip count: one X3511 in ps_2_0.
+    assert [d.code for d in compile_hlsl(src).errors] == ["X3511"]
+    assert compile_hlsl(src, profile="ps_3_0").ok
 
 
 def test_bool_vectors_use_float_registers_in_ps_3_0():

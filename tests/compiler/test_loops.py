@@ -70,11 +70,13 @@ def test_while_and_do_loops_counting_a_variable_set_just_before():
     assert bounds("while (false) s += 1;") == [0]
 
 
+def _ps_2_0_errors(body: str, prelude: str = "") -> list:
+    src = f"{prelude}\nfloat4 main(float2 uv : TEXCOORD) : COLOR {{\n float s = 0;\n{body}\n return s; }}\n"
+    return compile_hlsl(src, "Loops.fx", profile="ps_2_0").errors
+
+
 def test_ps_2_0_reports_x3511_for_a_loop_it_cannot_unroll():
-    mod = module("for (int i = 0; i < uv.x * 10; i++) s += i;", profile="ps_2_0")
-    diags = Diagnostics()
-    check_loops(mod, diags)
-    [err] = diags.errors
+    [err] = _ps_2_0_errors("for (int i = 0; i < uv.x * 10; i++) s += i;")
     assert err.code == "X3511"
     assert err.location()[1:] == (4, 1)
     assert "unable to unroll loop" in err.message
@@ -99,6 +101,14 @@ def test_the_glsl_caps_only_the_loops_without_a_bound():
 def test_ps_2_0_ignores_loops_in_functions_the_entry_point_never_calls():
     prelude = ("float unused(float x) { while (x < 10) x += 1; return x; }\n"
                "float used(float x) { for (int i = 0; i < x; i++) x -= 0.5; return x; }")  # fmt: skip
-    diags = Diagnostics()
-    check_loops(module("s = used(uv.x);", prelude, profile="ps_2_0"), diags)
-    assert [d.location()[1] for d in diags.errors] == [2]
+    assert [d.location()[1] for d in _ps_2_0_errors("s = used(uv.x);", prelude)] == [2]
+
+
+def test_a_loop_bounded_by_a_uniform_is_reported_once():
+    errors = _ps_2_0_errors("for (int i = 0; i < N; i++) s += i;", "float N : register(c0);")
+    assert [d.code for d in errors] == ["X3511"]
+
+
+def test_a_const_local_bounds_a_loop_as_a_literal_would():
+    assert bounds("const float Count = 3; for (int i = 0; i < Count; i++) s += i;") == [3]
+    assert _ps_2_0_errors("const int N = 4; for (int i = 0; i < N; i++) s += i;") == []
