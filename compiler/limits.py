@@ -180,6 +180,21 @@ class _Tally:
             self.spans[span] = self.spans.get(span, 0) + n * times
 
 
+class _Def:
+    """One assignment statement of the entry point outside loops, for dead-code elimination: it
+    costs nothing in the end unless a live statement reads what it wrote, directly or through
+    other assignments (fxc drops dead code)."""
+
+    __slots__ = ("var", "whole", "tally", "deps", "root")
+
+    def __init__(self, var: ir.Variable, whole: bool) -> None:
+        self.var = var
+        self.whole = whole
+        self.tally = _Tally()
+        self.deps: list[_Def] = []  # assignments whose values this one read
+        self.root = False  # read by something that is not an assignment: an output, a condition...
+
+
 class _Frame:
     """One function being inlined: what its returns give."""
 
@@ -230,6 +245,11 @@ class _Estimator:
         self.versions: dict[ir.Variable, int] = {}  # writes so far: keys of expressions over them
         self.keys: dict[int, object] = {}  # id(expr) -> its key, for the current versions
         self.seen: dict[object, _Val] = {}  # key -> value of an expression already computed
+        self.seen_in: dict[object, _Def | None] = {}  # key -> the assignment that computed it
+        self.loop_depth = 0
+        self.defs: list[_Def] = []
+        self.pending: dict[ir.Variable, list[_Def]] = {}  # var -> assignments a read would see
+        self.ctx_def: _Def | None = None  # the assignment being evaluated
 
     # ------------------------------------------------------------------ driver
     def run(self) -> SlotEstimate:
@@ -239,6 +259,7 @@ class _Estimator:
             self.frames.append(frame)
             self.calling.add(entry)
             self.stmt(entry.body)
+            self.drop_dead()
             # ps_2_0 writes oC#/oDepth only with mov (once, after the flattened returns merge);
             # ps_3_0 aims the last instruction at them, unless the value was not computed.
             result = frame.result
@@ -312,7 +333,67 @@ class _Estimator:
             iv = self.intervals.get(var)
             if iv is not None:
                 iv[1] = self.time
+        defs = self.pending.get(var)
+        if defs:
+            self._uses(defs)
         return _Val(False, self.depth.get(var, 0), var in self.computed)
+
+    def _uses(self, defs: list[_Def]) -> None:
+        ctx = self.ctx_def
+        if ctx is None:
+            for d in defs:
+                d.root = True
+        else:
+            ctx.deps.extend(defs)
+
+    # ------------------------------------------------------------------ dead code
+    def open_def(self, var: ir.Variable | None, whole: bool) -> _Def | None:
+        """Start tracking an assignment statement, if it is one dead-code elimination can judge."""
+        if (var is None or var.kind not in (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL) or not self.counting
+                or self.loop_depth or len(self.frames) != 1 or self.ctx_def is not None):
+            return None
+        d = _Def(var, whole)
+        self.ctx_def = d
+        d.tally, self.tally = self.tally, d.tally  # swapped back in close_def
+        return d
+
+    def close_def(self, d: _Def | None, value: ir.Expr) -> None:
+        if d is None:
+            return
+        self.ctx_def = None
+        mine, self.tally = self.tally, d.tally
+        d.tally = mine
+        self.tally.merge(mine)
+        if self.key(value) is None:
+            d.root = True  # a call or a nested assignment: keep it
+        if d.whole:
+            self.pending[d.var] = [d]
+        else:
+            self.pending.setdefault(d.var, []).append(d)
+        self.defs.append(d)
+
+    def drop_dead(self) -> None:
+        live: set[int] = set()
+        stack = [d for d in self.defs if d.root]
+        while stack:
+            d = stack.pop()
+            if id(d) not in live:
+                live.add(id(d))
+                stack.extend(d.deps)
+        t = self.tally
+        kept: set[ir.Variable] = set()
+        for d in self.defs:
+            if id(d) in live:
+                kept.add(d.var)
+                continue
+            t.arith -= d.tally.arith
+            t.tex -= d.tally.tex
+            t.dyn -= d.tally.dyn
+            for span, n in d.tally.spans.items():
+                t.spans[span] = t.spans.get(span, 0) - n
+        for d in self.defs:
+            if d.var not in kept:
+                self.intervals.pop(d.var, None)
 
     def literal(self, e: ir.Expr) -> None:
         """A constant operand of a runtime instruction: fxc puts it in a `def` register."""
@@ -343,10 +424,18 @@ class _Estimator:
             self.const_vars.add(s.var)  # fxc zero-initialises: a constant until written
             self.zeros.add(s.var)
             return
+        d = self.open_def(s.var, True)
         self.write(s.var, self.expr(s.init), True, s.span, _is_zero(s.init))
+        self.close_def(d, s.init)
 
     def s_expr(self, s: ir.ExprStmt) -> None:
-        self.expr(s.expr)
+        e = s.expr
+        if isinstance(e, ir.Assign) and not e.yields_old:
+            d = self.open_def(_root(e.target), isinstance(e.target, ir.VarRef))
+            self.expr(e)
+            self.close_def(d, e.value)
+            return
+        self.expr(e)
 
     def s_return(self, s: ir.Return) -> None:
         frame = self.frames[-1]
@@ -377,6 +466,7 @@ class _Estimator:
         before_const = set(self.const_vars)
         outer_writes, self.writes = self.writes, []
         outer_tally = self.tally
+        first_def = len(self.defs)
         then_tally = self.tally = _Tally()
         self.stmt(s.then)
         then_depth = self.depth
@@ -393,6 +483,8 @@ class _Estimator:
             outer_writes.extend(written)
         if cond_val.const:  # a constant we could not fold: one side runs, say the dearer
             self.tally.merge(max(then_tally, else_tally, key=lambda t: t.arith + t.tex))
+            for d in self.defs[first_def:]:
+                d.root = True  # its tally may be the side left out: never subtract it
             return
         for var in set(written):
             self.const_vars.discard(var)
@@ -473,10 +565,14 @@ class _Estimator:
         trips = self.bounds.get(s)
         unroll = self.sm < 3 or "unroll" in s.attributes or (isinstance(s, ir.For) and s.unroll_count is not None)
         start = self.time
-        if unroll:
-            self._unrolled(s, trips if trips is not None else 1)
-        else:
-            self._kept(s, trips)
+        self.loop_depth += 1
+        try:
+            if unroll:
+                self._unrolled(s, trips if trips is not None else 1)
+            else:
+                self._kept(s, trips)
+        finally:
+            self.loop_depth -= 1
         if self.counting:  # values live across iterations live through the whole loop
             for iv in self.intervals.values():
                 if iv[0] < start <= iv[1]:
@@ -561,10 +657,14 @@ class _Estimator:
             if k is not None:
                 hit = self.seen.get(k)
                 if hit is not None:
+                    made_by = self.seen_in.get(k)
+                    if made_by is not None:
+                        self._uses([made_by])
                     return hit
                 v = handler(self, e)
                 if not v.const:
                     self.seen[k] = v._replace(fresh=False)
+                    self.seen_in[k] = self.ctx_def
                 return v
         return handler(self, e)
 

@@ -185,6 +185,17 @@ def test_a_repeated_texture_read_or_expression_is_computed_once():
     assert twice.arithmetic == once.arithmetic + 1  # only the extra mul
 
 
+def test_values_nothing_live_reads_cost_nothing():
+    # fxc drops dead code: a chain of unused locals (while the user experiments) is free
+    live = est("float4 c = tex2D(input, uv);\nreturn c * Gain;")
+    dead = est("float4 c = tex2D(input, uv);\n"
+               "float4 old = sin(c) * Tint;\nfloat4 older = old / Bias;\n"
+               "return c * Gain;")
+    assert (dead.arithmetic, dead.texture) == (live.arithmetic, live.texture)
+    kept = est("float4 c = tex2D(input, uv);\nfloat4 x = c * Tint;\nfloat4 y = x / Bias;\nreturn y;")
+    assert kept.arithmetic == 1 + 1 + 1 + 1  # mul, rcp, mul, mov
+
+
 def test_returns_in_both_branches_merge_with_one_cmp_and_one_mov():
     # texld x2 / add r0.x, t0.x, -c (the condition) / cmp / mov oC0
     e = est("if (uv.x < 0.5) return tex2D(input, uv);\nreturn tex2D(map, uv);")
