@@ -20,13 +20,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .back.csharp import generate_csharp
-from .back.dotnet import DotNetOptions, UnsafeNameError, checked_assembly, folder_segments
-from .back.vb import generate_vb
-from .diagnostics import Diagnostic, Diagnostics, Severity
-from .driver import compile_file
-from .effect import effect_metadata
+from .back.dotnet import DotNetOptions, checked_assembly, folder_segments
+from .diagnostics import Diagnostic, Severity
 from .metadata import EffectMetadata
+from .pipeline import BuildOptions, build_file
 
 E_OUTPUT = "SZ3201"  # a generated file that cannot be written or generated
 E_FXC = "SZ3202"  # the configured fxc failed
@@ -126,16 +123,23 @@ def _indent(text: str) -> str:
 
 def _compile_one(path: Path, args: argparse.Namespace, classes: dict[str, str]) -> FileResult:
     result = FileResult(str(path))
-    compilation = compile_file(
-        path, profile=args.profile, entry=args.entry, include_dirs=args.include, defines=dict(args.define)
+    options = BuildOptions(
+        profile=args.profile,
+        target=args.target,
+        namespace=args.namespace,
+        indent=args.indent,
+        assembly=args.assembly,
+        folder=args.folder,
+        include_dirs=tuple(args.include),
+        defines=dict(args.define),
+        entry=args.entry,
+        languages=tuple(args.lang),
+        glsl=False,
     )
-    result.diagnostics.extend(compilation.diagnostics)
-    if not compilation.ok:
-        return result
-    diags = Diagnostics()
-    meta = effect_metadata(compilation, target=args.target, namespace=args.namespace, diags=diags)
-    result.diagnostics.extend(diags)
-    if diags.has_errors:
+    build = build_file(path, options)
+    result.diagnostics.extend(build.diagnostics)
+    meta = build.metadata
+    if meta is None or not build.ok:
         return result
     result.metadata = meta
     other = classes.setdefault(meta.class_name.lower(), str(path))
@@ -143,19 +147,15 @@ def _compile_one(path: Path, args: argparse.Namespace, classes: dict[str, str]) 
         message = f"{path} and {other} both make class {meta.class_name} (set <class> in one of them)"
         result.diagnostics.append(Diagnostic(Severity.ERROR, E_OUTPUT, message, None))
         return result
-    options = DotNetOptions(indent=args.indent, assembly=args.assembly, folder=args.folder)
-    try:
-        texts = {f".{lang}": (generate_csharp if lang == "cs" else generate_vb)(meta, options) for lang in args.lang}
-    except UnsafeNameError as e:
-        result.diagnostics.append(Diagnostic(Severity.ERROR, E_OUTPUT, str(e), None))
-        return result
-    texts[".json"] = meta.to_json()
+    texts = {".cs": build.csharp, ".vb": build.vb, ".json": meta.to_json()}
     if args.check:
         return result
     folder = Path(args.out) / meta.class_name
     try:
         folder.mkdir(parents=True, exist_ok=True)
         for suffix, text in texts.items():
+            if text is None:
+                continue  # a language not asked for
             target = folder / f"{meta.class_name}{suffix}"
             with open(target, "w", encoding="utf-8", newline="\n") as f:
                 f.write(text)

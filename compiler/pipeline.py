@@ -1,36 +1,43 @@
 """The full compile: HLSL text to IR, metadata, GLSL and both .NET wrappers, in one call.
 
-This is what the editor runs on every pause in typing, what `shazzam-compile` and the renderer
-build on, and what the benchmark times. Pure Python, no GL and no Qt: safe on a worker thread.
+This is the one composition of the compiler's stages: the editor runs it on every pause in
+typing, `shazzam-compile` and `shazzam-render` build on it, and the benchmark times it.
+Pure Python, no GL and no Qt: safe on a worker thread.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from .back.csharp import generate_csharp
 from .back.dotnet import DotNetOptions, UnsafeNameError
 from .back.glsl import GlslShader, emit_glsl
 from .back.vb import generate_vb
 from .diagnostics import Diagnostic, Diagnostics, Severity
-from .driver import Compilation, compile_hlsl
+from .driver import Compilation, compile_file, compile_hlsl
 from .effect import effect_metadata
 from .metadata import EffectMetadata
+
+E_WRAPPER = "SZ3201"  # a wrapper that cannot be generated safely (shazzam-compile uses it too)
 
 
 @dataclass(frozen=True)
 class BuildOptions:
     profile: str = "ps_2_0"
-    target: str = "wpf"  # or 'silverlight'
-    namespace: str | None = None
-    class_name: str | None = None
+    target: str = "wpf"  # or 'silverlight'; a <target> tag overrides it
+    namespace: str | None = None  # a default that a <namespace> tag overrides
+    class_name: str | None = None  # overrides <class>
     indent: str = "    "
     assembly: str | None = None  # of the pack URI; None: the namespace, as Shazzam does
     folder: str = ""
     include_dirs: tuple[str, ...] = ()
+    defines: Mapping[str, str] | None = None
     entry: str = "main"
     languages: tuple[str, ...] = ("cs", "vb")
     glsl: bool = True
+    precision: str = "fp32"
 
 
 @dataclass
@@ -46,8 +53,13 @@ class Build:
     def ok(self) -> bool:
         return not any(d.severity is Severity.ERROR for d in self.diagnostics)
 
+    @property
+    def errors(self) -> list[Diagnostic]:
+        return [d for d in self.diagnostics if d.severity is Severity.ERROR]
+
 
 def build_effect(text: str, filename: str = "Effect.fx", options: BuildOptions | None = None) -> Build:
+    """Compile source text (the editor's buffer)."""
     options = options or BuildOptions()
     compilation = compile_hlsl(
         text,
@@ -55,7 +67,25 @@ def build_effect(text: str, filename: str = "Effect.fx", options: BuildOptions |
         profile=options.profile,
         entry=options.entry,
         include_dirs=options.include_dirs,
+        defines=options.defines,
     )
+    return _finish(compilation, options)
+
+
+def build_file(path: str | Path, options: BuildOptions | None = None) -> Build:
+    """Compile a file; one that cannot be read is a diagnostic (X1507), never an exception."""
+    options = options or BuildOptions()
+    compilation = compile_file(
+        path,
+        profile=options.profile,
+        entry=options.entry,
+        include_dirs=options.include_dirs,
+        defines=options.defines,
+    )
+    return _finish(compilation, options)
+
+
+def _finish(compilation: Compilation, options: BuildOptions) -> Build:
     build = Build(compilation, list(compilation.diagnostics))
     if compilation.module is None or not compilation.ok:
         return build
@@ -68,22 +98,17 @@ def build_effect(text: str, filename: str = "Effect.fx", options: BuildOptions |
         diags=diags,
     )
     if options.glsl:
-        build.glsl = emit_glsl(compilation.module, diags=diags)
+        build.glsl = emit_glsl(compilation.module, precision=options.precision, diags=diags)
     if not diags.has_errors:
-        # The namespace option is a default that a <namespace> tag overrides: it went into the
-        # metadata above, so the wrappers take the metadata's.
-        dotnet = DotNetOptions(
-            indent=options.indent,
-            assembly=options.assembly,
-            folder=options.folder,
-            target=options.target,
-        )
+        # The namespace option went into the metadata above as a default under <namespace>;
+        # the wrappers take the metadata's.
+        dotnet = DotNetOptions(indent=options.indent, assembly=options.assembly, folder=options.folder, target=options.target)
         try:
             if "cs" in options.languages:
                 build.csharp = generate_csharp(build.metadata, dotnet)
             if "vb" in options.languages:
                 build.vb = generate_vb(build.metadata, dotnet)
         except UnsafeNameError as e:
-            diags.error("SZ4000", str(e), None)
+            diags.error(E_WRAPPER, str(e), None)
     build.diagnostics.extend(diags)
     return build

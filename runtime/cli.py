@@ -171,26 +171,12 @@ def _set(effect, name: str, value: tuple[float, ...]) -> None:
 
 def _compile(path: Path, profile: str, precision: str = "fp32"):
     """The effect's metadata and GLSL; compile errors become one fxc-style line each."""
-    from shazzam.compiler.driver import compile_file
+    from shazzam.compiler.pipeline import BuildOptions, build_file
 
-    compilation = compile_file(path, profile=profile)
-    errors = [d for d in compilation.diagnostics if d.is_error]
-    if errors or compilation.module is None:
-        raise RenderFailure(_first_lines(errors) or f"{path}: compilation failed")
-
-    from shazzam.compiler.back.glsl import emit_glsl
-    from shazzam.compiler.diagnostics import CompileError, Diagnostics
-    from shazzam.compiler.effect import effect_metadata
-
-    diags = Diagnostics()
-    metadata = effect_metadata(compilation, diags=diags)
-    if diags.has_errors or metadata is None:
-        raise RenderFailure(_first_lines(diags.errors) or f"{path}: no effect metadata")
-    try:
-        shader = emit_glsl(compilation.module, precision=precision)
-    except CompileError as exc:
-        raise RenderFailure(_first_lines(exc.diagnostics) or f"{path}: cannot translate to GLSL") from None
-    return metadata, shader
+    build = build_file(path, BuildOptions(profile=profile, precision=precision, languages=()))
+    if not build.ok or build.metadata is None or build.glsl is None:
+        raise RenderFailure(_first_lines(build.errors) or f"{path}: compilation failed")
+    return build.metadata, build.glsl
 
 
 def _first_lines(diagnostics) -> str:
