@@ -679,40 +679,24 @@ class _Estimator:
 
     def _make_key(self, e: ir.Expr) -> object:
         t = type(e)
+        if t is ir.VarRef:
+            return (id(e.var), self.versions.get(e.var, 0))
         if t is ir.Const:
             return ("c", e.value, e.type)
-        if t is ir.VarRef:
-            return ("v", id(e.var), self.versions.get(e.var, 0))
-        parts: list[object]
-        if t is ir.Swizzle:
-            parts = ["s", e.components, e.base]
-        elif t is ir.MatrixElements:
-            parts = ["m", e.elements, e.base]
-        elif t is ir.Member:
-            parts = ["f", e.field, e.base]
-        elif t is ir.Index:
-            parts = ["i", e.base, e.index]
-        elif t is ir.Unary:
-            parts = ["u", e.op, e.operand]
-        elif t is ir.Binary:
-            parts = ["b", e.op, e.type, e.left, e.right]
-        elif t is ir.Select:
-            parts = ["?", e.condition, e.if_true, e.if_false]
-        elif t is ir.Convert:
-            parts = ["x", e.mode, e.type, e.operand]
-        elif t is ir.Construct:
-            parts = ["n", e.type, *e.args]
-        elif t is ir.IntrinsicCall and not e.out_args:
-            parts = ["t", e.name, e.type, *e.args]
-        else:
+        spec = _KEY_PARTS.get(t)
+        if spec is None or (t is ir.IntrinsicCall and e.out_args):
             return None  # assignments, calls: not pure (or not worth it)
-        out: list[object] = []
-        for p in parts:
-            if isinstance(p, ir.Expr):
-                p = self.key(p)
-                if p is None:
+        tag, attrs, children = spec
+        out: list[object] = [tag]
+        for a in attrs:
+            out.append(getattr(e, a))
+        for name in children:
+            c = getattr(e, name)
+            for x in (c if isinstance(c, list) else (c,)):
+                k = self.key(x)
+                if k is None:
                     return None
-            out.append(p)
+                out.append(k)
         return tuple(out)
 
     def e_const(self, e: ir.Const) -> _Val:
@@ -1010,6 +994,21 @@ class _Estimator:
         return max(peak, 1 if busy else 0)
 
 
+# node type -> (tag, attributes that distinguish it, child expressions) for CSE keys; the
+# operands' keys carry their types, so only conversions and constructors name theirs.
+_KEY_PARTS: dict[type, tuple[str, tuple[str, ...], tuple[str, ...]]] = {
+    ir.Swizzle: ("s", ("components",), ("base",)),
+    ir.MatrixElements: ("m", ("elements",), ("base",)),
+    ir.Member: ("f", ("field",), ("base",)),
+    ir.Index: ("i", (), ("base", "index")),
+    ir.Unary: ("u", ("op",), ("operand",)),
+    ir.Binary: ("b", ("op",), ("left", "right")),
+    ir.Select: ("?", (), ("condition", "if_true", "if_false")),
+    ir.Convert: ("x", ("mode", "type"), ("operand",)),
+    ir.Construct: ("n", ("type",), ("args",)),
+    ir.IntrinsicCall: ("t", ("name",), ("args",)),
+}
+
 _CSE_NODES = frozenset((ir.Binary, ir.Unary, ir.IntrinsicCall, ir.Select, ir.Convert, ir.Construct, ir.Index))
 
 _STMTS = {
@@ -1170,6 +1169,8 @@ def _heaviest(spans: dict[Span, int]) -> tuple[tuple[Span, int], ...]:
     """Slots per source line (macro uses stand for their expansions), costliest first."""
     lines: dict[tuple[int, int], list] = {}
     for span, n in spans.items():
+        if n <= 0:
+            continue  # dead code given back
         while span.expanded_from is not None:
             span = span.expanded_from
         text = span.file.text

@@ -141,6 +141,23 @@ def test_if_in_ps_2_0_runs_both_sides_and_merges_with_cmp():
     assert e.texture == 1
 
 
+def test_a_ps_3_0_branch_lays_out_both_sides_but_runs_one():
+    body = ("float4 c = tex2D(input, uv);\n"
+            "[branch] if (c.a > Bias) { c = sin(c); } else { c = c * Gain; }\n"
+            "return c;")
+    e = est(body, "ps_3_0")
+    sides = (3 + 4 * 8) + 1  # sin of a float4, mul
+    assert e.arithmetic == sides + 3 + 1 + 1  # if_gt (compares by itself), else, endif
+    assert e.executed == 1 + 3 + (3 + 4 * 8) + 1 + 1  # texld, if, the dearer side, else, endif
+    flat = est(body.replace("[branch] ", ""), "ps_2_0")
+    assert flat.arithmetic == 1 + sides + 1 + 1  # add (condition), both sides, cmp, mov oC0
+
+
+def test_discard_in_a_flattened_if_is_a_texkill():
+    e = est("float4 c = tex2D(input, uv);\nif (c.a < 0.1) discard;\nreturn c;")
+    assert e.texture == 2  # texld, texkill
+
+
 def test_conditional_operator_reads_both_textures_and_selects_with_cmp():
     # texld x2 / add r0.x, t0.x, -c / cmp / mov oC0
     e = est("return uv.x > 0.5 ? tex2D(input, uv) : tex2D(map, uv);")
