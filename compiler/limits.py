@@ -247,6 +247,7 @@ class _Estimator:
         self.seen: dict[object, _Val] = {}  # key -> value of an expression already computed
         self.seen_in: dict[object, _Def | None] = {}  # key -> the assignment that computed it
         self.loop_depth = 0
+        self.branch_depth = 0
         self.defs: list[_Def] = []
         self.pending: dict[ir.Variable, list[_Def]] = {}  # var -> assignments a read would see
         self.ctx_def: _Def | None = None  # the assignment being evaluated
@@ -366,7 +367,7 @@ class _Estimator:
         self.tally.merge(mine)
         if self.key(value) is None:
             d.root = True  # a call or a nested assignment: keep it
-        if d.whole:
+        if d.whole and not self.branch_depth:  # in a branch, the old value may survive
             self.pending[d.var] = [d]
         else:
             self.pending.setdefault(d.var, []).append(d)
@@ -468,12 +469,14 @@ class _Estimator:
         outer_tally = self.tally
         first_def = len(self.defs)
         then_tally = self.tally = _Tally()
+        self.branch_depth += 1
         self.stmt(s.then)
         then_depth = self.depth
         else_tally = self.tally = _Tally()
         if s.otherwise is not None:
             self.depth = dict(before_depth)
             self.stmt(s.otherwise)
+        self.branch_depth -= 1
         for var, d in then_depth.items():
             if d > self.depth.get(var, 0):
                 self.depth[var] = d
@@ -542,6 +545,7 @@ class _Estimator:
         outer_writes, self.writes = self.writes, []
         before = dict(self.depth)
         merged: dict[ir.Variable, int] = {}
+        self.branch_depth += 1
         for case in s.cases:
             self.depth = dict(before)
             self.emit(1, 0, case.span or s.span)  # selector - label
@@ -549,6 +553,7 @@ class _Estimator:
                 self.stmt(inner)
             for var, d in self.depth.items():
                 merged[var] = max(merged.get(var, 0), d)
+        self.branch_depth -= 1
         self.depth = merged
         written, self.writes = self.writes, outer_writes
         if outer_writes is not None:

@@ -213,6 +213,15 @@ def test_values_nothing_live_reads_cost_nothing():
     assert kept.arithmetic == 1 + 1 + 1 + 1  # mul, rcp, mul, mov
 
 
+def test_a_value_replaced_only_in_a_branch_stays_live():
+    # the first assignment is what the pixel gets when the branch is not taken
+    e = est("float3 col = tex2D(input, uv).rgb * Tint.rgb;\n"
+            "if (uv.x > 0.5) col = Tint.bgr * Gain;\n"
+            "return float4(col, 1);")
+    assert e.texture == 1
+    assert near(e.arithmetic, 6)  # mul, add (condition), mul, cmp, mov r0.w, mov oC0
+
+
 def test_returns_in_both_branches_merge_with_one_cmp_and_one_mov():
     # texld x2 / add r0.x, t0.x, -c (the condition) / cmp / mov oC0
     e = est("if (uv.x < 0.5) return tex2D(input, uv);\nreturn tex2D(map, uv);")
