@@ -1,0 +1,168 @@
+"""Seeded random HLSL for the differential tests: expressions over every numeric intrinsic and
+operator, and statement soups of control flow, calls with out/inout parameters, arrays, matrices,
+structs and static state. What both back ends legitimately answer differently (atan2(0, 0),
+pow(0, 0), division by a proven zero) is kept out by construction: arguments are offset away
+from those points."""
+
+from __future__ import annotations
+
+import random
+
+SWIZZLE = "xyzw"
+EXPRESSION_PRELUDE = (
+    "float a = (uv.x - 0.5) * 5.0; float b = (uv.y - 0.5) * 5.0; float c = a * b - 0.7;\n"
+    "float4 v = float4(a, b, c, a + b); float4 w = float4(b * 0.5, c, -a, 1.3);\n"
+)
+_UNARY = ["abs", "floor", "frac", "sin", "cos", "saturate", "ceil", "round", "trunc", "exp2", "sqrt",
+          "rsqrt", "log2", "tanh", "atan", "radians"]  # fmt: skip
+
+
+def expression(rng: random.Random, size: int, depth: int) -> str:
+    """A float (size 1) or floatN expression."""
+    t = "float" if size == 1 else f"float{size}"
+    if depth <= 0 or rng.random() < 0.15:
+        if size == 1:
+            return rng.choice(["a", "b", "c", f"v.{rng.choice(SWIZZLE)}"])
+        kind = rng.random()
+        if kind < 0.25:
+            return f"{t}({', '.join(str(round(rng.uniform(-3, 3), 2)) for _ in range(size))})"
+        if kind < 0.4:
+            return f"({t})({rng.choice('abc')})"
+        return f"{rng.choice('vw')}.{''.join(rng.choice(SWIZZLE) for _ in range(size))}"
+
+    def sub(n: int = size) -> str:
+        return expression(rng, n, depth - 1)
+
+    k = rng.random()
+    if k < 0.3:
+        return f"({sub()} {rng.choice('+-*')} {sub()})"
+    if k < 0.35:
+        return f"({sub()} / (abs({sub()}) + 0.5))"
+    if k < 0.55:
+        name = rng.choice(_UNARY)
+        inner = sub()
+        if name == "exp2":
+            inner = f"clamp({inner}, -8, 8)"
+        if name in ("rsqrt", "log2"):
+            inner = f"(abs({inner}) + 0.25)"
+        return f"{name}({inner})"
+    if k < 0.62:
+        return f"({t})sign({sub()})"
+    if k < 0.72:
+        name = rng.choice(["min", "max", "step", "fmod", "atan2", "pow"])
+        x, y = sub(), sub()
+        if name == "fmod":
+            return f"fmod({x}, abs({y}) + 0.5)"
+        if name == "atan2":
+            return f"atan2({x}, abs({y}) + 0.01)"
+        if name == "pow":
+            return f"pow(abs({x}) + 0.01, clamp({y}, -2, 2))"
+        return f"{name}({x}, {y})"
+    if k < 0.8:
+        name = rng.choice(["lerp", "clamp", "smoothstep"])
+        x, y, z = sub(), sub(), sub()
+        if name == "smoothstep":
+            return f"smoothstep({x}, {x} + abs({y}) + 0.1, {z})"
+        if name == "clamp":
+            return f"clamp({x}, {y}, {y} + abs({z}))"
+        return f"lerp({x}, {y}, {z})"
+    if k < 0.87:
+        return f"({sub(1)} {rng.choice(['<', '>', '<=', '>='])} {sub(1)} ? {sub()} : {sub()})"
+    if k < 0.92 and size == 1:
+        n = rng.choice([2, 3, 4])
+        name = rng.choice(["dot", "length", "distance"])
+        if name == "length":
+            return f"length({sub(n)})"
+        return f"{name}({sub(n)}, {sub(n)})"
+    if k < 0.96:
+        it = "int" if size == 1 else f"int{size}"
+        return f"({t})(({it})({sub()} * 3.0) {rng.choice(['/', '%'])} ({it})(abs({sub()}) * 2.0 + 1.0))"
+    if size == 3:
+        return rng.choice([f"cross({sub(3)}, {sub(3)})", f"normalize({sub(3)} + 0.01)",
+                           f"reflect({sub(3)}, normalize(float3(0.3, 0.5, 0.8)))"])  # fmt: skip
+    return f"({sub()} - {sub()})"
+
+
+def expression_shader(seed: int) -> str:
+    rng = random.Random(seed)
+    body = EXPRESSION_PRELUDE + f"return {expression(rng, 4, 4)};"
+    return f"float4 main(float2 uv : TEXCOORD) : COLOR\n{{\n{body}\n}}\n"
+
+
+# --------------------------------------------------------------------------- statements
+STATEMENT_HEADER = """struct S { float2 p; float q; };
+static float calls = 0;
+float count() { calls += 1; return calls; }
+void twiddle(inout float p, out float q) { q = p * 0.5; p = p + 1; }
+float early(float t) { for (int j = 0; j < 4; j++) { if (t > j * 0.5) return j; t += 0.25; } return -1; }
+"""
+STATEMENT_PRELUDE = (
+    "float x = uv.x * 3 - 1; float y = uv.y * 2 - 0.5; float z = 0.25; int k = 1;\n"
+    "float arr[4] = { 0.5, -1, 2, 0.1 }; float2x2 m = { 1, 2, 3, 4 }; float4 vv = float4(uv, 0.5, -0.5);\n"
+    "S s; s.p = uv; s.q = 2;\n"
+)
+STATEMENT_RESULT = "return float4(x + m[0][1] + vv.x, y + m._21 + vv.z, z + s.p.y, arr[k] + calls + vv.w);"
+VARS = ["x", "y", "z"]
+
+
+def _value(rng: random.Random, depth: int = 2) -> str:
+    if depth == 0 or rng.random() < 0.3:
+        return rng.choice([*VARS, "uv.x", "uv.y", str(round(rng.uniform(-2, 2), 2)), "arr[k]", "(float)k"])
+    a, b = _value(rng, depth - 1), _value(rng, depth - 1)
+    k = rng.random()
+    if k < 0.5:
+        return f"({a} {rng.choice('+-*')} {b})"
+    if k < 0.7:
+        return f"{rng.choice(['sin', 'frac', 'abs', 'floor'])}({a})"
+    if k < 0.85:
+        return f"{rng.choice(['min', 'max'])}({a}, {b})"
+    return f"({a} < {b} ? {a} : {_value(rng, depth - 1)})"
+
+
+def _condition(rng: random.Random) -> str:
+    return f"{_value(rng, 1)} {rng.choice(['<', '>', '<=', '>='])} {_value(rng, 1)}"
+
+
+def statement(rng: random.Random, depth: int, in_loop: bool) -> str:
+    v = rng.choice(VARS)
+    k = rng.random()
+    if depth == 0 or k < 0.25:
+        return f"{v} {rng.choice(['=', '+=', '-=', '*='])} {_value(rng)};"
+    if k < 0.38:
+        return f"if ({_condition(rng)}) {{ {statement(rng, depth - 1, in_loop)} }} else {{ {statement(rng, depth - 1, in_loop)} }}"
+    if k < 0.47:
+        i = f"i{depth}"
+        body = f"{statement(rng, depth - 1, True)} {statement(rng, depth - 1, True)}"
+        return f"for (int {i} = 0; {i} < {rng.randint(1, 4)}; {i}++) {{ {body} }}"
+    if k < 0.53 and in_loop:
+        return f"if ({_condition(rng)}) {rng.choice(['break', 'continue'])};"
+    if k < 0.58:
+        return f"if ({_condition(rng)}) return float4(x, y, z, 1);"
+    if k < 0.63:
+        return f"arr[(int)abs(floor({_value(rng, 1)})) % 4] = {_value(rng)};"
+    if k < 0.68:
+        return f"k = (int)abs(floor({_value(rng, 1)})) % 4;"
+    if k < 0.73:
+        return f"twiddle({v}, {rng.choice(VARS)});"
+    if k < 0.76:
+        return f"{v} = count();"
+    if k < 0.82:
+        cases = " ".join(
+            f"case {c}: {statement(rng, depth - 1, in_loop)} {'break;' if rng.random() < 0.6 else ''}" for c in range(3)
+        )
+        return f"switch (k) {{ {cases} default: {statement(rng, depth - 1, in_loop)} }}"
+    if k < 0.85:
+        return f"do {{ {v} += 0.5; }} while ({v} < {_value(rng, 1)} && {v} < 3);"
+    if k < 0.87:
+        return f"if ({_condition(rng)}) discard;"
+    return rng.choice([
+        f"m._12_21 = float2({_value(rng, 1)}, {v});", f"m[k % 2][1] = {_value(rng, 1)};", f"vv[k] = {_value(rng, 1)};",
+        f"vv.zx = float2({v}, {_value(rng, 1)});", f"{v} = mul(vv.xy, m).x + m[1][0];", f"{v} = early({_value(rng, 1)});",
+        f"s.p.y = {_value(rng, 1)}; {v} += s.p.x + s.p.y;", f"vv.y += {v}; {v} = vv[(k + 1) % 4];",
+    ])  # fmt: skip
+
+
+def statement_shader(seed: int) -> str:
+    rng = random.Random(seed)
+    body = "\n".join(statement(rng, 3, False) for _ in range(rng.randint(2, 6)))
+    return f"{STATEMENT_HEADER}\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{{\n{STATEMENT_PRELUDE}{body}\n{STATEMENT_RESULT}\n}}\n"
