@@ -402,6 +402,9 @@ class _Estimator:
             e = e.operand
         if isinstance(e, ir.Const):
             self.literals.update(float(x) for x in e.value)
+        elif isinstance(e, ir.Construct):
+            for a in e.args:
+                self.literal(a)
         else:  # folded: it may differ per unrolled iteration (a loop counter in it)
             self.folded[id(e)] = max(self.folded.get(id(e), 0), _components(e.type) * self.mult)
 
@@ -451,7 +454,7 @@ class _Estimator:
         self.emit(1, 1, s.span)  # a negative value, then texkill
 
     def s_break(self, s: ir.Stmt) -> None:
-        if self.sm >= 3 and self.mult == 1:
+        if self.loop_depth and self.mult == 1:  # in a kept ps_3_0 loop (unrolled ones flatten it)
             self.emit(1, 0, s.span)
 
     def s_if(self, s: ir.If) -> None:
@@ -493,6 +496,7 @@ class _Estimator:
             self.const_vars.discard(var)
             if var in before_const:
                 self.write(var, REG, True, s.span)
+            self.computed.add(var)  # the merging cmp (or the branch) computed it
         if self._branches(s, then_tally, else_tally):
             self.emit(3, 0, s.span)  # if_comp (setp/if for other conditions)
             self.tally.merge(then_tally, 1, 1)
