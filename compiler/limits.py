@@ -14,7 +14,8 @@ The model, in short (limits_costs.py has the per-intrinsic table):
 - rcp, rsq, exp, log and sincos are scalar: one instruction per component (division is an rcp per
   component of the divisor and a mul, sqrt is rsq + rcp, sin is range reduction + 8-slot sincos);
 - every texture read is one texture slot (`clip`/`discard` are texkill, a texture instruction);
-  its dependent depth is one more than the deepest texture read its coordinates come from;
+  its dependent level is D3D's order + 1: 1 at an interpolated coordinate, 2 at a computed one,
+  one more than the read its coordinate comes from past that (ps_2_0: at most 4);
 - ps_2_0 has no flow control: loops unroll (trip counts from `loops.loop_bounds`), `if` runs both
   sides and merges each written variable with a `cmp`; ps_3_0 keeps loops (body once plus
   rep/endrep, the executed count multiplies by the trips) and `[branch]`/large ifs;
@@ -88,7 +89,7 @@ class SlotEstimate:
     profile: str
     arithmetic: int  # arithmetic instruction slots
     texture: int  # texture instruction slots (texld*, texkill)
-    dependent_depth: int  # longest chain of texture reads feeding texture coordinates
+    dependent_depth: int  # deepest dependent-read level: 1 at t#, 2 at computed coordinates, ...
     temporaries: int  # r# registers, roughly
     constants: int  # c# registers: the uniforms used plus the literals fxc `def`s
     executed: int  # instructions executed per pixel (ps_3_0 loops count every iteration)
@@ -226,6 +227,10 @@ class _Estimator:
             if v.kind is ir.VarKind.STATIC_GLOBAL and (v.initializer is None or isinstance(v.initializer, ir.Const))
         }
         self.depth: dict[ir.Variable, int] = {}
+        entry = module.entry
+        self.raw_vars: set[ir.Variable] = {  # hold an interpolated input as it comes
+            p for p in (entry.params if entry is not None else []) if p.direction is ir.Direction.IN
+        }
         self.computed: set[ir.Variable] = set()  # last written whole by an instruction of its own
         self.zeros: set[ir.Variable] = set()  # known to hold zero (`float4 sum = 0;`): `sum + x` is x
         self.max_depth = 0
@@ -305,6 +310,7 @@ class _Estimator:
             self.writes.append(var)
         self.versions[var] = self.versions.get(var, 0) + 1
         self.keys.clear()
+        self.raw_vars.discard(var)
         if v.const and (whole or var in self.const_vars):
             self.const_vars.add(var)
         else:
@@ -430,6 +436,8 @@ class _Estimator:
             return
         d = self.open_def(s.var, True)
         self.write(s.var, self.expr(s.init), True, s.span, _is_zero(s.init))
+        if self._is_raw(s.init):
+            self.raw_vars.add(s.var)  # a copy of the input: fxc reads t# itself
         self.close_def(d, s.init)
 
     def s_expr(self, s: ir.ExprStmt) -> None:
@@ -889,6 +897,8 @@ class _Estimator:
             target = target.base
         var = target.var if isinstance(target, ir.VarRef) else None
         self.write(var, v, isinstance(e.target, ir.VarRef), e.span, _is_zero(e.value))
+        if var is not None and isinstance(e.target, ir.VarRef) and self._is_raw(e.value):
+            self.raw_vars.add(var)
         return v
 
     def e_sequence(self, e: ir.Sequence) -> _Val:
@@ -953,7 +963,13 @@ class _Estimator:
         if sampler is not None and sampler.kind is ir.VarKind.UNIFORM:
             self.uniforms.add(sampler)
         vals = [self.expr(a) for a in e.args[1:]]
-        depth = max((v.depth for v in vals), default=0) + 1
+        # D3D's orders: a read at an interpolated coordinate (t#) is level 1; at a computed one
+        # (an r#) "first-order dependent", level 2; one whose coordinate depends on a level-n
+        # read (n >= 2) is level n + 1. ps_2_0 allows third order: level 4.
+        if len(e.args) == 2 and self._is_raw(e.args[1]):
+            depth = 1
+        else:
+            depth = max(max((v.depth for v in vals), default=0), 1) + 1
         self.max_depth = max(self.max_depth, depth)
         arith = 0
         if len(e.args) > 1 and self._coordinate_mov(e.args[1], vals[0]):
@@ -967,6 +983,18 @@ class _Estimator:
             arith += 2  # texldd takes 3 slots
         self.emit(arith, 1, e.span)
         return _Val(False, depth, False)
+
+    def _is_raw(self, e: ir.Expr) -> bool:
+        """Whether `e` is an interpolated input as it comes (a t# register, at most truncated)."""
+        while isinstance(e, ir.Convert) and e.mode is ir.ConvertMode.TRUNCATE:
+            e = e.operand
+        if isinstance(e, ir.Swizzle):
+            if e.components != tuple(range(len(e.components))):
+                return False
+            e = e.base
+        while isinstance(e, ir.Member):
+            e = e.base
+        return isinstance(e, ir.VarRef) and e.var in self.raw_vars
 
     def _coordinate_mov(self, coord: ir.Expr, v: _Val) -> bool:
         """texld reads its coordinate from a t# or r# register, unswizzled in ps_2_0."""

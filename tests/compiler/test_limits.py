@@ -119,7 +119,7 @@ def test_three_by_three_box_blur():
     e = est(f"float4 sum = 0;\n{taps}\nreturn sum / 9;")
     assert e.texture == 9
     assert near(e.arithmetic, 18)
-    assert e.dependent_depth == 1
+    assert e.dependent_depth == 2  # the offset taps read at computed coordinates: first order
 
 
 def test_unrolled_loop_counts_every_iteration_and_folds_the_counter():
@@ -250,9 +250,20 @@ def test_dependent_reads_deepen_through_local_variables_and_loop_iterations():
                     "return tex2D(input, p);") == ["SZ5610"]
 
 
-def test_reads_at_independent_coordinates_stay_at_depth_one():
-    e = est("float4 a = tex2D(input, uv);\nfloat4 b = tex2D(map, uv * 2);\nreturn a * b;")
-    assert e.dependent_depth == 1
+def test_reads_at_interpolated_and_computed_coordinates_are_levels_one_and_two():
+    # D3D: a read at a t# register is not dependent; at a computed r# it is first order
+    assert est("float2 p = uv;\nreturn tex2D(input, p) * tex2D(map, uv);").dependent_depth == 1
+    assert est("return tex2D(input, uv) * tex2D(map, uv * 2);").dependent_depth == 2
+    assert est("return tex2D(input, uv.yx);").dependent_depth == 2  # ps_2_0 texld takes no swizzle
+
+
+def test_ps_2_0_allows_third_order_dependent_reads_and_no_more():
+    four = ("float4 a = tex2D(map, uv);\nfloat4 b = tex2D(map, a.rg);\n"
+            "float4 c = tex2D(map, b.rg);\nfloat4 d = tex2D(input, c.rg);\n")
+    assert est(four + "return d;").dependent_depth == 4
+    assert warnings(four + "return d;") == []
+    assert warnings(four + "return tex2D(input, d.rg);") == ["SZ5610"]
+    assert warnings(four + "return tex2D(input, d.rg);", "ps_3_0") == []
 
 
 # --------------------------------------------------------------------------- limits
