@@ -54,8 +54,13 @@ def render_reference(
     addresses: Mapping[int, str] | None = None,
     mipmapped: frozenset[int] = frozenset(),
     dtype: type = np.float64,
+    unorm8_filtering: bool = False,
 ) -> np.ndarray:
-    """Raw (unclamped) premultiplied output (h, w, 4) float64, as an RGBA32F render would hold it."""
+    """Raw (unclamped) premultiplied output (h, w, 4) float64, as an RGBA32F render would hold it.
+
+    Filtering is exact unless `unorm8_filtering`: then uint8 inputs are filtered the way llvmpipe
+    filters an RGBA8 texture (8-bit weights, each lerp rounded to a byte), to compare like with
+    like against a GPU render of 8-bit inputs."""
     filters = filters or {}
     addresses = addresses or {}
     samplers = {
@@ -64,6 +69,7 @@ def render_reference(
             filter=filters.get(reg, DEFAULT_FILTER),
             address=addresses.get(reg, DEFAULT_ADDRESS),
             mipmaps=reg in mipmapped,
+            unorm8=unorm8_filtering and img.dtype == np.uint8,
         )
         for reg, img in (inputs or {}).items()
     }

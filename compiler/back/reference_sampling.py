@@ -25,6 +25,9 @@ class SampledImage:
     filter: str = "linear"
     address: str = "clamp"
     mipmaps: bool = False
+    # The image holds bytes / 255 and is filtered the way llvmpipe filters an RGBA8 texture:
+    # 8-bit weights, every lerp rounded to a byte (see sample_level). Off: exact filtering.
+    unorm8: bool = False
     _levels: list[np.ndarray] = field(default_factory=list, init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -79,8 +82,17 @@ def _fetch(img: np.ndarray, x: np.ndarray, y: np.ndarray, mode: str) -> np.ndarr
     return texel
 
 
-def sample_level(img: np.ndarray, uv: np.ndarray, filter: str, address: str) -> np.ndarray:
-    """Sample one mip level at uv (P, 2) -> (P, 4)."""
+def _lerp8(a: np.ndarray, b: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """llvmpipe's 8-bit lerp: bytes a, b and a weight in 1/256, rounded to a byte."""
+    return np.floor((a * (256.0 - w) + b * w + 128.0) / 256.0)
+
+
+def sample_level(img: np.ndarray, uv: np.ndarray, filter: str, address: str, unorm8: bool = False) -> np.ndarray:
+    """Sample one mip level at uv (P, 2) -> (P, 4).
+
+    With `unorm8`, bilinear filtering is llvmpipe's for RGBA8 textures (measured): the weights
+    are rounded to 1/256, each of the three lerps (two along x, one along y) is rounded to a byte.
+    """
     h, w = img.shape[:2]
     u = uv[:, 0].astype(np.float64)
     v = uv[:, 1].astype(np.float64)
@@ -105,7 +117,12 @@ def sample_level(img: np.ndarray, uv: np.ndarray, filter: str, address: str) -> 
         t10 = _fetch(img, x0 + 1, y0, address)
         t01 = _fetch(img, x0, y0 + 1, address)
         t11 = _fetch(img, x0 + 1, y0 + 1, address)
-        out = (t00 * (1 - fx) + t10 * fx) * (1 - fy) + (t01 * (1 - fx) + t11 * fx) * fy
+        if unorm8:
+            wx, wy = np.round(fx * 256.0), np.round(fy * 256.0)
+            t00, t10, t01, t11 = (np.round(t * 255.0) for t in (t00, t10, t01, t11))
+            out = _lerp8(_lerp8(t00, t10, wx), _lerp8(t01, t11, wx), wy) / 255.0
+        else:
+            out = (t00 * (1 - fx) + t10 * fx) * (1 - fy) + (t01 * (1 - fx) + t11 * fx) * fy
     return np.where(bad[:, None], 0.0, out)
 
 
@@ -113,15 +130,15 @@ def sample(tex: SampledImage, uv: np.ndarray, lod: np.ndarray | None = None) -> 
     """Sample at uv (P, 2); `lod` (P,) selects mip levels (trilinear) when the image has them."""
     levels = tex.levels()
     if lod is None or len(levels) == 1:
-        return sample_level(levels[0], uv, tex.filter, tex.address)
+        return sample_level(levels[0], uv, tex.filter, tex.address, tex.unorm8)
     lod = np.clip(np.nan_to_num(lod, nan=0.0), 0.0, len(levels) - 1)
     lo = np.floor(lod).astype(np.int64)
     frac = (lod - lo)[:, None]
     out = np.zeros((uv.shape[0], 4))
     for k in np.unique(lo):
         sel = lo == k
-        a = sample_level(levels[k], uv[sel], tex.filter, tex.address)
-        b = sample_level(levels[min(k + 1, len(levels) - 1)], uv[sel], tex.filter, tex.address)
+        a = sample_level(levels[k], uv[sel], tex.filter, tex.address, tex.unorm8)
+        b = sample_level(levels[min(k + 1, len(levels) - 1)], uv[sel], tex.filter, tex.address, tex.unorm8)
         out[sel] = a * (1 - frac[sel]) + b * frac[sel]
     return out
 

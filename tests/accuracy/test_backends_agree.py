@@ -5,7 +5,8 @@ through the float64 reference, gives the same picture within 1/255 per channel o
 clamped to 0..1 as an RGBA8 target would (NaN as 0).
 
 Float inputs on both sides (llvmpipe filters 8-bit textures in 8-bit fixed point, the reference
-exactly). A few samples are allowed a small, explained fraction of pixels beyond 1/255: where a
+exactly); a second test feeds 8-bit pictures to both, the reference filtering them in llvmpipe's
+fixed point (`unorm8_filtering`). A few samples are allowed a small, explained fraction of pixels beyond 1/255: where a
 hard threshold (a step, a posterize level, an escape-time iteration) sits exactly on a value that
 float32 and float64 round to different sides of. TOLERANCE below lists them; docs/accuracy.md
 has the measurements.
@@ -19,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from accuracy_helpers import build, gpu, input_pictures, reference
+from shazzam.runtime.oracle import render_reference
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLES = sorted((ROOT / "samples").rglob("*.fx"))
@@ -62,6 +64,16 @@ TOLERANCE: dict[str, tuple[float, str]] = {
 }
 
 
+# With 8-bit inputs, in addition to TOLERANCE:
+TOLERANCE_8BIT: dict[str, tuple[float, str]] = {
+    "stylize/Toon.fx": (
+        0.002,
+        "posterize levels: with 8-bit inputs the luminance of some texels lands exactly on a level "
+        "boundary, where float32 and float64 round to different sides (2 of 2048 pixels)",
+    ),
+}
+
+
 def _id(path: Path) -> str:
     return path.relative_to(ROOT / "samples").as_posix()
 
@@ -80,8 +92,8 @@ def pictures() -> dict[int, np.ndarray]:
     return input_pictures(*SIZE)
 
 
-def test_the_tolerance_table_names_only_existing_samples():
-    assert set(TOLERANCE) <= {_id(p) for p in SAMPLES}
+def test_the_tolerance_tables_name_only_existing_samples():
+    assert set(TOLERANCE) | set(TOLERANCE_8BIT) <= {_id(p) for p in SAMPLES}
 
 
 def settings(metadata, setting: str) -> dict[str, object]:
@@ -105,10 +117,27 @@ def test_sample_renders_the_same_through_both_back_ends(path: Path, setting: str
     values = settings(b.metadata, setting)
     out = clamped(gpu(renderer, b, SIZE, inputs=inputs, values=values))
     ref = clamped(reference(b, SIZE, inputs=inputs, values=values))
+    check(out, ref, *TOLERANCE.get(_id(path), (0.0, "")))
+
+
+@pytest.mark.parametrize("path", SAMPLES, ids=_id)
+def test_sample_renders_the_same_from_8bit_inputs(path: Path, renderer, pictures):
+    text = path.read_text(encoding="utf-8")
+    b = build(text, profile_of(text), path.name)
+    inputs = {s.register: (pictures[s.register] * 255 + 0.5).astype(np.uint8) for s in b.metadata.samplers}
+    out = clamped(gpu(renderer, b, SIZE, inputs=inputs))
+    ref = render_reference(
+        b.compilation.module, b.metadata, SIZE, inputs=inputs, mipmapped=b.glsl.mipmapped_samplers, unorm8_filtering=True
+    )
+    allowed, why = max(TOLERANCE.get(_id(path), (0.0, "")), TOLERANCE_8BIT.get(_id(path), (0.0, "")))
+    check(out, clamped(ref), allowed, why)
+
+
+def check(out: np.ndarray, ref: np.ndarray, allowed: float, why: str) -> None:
+    """At most a fraction `allowed` of the pixels differ by more than 1/255 in any channel."""
     worst = np.abs(out - ref).max(axis=-1)
     # A hair of slack over 1/255 for float32 against float64 rounding of a value that is 1/255 apart.
     off = worst > STEP + 1e-6
-    allowed, why = TOLERANCE.get(_id(path), (0.0, ""))
     where = np.argwhere(off)[:5].tolist()
     assert off.mean() <= allowed, (
         f"{off.sum()} of {off.size} pixels differ by more than 1/255 (worst {worst.max() * 255:.1f}/255), "
