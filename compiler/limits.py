@@ -707,6 +707,8 @@ class _Estimator:
         out: list[object] = [tag]
         for a in attrs:
             out.append(getattr(e, a))
+        if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
+            out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
         for name in children:
             c = getattr(e, name)
             for x in (c if isinstance(c, list) else (c,)):

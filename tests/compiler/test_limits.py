@@ -105,6 +105,13 @@ def test_sin_is_range_reduction_plus_an_eight_slot_sincos():
     assert near(e.arithmetic, 14)
 
 
+def test_sin_and_cos_of_one_angle_share_one_sincos():
+    # a rotation: mul (angle), range reduction (3), one sincos (8), then the rotation itself
+    one = est("float s = sin(uv.x * Gain);\nreturn float4(s, s, 0, 1);")
+    both = est("float s = sin(uv.x * Gain);\nfloat c = cos(uv.x * Gain);\nreturn float4(s, c, 0, 1);")
+    assert both.arithmetic == one.arithmetic
+
+
 def test_length_is_a_dot_rsq_and_rcp():
     # add r0.xy, t0, -c / dp2add (2) / rsq / rcp / mov r0.w / mov oC0
     e = est("float d = length(uv - 0.5); return float4(d.xxx, 1);")
