@@ -106,7 +106,10 @@ def estimate(module: ir.Module, bounds: dict[Loop, int | None] | None = None) ->
     """The estimated instruction slots, dependent-read depth, temporaries and constants of `module`.
 
     `bounds`: `loops.loop_bounds(module)` when the caller has it already (else it is computed)."""
-    return _Estimator(module, bounds).run()
+    try:
+        return _Estimator(module, bounds).run()
+    except RecursionError:  # an expression nested thousands deep: count its nodes instead
+        return _rough(module)
 
 
 def check_limits(module: ir.Module, diags: Diagnostics,
@@ -1082,6 +1085,28 @@ _EXPRS = {
     ir.Assign: _Estimator.e_assign,
     ir.Sequence: _Estimator.e_sequence,
 }
+
+
+def _rough(module: ir.Module) -> SlotEstimate:
+    """A flat count without recursion (one slot per operation, loops once): for pathological nesting."""
+    arith = tex = 0
+    stack: list[object] = [module.entry.body] if module.entry is not None and module.entry.body else []
+    seen: set[int] = set()
+    while stack:
+        node = stack.pop()
+        if isinstance(node, ir.Call) and id(node.function) not in seen and node.function.body is not None:
+            seen.add(id(node.function))
+            stack.append(node.function.body)
+        if isinstance(node, ir.IntrinsicCall) and node.name.startswith("tex"):
+            tex += 1
+        elif isinstance(node, ir.Binary | ir.Unary | ir.IntrinsicCall | ir.Select):
+            arith += 1
+        for value in vars(node).values() if isinstance(node, ir.Expr | ir.Stmt | ir.SwitchCase) else ():
+            if isinstance(value, ir.Expr | ir.Stmt | ir.SwitchCase):
+                stack.append(value)
+            elif isinstance(value, list):
+                stack.extend(v for v in value if isinstance(v, ir.Expr | ir.Stmt | ir.SwitchCase))
+    return SlotEstimate(module.profile, arith, tex, 1 if tex else 0, 1, 0, arith + tex, True, (), ())
 
 
 # --------------------------------------------------------------------------- helpers

@@ -356,6 +356,13 @@ def test_texture_kill_counts_as_a_texture_instruction():
     assert e.texture == 2
 
 
+def test_an_expression_nested_thousands_deep_still_gets_an_estimate():
+    terms = " + ".join(f"uv.x * {i}.5" for i in range(3000))
+    e = est(f"return tex2D(input, uv) * ({terms});")
+    assert e.texture == 1
+    assert e.arithmetic >= 3000
+
+
 # --------------------------------------------------------------------------- the sample library
 def _profile(text: str) -> str:
     first = text.splitlines()[0] if text else ""
