@@ -76,14 +76,19 @@ def evaluate(
     samplers: dict[int, SampledImage] | None = None,
     dtype: type = np.float64,
 ) -> Result:
-    """Run the entry point on a w x h grid of pixel centres."""
+    """Run the entry point on a w x h grid of pixel centres.
+
+    An odd width or height gets one more column or row of helper pixels, as a GPU runs whole
+    2x2 quads: the last pixels' derivatives then see a real neighbour, not a copy of themselves.
+    """
     w, h = size
-    x, y = np.meshgrid(np.arange(w, dtype=np.float64), np.arange(h, dtype=np.float64))
+    gw, gh = w + w % 2, h + h % 2
+    x, y = np.meshgrid(np.arange(gw, dtype=np.float64), np.arange(gh, dtype=np.float64))
     pixels = np.stack([x.ravel(), y.ravel()], axis=1)
     uv = (pixels + 0.5) / np.array([w, h], dtype=np.float64)
-    ev = _Evaluator(module, registers or Registers(), samplers or {}, np.dtype(dtype), (h, w), uv, pixels)
+    ev = _Evaluator(module, registers or Registers(), samplers or {}, np.dtype(dtype), (gh, gw), uv, pixels)
     color, discarded = ev.run()
-    return Result(color.reshape(h, w, 4), discarded.reshape(h, w))
+    return Result(color.reshape(gh, gw, 4)[:h, :w], discarded.reshape(gh, gw)[:h, :w])
 
 
 def trace_pixel(

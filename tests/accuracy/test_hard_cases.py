@@ -283,3 +283,12 @@ def test_a_discarded_pixel_is_transparent_black_whatever_was_rendered_before(ren
     ref = reference(holes, (4, 2))
     assert ref[:, :2].tolist() == [[[0, 0, 0, 0]] * 2] * 2
     assert out.tolist() == ref.tolist()
+
+
+# --------------------------------------------------------------------------- derivatives at the edge
+def test_derivatives_at_the_last_column_of_an_odd_size_agree(renderer):
+    # The GPU shades helper pixels beyond the edge to complete the last 2x2 quads; so does the reference.
+    b = build(pixel_shader("return float4(ddx(uv.x * uv.x), ddy(uv.y), 0, 1);"), "ps_3_0")
+    ref, out = reference(b, (7, 5)), gpu(renderer, b, (7, 5))
+    assert np.allclose(ref, out, atol=1e-6)
+    assert ref[0, 6, 0] == pytest.approx((7.5**2 - 6.5**2) / 49)

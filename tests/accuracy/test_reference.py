@@ -210,6 +210,12 @@ def test_ddx_of_uv_x_is_one_pixel_and_ddy_of_uv_y_is_positive():
     assert np.allclose(out[..., 2], 0) and np.allclose(out[..., 3], 1 / W)
 
 
+def test_derivatives_at_the_edge_of_an_odd_size_see_helper_pixels_beyond_it():
+    # A GPU shades whole 2x2 quads: the last column of a 7-wide render has a helper neighbour.
+    out = reference(build(pixel_shader("return float4(ddx(uv.x), ddy(uv.y), 0, 1);"), "ps_3_0"), (7, 5))
+    assert np.allclose(out[..., 0], 1 / 7) and np.allclose(out[..., 1], 1 / 5)
+
+
 def test_derivatives_are_taken_per_2x2_quad():
     # uv.x squared: coarse ddx is the difference across the quad's top row.
     out = run("return float4(ddx(uv.x * uv.x) * 64.0, 0, 0, 1);", profile="ps_3_0")
@@ -290,11 +296,13 @@ def test_trace_pixel_records_every_local_assignment_with_its_position_and_value(
     assert color.tolist() == pytest.approx([a, a + 0.75, 1 / W, 1])
 
 
-@pytest.mark.parametrize("pixel", [(0, 0), (3, 1), (6, 3), (7, 2)])
-def test_trace_pixel_equals_the_full_render_at_that_pixel(pixel: tuple[int, int]):
+@pytest.mark.parametrize(
+    ("size", "pixel"), [((W, H), (0, 0)), ((W, H), (3, 1)), ((W, H), (6, 3)), ((W, H), (7, 2)), ((7, 5), (6, 4))]
+)
+def test_trace_pixel_equals_the_full_render_at_that_pixel(size: tuple[int, int], pixel: tuple[int, int]):
     b = build(TRACED, "ps_3_0")
-    full = reference(b, (W, H), values={"Gain": 3.0})
-    color, _ = trace(b, (W, H), pixel, values={"Gain": 3.0})
+    full = reference(b, size, values={"Gain": 3.0})
+    color, _ = trace(b, size, pixel, values={"Gain": 3.0})
     assert color.tolist() == full[pixel[1], pixel[0]].tolist()
 
 
