@@ -54,6 +54,8 @@ class MediaSource(QObject):
             self._player.setLoops(module.QMediaPlayer.Loops.Infinite)  # the Media tab repeats
             self._sink.videoFrameChanged.connect(self._on_frame)
             self._player.errorOccurred.connect(self._on_error)
+            self._player.mediaStatusChanged.connect(self._on_status)
+            self._statuses = module.QMediaPlayer.MediaStatus
         self.path = path
         self._player.setSource(QUrl.fromLocalFile(str(Path(path).resolve())))
         if self._playing:
@@ -85,3 +87,8 @@ class MediaSource(QObject):
 
     def _on_error(self, error: Any, message: str) -> None:
         self.failed.emit(f"{self.path}: cannot play the clip ({message or error})")
+
+    def _on_status(self, status: Any) -> None:
+        # A container FFmpeg opens but that holds no video raises no error: it just stays blank.
+        if status == self._statuses.InvalidMedia or (status == self._statuses.LoadedMedia and not self._player.hasVideo()):
+            self.failed.emit(f"{self.path}: cannot play the clip (the file holds no video stream)")

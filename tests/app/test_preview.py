@@ -468,85 +468,28 @@ def test_a_file_dropped_on_media_that_cannot_play_reports_why(area, qtbot, tmp_p
     assert "gone.avi" in area.view("Media").message
 
 
-class FakeMultimedia:
-    """Stands in for QtMultimedia where it cannot load: the player records what it is told and the
-    test plays the decoder's part by emitting frames and errors."""
-
-    def __init__(self) -> None:
-        from types import SimpleNamespace
-
-        from PySide6.QtCore import QObject, Signal
-
-        class Player(QObject):
-            errorOccurred = Signal(object, str)
-            Loops = SimpleNamespace(Infinite=-1, Once=1)
-            made: list = []
-
-            def __init__(self, parent=None):
-                super().__init__(parent)
-                self.loops, self.source, self.state, self.sink = 1, None, "stopped", None
-                Player.made.append(self)
-
-            def setVideoOutput(self, sink):
-                self.sink = sink
-
-            def setLoops(self, n):
-                self.loops = n
-
-            def setSource(self, url):
-                self.source = url
-
-            def play(self):
-                self.state = "playing"
-
-            def pause(self):
-                self.state = "paused"
-
-        class Sink(QObject):
-            videoFrameChanged = Signal(object)
-
-        self.QMediaPlayer, self.QVideoSink = Player, Sink
-
-    @property
-    def player(self):
-        return self.QMediaPlayer.made[-1]
-
-
-class FakeFrame:
-    def __init__(self, rgba: tuple[int, int, int, int]) -> None:
-        from PySide6.QtGui import QColor, QImage
-
-        self.image = QImage(16, 12, QImage.Format.Format_ARGB32)
-        self.image.fill(QColor(*rgba))
-
-    def isValid(self) -> bool:
-        return True
-
-    def toImage(self):
-        return self.image
-
-
-def test_a_clip_plays_on_repeat_while_the_media_tab_shows(area, qtbot, monkeypatch):
-    import shazzam.app.media as media_module
-
-    fake = FakeMultimedia()
-    monkeypatch.setattr(media_module, "multimedia", lambda: (fake, ""))
+def test_the_clip_plays_only_while_the_media_tab_shows_and_decoding_errors_are_reported(area, qtbot, tmp_path):
+    module, why = multimedia()
+    assert module is not None, why  # tools/setup.sh installs what QtMultimedia needs (libva)
     clip = TEXTURES / "clip_bouncing_balls.avi"
     area.set_media(str(clip))
-    player = fake.player
-    assert player.loops == fake.QMediaPlayer.Loops.Infinite
-    assert player.source.toLocalFile() == str(clip.resolve()) and player.state != "playing"  # tab not shown
+    player = area.media_source.player
+    assert player.loops() == module.QMediaPlayer.Loops.Infinite
+    assert player.playbackState() != module.QMediaPlayer.PlaybackState.PlayingState  # tab not shown yet
     area.show_tab("Media")
-    assert player.state == "playing"
-    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
-        player.sink.videoFrameChanged.emit(FakeFrame((0, 0, 255, 255)))
-    frame = area.current_frame()
-    assert (frame[..., 2] == 255).all() and (frame[..., 0] == 0).all()
-    with qtbot.waitSignal(area.frame_rendered, timeout=3000):
-        player.sink.videoFrameChanged.emit(FakeFrame((255, 0, 0, 255)))
-    assert (area.current_frame()[..., 0] == 255).all()
+    qtbot.waitUntil(lambda: area.media_source.frames_received >= 2, timeout=10000)
     area.show_tab("Squares")
-    assert player.state == "paused"
-    with qtbot.waitSignal(area.error_occurred, timeout=1000) as signal:
-        player.errorOccurred.emit(1, "unsupported codec")
-    assert "clip_bouncing_balls.avi" in signal.args[0] and "unsupported codec" in signal.args[0]
+    qtbot.waitUntil(lambda: player.playbackState() == module.QMediaPlayer.PlaybackState.PausedState, timeout=5000)
+    broken = tmp_path / "broken.avi"
+    broken.write_bytes(bytes(range(256)) * 8)  # not a container FFmpeg can open
+    area.show_tab("Media")
+    with qtbot.waitSignal(area.error_occurred, timeout=10000) as signal:
+        area.set_media(str(broken))
+    assert "broken.avi" in signal.args[0]
+    empty = tmp_path / "empty.avi"
+    empty.write_bytes(b"RIFF\x10\x00\x00\x00AVI LIST" + bytes(range(256)) * 8)  # opens, holds no video
+    with qtbot.waitSignal(area.error_occurred, timeout=10000) as signal:
+        area.set_media(str(empty))
+    assert "empty.avi" in signal.args[0] and "no video stream" in signal.args[0]
+
+
