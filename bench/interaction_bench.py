@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-import os
+import re
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 from corpus import REPO, Shader
@@ -40,22 +42,25 @@ def parameter_to_frame(renderer: Renderer, shaders: list[Shader], frames: int) -
     return medians, renderer.stats.programs_compiled - programs_before
 
 
-def editor_first_frame() -> float | None:
-    """Seconds from process start to the editor's first rendered frame (offscreen), if the app has the hook."""
-    code = (
-        "import time, sys; t0 = time.perf_counter()\n"
-        "from shazzam.app.main import first_frame_seconds\n"
-        "print(first_frame_seconds(t0))\n"
-    )
-    env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
-    try:
-        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env, cwd=REPO)
-    except subprocess.TimeoutExpired:
-        return None
-    try:
-        return float(done.stdout.strip().splitlines()[-1])
-    except (ValueError, IndexError):
-        return None
+def editor_first_frame() -> tuple[float, float] | None:
+    """(seconds from QApplication creation to the first frame with the effect, seconds from process
+    spawn to that process's exit) for the real editor window under Xvfb (tools/screenshots.py
+    starts its own when there is no display)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        started = time.perf_counter()
+        try:
+            done = subprocess.run(
+                [sys.executable, str(REPO / "tools" / "screenshots.py"), "--out", str(Path(tmp) / "editor.png")],
+                capture_output=True,
+                text=True,
+                timeout=120,
+                cwd=REPO,
+            )
+        except subprocess.TimeoutExpired:
+            return None
+        whole = time.perf_counter() - started
+    match = re.search(r"first frame after ([0-9.]+) s", done.stdout)
+    return (float(match.group(1)), whole) if match else None
 
 
 def run(renderer: Renderer, shaders: list[Shader], frames: int) -> tuple[str, dict]:
@@ -67,10 +72,17 @@ def run(renderer: Renderer, shaders: list[Shader], frames: int) -> tuple[str, di
         ["same, p95 over samples", f"{percentile(medians, 95) * 1000:.2f} ms"],
         ["same, slowest sample", f"{max(medians) * 1000:.2f} ms"],
         ["programs compiled during the parameter sweeps (one per sample expected)", str(recompiles)],
-        ["editor start → first rendered frame (offscreen)", f"{start:.2f} s" if start is not None else "not measured"],
+        [
+            "editor under Xvfb: window creation → first frame with the effect",
+            f"{start[0]:.2f} s" if start else "not measured",
+        ],
+        [
+            "same, whole process (Python start, Xvfb start, first frame, screenshot, exit)",
+            f"{start[1]:.2f} s" if start else "not measured",
+        ],
     ]
     text = (
         f"{frames} parameter changes per sample, each followed by a render and a readback into a preallocated "
         f"array. Runtime counters after the whole benchmark: {uploads}.\n\n" + table(["measure", "value"], rows)
     )
-    return text, {"median_ms": statistics.median(medians) * 1000, "start_s": start}
+    return text, {"median_ms": statistics.median(medians) * 1000, "start_s": start[0] if start else None}
