@@ -292,3 +292,18 @@ def test_derivatives_at_the_last_column_of_an_odd_size_agree(renderer):
     ref, out = reference(b, (7, 5)), gpu(renderer, b, (7, 5))
     assert np.allclose(ref, out, atol=1e-6)
     assert ref[0, 6, 0] == pytest.approx((7.5**2 - 6.5**2) / 49)
+
+
+def test_derivatives_are_coarse_in_the_reference_and_fine_on_llvmpipe(renderer):
+    # D3D leaves the precision of ddx/ddy to the hardware ("the exact calculation is up to the
+    # hardware vendor"): the reference takes one difference per 2x2 quad (its top row for ddx, its
+    # left column for ddy), llvmpipe one per row and column. They differ where the gradient varies
+    # inside a quad, here uv.x * uv.y on an 8x8 grid (values scaled by 64: one step per pixel).
+    b = build(pixel_shader("return float4(ddx(uv.x * uv.y) * 64, ddy(uv.x * uv.y) * 64, 0, 1);"), "ps_3_0")
+    ref, out = reference(b, (8, 8)), gpu(renderer, b, (8, 8))
+    centre = np.arange(8) + 0.5
+    quad = (np.arange(8) & ~1) + 0.5
+    assert np.allclose(ref[..., 0], np.broadcast_to(quad[:, None], (8, 8)))  # ddx = v of the quad's top row
+    assert np.allclose(out[..., 0], np.broadcast_to(centre[:, None], (8, 8)))  # ddx = v of the pixel's own row
+    assert np.allclose(ref[..., 1], np.broadcast_to(quad[None, :], (8, 8)))
+    assert np.allclose(out[..., 1], np.broadcast_to(centre[None, :], (8, 8)))
