@@ -311,14 +311,17 @@ class _Estimator:
             self.zeros.discard(var)
         if self.writes is not None:
             self.writes.append(var)
+        first = self.versions.get(var, 0) == 0
         self.versions[var] = self.versions.get(var, 0) + 1
         self.keys.clear()
         self.raw_vars.discard(var)
         if v.const and (whole or var in self.const_vars):
             self.const_vars.add(var)
         else:
-            if not whole and not v.fresh:
-                self.emit(1, 0, span)  # a partial write of a register or constant is a mov
+            if not whole and not v.fresh and not first:
+                # a partial write of a register or constant is a mov, unless it is the first
+                # write: then the variable can live in that register (`o.a = c.a; o.rgb = ...`)
+                self.emit(1, 0, span)
             self.const_vars.discard(var)
             if self.counting and var.kind in _TEMP_KINDS:
                 iv = self.intervals.get(var)

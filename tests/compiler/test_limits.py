@@ -242,6 +242,22 @@ def test_the_loop_trip_counts_can_be_passed_in():
     assert estimate(m, loop_bounds(m)) == estimate(m)
 
 
+def test_matches_a_published_fxc_count_for_a_fogged_vertex_colour_shader():
+    # A public fxc listing of this computation (fog blended over texture x vertex colour, alpha
+    # from the texture) reports "approximately 6 instruction slots used (1 texture, 5 arithmetic)".
+    src = (PRELUDE + "struct PSIn { float2 uv : TEXCOORD0; float3 tint : COLOR0; float4 fog : TEXCOORD2; };\n"
+           "struct PSOut { float4 color : COLOR0; };\n"
+           "PSOut main(PSIn i) {\n    PSOut o;\n    float4 base = tex2D(input, i.uv);\n"
+           "    float3 lit = i.tint * Tint.w;\n    o.color.a = base.a;\n"
+           "    o.color.rgb = i.fog.w * (i.fog.xyz - lit * base.rgb) + base.rgb * lit;\n"
+           "    return o;\n}\n")
+    comp = compile_hlsl(src, "Fog.fx", profile="ps_2_0")
+    assert comp.module is not None and comp.ok, [d.format() for d in comp.diagnostics]
+    e = estimate(comp.module)
+    assert e.texture == 1
+    assert near(e.arithmetic, 5)
+
+
 # --------------------------------------------------------------------------- dependent reads
 def test_displacement_is_a_second_level_dependent_read():
     e = est("float2 offset = tex2D(map, uv).rg - 0.5;\nreturn tex2D(input, uv + offset * Gain);")
