@@ -254,6 +254,7 @@ class _Estimator:
         self.keys: dict[int, object] = {}  # id(expr) -> its key, for the current versions
         self.seen: dict[object, _Val] = {}  # key -> value of an expression already computed
         self.seen_in: dict[object, _Def | None] = {}  # key -> the assignment that computed it
+        self.purity: dict[ir.Function, bool] = {}
         self.loop_depth = 0
         self.branch_depth = 0
         self.defs: list[_Def] = []
@@ -707,8 +708,8 @@ class _Estimator:
         if t is ir.Const:
             return ("c", e.value, e.type)
         spec = _KEY_PARTS.get(t)
-        if spec is None or (t is ir.IntrinsicCall and e.out_args):
-            return None  # assignments, calls: not pure (or not worth it)
+        if spec is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
+            return None  # assignments, calls with out parameters: not pure
         tag, attrs, children = spec
         out: list[object] = [tag]
         for a in attrs:
@@ -723,6 +724,12 @@ class _Estimator:
                     return None
                 out.append(k)
         return tuple(out)
+
+    def pure(self, fn: ir.Function) -> bool:
+        known = self.purity.get(fn)
+        if known is None:
+            known = self.purity[fn] = _pure(fn)
+        return known
 
     def e_const(self, e: ir.Const) -> _Val:
         return CONST
@@ -1052,9 +1059,11 @@ _KEY_PARTS: dict[type, tuple[str, tuple[str, ...], tuple[str, ...]]] = {
     ir.Convert: ("x", ("mode", "type"), ("operand",)),
     ir.Construct: ("n", ("type",), ("args",)),
     ir.IntrinsicCall: ("t", ("name",), ("args",)),
+    ir.Call: ("call", ("function",), ("args",)),
 }
 
-_CSE_NODES = frozenset((ir.Binary, ir.Unary, ir.IntrinsicCall, ir.Select, ir.Convert, ir.Construct, ir.Index))
+_CSE_NODES = frozenset((ir.Binary, ir.Unary, ir.IntrinsicCall, ir.Select, ir.Convert, ir.Construct, ir.Index,
+                        ir.Call))
 
 _STMTS = {
     ir.Block: _Estimator.s_block,
@@ -1117,6 +1126,27 @@ def _root(e: ir.Expr) -> ir.Variable | None:
     while isinstance(e, ir.Swizzle | ir.Index | ir.Member | ir.MatrixElements | ir.Convert):
         e = e.operand if isinstance(e, ir.Convert) else e.base
     return e.var if isinstance(e, ir.VarRef) else None
+
+
+def _pure(fn: ir.Function) -> bool:
+    """A function whose result is all it does: only `in` parameters, no static or global writes."""
+    if any(p.direction is not ir.Direction.IN for p in fn.params) or fn.body is None:
+        return False
+    stack: list[object] = [fn.body]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, ir.Assign):
+            root = _root(node.target)
+            if root is None or root.kind not in (ir.VarKind.LOCAL, ir.VarKind.PARAM):
+                return False
+        if isinstance(node, ir.Call | ir.Discard) or (isinstance(node, ir.IntrinsicCall) and node.name == "clip"):
+            return False  # nested calls may write; discard and clip are effects
+        for value in vars(node).values():
+            if isinstance(value, ir.Expr | ir.Stmt | ir.SwitchCase):
+                stack.append(value)
+            elif isinstance(value, list):
+                stack.extend(v for v in value if isinstance(v, ir.Expr | ir.Stmt | ir.SwitchCase))
+    return True
 
 
 def _kind(t: Type) -> ScalarKind | None:

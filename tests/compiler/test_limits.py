@@ -181,6 +181,16 @@ def test_user_functions_are_inlined_at_every_call():
     assert dict(e.functions)["luma"] == 1
 
 
+def test_a_pure_function_called_twice_with_the_same_arguments_is_computed_once():
+    prelude = PRELUDE + ("float luma(float3 c) { return dot(c, float3(0.3, 0.59, 0.11)); }\n"
+                         "float bump(inout float x) { x += 1; return x; }\n")
+    once = est("float4 c = tex2D(input, uv);\nreturn luma(c.rgb) * c;", prelude=prelude)
+    twice = est("float4 c = tex2D(input, uv);\nreturn luma(c.rgb) * c + luma(c.rgb);", prelude=prelude)
+    assert twice.arithmetic == once.arithmetic  # the second dp3 is shared: mul + add become a mad
+    effect = est("float x = uv.x;\nreturn bump(x) + bump(x);", prelude=prelude)
+    assert effect.arithmetic >= 3  # an inout parameter: each call counts
+
+
 def test_a_branchy_colour_shader_fits_in_a_hand_count():
     # texld / dp3 (luma) / add (luma - Bias) / cmp (select) / lrp (2) / mul (alpha) / mov
     e = est("float4 c = tex2D(input, uv);\n"
