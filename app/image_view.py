@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-from PySide6.QtCore import QPoint, QRect, QSize, Qt, Signal
+from PySide6.QtCore import QPoint, QPointF, QRect, QSize, Qt, Signal
 from PySide6.QtGui import (
     QBrush,
     QColor,
@@ -31,6 +31,7 @@ from shazzam.runtime.images import checkerboard
 from .render_service import MAX_RENDER_SIDE
 
 STRETCH_MODES = ("none", "fill", "uniform", "uniform_to_fill")
+OVERLAY_OPACITY = 0.75  # the health tint: strong enough to spot one pixel, the picture still shows
 
 
 def fit_rect(view: tuple[int, int], image: tuple[int, int], mode: str) -> tuple[int, int, int, int]:
@@ -84,6 +85,8 @@ class ImageView(QWidget):
         self.frame: np.ndarray | None = None  # premultiplied RGBA8, render_size()
         self.message = ""
         self._qimage: QImage | None = None
+        self.overlay: np.ndarray | None = None  # premultiplied RGBA8 drawn over the frame (health)
+        self._overlay_qimage: QImage | None = None
         self._checker = checker_brush()
         self._on_drop: Callable[[str], None] | None = None
 
@@ -125,6 +128,18 @@ class ImageView(QWidget):
             w, h = round(rect.width() * ratio), round(rect.height() * ratio)
         return (max(1, min(MAX_RENDER_SIDE, w)), max(1, min(MAX_RENDER_SIDE, h)))
 
+    def frame_pixel(self, pos: QPointF) -> tuple[int, int] | None:
+        """The frame's pixel (x, y) under a widget position; None off the picture or without one."""
+        rect = self.image_rect()
+        if self.frame is None or rect.width() <= 0 or rect.height() <= 0:
+            return None
+        fx = (pos.x() - rect.x()) / rect.width()
+        fy = (pos.y() - rect.y()) / rect.height()
+        if not (0.0 <= fx < 1.0 and 0.0 <= fy < 1.0):
+            return None
+        h, w = self.frame.shape[:2]
+        return (min(w - 1, int(fx * w)), min(h - 1, int(fy * h)))
+
     def set_stretch(self, mode: str) -> None:
         fit_rect((1, 1), (1, 1), mode)  # validates
         self.stretch = mode
@@ -139,6 +154,12 @@ class ImageView(QWidget):
     def set_frame(self, frame: np.ndarray | None) -> None:
         self.frame = frame
         self._qimage = qimage_of(frame) if frame is not None else None
+        self.update()
+
+    def set_overlay(self, overlay: np.ndarray | None) -> None:
+        """Tint the frame with a premultiplied RGBA8 image of the frame's size (None: no tint)."""
+        self.overlay = overlay
+        self._overlay_qimage = qimage_of(overlay) if overlay is not None else None
         self.update()
 
     def set_message(self, text: str) -> None:
@@ -165,6 +186,12 @@ class ImageView(QWidget):
         if self._qimage is not None and not rect.isEmpty():
             painter.fillRect(rect, self._checker)
             self.draw_frame(painter, rect)
+            if self._overlay_qimage is not None:
+                painter.save()
+                painter.setClipRect(self.effect_rect(rect))
+                painter.setOpacity(OVERLAY_OPACITY)
+                painter.drawImage(rect, self._overlay_qimage)
+                painter.restore()
         if self.message:
             painter.setPen(QPen(QColor(200, 40, 40)))
             painter.drawText(self.rect().adjusted(12, 12, -12, -12), Qt.AlignmentFlag.AlignCenter | Qt.TextFlag.TextWordWrap, self.message)
@@ -173,6 +200,10 @@ class ImageView(QWidget):
     def draw_frame(self, painter: QPainter, rect: QRect) -> None:
         if self._qimage is not None:
             painter.drawImage(rect, self._qimage)
+
+    def effect_rect(self, rect: QRect) -> QRect:
+        """The part of the picture's rect that shows the effect (all of it here)."""
+        return rect
 
 
 class CompareView(ImageView):
@@ -204,6 +235,10 @@ class CompareView(ImageView):
             return self.frame
         cut = round(self.split * self.frame.shape[1])
         return np.concatenate([self.plain[:, :cut], self.frame[:, cut:]], axis=1)
+
+    def effect_rect(self, rect: QRect) -> QRect:
+        cut_x = rect.x() + round(self.split * rect.width())
+        return QRect(QPoint(cut_x, rect.top()), QPoint(rect.right(), rect.bottom()))
 
     def draw_frame(self, painter: QPainter, rect: QRect) -> None:
         if self._qimage is None:

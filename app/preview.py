@@ -6,6 +6,12 @@ and video, each placed by the stretch mode over a checkerboard.
 Rendering goes through one RenderService (one headless runtime context per PreviewArea). Every
 change (a parameter, an input, a new frame, a resize) only schedules a render; a zero-timer
 renders the visible tab once per event-loop turn, however many changes came in between.
+
+Three tools for looking closer: inspect mode (a click on a preview emits `pixel_inspected` with a
+PixelProbe for the inspector instead of reaching the view, so Compare's split and Sample UI's
+controls stay as they are when it is off), the numerical health overlay (`set_health_visible`:
+each render is also classified raw, see runtime/health.py) and the precision the previews emulate
+(`set_precision`: fp32, fp24 or fp16, through the GLSL back end).
 """
 
 from __future__ import annotations
@@ -15,18 +21,24 @@ from typing import Any
 
 import moderngl
 import numpy as np
-from PySide6.QtCore import QTimer, Signal
+from PySide6.QtCore import QEvent, QObject, Qt, QTimer, Signal
+from PySide6.QtGui import QMouseEvent
 from PySide6.QtWidgets import QTabWidget, QWidget
 from shazzam.runtime.context import ContextError
+from shazzam.runtime.effect import ShaderBuildError
+from shazzam.runtime.health import overlay
 from shazzam.runtime.images import ImageError, checkerboard, load_image, unpremultiply
 
 from .image_view import STRETCH_MODES, CompareView, ImageView
+from .inspector import PixelProbe
 from .media import MediaSource
 from .render_service import RenderService, TextureSlot
 from .sample_ui import SampleUiView
 from .settings import textures_folder
 
 SAMPLE_UI_POLL_MS = 250  # catches what asks for no repaint (a blinking text cursor)
+_MOUSE_EVENTS = (QEvent.Type.MouseButtonPress, QEvent.Type.MouseButtonRelease, QEvent.Type.MouseButtonDblClick,
+                 QEvent.Type.MouseMove)
 
 
 def sample_pictures(folder: Path) -> list[Path]:
@@ -78,6 +90,8 @@ class PreviewArea(QTabWidget):
     custom_image_changed = Signal(str)
     media_changed = Signal(str)
     error_occurred = Signal(str)  # a picture or clip that could not be used, a render that failed
+    pixel_inspected = Signal(object)  # PixelProbe: a pixel clicked in inspect mode
+    health_changed = Signal(object)  # HealthReport (None without an effect) after each render, while shown
 
     def __init__(self, parent: QWidget | None = None, *, context: moderngl.Context | None = None) -> None:
         super().__init__(parent)
@@ -88,6 +102,8 @@ class PreviewArea(QTabWidget):
             self.service = None
             self.gl_error = f"No preview: {exc}"
         self.stretch = "uniform"
+        self.inspecting = False
+        self.health_visible = False
         self._pending = QTimer(self)
         self._pending.setSingleShot(True)
         self._pending.setInterval(0)
@@ -125,6 +141,7 @@ class PreviewArea(QTabWidget):
         self._pages.append(page)
         self.addTab(page.view, page.title)
         page.view.geometry_changed.connect(self.schedule)
+        page.view.installEventFilter(self)  # inspect mode takes the clicks
         return page
 
     # ---- the contract with the editor shell (window.py)
@@ -133,7 +150,9 @@ class PreviewArea(QTabWidget):
         Raises ShaderBuildError when the driver rejects the program (the old effect stays)."""
         if self.service is None:
             raise ContextError(self.gl_error)
-        self.service.set_build(build)
+        warning = self.service.set_build(build)
+        if warning:
+            self.error_occurred.emit(warning)
         self.schedule()
 
     def remove_effect(self) -> None:
@@ -193,6 +212,78 @@ class PreviewArea(QTabWidget):
         frame = page.view.display_frame()
         return None if frame is None else unpremultiply(frame)
 
+    # ---- inspector, health, precision
+    @property
+    def precision(self) -> str:
+        return self.service.precision if self.service is not None else "fp32"
+
+    def set_precision(self, mode: str) -> None:
+        """Render with fp32, fp24 or fp16 arithmetic. Raises ValueError with a message for the
+        user when the mode is unknown or cannot translate the current shader (the old mode stays)."""
+        if self.service is None:
+            raise ValueError(self.gl_error)
+        try:
+            self.service.set_precision(mode)
+        except ShaderBuildError as exc:
+            raise ValueError(f"{mode} preview: {exc}") from exc
+        self.schedule()
+
+    def set_health_visible(self, on: bool) -> None:
+        """Tint NaN, infinite and out-of-range pixels over the previews (and emit health_changed)."""
+        self.health_visible = on
+        if not on:
+            for page in self._pages:
+                page.view.set_overlay(None)
+        self.schedule()
+
+    def set_inspecting(self, on: bool) -> None:
+        """While on, a left click on a preview inspects that pixel; the views get no mouse events."""
+        self.inspecting = on
+        for page in self._pages:
+            if on:
+                page.view.setCursor(Qt.CursorShape.CrossCursor)
+            elif isinstance(page.view, CompareView):
+                page.view.setCursor(Qt.CursorShape.SplitHCursor)
+            else:
+                page.view.unsetCursor()
+
+    def probe(self, x: int, y: int) -> PixelProbe | None:
+        """What the visible tab shows at frame pixel (x, y), with what the reference needs to
+        evaluate it; None when the tab shows nothing there."""
+        page = self._pages[self.currentIndex()]
+        if self._pending.isActive() or page.view.frame is None:
+            self.render_now()
+        frame = page.view.frame
+        if frame is None or self.service is None or not (0 <= y < frame.shape[0] and 0 <= x < frame.shape[1]):
+            return None
+        service = self.service
+        build = service.build if service.effect is not None else None
+        values: dict[str, tuple[float, ...]] = {}
+        inputs: dict[int, np.ndarray] = {}
+        if build is not None and service.effect is not None:
+            values = {c.name: service.effect.get(c.name) for c in build.metadata.constants}
+            inputs = dict(service.sampler_images)
+            if page.image is not None:
+                inputs[0] = page.image
+        return PixelProbe(page.title, (x, y), (frame.shape[1], frame.shape[0]), frame[y, x].copy(), build, values,
+                          inputs, self.precision)
+
+    def inspect_pixel(self, x: int, y: int) -> PixelProbe | None:
+        probe = self.probe(x, y)
+        if probe is not None:
+            self.pixel_inspected.emit(probe)
+        return probe
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802
+        if not self.inspecting or event.type() not in _MOUSE_EVENTS or not isinstance(watched, ImageView):
+            return super().eventFilter(watched, event)
+        if event.type() == QEvent.Type.MouseButtonPress and isinstance(event, QMouseEvent) \
+                and event.button() == Qt.MouseButton.LeftButton and watched is self.currentWidget():
+            pixel = watched.frame_pixel(event.position())
+            if pixel is not None:
+                self.inspect_pixel(*pixel)
+        return True  # inspect mode: no drag of Compare's split, no click into Sample UI
+
     # ---- helpers for the shell and tests
     def page_titles(self) -> list[str]:
         return [page.title for page in self._pages]
@@ -234,6 +325,12 @@ class PreviewArea(QTabWidget):
             else:
                 page.view.set_frame(frame)
             page.view.set_message(page.notice)
+            if self.health_visible:
+                report = self.service.health(texture, size)
+                page.view.set_overlay(overlay(report) if report is not None else None)
+                self.health_changed.emit(report)
+            else:
+                page.view.set_overlay(None)
         except (moderngl.Error, ValueError, RuntimeError) as exc:
             page.view.set_message(f"Cannot render: {exc}")
             self.error_occurred.emit(f"cannot render the preview: {exc}")

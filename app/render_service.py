@@ -13,12 +13,16 @@ from typing import Any
 
 import moderngl
 import numpy as np
+from shazzam.compiler.back.glsl import emit_glsl
+from shazzam.compiler.diagnostics import CompileError
 from shazzam.compiler.metadata import EffectMetadata, SamplerInfo
 from shazzam.compiler.types import SamplerDim
 from shazzam.runtime.context import create_context
 from shazzam.runtime.effect import Effect, Renderer, Texture
+from shazzam.runtime.health import HealthReport, health
 
 MAX_RENDER_SIDE = 4096  # a huge 'none'-stretched image is shown scaled down past this
+PRECISIONS = ("fp32", "fp24", "fp16")  # the GLSL back end's precision modes (docs/precision.md)
 
 PASS_THROUGH_GLSL = """#version 330 core
 in vec2 shz_uv;
@@ -90,23 +94,62 @@ class RenderService:
         self._plain = self.renderer.effect(_PassThroughShader(), _PASS_THROUGH_META)
         self.effect: Effect | None = None
         self.metadata: EffectMetadata | None = None
+        self.build: Any = None  # the Build the effect came from (its IR feeds the pixel inspector)
+        self.precision = "fp32"  # the arithmetic the previews emulate
         # Values the user set, by HLSL name, with the .NET type they were set for: a recompiled
         # effect keeps a value only where the name and the type are unchanged.
         self._values: dict[str, tuple[str, tuple[float, ...]]] = {}
         self._samplers: dict[int, Texture] = {}
+        self.sampler_images: dict[int, np.ndarray] = {}  # what the samplers hold, for the reference
 
     def make_current(self) -> None:
         # Entering without exiting: glcontext's exit would leave no context current at all.
         self.ctx.__enter__()
 
     # ---- the effect
-    def set_build(self, build: Any) -> None:
-        """Apply a successful Build (its GLSL and metadata). Raises ShaderBuildError when the GL
-        driver rejects the program; the previous effect then stays."""
+    def set_build(self, build: Any) -> str:
+        """Apply a successful Build (its GLSL and metadata), in the current precision. Raises
+        ShaderBuildError when the GL driver rejects the program; the previous effect then stays.
+        Returns a warning when the precision mode cannot translate this shader (shown in fp32)."""
         if build.glsl is None or build.metadata is None:
             raise ValueError("the build has no shader to apply (it did not compile)")
+        warning = ""
+        try:
+            shader = self._shader(build, self.precision)
+        except ValueError as exc:
+            shader, warning = build.glsl, f"{exc}; the previews show it in fp32"
+        self._apply(build, shader)
+        return warning
+
+    def set_precision(self, precision: str) -> None:
+        """Emulate fp32, fp24 or fp16 arithmetic from now on (the effect is translated again).
+        Raises ValueError with a readable message when the mode is unknown or the back end cannot
+        translate the current shader in it; the previous mode then stays."""
+        if precision not in PRECISIONS:
+            raise ValueError(f"unknown precision {precision!r} (one of {', '.join(PRECISIONS)})")
+        if self.build is not None:
+            self._apply(self.build, self._shader(self.build, precision))
+        self.precision = precision
+
+    @staticmethod
+    def _shader(build: Any, precision: str) -> Any:
+        # The window builds in fp32; the other modes re-emit the GLSL from the build's IR.
+        if precision == "fp32":
+            return build.glsl
+        module = build.compilation.module if build.compilation is not None else None
+        if module is None:
+            raise ValueError(f"{precision} preview needs the shader's IR, which this build lacks")
+        try:
+            return emit_glsl(module, precision=precision)
+        except ValueError as exc:  # a back end without that mode
+            raise ValueError(f"{precision} preview is not available: {exc}") from exc
+        except CompileError as exc:
+            first = exc.diagnostics[0].message if exc.diagnostics else str(exc)
+            raise ValueError(f"{precision} preview cannot translate this shader: {first}") from exc
+
+    def _apply(self, build: Any, shader: Any) -> None:
         self.make_current()
-        effect = self.renderer.effect(build.glsl, build.metadata)
+        effect = self.renderer.effect(shader, build.metadata)
         kept: dict[str, tuple[str, tuple[float, ...]]] = {}
         for constant in build.metadata.constants:
             old = self._values.get(constant.name)
@@ -122,10 +165,12 @@ class RenderService:
             effect.set_input(register, texture)
         self.effect = effect
         self.metadata = build.metadata
+        self.build = build
 
     def remove_effect(self) -> None:
         """Show the inputs as they are; the metadata and values stay for the next set_build."""
         self.effect = None
+        self.build = None
 
     def set_parameter(self, name: str, value: tuple[float, ...]) -> None:
         """Raises ValueError for an unknown name or a value of the wrong shape."""
@@ -145,6 +190,7 @@ class RenderService:
         unbinds it, so the sampler reads transparent black."""
         self.make_current()
         previous = self._samplers.pop(register, None)
+        self.sampler_images.pop(register, None)
         if self.effect is not None:
             self.effect.set_input(register, None)
         if previous is not None:
@@ -153,6 +199,7 @@ class RenderService:
             return
         texture = self.renderer.texture(image)
         self._samplers[register] = texture
+        self.sampler_images[register] = image
         if self.effect is not None:
             self.effect.set_input(register, texture)
 
@@ -165,3 +212,12 @@ class RenderService:
         effect.set_input(0, texture)
         w, h = (max(1, min(MAX_RENDER_SIDE, int(v))) for v in size)
         return effect.render((w, h))
+
+    def health(self, texture: Texture, size: tuple[int, int]) -> HealthReport | None:
+        """The effect's raw output over ``texture`` at ``size``, classified (None without an effect)."""
+        if self.effect is None:
+            return None
+        self.make_current()
+        self.effect.set_input(0, texture)
+        w, h = (max(1, min(MAX_RENDER_SIDE, int(v))) for v in size)
+        return health(self.effect, (w, h))
