@@ -206,8 +206,9 @@ def _round_scalar(fmt: FloatFormat) -> str:
     Normal results: add half an ulp of the target (minus one, plus the kept lowest bit, so that
     ties go to even) and clear the dropped bits; a carry rolls into the exponent as it should.
     Above the largest finite value: inf. Below the smallest normal: zero (fp24, no denormals), or
-    a multiple of the smallest denormal (fp16), computed from the 24-bit significand shifted right
-    by the distance to that step (capped at 25: everything smaller rounds to zero).
+    a multiple of the smallest denormal (fp16): |x| scaled to units of that step (exact: a power
+    of two), `roundEven` (exact, ties to even, by definition) and scaled back (exact again).
+    Selects rather than branches: measured faster on NVIDIA and the same on llvmpipe.
     """
     drop = 23 - fmt.mantissa_bits
     half = (1 << (drop - 1)) - 1
@@ -216,22 +217,20 @@ def _round_scalar(fmt: FloatFormat) -> str:
         f"float shz_round(float x) {{  // {fmt.name}: {fmt.mantissa_bits}-bit mantissa, {fmt.exponent_bits}-bit exponent",
         "    uint b = floatBitsToUint(x);",
         "    uint a = b & 0x7fffffffu;",
-        "    if (a >= 0x7f800000u) return x;  // inf and NaN are kept",
         f"    uint r = (a + 0x{half:x}u + ((a >> {drop}u) & 1u)) & 0x{mask:08x}u;  // to nearest, ties to even",
-        f"    if (r > 0x{_bits(fmt.max_finite):08x}u) r = 0x7f800000u;  // overflow: inf",
+        f"    r = r > 0x{_bits(fmt.max_finite):08x}u ? 0x7f800000u : r;  // overflow: inf",
     ]
     if fmt.denormals:
         step_exp = fmt.min_exponent - fmt.mantissa_bits  # the smallest denormal is 2^step_exp
-        k0 = 150 + step_exp  # a float32 of biased exponent e is sig * 2^(e - 150)
-        lines += [
-            f"    if (a < 0x{_bits(fmt.min_normal):08x}u) {{  // below the smallest normal: a multiple of 2^{step_exp}",
-            "        uint sig = (a & 0x7fffffu) | 0x800000u;",
-            f"        uint k = min({k0}u - (a >> 23), 25u);",
-            "        uint q = (sig + ((1u << (k - 1u)) - 1u) + ((sig >> k) & 1u)) >> k;",
-            f"        r = floatBitsToUint(float(q) * uintBitsToFloat(0x{_bits(2.0**step_exp):08x}u));",
-            "    }",
-        ]
+        up, down = _bits(2.0**-step_exp), _bits(2.0**step_exp)
+        denormal = f"roundEven(uintBitsToFloat(a) * uintBitsToFloat(0x{up:08x}u)) * uintBitsToFloat(0x{down:08x}u)"
+        lines.append(f"    // below the smallest normal: a multiple of 2^{step_exp}")
+        lines.append(f"    r = a < 0x{_bits(fmt.min_normal):08x}u ? floatBitsToUint({denormal}) : r;")
     else:
-        lines.append(f"    if (r < 0x{_bits(fmt.min_normal):08x}u) r = 0u;  // below the smallest normal: zero")
-    lines += ["    return uintBitsToFloat((b & 0x80000000u) | r);", "}"]
+        lines.append(f"    r = r < 0x{_bits(fmt.min_normal):08x}u ? 0u : r;  // below the smallest normal: zero")
+    lines += [
+        "    r = a >= 0x7f800000u ? a : r;  // inf and NaN are kept",
+        "    return uintBitsToFloat((b & 0x80000000u) | r);",
+        "}",
+    ]
     return "\n".join(lines)
