@@ -1,0 +1,96 @@
+"""The inspector inside the editor: View menu entries, the dock, jumping to the source line,
+health counts in the status bar, and the precision choice (including a mode the back end lacks)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QPoint, Qt
+from PySide6.QtTest import QTest
+from shazzam.app.settings import AppPaths
+from shazzam.app.window import MainWindow
+from shazzam.runtime.images import save_image
+from shell_helpers import ScriptedDialogs, temp_store
+
+SHADER = """float4 main(float2 uv : TEXCOORD) : COLOR {
+    float2 d = uv - 0.5;
+    float r = frac(uv.x * 1000.123) + d.x * 0.0;
+    float2 v = floor(uv * 5) - 2;
+    v /= length(v);
+    return float4(r, v.x * 0.5 + 0.5, 0.25, 1);
+}
+"""
+
+
+@pytest.fixture
+def window(tmp_path: Path, qtbot):
+    w = MainWindow(temp_store(tmp_path), AppPaths(tmp_path / "data"), ScriptedDialogs(),
+                   compile_delay_ms=30, recovery_delay_ms=30)
+    qtbot.addWidget(w)
+    w.resize(1000, 760)
+    w.show()
+    qtbot.waitExposed(w)
+    source = tmp_path / "Probe.fx"
+    source.write_text(SHADER, encoding="utf-8")
+    with qtbot.waitSignal(w.controller.delivered, timeout=30000):
+        w.open_file(str(source))
+    image = np.zeros((5, 5, 4), np.uint8)
+    image[..., 3] = 255
+    save_image(tmp_path / "five.png", image)
+    w.set_stretch("none")
+    w.previews.set_custom_image(str(tmp_path / "five.png"))
+    w.previews.show_tab("Custom Image")
+    w.previews.render_now()
+    yield w
+    w.document.saved_text = w.document.text
+    w.tryout.stop_all()
+    w.controller.wait()
+
+
+def click(view, x: int, y: int) -> None:
+    rect = view.image_rect()
+    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                     QPoint(rect.x() + x, rect.y() + y))
+
+
+def test_inspect_from_the_view_menu_fills_the_dock_and_a_row_jumps_to_its_line(window, qtbot):
+    window.actions["inspect"].trigger()
+    assert window.previews.inspecting and window.inspector.isVisible()
+    with qtbot.waitSignal(window.previews.pixel_inspected, timeout=3000):
+        click(window.previews.currentWidget(), 1, 3)
+    panel = window.inspector.panel
+    assert panel.inspection.pixel == (1, 3)
+    assert [e.name for e in panel.inspection.trace] == ["d", "r", "v", "v"]
+    item = panel.trace.topLevelItem(3)  # v /= length(v), line 5
+    panel.trace.itemDoubleClicked.emit(item, 0)
+    assert window.editor.textCursor().blockNumber() + 1 == 5
+
+
+def test_health_counts_reach_the_dock_and_the_status_bar(window, qtbot):
+    with qtbot.waitSignal(window.previews.health_changed, timeout=3000) as blocker:
+        window.actions["health"].trigger()
+    assert blocker.args[0].nan_count == 1
+    assert "1 NaN" in window.statusBar().currentMessage()
+    assert "1 NaN" in window.inspector.panel.health_label.text()
+
+
+def test_choosing_fp16_in_the_view_menu_changes_the_preview(window, qtbot):
+    before = window.previews.current_frame().copy()
+    window.actions["precision_fp16"].trigger()
+    assert window.previews.precision == "fp16"
+    assert not np.array_equal(window.previews.current_frame(), before)
+
+
+def test_a_precision_the_back_end_lacks_says_so_and_stays_in_fp32(window, qtbot, monkeypatch):
+    # A GLSL back end from before fp16 existed: it rejects the mode with ValueError.
+    def no_fp16(module, *, precision="fp32", diags=None):
+        raise ValueError(f"unknown precision {precision!r} (one of fp32)")
+
+    monkeypatch.setattr("shazzam.app.render_service.emit_glsl", no_fp16)
+    window.actions["precision_fp16"].trigger()
+    assert window.previews.precision == "fp32"
+    assert window.actions["precision_fp32"].isChecked() and not window.actions["precision_fp16"].isChecked()
+    message = window.statusBar().currentMessage()
+    assert "fp16 preview is not available" in message and "unknown precision 'fp16'" in message
