@@ -31,7 +31,7 @@ from shazzam.runtime.images import checkerboard
 from .render_service import MAX_RENDER_SIDE
 
 STRETCH_MODES = ("none", "fill", "uniform", "uniform_to_fill")
-OVERLAY_OPACITY = 0.75  # the health tint: strong enough to spot one pixel, the picture still shows
+OVERLAY_OPACITY = 0.65  # the health tint: strong enough to spot one pixel, the picture still shows
 
 
 def fit_rect(view: tuple[int, int], image: tuple[int, int], mode: str) -> tuple[int, int, int, int]:

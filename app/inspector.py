@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QActionGroup, QBrush, QColor, QKeySequence
 from PySide6.QtWidgets import (
     QDockWidget,
@@ -40,6 +40,7 @@ TOLERANCE_BYTES = 1  # GPU and reference "agree" within 1/255 per channel
 CHANNELS = "RGBA"
 PRECISION_LABELS = (("fp32", "fp32 (float)"), ("fp24", "fp24 (ps_2_0 minimum)"), ("fp16", "fp16 (half)"))
 MISMATCH_COLOUR = QColor(200, 40, 40)
+REFRESH_MS = 150  # after a recompile or a parameter change the inspected pixel is evaluated again
 
 
 @dataclass(frozen=True)
@@ -134,8 +135,10 @@ def format_value(value: Any) -> str:
     return str(value)
 
 
-def format_rgba(rgba: tuple[float, ...]) -> str:
-    return "  ".join(f"{c} {format_number(v)}" for c, v in zip(CHANNELS, rgba, strict=True))
+def format_rgba(rgba: tuple[float, ...], with_bytes: bool = False) -> str:
+    def one(v: float) -> str:
+        return f"{format_number(v)} ({round(v * 255)})" if with_bytes else format_number(v)
+    return "  ".join(f"{c} {one(v)}" for c, v in zip(CHANNELS, rgba, strict=True))
 
 
 def health_text(report: HealthReport | None) -> str:
@@ -187,12 +190,12 @@ class InspectorPanel(QWidget):
         where = f" on {tab}" if tab else ""
         self.pixel_label.setText(f"Pixel ({x}, {y}) of {w}×{h}{where} — uv ({format_number(result.uv[0])}, "
                                  f"{format_number(result.uv[1])})")
-        self.gpu_label.setText(f"GPU:        {format_rgba(result.gpu)}")
+        self.gpu_label.setText(f"GPU (premultiplied):  {format_rgba(result.gpu, with_bytes=True)}")
         if result.reference is None:
             self.reference_label.setText("Reference: —")
             self.verdict_label.setText("")
         else:
-            self.reference_label.setText(f"Reference: {format_rgba(result.reference)}")
+            self.reference_label.setText(f"Reference (float64, before the clamp):  {format_rgba(result.reference)}")
             bad = [c for c, d in zip(CHANNELS, result.disagree, strict=True) if d]
             self.verdict_label.setText(f"GPU and reference disagree by more than 1/255 in {', '.join(bad)}" if bad
                                        else "GPU and reference agree within 1/255")
@@ -203,6 +206,7 @@ class InspectorPanel(QWidget):
         for entry in result.trace:
             item = QTreeWidgetItem([entry.name, f"{entry.line}:{entry.column}", format_value(entry.value)])
             item.setData(0, Qt.ItemDataRole.UserRole, (entry.line, entry.column))
+            item.setToolTip(2, item.text(2))
             if _has_nan_or_inf(entry.value):
                 item.setForeground(2, QBrush(MISMATCH_COLOUR))
             self.trace.addTopLevelItem(item)
@@ -276,10 +280,16 @@ class InspectorDock(QDockWidget):
         self.precision_actions["fp32"].setChecked(True)
         menu.addAction(self.toggleViewAction())
         self.panel.go_to_source.connect(window.editor.go_to)
+        self._last_health = ""
+        self._probe: PixelProbe | None = None  # the pixel shown, evaluated again when the effect changes
+        self._refresh = QTimer(self)
+        self._refresh.setSingleShot(True)
+        self._refresh.setInterval(REFRESH_MS)
+        self._refresh.timeout.connect(self._refresh_probe)
         if self.supported:
             previews.pixel_inspected.connect(self._inspected)
             previews.health_changed.connect(self._health_changed)
-        self._last_health = ""
+            previews.frame_rendered.connect(self._frame_rendered)
 
     def _add(self, menu: QMenu, actions: dict[str, QAction], key: str, text: str, shortcut: str | None,
              slot: Any, signal: str = "toggled") -> QAction:
@@ -324,7 +334,28 @@ class InspectorDock(QDockWidget):
     def _inspected(self, probe: PixelProbe) -> None:
         self.show()
         self.raise_()
+        self._probe = probe
         self.panel.show_probe(probe)
+
+    def _frame_rendered(self) -> None:
+        if self._probe is not None and self.isVisible() and not self._refresh.isActive():
+            self._refresh.start()
+
+    def _refresh_probe(self) -> None:
+        """Show the same pixel again when the shader, its parameters or the picture changed (the
+        same tab at the same size only: elsewhere the pixel means another spot)."""
+        old = self._probe
+        previews = self.window_.previews
+        if old is None or previews.tabText(previews.currentIndex()) != old.tab:
+            return
+        new = previews.probe(*old.pixel)
+        if new is None or new.size != old.size:
+            return
+        if new.build is old.build and dict(new.values) == dict(old.values) and np.array_equal(new.gpu, old.gpu) \
+                and new.precision == old.precision:
+            return
+        self._probe = new
+        self.panel.show_probe(new)
 
     def _health_changed(self, report: HealthReport | None) -> None:
         self.panel.set_health(report)

@@ -94,3 +94,15 @@ def test_a_precision_the_back_end_lacks_says_so_and_stays_in_fp32(window, qtbot,
     assert window.actions["precision_fp32"].isChecked() and not window.actions["precision_fp16"].isChecked()
     message = window.statusBar().currentMessage()
     assert "fp16 preview is not available" in message and "unknown precision 'fp16'" in message
+
+
+def test_the_inspected_pixel_follows_an_edit_of_the_shader(window, qtbot):
+    window.actions["inspect"].trigger()
+    window.previews.inspect_pixel(2, 1)
+    panel = window.inspector.panel
+    assert panel.inspection.reference[2] == pytest.approx(0.25)
+    with qtbot.waitSignal(window.controller.delivered, timeout=30000):
+        window.editor.setPlainText(SHADER.replace("0.25, 1)", "0.75, 1)"))
+    qtbot.waitUntil(lambda: panel.inspection.reference[2] == pytest.approx(0.75), timeout=3000)
+    assert panel.inspection.pixel == (2, 1)
+    assert panel.inspection.gpu[2] == pytest.approx(0.75, abs=1 / 255)
