@@ -40,6 +40,7 @@ TOLERANCE_BYTES = 1  # GPU and reference "agree" within 1/255 per channel
 CHANNELS = "RGBA"
 PRECISION_LABELS = (("fp32", "fp32 (float)"), ("fp24", "fp24 (ps_2_0 minimum)"), ("fp16", "fp16 (half)"))
 MISMATCH_COLOUR = QColor(200, 40, 40)
+MAX_TRACE_ROWS = 2000  # a long loop records thousands of assignments: the first ones are the useful ones
 REFRESH_MS = 150  # after a recompile or a parameter change the inspected pixel is evaluated again
 
 
@@ -100,15 +101,23 @@ def inspect(probe: PixelProbe) -> Inspection:
         registers = reference_registers(probe.build.metadata, probe.values)
         color, trace = trace_pixel(module, probe.size, probe.pixel, registers,
                                    reference_samplers(probe.build, probe.inputs))
-    except (EvaluationError, ValueError, ArithmeticError) as exc:
+    except EvaluationError as exc:
         return Inspection(probe.pixel, probe.size, uv, gpu, None, [], (False,) * 4,
                           f"The reference cannot evaluate this shader: {exc}")
+    except Exception as exc:  # noqa: BLE001 (a reference bug: a message in the dock, never a traceback)
+        return Inspection(probe.pixel, probe.size, uv, gpu, None, [], (False,) * 4,
+                          f"Internal error in the reference evaluator ({type(exc).__name__}: {exc})")
     reference = tuple(float(v) for v in np.asarray(color, np.float64)[:4])
     stored = quantize(np.asarray(reference, np.float64))
     disagree = tuple(bool(abs(int(a) - int(b)) > TOLERANCE_BYTES) for a, b in zip(gpu_bytes, stored, strict=True))
-    message = ""
+    notes = []
     if probe.precision != "fp32":
-        message = f"The GPU emulates {probe.precision}; the reference computes in float64."
+        notes.append(f"The GPU emulates {probe.precision}; the reference computes in float64.")
+    sampled = probe.build.glsl is not None and bool(probe.build.glsl.samplers)
+    if any(disagree) and sampled and any(image.dtype == np.uint8 for image in probe.inputs.values()):
+        notes.append("The GPU filters 8-bit inputs in fixed point, the reference exactly: a shader that "
+                     "thresholds or amplifies a filtered input can differ by more than 1/255.")
+    message = " ".join(notes)
     return Inspection(probe.pixel, probe.size, uv, gpu, reference, trace, disagree, message)  # type: ignore[arg-type]
 
 
@@ -203,13 +212,17 @@ class InspectorPanel(QWidget):
         self.message_label.setText(result.message)
         self.message_label.setVisible(bool(result.message))
         self.trace.clear()
-        for entry in result.trace:
+        for entry in result.trace[:MAX_TRACE_ROWS]:
             item = QTreeWidgetItem([entry.name, f"{entry.line}:{entry.column}", format_value(entry.value)])
             item.setData(0, Qt.ItemDataRole.UserRole, (entry.line, entry.column))
             item.setToolTip(2, item.text(2))
             if _has_nan_or_inf(entry.value):
                 item.setForeground(2, QBrush(MISMATCH_COLOUR))
             self.trace.addTopLevelItem(item)
+        if len(result.trace) > MAX_TRACE_ROWS:
+            more = QTreeWidgetItem(["…", "", f"{len(result.trace) - MAX_TRACE_ROWS} more assignments not listed"])
+            more.setData(0, Qt.ItemDataRole.UserRole, (0, 0))
+            self.trace.addTopLevelItem(more)
         for column in range(2):
             self.trace.resizeColumnToContents(column)
 

@@ -215,3 +215,23 @@ def test_a_precision_the_back_end_rejects_is_a_clear_message(area, qtbot, tmp_pa
     with pytest.raises(ValueError, match="fp8"):
         area.set_precision("fp8")
     assert area.precision == "fp32"
+
+
+LOOP = """float4 main(float2 uv : TEXCOORD) : COLOR {
+    float s = 0;
+    for (int i = 0; i < 8; i++) { s += uv.x; }
+    return float4(s / 8, 0, 0, 1);
+}
+"""
+
+
+def test_a_long_trace_lists_its_first_rows_and_says_how_many_more(area, qtbot, tmp_path, monkeypatch):
+    monkeypatch.setattr("shazzam.app.inspector.MAX_TRACE_ROWS", 5)
+    show_at_natural_size(area, qtbot, tmp_path, LOOP, 4, 4)
+    panel = InspectorPanel()
+    qtbot.addWidget(panel)
+    result = panel.show_probe(area.probe(3, 0))
+    s_values = [e.value for e in result.trace if e.name == "s"]
+    assert s_values[-1] == pytest.approx(8 * 3.5 / 4, abs=1e-6) and len(s_values) == 9
+    assert panel.trace.topLevelItemCount() == 6
+    assert f"{len(result.trace) - 5} more" in panel.trace.topLevelItem(5).text(2)
