@@ -9,9 +9,10 @@ renders the visible tab once per event-loop turn, however many changes came in b
 
 Three tools for looking closer: inspect mode (a click on a preview emits `pixel_inspected` with a
 PixelProbe for the inspector instead of reaching the view, so Compare's split and Sample UI's
-controls stay as they are when it is off), the numerical health overlay (`set_health_visible`:
-each render is also classified raw, see runtime/health.py) and the precision the previews emulate
-(`set_precision`: fp32, fp24 or fp16, through the GLSL back end).
+controls stay as they are when it is off; Ctrl+click inspects without the mode, but on Sample
+UI), the numerical health overlay (`set_health_visible`: each render is also classified raw, see
+runtime/health.py) and the precision the previews emulate (`set_precision`: fp32, fp24 or fp16,
+through the GLSL back end).
 """
 
 from __future__ import annotations
@@ -275,14 +276,18 @@ class PreviewArea(QTabWidget):
         return probe
 
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802
-        if not self.inspecting or event.type() not in _MOUSE_EVENTS or not isinstance(watched, ImageView):
+        if event.type() not in _MOUSE_EVENTS or not isinstance(watched, ImageView) or not isinstance(event, QMouseEvent):
             return super().eventFilter(watched, event)
-        if event.type() == QEvent.Type.MouseButtonPress and isinstance(event, QMouseEvent) \
-                and event.button() == Qt.MouseButton.LeftButton and watched is self.currentWidget():
+        # Ctrl+click inspects without the mode, except on Sample UI, whose controls get Ctrl+clicks.
+        ctrl = bool(event.modifiers() & Qt.KeyboardModifier.ControlModifier) and watched is not self.sample_ui_view
+        if not (self.inspecting or ctrl):
+            return super().eventFilter(watched, event)
+        if event.type() == QEvent.Type.MouseButtonPress and event.button() == Qt.MouseButton.LeftButton \
+                and watched is self.currentWidget():
             pixel = watched.frame_pixel(event.position())
             if pixel is not None:
                 self.inspect_pixel(*pixel)
-        return True  # inspect mode: no drag of Compare's split, no click into Sample UI
+        return True  # inspecting: no drag of Compare's split, no click into Sample UI
 
     # ---- helpers for the shell and tests
     def page_titles(self) -> list[str]:

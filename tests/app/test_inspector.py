@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QPoint, Qt
+from PySide6.QtCore import QPoint, QPointF, Qt
 from PySide6.QtTest import QTest
 from shazzam.app.inspector import InspectorPanel, inspect
 from shazzam.app.preview import PreviewArea
@@ -235,3 +235,16 @@ def test_a_long_trace_lists_its_first_rows_and_says_how_many_more(area, qtbot, t
     assert s_values[-1] == pytest.approx(8 * 3.5 / 4, abs=1e-6) and len(s_values) == 9
     assert panel.trace.topLevelItemCount() == 6
     assert f"{len(result.trace) - 5} more" in panel.trace.topLevelItem(5).text(2)
+
+
+def test_ctrl_click_inspects_without_the_mode_and_leaves_the_split_alone(area, qtbot, tmp_path):
+    area.set_custom_image(picture(tmp_path, 40, 30))
+    area.set_build(build(UV))
+    area.show_tab("Compare")
+    area.render_now()
+    view = area.compare_view
+    pos = view.image_rect().topLeft() + QPoint(1, 1)
+    with qtbot.waitSignal(area.pixel_inspected, timeout=3000) as blocker:
+        QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.ControlModifier, pos)
+    assert blocker.args[0].pixel == view.frame_pixel(QPointF(pos)) and blocker.args[0].tab == "Compare"
+    assert view.split == 0.5 and not area.inspecting
