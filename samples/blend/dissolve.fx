@@ -27,10 +27,18 @@ float Grains : register(c1);
 sampler2D input : register(s0);
 sampler2D BaseLayer : register(s1);
 
-// A cheap hash of a grain's integer position: good enough to look like noise.
+// Pseudo-random numbers from whole numbers. Every value on the way is a whole number below 2^21,
+// which float32 holds exactly, so every GPU computes the same pattern (a sine hash would
+// magnify the last bits of sin, which differ from GPU to GPU).
+// x mod 1021 for whole x, negative too (up to a million either way); the half step keeps
+// floor clear of rounding.
+float mod1021(float x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+// (77 x^2 + x) mod 1021 for whole x from 0 to 1500: scrambles neighbouring values apart.
+float scramble(float x) { return mod1021(mod1021(x * 77.0) * x + x); }
+// A value in [0, 1) per whole-numbered grain.
 float Random(float2 cell)
 {
-    return frac(sin(dot(cell, float2(12.9898, 78.233))) * 43758.5453);
+    return scramble(mod1021(scramble(mod1021(cell.x)) + cell.y)) * (1.0 / 1021.0);
 }
 
 float4 main(float2 uv : TEXCOORD) : COLOR

@@ -36,11 +36,18 @@ float AspectRatio : register(c5);
 
 sampler2D input : register(s0);
 
+// Pseudo-random numbers from whole numbers. Every value on the way is a whole number below 2^21,
+// which float32 holds exactly, so every GPU computes the same pattern (a sine hash would
+// magnify the last bits of sin, which differ from GPU to GPU).
+// x mod 1021 for whole x, negative too (up to a million either way); the half step keeps
+// floor clear of rounding.
+float2 mod1021(float2 x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+// (77 x^2 + x) mod 1021 for whole x from 0 to 1500: scrambles neighbouring values apart.
+float2 scramble(float2 x) { return mod1021(mod1021(x * 77.0) * x + x); }
+// Two independent values in [0, 1) per whole-numbered cell: the second lane starts from a salted x.
 float2 hash2(float2 cell)
 {
-    float3 p = frac(cell.xyx * float3(0.1031, 0.1030, 0.0973));
-    p += dot(p, p.yzx + 33.33);
-    return frac((p.xx + p.yz) * p.zy);
+    return scramble(mod1021(scramble(mod1021(cell.x) + float2(0.0, 101.0)) + cell.y)) * (1.0 / 1021.0);
 }
 
 float4 main(float2 uv : TEXCOORD) : COLOR

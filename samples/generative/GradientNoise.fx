@@ -42,17 +42,16 @@ float AspectRatio : register(c6);
 
 sampler2D input : register(s0);
 
-// A pseudo-random unit vector per integer cell corner.
-float2 gradient(float2 cell)
-{
-    float2 p = frac(cell * float2(0.1031, 0.1137));
-    p += dot(p, p.yx + 19.19);
-    float angle = frac((p.x + p.y) * p.x) * 6.2831853;
-    float s;
-    float c;
-    sincos(angle, s, c);
-    return float2(c, s);
-}
+// Pseudo-random numbers from whole numbers. Every value on the way is a whole number below 2^21,
+// which float32 holds exactly, so every GPU computes the same pattern (a sine hash would
+// magnify the last bits of sin, which differ from GPU to GPU).
+// x mod 1021 for whole x, negative too (up to a million either way); the half step keeps
+// floor clear of rounding.
+float4 mod1021(float4 x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+// (77 x^2 + x) mod 1021 for whole x from 0 to 1500: scrambles neighbouring values apart.
+float4 scramble(float4 x) { return mod1021(mod1021(x * 77.0) * x + x); }
+// The values of four whole-numbered cells at once, one per lane (x and y hold their coordinates).
+float4 hash4(float4 x, float4 y) { return scramble(mod1021(scramble(mod1021(x)) + y)) * (1.0 / 1021.0); }
 
 // Gradient noise: each corner contributes the height of its random slope
 // at this point; the quintic fade 6t^5 - 15t^4 + 10t^3 blends them with
@@ -62,10 +61,16 @@ float gradient_noise(float2 p)
     float2 i = floor(p);
     float2 f = frac(p);
     float2 w = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);
-    float a = dot(gradient(i), f);
-    float b = dot(gradient(i + float2(1, 0)), f - float2(1, 0));
-    float c = dot(gradient(i + float2(0, 1)), f - float2(0, 1));
-    float d = dot(gradient(i + float2(1, 1)), f - float2(1, 1));
+    // A pseudo-random unit vector (cos, sin) per corner: i, i + (1, 0), i + (0, 1), i + (1, 1)
+    // as the lanes x, y, z, w.
+    float4 angle = hash4(i.x + float4(0, 1, 0, 1), i.y + float4(0, 0, 1, 1)) * 6.2831853;
+    float4 s;
+    float4 co;
+    sincos(angle, s, co);
+    float a = dot(float2(co.x, s.x), f);
+    float b = dot(float2(co.y, s.y), f - float2(1, 0));
+    float c = dot(float2(co.z, s.z), f - float2(0, 1));
+    float d = dot(float2(co.w, s.w), f - float2(1, 1));
     return lerp(lerp(a, b, w.x), lerp(c, d, w.x), w.y);
 }
 

@@ -36,12 +36,16 @@ float AspectRatio : register(c5);
 
 sampler2D input : register(s0);
 
-float hash(float2 cell)
-{
-    float2 p = frac(cell * float2(0.1031, 0.1137));
-    p += dot(p, p.yx + 19.19);
-    return frac((p.x + p.y) * p.x);
-}
+// Pseudo-random numbers from whole numbers. Every value on the way is a whole number below 2^21,
+// which float32 holds exactly, so every GPU computes the same pattern (a sine hash would
+// magnify the last bits of sin, which differ from GPU to GPU).
+// x mod 1021 for whole x, negative too (up to a million either way); the half step keeps
+// floor clear of rounding.
+float4 mod1021(float4 x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+// (77 x^2 + x) mod 1021 for whole x from 0 to 1500: scrambles neighbouring values apart.
+float4 scramble(float4 x) { return mod1021(mod1021(x * 77.0) * x + x); }
+// The values of four whole-numbered cells at once, one per lane (x and y hold their coordinates).
+float4 hash4(float4 x, float4 y) { return scramble(mod1021(scramble(mod1021(x)) + y)) * (1.0 / 1021.0); }
 
 // One octave: bilinear interpolation of the four corner values with a
 // smoothstep-shaped weight, so the result has no visible grid creases.
@@ -50,11 +54,9 @@ float value_noise(float2 p)
     float2 i = floor(p);
     float2 f = frac(p);
     float2 w = f * f * (3.0 - 2.0 * f);
-    float a = hash(i);
-    float b = hash(i + float2(1, 0));
-    float c = hash(i + float2(0, 1));
-    float d = hash(i + float2(1, 1));
-    return lerp(lerp(a, b, w.x), lerp(c, d, w.x), w.y);
+    // The corners i, i + (1, 0), i + (0, 1), i + (1, 1) as the lanes x, y, z, w.
+    float4 h = hash4(i.x + float4(0, 1, 0, 1), i.y + float4(0, 0, 1, 1));
+    return lerp(lerp(h.x, h.y, w.x), lerp(h.z, h.w, w.x), w.y);
 }
 
 float4 main(float2 uv : TEXCOORD) : COLOR

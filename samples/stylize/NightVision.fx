@@ -28,11 +28,31 @@ float AspectRatio : register(c3);
 
 sampler2D input : register(s0);
 
+// Pseudo-random numbers from whole numbers. Every value on the way is a whole number below 2^21,
+// which float32 holds exactly, so every GPU computes the same pattern (a sine hash would
+// magnify the last bits of sin, which differ from GPU to GPU).
+// x mod 1021 for whole x, negative too (up to a million either way); the half step keeps
+// floor clear of rounding.
+float2 mod1021(float2 x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+float mod1021(float x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+// (77 x^2 + x) mod 1021 for whole x from 0 to 1500: scrambles neighbouring values apart.
+float2 scramble(float2 x) { return mod1021(mod1021(x * 77.0) * x + x); }
+float scramble(float x) { return mod1021(mod1021(x * 77.0) * x + x); }
+// A value in [0, 1) per whole-numbered cell and frame. The cell's x and the frame are scrambled
+// side by side, in one vector; both then offset the row that is scrambled again, so each frame
+// is the pattern shifted far away, which white noise does not show.
+float hash(float2 cell, float frame)
+{
+    float2 s = scramble(mod1021(float2(cell.x, frame)));
+    return scramble(mod1021(s.x + s.y + cell.y)) * (1.0 / 1021.0);
+}
+
 float4 main(float2 uv : TEXCOORD) : COLOR
 {
     float4 c = tex2D(input, uv);
     float l = dot(c.rgb / max(c.a, 0.0001), float3(0.299, 0.587, 0.114));
-    float n = frac(sin(dot(floor(uv * 400.0) + Time * 61.7, float2(12.9898, 78.233))) * 43758.5453);
+    // Sensor noise: a value per speck and frame, 24 frames a second.
+    float n = hash(floor(uv * 400.0), floor(Time * 24.0));
     // Image intensifiers amplify, then saturate; the phosphor is green.
     float v = saturate(l * Gain + (n - 0.5) * Noise);
     float3 rgb = v * float3(0.35, 1.0, 0.4);

@@ -34,13 +34,27 @@ float Vignette : register(c4);
 
 sampler2D input : register(s0);
 
-// Pseudo-random number in [0, 1) from a 2D seed, without sine: scrambling
-// with fractional parts keeps it stable for large seeds.
-float hash(float2 p)
+// Pseudo-random numbers from whole numbers. Every value on the way is a whole number below 2^21,
+// which float32 holds exactly, so every GPU computes the same pattern (a sine hash would
+// magnify the last bits of sin, which differ from GPU to GPU).
+// x mod 1021 for whole x, negative too (up to a million either way); the half step keeps
+// floor clear of rounding.
+float4 mod1021(float4 x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+float2 mod1021(float2 x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+float mod1021(float x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+// (77 x^2 + x) mod 1021 for whole x from 0 to 1500: scrambles neighbouring values apart.
+float4 scramble(float4 x) { return mod1021(mod1021(x * 77.0) * x + x); }
+float2 scramble(float2 x) { return mod1021(mod1021(x * 77.0) * x + x); }
+float scramble(float x) { return mod1021(mod1021(x * 77.0) * x + x); }
+// The values of four whole-numbered cells at once, one per lane (x and y hold their coordinates).
+float4 hash4(float4 x, float4 y) { return scramble(mod1021(scramble(mod1021(x)) + y)) * (1.0 / 1021.0); }
+// A value in [0, 1) per whole-numbered cell and frame. The cell's x and the frame are scrambled
+// side by side, in one vector; both then offset the row that is scrambled again, so each frame
+// is the pattern shifted far away, which white noise does not show.
+float hash(float2 cell, float frame)
 {
-    p = frac(p * float2(0.1031, 0.1137));
-    p += dot(p, p.yx + 19.19);
-    return frac((p.x + p.y) * p.x);
+    float2 s = scramble(mod1021(float2(cell.x, frame)));
+    return scramble(mod1021(s.x + s.y + cell.y)) * (1.0 / 1021.0);
 }
 
 float4 main(float2 uv : TEXCOORD) : COLOR
@@ -48,30 +62,32 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     // A new frame 18 times a second; everything random is per frame.
     float frame = floor(Time * 18.0);
     // Gate weave: the whole frame jumps a little each frame.
-    float2 weave = (float2(hash(float2(frame, 1.0)), hash(float2(frame, 2.0))) - 0.5) * 0.004;
+    // Four numbers per frame: the weave's x and y, the flicker (and one spare).
+    float4 frame_random = hash4(frame, float4(1.0, 2.0, 3.0, 4.0));
+    float2 weave = (frame_random.xy - 0.5) * 0.004;
     float4 c = tex2D(input, uv + weave);
     float3 rgb = c.rgb / max(c.a, 0.0001);
 
     float grey = dot(rgb, float3(0.299, 0.587, 0.114));
     rgb = grey * float3(1.07, 0.95, 0.78);
-    rgb *= 1.0 + (hash(float2(frame, 3.0)) - 0.5) * 2.0 * Flicker;
+    rgb *= 1.0 + (frame_random.z - 0.5) * 2.0 * Flicker;
 
     // Scratches: up to three thin bright or dark vertical lines per frame,
     // each at a random x and present only if its coin toss allows.
     for (int i = 0; i < 3; i++)
     {
-        float2 seed = float2(frame, 10.0 + i);
-        float x = hash(seed);
-        float present = step(hash(seed + 7.0), ScratchAmount);
-        float width = 0.0015 + 0.002 * hash(seed + 3.0);
-        float line_mask = 1.0 - smoothstep(0.0, width, abs(uv.x - x));
-        rgb = lerp(rgb, float3(0.9, 0.85, 0.75) * (0.4 + hash(seed + 5.0)), line_mask * present);
+        // The scratch's place, coin toss, width and brightness.
+        float4 r = hash4(frame, float4(10.0, 20.0, 30.0, 40.0) + i);
+        float present = step(r.y, ScratchAmount);
+        float width = 0.0015 + 0.002 * r.z;
+        float line_mask = 1.0 - smoothstep(0.0, width, abs(uv.x - r.x));
+        rgb = lerp(rgb, float3(0.9, 0.85, 0.75) * (0.4 + r.w), line_mask * present);
     }
 
     // Dust and grain: a few dark specks on a coarse grid plus fine noise.
-    float speck = step(1.0 - 0.02 * Dust, hash(floor(uv * 160.0) + frame * 3.1));
+    float speck = step(1.0 - 0.02 * Dust, hash(floor(uv * 160.0), frame));
     rgb *= 1.0 - speck * 0.8;
-    rgb += (hash(uv * 977.0 + frame) - 0.5) * 0.15 * Dust;
+    rgb += (hash(floor(uv * 977.0), frame + 5000.0) - 0.5) * 0.15 * Dust;
 
     float2 d = uv - 0.5;
     rgb *= 1.0 - Vignette * smoothstep(0.2, 0.75, length(d));

@@ -1,8 +1,8 @@
 // Profile: ps_3_0
 /// <class>BurnTransitionEffect</class>
 /// <description>The input burns away from a noisy glowing edge, and the second picture is behind it.</description>
-// ps_3_0: two octaves of value noise (eight sin-based hashes) are far beyond ps_2_0's 64
-// arithmetic instruction slots.
+// ps_3_0: two octaves of value noise (two four-lane hashes, some 30 slots each, and their
+// interpolation) are beyond ps_2_0's 64 arithmetic instruction slots.
 
 // A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
 // replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).
@@ -27,18 +27,25 @@ float EdgeWidth : register(c2);
 sampler2D input : register(s0);
 sampler2D Texture2 : register(s1);
 
-float Hash(float2 p)
-{
-    return frac(sin(dot(p, float2(95.3, 157.9))) * 43758.5453);
-}
+// Pseudo-random numbers from whole numbers. Every value on the way is a whole number below 2^21,
+// which float32 holds exactly, so every GPU computes the same pattern (a sine hash would
+// magnify the last bits of sin, which differ from GPU to GPU).
+// x mod 1021 for whole x, negative too (up to a million either way); the half step keeps
+// floor clear of rounding.
+float4 mod1021(float4 x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+// (77 x^2 + x) mod 1021 for whole x from 0 to 1500: scrambles neighbouring values apart.
+float4 scramble(float4 x) { return mod1021(mod1021(x * 77.0) * x + x); }
+// The values of four whole-numbered cells at once, one per lane (x and y hold their coordinates).
+float4 hash4(float4 x, float4 y) { return scramble(mod1021(scramble(mod1021(x)) + y)) * (1.0 / 1021.0); }
 
 float Noise(float2 p)
 {
     float2 i = floor(p);
     float2 f = frac(p);
     f = f * f * (3 - 2 * f);
-    return lerp(lerp(Hash(i), Hash(i + float2(1, 0)), f.x),
-                lerp(Hash(i + float2(0, 1)), Hash(i + float2(1, 1)), f.x), f.y);
+    // The corners i, i + (1, 0), i + (0, 1), i + (1, 1) as the lanes x, y, z, w.
+    float4 h = hash4(i.x + float4(0, 1, 0, 1), i.y + float4(0, 0, 1, 1));
+    return lerp(lerp(h.x, h.y, f.x), lerp(h.z, h.w, f.x), f.y);
 }
 
 float4 main(float2 uv : TEXCOORD) : COLOR

@@ -35,9 +35,17 @@ float Wear : register(c2);
 
 sampler2D input : register(s0);
 
+// The hash of lesson 14: whole numbers in, exact float arithmetic, a value in [0, 1) out.
+float mod1021(float x) { return x - floor(x * (1.0 / 1021.0) + (0.5 / 1021.0)) * 1021.0; }
+float scramble(float x) { return mod1021(mod1021(x * 77.0) * x + x); }
 float Hash(float2 p)
 {
-    return frac(sin(dot(p, float2(12.9898, 78.233))) * 43758.5453);
+    return scramble(mod1021(scramble(mod1021(p.x)) + p.y)) / 1021.0;
+}
+// Three whole numbers: one more "add, scramble" step.
+float Hash(float3 p)
+{
+    return scramble(mod1021(scramble(mod1021(scramble(mod1021(p.x)) + p.y)) + p.z)) / 1021.0;
 }
 
 float4 main(float2 uv : TEXCOORD) : COLOR
@@ -60,7 +68,7 @@ float4 main(float2 uv : TEXCOORD) : COLOR
 
     // 4. Grain (white noise per pixel and frame) and scratches (thin bright vertical lines at
     //    random places, a few per frame).
-    float grain = (Hash(uv * 731 + frame) - 0.5) * 0.25 * Wear;
+    float grain = (Hash(float3(floor(uv * 731), frame)) - 0.5) * 0.25 * Wear;
     float scratch = 0;
     for (int i = 0; i < 3; i++)
     {
