@@ -167,7 +167,7 @@ class InspectorPanel(QWidget):
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.inspection: Inspection | None = None
-        self.pixel_label = QLabel("Turn on View ▸ Inspect Pixels and click a preview.")
+        self.pixel_label = QLabel("Ctrl+click a preview, or turn on View ▸ Inspect Pixels and click it.")
         self.gpu_label = QLabel()
         self.reference_label = QLabel()
         self.verdict_label = QLabel()
