@@ -21,7 +21,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     return p.parse_args(argv)
 
 
-def make_window(args: argparse.Namespace):  # -> MainWindow
+def make_window(args: argparse.Namespace, dialogs=None):  # -> MainWindow (dialogs: tests script them)
     from .window import MainWindow
 
     if args.settings:
@@ -29,7 +29,7 @@ def make_window(args: argparse.Namespace):  # -> MainWindow
     else:
         store = QSettings("Shazzam", "Shazzam")
     paths = AppPaths(Path(args.data_dir)) if args.data_dir else AppPaths.default()
-    window = MainWindow(store, paths)
+    window = MainWindow(store, paths, dialogs)
     if args.sample and not args.file:
         window.show_default_sample()
         window.offer_recovery()

@@ -9,15 +9,12 @@ use stand-ins). Every user question goes through `Dialogs`, so tests never block
 from __future__ import annotations
 
 import datetime as dt
-import json
-import re
 from collections.abc import Callable
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from PySide6.QtCore import QByteArray, QFileSystemWatcher, QSettings, Qt, QTimer, Signal
-from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence, QShortcut, QShowEvent
+from PySide6.QtGui import QAction, QCloseEvent, QKeySequence, QShortcut, QShowEvent
 from PySide6.QtWidgets import QDockWidget, QMainWindow, QSplitter, QVBoxLayout, QWidget
 from shazzam.runtime.context import ContextError
 from shazzam.runtime.images import ImageError, premultiply, save_image
@@ -25,10 +22,13 @@ from shazzam.runtime.images import ImageError, premultiply, save_image
 from .code_tabs import CodeTabs
 from .compile_controller import CompileController, CompileFn, CompileResult, CompileState
 from .dialogs import Dialogs
-from .document import Document, DocumentError, read_source, write_atomic
+from .document import Document, DocumentError, write_atomic
 from .generated import run_fxc, write_generated
+from .inspector import install_inspector
 from .loader import ShaderLoader
+from .menus import build_menus
 from .recovery import RecoveryStore
+from .session import add_recent, choose_texture, chosen_textures, recent_files, splitter_sizes, text_value
 from .settings import (
     AppPaths,
     Settings,
@@ -40,32 +40,13 @@ from .settings import (
 )
 from .settings_panel import SettingsPanel
 from .status import StatusStrip
+from .templates import DEFAULT_SAMPLE_NAME, class_name_for, default_sample_text, new_shader_text
 
 SHADER_FILTER = "HLSL shaders (*.fx *.fxh *.hlsl);;All files (*)"
 IMAGE_FILTER = "Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.exr *.gif);;All files (*)"
 MEDIA_FILTER = "Media (*.mp4 *.avi *.mkv *.webm *.mov *.mpg);;All files (*)"
-STRETCH_MODES = (("None", "none"), ("Fill", "fill"), ("Uniform", "uniform"), ("UniformToFill", "uniform_to_fill"))
-MAX_RECENT = 10
 
 Factory = Callable[[QWidget], Any]
-
-
-def default_sample_text() -> str:
-    return resources.files(__package__).joinpath("default_sample.fx").read_text(encoding="utf-8")
-
-
-def new_shader_text(class_name: str) -> str:
-    template = resources.files(__package__).joinpath("new_shader.fx").read_text(encoding="utf-8")
-    return template.replace("{class_name}", class_name)
-
-
-def class_name_for(path: Path) -> str:
-    """A C# class name from a file name: 'color modifier.fx' -> 'ColorModifierEffect'."""
-    words = re.findall(r"[A-Za-z0-9]+", path.stem)
-    name = "".join(w[:1].upper() + w[1:] for w in words) or "Custom"
-    if name[0].isdigit():
-        name = "Shader" + name
-    return name if name.endswith("Effect") else name + "Effect"
 
 
 def _default_preview(parent: QWidget) -> Any:
@@ -149,9 +130,12 @@ class MainWindow(QMainWindow):
         self._disk_timer = self._single_shot(300, self._check_disk)
         self._recovery_timer = self._single_shot(recovery_delay_ms, self._write_recovery)
 
-        self.actions: dict[str, QAction] = {}
-        self._build_menus()
+        self.actions: dict[str, QAction] = build_menus(self)
+        self._escape = QShortcut(QKeySequence(Qt.Key.Key_Escape), self, lambda: self.set_fullscreen(None))
+        self._escape.setEnabled(False)
+        self._rebuild_recent()
         self._connect()
+        self.inspector = install_inspector(self)  # pixel inspector dock, health, precision
         self.restore_session()
         self._update_title()
 
@@ -169,66 +153,6 @@ class MainWindow(QMainWindow):
         timer.setInterval(ms)
         timer.timeout.connect(slot)
         return timer
-
-    def _action(self, menu: Any, key: str, text: str, slot: Callable[[], Any], shortcut: Any = None) -> QAction:
-        action = QAction(text, self)
-        if shortcut is not None:
-            action.setShortcut(QKeySequence(shortcut))
-        action.triggered.connect(lambda _checked=False: slot())
-        menu.addAction(action)
-        self.actions[key] = action
-        return action
-
-    def _build_menus(self) -> None:
-        bar = self.menuBar()
-        file = bar.addMenu("&File")
-        self._action(file, "new", "New Shader File…", self.new_shader, QKeySequence.StandardKey.New)
-        self._action(file, "open", "Open Shader File…", self.open_dialog, QKeySequence.StandardKey.Open)
-        self._action(file, "save", "Save", self.save, QKeySequence.StandardKey.Save)
-        self._action(file, "save_as", "Save As…", self.save_as, "Ctrl+Shift+S")
-        file.addSeparator()
-        self._action(file, "open_image", "Open Image File…", self.open_image_dialog, "Ctrl+I")
-        self._action(file, "open_media", "Open Media File…", self.open_media_dialog, "Ctrl+M")
-        file.addSeparator()
-        self.recent_menu = file.addMenu("Recent Files")
-        file.addSeparator()
-        self._action(file, "quit", "Exit", self.close, QKeySequence.StandardKey.Quit)
-
-        edit = bar.addMenu("&Edit")
-        self._action(edit, "find", "Find…", self.tabs.find_bar.show_find, QKeySequence.StandardKey.Find)
-        self._action(edit, "replace", "Replace…", self.tabs.find_bar.show_replace, "Ctrl+H")
-        self._action(edit, "find_next", "Find Next", self.tabs.find_bar.find_next, "F3")
-        self._action(edit, "find_previous", "Find Previous",
-                     lambda: self.tabs.find_bar.find_next(backward=True), "Shift+F3")
-
-        tools = bar.addMenu("&Tools")
-        self._action(tools, "apply", "Apply Shader", self.apply, "F5")
-        self._action(tools, "compile", "Compile Shader", self.compile, "F7")
-        self._action(tools, "remove", "Remove Shader", self.remove_effect, "F6")
-        tools.addSeparator()
-        self._action(tools, "screenshot", "Screenshot", self.screenshot, "Ctrl+F2")
-        tools.addSeparator()
-        self._action(tools, "explore_compiled", "Explore Compiled Shaders",
-                     lambda: self._explore(self.paths.output_folder(self.settings.values)))
-        self._action(tools, "explore_screenshots", "Explore Screenshots", lambda: self._explore(self.paths.screenshots))
-        self._action(tools, "explore_textures", "Explore Textures", lambda: self._explore(textures_folder()))
-
-        view = bar.addMenu("&View")
-        self._action(view, "full_image", "Full-Screen Image", lambda: self.set_fullscreen("image"), "F9")
-        self._action(view, "full_code", "Full-Screen Code", lambda: self.set_fullscreen("code"), "F10")
-        view.addSeparator()
-        stretch = view.addMenu("Image Stretch")
-        group = QActionGroup(self)
-        for i, (label, mode) in enumerate(STRETCH_MODES):
-            a = self._action(stretch, f"stretch_{mode}", label, lambda m=mode: self.set_stretch(m), f"Ctrl+F{5 + i}")
-            a.setCheckable(True)
-            group.addAction(a)
-        view.addSeparator()
-        view.addAction(self.loader_dock.toggleViewAction())
-        view.addAction(self.settings_dock.toggleViewAction())
-        self._escape = QShortcut(QKeySequence(Qt.Key.Key_Escape), self, lambda: self.set_fullscreen(None))
-        self._escape.setEnabled(False)
-        self._rebuild_recent()
 
     def _connect(self) -> None:
         self.editor.textChanged.connect(self._on_editor_changed)
@@ -263,15 +187,14 @@ class MainWindow(QMainWindow):
         state = s.value("window/state")
         if isinstance(state, QByteArray):
             self.restoreState(state)
-        sizes = s.value("window/splitter")
-        if isinstance(sizes, list) and all(str(x).isdigit() for x in sizes):
-            self._pending_sizes = [int(x) for x in sizes]  # applied once the window has its size
+        self._pending_sizes = splitter_sizes(s)  # applied again once the window has its size
+        if self._pending_sizes:
             self.splitter.setSizes(self._pending_sizes)
         stretch = str(s.value("session/stretch", "uniform"))
         if f"stretch_{stretch}" in self.actions:
             self.set_stretch(stretch)
         for key, setter in (("last_image", self.previews.set_custom_image), ("last_media", self.previews.set_media)):
-            path = str(s.value(f"session/{key}", "") or "")
+            path = text_value(s, f"session/{key}")
             if path and Path(path).is_file():
                 try:
                     setter(path)
@@ -297,7 +220,7 @@ class MainWindow(QMainWindow):
     def start(self, path: str | None = None) -> None:
         """What `shazzam [file]` shows first: that file, else the last one, else the default sample;
         then any text a crash left behind is offered back."""
-        last = str(self.store.value("session/last_file", "") or "")
+        last = text_value(self.store, "session/last_file")
         opened = False
         if path:
             opened = self.open_file(path)
@@ -308,7 +231,7 @@ class MainWindow(QMainWindow):
         self.offer_recovery()
 
     def show_default_sample(self) -> None:
-        self.document.new(default_sample_text(), clean=True, name="RainbowRipple.fx")
+        self.document.new(default_sample_text(), clean=True, name=DEFAULT_SAMPLE_NAME)
 
     # ------------------------------------------------------------------ files
     def confirm_discard(self) -> bool:
@@ -406,14 +329,10 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ recent files
     def recent_files(self) -> list[str]:
-        value = self.store.value("session/recent", [])
-        if isinstance(value, str):
-            value = [value]
-        return [str(v) for v in (value or [])]
+        return recent_files(self.store)
 
     def _add_recent(self, path: str) -> None:
-        files = [path] + [p for p in self.recent_files() if p != path]
-        self.store.setValue("session/recent", files[:MAX_RECENT])
+        add_recent(self.store, path)
         self._rebuild_recent()
 
     def _rebuild_recent(self) -> None:
@@ -510,12 +429,7 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ chosen textures
     def chosen_textures(self) -> dict[str, str]:
-        """Sampler register (as text) -> the texture file last chosen for it in the Tryout tab."""
-        try:
-            value = json.loads(str(self.store.value("session/textures", "{}") or "{}"))
-        except ValueError:
-            return {}
-        return {str(k): str(v) for k, v in value.items()} if isinstance(value, dict) else {}
+        return chosen_textures(self.store)
 
     def _picker(self, register: int) -> Any:
         try:
@@ -525,17 +439,11 @@ class MainWindow(QMainWindow):
 
     def _remember_texture(self, register: int, _image: object) -> None:
         picker = self._picker(register)
-        if picker is None:  # that input is gone from the shader: keep its texture for later
-            return
-        textures = self.chosen_textures()
-        if picker.path:
-            textures[str(register)] = str(picker.path)
-        else:
-            textures.pop(str(register), None)
-        self.store.setValue("session/textures", json.dumps(textures))
+        if picker is not None:  # else that input is gone from the shader: keep its texture for later
+            choose_texture(self.store, register, str(picker.path or ""))
 
     def _restore_textures(self, metadata: Any) -> None:
-        textures = self.chosen_textures()
+        textures = chosen_textures(self.store)
         for sampler in metadata.samplers:
             path = textures.get(str(sampler.register))
             picker = self._picker(sampler.register)
@@ -688,7 +596,7 @@ class MainWindow(QMainWindow):
         good = self.state.last_good
         return good is not None and good.build is not None and good.build.metadata is not None
 
-    def _explore(self, folder: Path) -> None:
+    def explore(self, folder: Path) -> None:
         try:
             folder.mkdir(parents=True, exist_ok=True)
         except OSError as e:
@@ -756,4 +664,4 @@ class MainWindow(QMainWindow):
         event.accept()
 
 
-__all__ = ["MainWindow", "class_name_for", "default_sample_text", "new_shader_text", "read_source"]
+__all__ = ["MainWindow", "class_name_for", "default_sample_text", "new_shader_text"]

@@ -145,9 +145,9 @@ def test_save_then_recover_after_a_simulated_crash(qtbot, make, dialogs, tmp_pat
     assert again.document.path == path and again.status.unsaved.isVisibleTo(again)
 
 
-def test_the_shazzam_command_shows_the_sample_rendered(qtbot, tmp_path: Path) -> None:
+def test_the_shazzam_command_shows_the_sample_rendered(qtbot, dialogs, tmp_path: Path) -> None:
     args = parse_args(["--sample", "--settings", str(tmp_path / "s.ini"), "--data-dir", str(tmp_path / "d")])
-    w = make_window(args)
+    w = make_window(args, dialogs)
     qtbot.addWidget(w)
     w.show()
     qtbot.waitUntil(lambda: w.state.last_good is not None, timeout=30000)
@@ -175,9 +175,10 @@ def test_chosen_textures_come_back_at_the_next_start(qtbot, make) -> None:
     assert again.tryout.sampler_row(1).picker.path == str(texture) and fed == [(1, True)]
 
 
-def test_without_opengl_the_editor_still_compiles_and_says_why(qtbot, monkeypatch, tmp_path: Path) -> None:
+def test_without_opengl_the_editor_still_compiles_and_says_why(qtbot, dialogs, monkeypatch, tmp_path: Path) -> None:
     monkeypatch.setenv("SHAZZAM_GL", "no-such-backend")
-    w = make_window(parse_args(["--sample", "--settings", str(tmp_path / "s.ini"), "--data-dir", str(tmp_path / "d")]))
+    args = parse_args(["--sample", "--settings", str(tmp_path / "s.ini"), "--data-dir", str(tmp_path / "d")])
+    w = make_window(args, dialogs)
     qtbot.addWidget(w)
     qtbot.waitUntil(lambda: w.state.last_good is not None, timeout=30000)
     assert "class RainbowRippleEffect" in w.tabs.csharp.code() and "Phase" in w.tryout.values()

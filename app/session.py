@@ -1,0 +1,53 @@
+"""What the editor remembers between runs beyond its settings, as small functions over a
+QSettings store: recent files, the last file/image/media, splitter sizes, chosen textures."""
+
+from __future__ import annotations
+
+import json
+
+from PySide6.QtCore import QSettings
+
+MAX_RECENT = 10
+
+
+def text_value(store: QSettings, key: str) -> str:
+    return str(store.value(key, "") or "")
+
+
+def recent_files(store: QSettings) -> list[str]:
+    value = store.value("session/recent", [])
+    if isinstance(value, str):  # QSettings gives a one-item list back as a plain string
+        value = [value]
+    return [str(v) for v in (value or [])]
+
+
+def add_recent(store: QSettings, path: str) -> list[str]:
+    files = ([path] + [p for p in recent_files(store) if p != path])[:MAX_RECENT]
+    store.setValue("session/recent", files)
+    return files
+
+
+def splitter_sizes(store: QSettings) -> list[int] | None:
+    sizes = store.value("window/splitter")
+    if isinstance(sizes, list) and sizes and all(str(x).isdigit() for x in sizes):
+        return [int(x) for x in sizes]
+    return None
+
+
+def chosen_textures(store: QSettings) -> dict[str, str]:
+    """Sampler register (as text) -> the texture file last chosen for it in the Tryout tab."""
+    try:
+        value = json.loads(text_value(store, "session/textures") or "{}")
+    except ValueError:
+        return {}
+    return {str(k): str(v) for k, v in value.items()} if isinstance(value, dict) else {}
+
+
+def choose_texture(store: QSettings, register: int, path: str) -> None:
+    """Remember (or, with an empty path, forget) the texture of one sampler register."""
+    textures = chosen_textures(store)
+    if path:
+        textures[str(register)] = path
+    else:
+        textures.pop(str(register), None)
+    store.setValue("session/textures", json.dumps(textures))
