@@ -182,3 +182,22 @@ def test_a_configured_fxc_gets_fxcs_arguments_and_its_errors_come_back(tmp_path:
     bad.chmod(0o755)
     assert run_fxc(str(bad), source, "ps_2_0", "main", out) == "A.fx(3,1): error X3000: syntax error"
     assert "could not run" in run_fxc(str(tmp_path / "missing"), source, "ps_2_0", "main", out)
+
+
+def test_session_memory_keeps_recent_files_unique_newest_first_and_capped(tmp_path: Path) -> None:
+    from shazzam.app import session
+
+    store = QSettings(str(tmp_path / "s.ini"), QSettings.Format.IniFormat)
+    for i in range(session.MAX_RECENT + 3):
+        session.add_recent(store, f"/f{i}.fx")
+    session.add_recent(store, "/f5.fx")
+    files = session.recent_files(store)
+    assert files[0] == "/f5.fx" and len(files) == session.MAX_RECENT and files.count("/f5.fx") == 1
+    session.choose_texture(store, 1, "/t.png")
+    session.choose_texture(store, 2, "/u.png")
+    session.choose_texture(store, 2, "")
+    assert session.chosen_textures(store) == {"1": "/t.png"}
+    store.setValue("session/textures", "{broken")
+    assert session.chosen_textures(store) == {}
+    store.setValue("window/splitter", ["10", "x"])
+    assert session.splitter_sizes(store) is None
