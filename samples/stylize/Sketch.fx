@@ -45,9 +45,11 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     float outline = saturate(sqrt(gx * gx + gy * gy) * LineStrength);
     // Hatching: diagonal lines (x + y = const in pixels) that appear below
     // mid-brightness and widen as the picture gets darker, so shadows fill in
-    // while light areas stay clean paper.
+    // while light areas stay clean paper. Pixel centres sit at whole x + y, so
+    // half a pixel more keeps every one of them off a line's edge (phase 0),
+    // where rounding would decide between ink and paper.
     float2 pixel = uv * InputSize;
-    float phase = frac((pixel.x + pixel.y) / HatchSpacing);
+    float phase = frac((pixel.x + pixel.y + 0.5) / HatchSpacing);
     float ink_width = saturate(0.65 - l) * 0.8;
     float hatch = step(phase, ink_width) * Hatching;
     float pencil = saturate(1.0 - max(outline, hatch));
