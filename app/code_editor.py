@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from PySide6.QtCore import QRect, QSize, Qt, Signal
+from PySide6.QtCore import QMimeData, QRect, QSize, Qt, Signal
 from PySide6.QtGui import (
     QColor,
     QFont,
@@ -55,6 +55,7 @@ class CodeEditor(QPlainTextEdit):
     """A plain-text editor for shader source. Markers come from the compiler as data."""
 
     markers_changed = Signal()
+    file_dropped = Signal(str)  # a file dragged onto the editor: open it, don't paste its name
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -214,6 +215,17 @@ class CodeEditor(QPlainTextEdit):
         c = self.textCursor()
         return c.blockNumber() + 1, c.positionInBlock() + 1
 
+    # ----------------------------------------------------------------- dropped files
+    def canInsertFromMimeData(self, source: QMimeData) -> bool:  # noqa: N802
+        return bool(_local_files(source)) or super().canInsertFromMimeData(source)
+
+    def insertFromMimeData(self, source: QMimeData) -> None:  # noqa: N802
+        files = _local_files(source)
+        if files:
+            self.file_dropped.emit(files[0])
+            return
+        super().insertFromMimeData(source)
+
     # ----------------------------------------------------------------- typing
     def keyPressEvent(self, event: QKeyEvent) -> None:  # noqa: N802
         if self.completion is not None and self.completion.handle_key(event):
@@ -236,6 +248,10 @@ class CodeEditor(QPlainTextEdit):
             self.insertPlainText(indent)
             return
         super().keyPressEvent(event)
+
+
+def _local_files(source: QMimeData) -> list[str]:
+    return [u.toLocalFile() for u in source.urls() if u.isLocalFile()] if source.hasUrls() else []
 
 
 def _matching_bracket(text: str, at: int) -> int | None:

@@ -77,6 +77,9 @@ class Completion:
     # ---------------------------------------------------------------- editor hooks
     def handle_key(self, event: QKeyEvent) -> bool:
         """Called before the editor handles a key; True when the popup took it."""
+        if event.key() == Qt.Key.Key_Space and event.modifiers() & Qt.KeyboardModifier.ControlModifier:
+            self.show_for(word_before(self._line_before_cursor()), force=True)  # Ctrl+Space: ask for it
+            return True
         if not self.popup_visible():
             return False
         if event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter, Qt.Key.Key_Tab):
@@ -108,8 +111,8 @@ class Completion:
             return
         self.show_for(prefix)
 
-    def show_for(self, prefix: str) -> None:
-        if not self.popup_visible():  # the file's own names, refreshed when the popup opens
+    def show_for(self, prefix: str, force: bool = False) -> None:
+        if force or not self.popup_visible():  # the file's own names, refreshed when the popup opens
             text = self.editor.toPlainText()
             pos = self.editor.textCursor().position()
             # ...without the half-typed word itself, which would otherwise complete to itself

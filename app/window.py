@@ -162,6 +162,7 @@ class MainWindow(QMainWindow):
         self.state.busy_changed.connect(self.status.set_busy)
         self.controller.delivered.connect(self._on_result)
         self.status.error_activated.connect(self.editor.highlight_line)
+        self.editor.file_dropped.connect(self.open_file)
         self.settings.changed.connect(self._on_settings_changed)
         self.loader.file_activated.connect(self.open_file)
         self.loader.change_location_requested.connect(self.change_location)

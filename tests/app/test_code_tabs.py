@@ -174,3 +174,28 @@ def test_generated_code_colours_comments_and_keywords(qtbot) -> None:
     assert comment and _colour_at(tabs.csharp, 0, 8) == comment  # 'by' inside the comment
     assert _colour_at(tabs.csharp, 1, 0) not in ("", comment)  # 'public' is a keyword
     assert _colour_at(tabs.vb, 0, 7) == _colour_at(tabs.vb, 0, 0) != ""
+
+
+def test_ctrl_space_asks_for_completions_without_a_prefix(qtbot) -> None:
+    tabs = _tabs(qtbot, SHADER + "\n")
+    qtbot.keyClick(tabs.editor, Qt.Key.Key_Space, Qt.KeyboardModifier.ControlModifier)
+    completion = tabs.editor.completion
+    assert completion.popup_visible() and completion.completer.completionCount() > 100
+    assert tabs.editor.toPlainText() == SHADER + "\n"
+
+
+def test_a_dropped_file_is_opened_not_pasted(qtbot, tmp_path) -> None:
+    from PySide6.QtCore import QMimeData, QUrl
+
+    tabs = _tabs(qtbot, "text")
+    dropped = []
+    tabs.editor.file_dropped.connect(dropped.append)
+    mime = QMimeData()
+    mime.setUrls([QUrl.fromLocalFile(str(tmp_path / "a.fx"))])
+    assert tabs.editor.canInsertFromMimeData(mime)
+    tabs.editor.insertFromMimeData(mime)
+    assert dropped == [str(tmp_path / "a.fx")] and tabs.editor.toPlainText() == "text"
+    plain = QMimeData()
+    plain.setText(" more")
+    tabs.editor.insertFromMimeData(plain)
+    assert tabs.editor.toPlainText().endswith(" more")
