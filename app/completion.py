@@ -66,6 +66,7 @@ class Completion:
         self.tip = QLabel(editor, Qt.WindowType.ToolTip)
         self.tip.setStyleSheet("QLabel { background: #ffffe1; color: #000; border: 1px solid #888; padding: 3px; }")
         self.tip.hide()
+        self.call_text = ""  # the signature of the function whose arguments are being typed
 
     @property
     def tip_text(self) -> str:
@@ -102,6 +103,8 @@ class Completion:
             self.hide()
             self._call_tip()
             return
+        if typed in (")", ";") or event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter, Qt.Key.Key_Escape):
+            self.call_text = ""  # the call is finished: its tip goes
         if not typed or not (typed.isalnum() or typed == "_" or event.key() == Qt.Key.Key_Backspace):
             if event.key() not in (Qt.Key.Key_Shift, Qt.Key.Key_Control, Qt.Key.Key_Alt):
                 self.hide()
@@ -131,8 +134,12 @@ class Completion:
         self._show_tip(self.completer.currentCompletion())
 
     def hide(self) -> None:
+        """Close the popup; the tip goes back to the signature of the call being typed, if any."""
         self.completer.popup().hide()
-        self.tip.hide()
+        if self.call_text:
+            self._place_tip(self.call_text, self.editor.viewport().mapToGlobal(self.editor.cursorRect().bottomLeft()))
+        else:
+            self.tip.hide()
 
     def insert(self, word: str) -> None:
         cursor = self.editor.textCursor()
@@ -157,12 +164,17 @@ class Completion:
         anchor: QWidget = popup if popup.isVisible() else self.editor
         at = anchor.mapToGlobal(QPoint(anchor.width() + 4, 0)) if popup.isVisible() else (
             self.editor.viewport().mapToGlobal(self.editor.cursorRect().bottomLeft()))
+        self._place_tip(text, at)
+
+    def _place_tip(self, text: str, at: QPoint) -> None:
         self.tip.setText(text)
         self.tip.adjustSize()
         self.tip.move(at)
         self.tip.show()
 
     def _call_tip(self) -> None:
-        """After `name(`: the signatures of that function, while its arguments are typed."""
+        """After `name(`: the signatures of that function, shown while its arguments are typed."""
         before = self._line_before_cursor()[:-1].rstrip()
-        self._show_tip(word_before(before))
+        signature = self.words.signature(word_before(before))
+        self.call_text = signature if "(" in signature else ""  # functions only, not float4(
+        self.hide()

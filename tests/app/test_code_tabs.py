@@ -199,3 +199,11 @@ def test_a_dropped_file_is_opened_not_pasted(qtbot, tmp_path) -> None:
     plain.setText(" more")
     tabs.editor.insertFromMimeData(plain)
     assert tabs.editor.toPlainText().endswith(" more")
+
+
+def test_the_call_tip_stays_while_arguments_are_typed_and_goes_at_the_close(qtbot) -> None:
+    tabs = _tabs(qtbot, SHADER + "\nfloat4 f(float2 uv) : COLOR { return lerp")
+    qtbot.keyClicks(tabs.editor, "(u")
+    assert tabs.editor.completion.tip_text == "T lerp(T x, T y, T z)"
+    qtbot.keyClicks(tabs.editor, "v, 0, 1)")
+    assert tabs.editor.completion.tip_text == ""
