@@ -402,6 +402,8 @@ class MainWindow(QMainWindow):
             self.status.set_error(first.format().splitlines()[0] + more, line, col)
             for view in (self.tabs.csharp, self.tabs.vb, self.tabs.glsl):
                 view.set_code(None, "The source has errors: this is the last good version.")
+            if result.apply:
+                self.statusBar().showMessage("Not applied: fix the errors first (double-click the red tip)", 8000)
             return
         build = result.build
         self.status.set_error("")
