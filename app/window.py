@@ -276,7 +276,7 @@ class MainWindow(QMainWindow):
     def new_shader(self) -> bool:
         if not self.confirm_discard():
             return False
-        path = self.dialogs.save_path("New Shader File", self._folder(), SHADER_FILTER)
+        path = self.dialogs.save_path("New Shader File", self.loader.folder, SHADER_FILTER)  # Your Folder, as Shazzam does
         if not path:
             return False
         target = Path(path) if Path(path).suffix else Path(path + ".fx")
