@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -395,3 +396,14 @@ def test_apply_runs_a_configured_fxc_on_the_current_text(qtbot, make, tmp_path: 
         w.actions["apply"].trigger()
     ps = tmp_path / "out" / "RainbowRippleEffect" / "RainbowRippleEffect.ps"
     assert ps.read_text(encoding="utf-8") == w.document.text and w.status.error_text == ""
+
+
+def test_files_replaced_by_other_editors_stay_watched(qtbot, make, dialogs, shader_file: Path) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    dialogs.answers.extend(["Reload", "Reload"])
+    for n in (1, 2):  # other editors save by renaming a new file over the old one
+        tmp = shader_file.with_suffix(f".tmp{n}")
+        tmp.write_text(f"// version {n}\n", encoding="utf-8")
+        os.replace(tmp, shader_file)
+        qtbot.waitUntil(lambda n=n: w.editor.toPlainText() == f"// version {n}\n", timeout=5000)
+    assert [a[0] for a in dialogs.asked] == ["File changed", "File changed"]
