@@ -38,31 +38,10 @@ _ESCAPE = (
     "escape-time fractal: up to 160 iterations of z*z + c amplify float32 rounding near the set's "
     "boundary, so a pixel there escapes at a different iteration (or not at all) in float32 and float64"
 )
-_SINE_HASH = "frac(sin(x) * 43758.5)-style hash: float32 and float64 sines differ in the last bits, which the hash magnifies"
 TOLERANCE: dict[str, tuple[float, str]] = {
     "generative/Julia.fx": (0.005, _ESCAPE),
     "generative/Mandelbrot.fx": (0.005, _ESCAPE),
-    # Until their hashes are rewritten as float32-exact integer hashes (docs/accuracy.md):
-    "blend/dissolve.fx": (1.0, _SINE_HASH),
-    "distortion/Bands.fx": (1.0, _SINE_HASH),
-    "distortion/Splinter.fx": (1.0, _SINE_HASH),
-    "generative/CellularNoise.fx": (1.0, _SINE_HASH),
-    "generative/GradientNoise.fx": (1.0, _SINE_HASH),
-    "generative/Stars.fx": (1.0, _SINE_HASH),
-    "generative/ValueNoise.fx": (1.0, _SINE_HASH),
-    "stylize/FilmGrain.fx": (1.0, _SINE_HASH),
-    "stylize/FrostedGlass.fx": (1.0, _SINE_HASH),
-    "stylize/FrostyOutline.fx": (1.0, _SINE_HASH),
-    "stylize/NightVision.fx": (1.0, _SINE_HASH),
-    "stylize/OldMovie.fx": (1.0, _SINE_HASH),
-    "transitions/burn.fx": (1.0, _SINE_HASH),
-    "transitions/crumble.fx": (1.0, _SINE_HASH),
-    "transitions/dissolve.fx": (1.0, _SINE_HASH),
-    "transitions/rotate_crumble.fx": (1.0, _SINE_HASH),
-    "tutorials/14_noise.fx": (1.0, _SINE_HASH),
-    "tutorials/16_putting_it_together.fx": (1.0, _SINE_HASH),
 }
-
 
 # With 8-bit inputs, in addition to TOLERANCE:
 TOLERANCE_8BIT: dict[str, tuple[float, str]] = {
