@@ -1,17 +1,12 @@
-"""Helpers for the editor-shell tests: scripted dialogs, a temporary settings store, and
-stand-ins for the preview engineer's PreviewArea and TryoutPanel (same contract, no GL)."""
+"""Helpers for the editor-shell tests: scripted answers to the user's questions, a temporary
+settings store and a small shader with one parameter."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-from PySide6.QtCore import QSettings, Signal
-from PySide6.QtWidgets import QTabWidget, QWidget
+from PySide6.QtCore import QSettings
 from shazzam.app.dialogs import Dialogs
-from shazzam.runtime.images import ImageError
-
-RIPPLE = Path(__file__).resolve().parents[2] / "samples" / "distortion" / "Ripple.fx"
 
 SHADER = """sampler2D input : register(s0);
 /// <summary>How bright.</summary>
@@ -58,72 +53,3 @@ class ScriptedDialogs(Dialogs):
 def temp_store(tmp_path: Path) -> QSettings:
     return QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
 
-
-class FakePreview(QTabWidget):
-    """Records the calls the window makes, per app_api.md."""
-
-    frame_rendered = Signal()
-    custom_image_changed = Signal(str)
-    media_changed = Signal(str)
-
-    def __init__(self, parent: QWidget | None = None) -> None:
-        super().__init__(parent)
-        self.builds: list[object] = []
-        self.removed = 0
-        self.parameters: dict[str, tuple[float, ...]] = {}
-        self.samplers: dict[int, object] = {}
-        self.stretch = ""
-        self.custom_image = ""
-        self.media = ""
-
-    def set_build(self, build: object) -> None:
-        self.builds.append(build)
-
-    def remove_effect(self) -> None:
-        self.removed += 1
-
-    def set_parameter(self, name: str, value: tuple[float, ...]) -> None:
-        self.parameters[name] = tuple(value)
-
-    def set_sampler_image(self, register: int, image: object) -> None:
-        self.samplers[register] = image
-
-    def set_custom_image(self, path: str) -> None:
-        if not Path(path).is_file():
-            raise ImageError(f"{path}: no such file")
-        self.custom_image = path
-        self.custom_image_changed.emit(path)
-
-    def set_media(self, path: str) -> None:
-        self.media = path
-        self.media_changed.emit(path)
-
-    def set_stretch(self, mode: str) -> None:
-        self.stretch = mode
-
-    def current_frame(self) -> np.ndarray:
-        frame = np.zeros((8, 8, 4), np.uint8)
-        frame[..., 3] = 255
-        frame[..., 0] = int(255 * min(1.0, self.parameters.get("Gain", (0.5,))[0] / 2))
-        return frame
-
-
-class FakeTryout(QWidget):
-    value_changed = Signal(str, object)
-    sampler_changed = Signal(int, object)
-
-    def __init__(self, parent: QWidget | None = None) -> None:
-        super().__init__(parent)
-        self.metadata = None
-        self.duration = 0.0
-        self._values: dict[str, tuple[float, ...]] = {}
-
-    def set_metadata(self, meta: object) -> None:
-        self.metadata = meta
-        self._values = {c.name: c.default for c in meta.constants}
-
-    def values(self) -> dict[str, tuple[float, ...]]:
-        return dict(self._values)
-
-    def set_default_duration(self, seconds: float) -> None:
-        self.duration = seconds

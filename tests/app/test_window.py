@@ -1,17 +1,34 @@
-"""The editor window with stand-in previews: files, compiling, status, settings, recovery."""
+"""The editor window with its real previews and Tryout panel (headless GL, one context for the
+module): files, compiling, what the previews show, status, settings, recovery."""
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
 
+import numpy as np
 import pytest
 from PySide6.QtGui import QKeySequence
 from shazzam.app.document import MAX_BYTES
-from shazzam.app.settings import AppPaths
+from shazzam.app.preview import PreviewArea
+from shazzam.app.settings import AppPaths, textures_folder
+from shazzam.app.tryout import TryoutPanel
 from shazzam.app.window import MainWindow, class_name_for
-from shazzam.runtime.images import load_image
-from shell_helpers import SHADER, FakePreview, FakeTryout, ScriptedDialogs, temp_store
+from shazzam.runtime.context import create_context
+from shazzam.runtime.images import load_image, save_image, unpremultiply
+from shell_helpers import SHADER, ScriptedDialogs, temp_store
+
+GREY = (100, 100, 100, 255)  # the Custom Image the pixel tests look at: tex2D(input, uv) * Gain on it is easy to predict
+# Shows its second input as it is: transparent black while no texture is chosen.
+SECOND_INPUT = """sampler2D input : register(s0);
+sampler2D Overlay : register(s1);
+float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(Overlay, uv); }
+"""
+
+
+@pytest.fixture(scope="module")
+def gl():
+    return create_context()  # one headless context for every window of this module
 
 
 @pytest.fixture
@@ -20,11 +37,12 @@ def dialogs() -> ScriptedDialogs:
 
 
 @pytest.fixture
-def make(tmp_path: Path, qtbot, dialogs: ScriptedDialogs):
+def make(tmp_path: Path, qtbot, dialogs: ScriptedDialogs, gl):
     made: list[MainWindow] = []
 
     def make_window(**kw) -> MainWindow:
-        w = MainWindow(temp_store(tmp_path), AppPaths(tmp_path / "data"), dialogs, FakePreview, FakeTryout,
+        w = MainWindow(temp_store(tmp_path), AppPaths(tmp_path / "data"), dialogs,
+                       lambda parent: PreviewArea(parent, context=gl), TryoutPanel,
                        compile_delay_ms=30, recovery_delay_ms=30, **kw)
         qtbot.addWidget(w)
         made.append(w)
@@ -33,6 +51,7 @@ def make(tmp_path: Path, qtbot, dialogs: ScriptedDialogs):
     yield make_window
     for w in made:  # leave without questions
         w.document.saved_text = w.document.text
+        w.tryout.stop_all()
         w.controller.wait()
 
 
@@ -47,6 +66,30 @@ def type_text(qtbot, w: MainWindow, text: str) -> None:
         w.editor.setPlainText(text)
 
 
+def frame(w: MainWindow) -> np.ndarray:
+    """What the visible preview shows (straight alpha); a hidden window renders pictures at their own size."""
+    image = w.previews.current_frame()
+    assert image is not None and image.dtype == np.uint8 and image.shape[2] == 4
+    return image.copy()
+
+
+def pixel(w: MainWindow) -> tuple[int, ...]:
+    return tuple(int(v) for v in frame(w)[1, 1])
+
+
+def near(got: tuple[int, ...], expected: tuple[int, ...], tolerance: int = 2) -> bool:
+    return all(abs(a - b) <= tolerance for a, b in zip(got, expected, strict=True))
+
+
+def differs(a: np.ndarray, b: np.ndarray) -> bool:
+    return a.shape != b.shape or np.abs(a.astype(int) - b.astype(int)).max() > 20
+
+
+def slide(w: MainWindow, name: str, value: float) -> None:
+    """Move a parameter's slider in the Tryout panel, as the user does."""
+    w.tryout.row(name).sliders[0].value_changed.emit(value)
+
+
 @pytest.fixture
 def shader_file(tmp_path: Path) -> Path:
     f = tmp_path / "work" / "Gain.fx"
@@ -55,14 +98,25 @@ def shader_file(tmp_path: Path) -> Path:
     return f
 
 
+@pytest.fixture
+def grey(tmp_path: Path) -> str:
+    path = tmp_path / "grey.png"
+    save_image(path, np.full((4, 4, 4), GREY, np.uint8))
+    return str(path)
+
+
+def colour_wheel() -> np.ndarray:
+    """The Custom Image tab's picture before the user picks one, as the previews show it without an effect."""
+    return unpremultiply(load_image(textures_folder() / "colour_wheel.png"))
+
+
 def test_without_a_file_the_default_sample_is_compiled_and_applied(qtbot, make) -> None:
     w = started(qtbot, make())
     assert w.document.path is None and not w.document.dirty
     assert "RainbowRippleEffect" in w.editor.toPlainText()
-    (build,) = w.previews.builds
-    assert build.ok and w.tryout.metadata.class_name == "RainbowRippleEffect"
-    assert w.previews.parameters["Frequency"] == (18.0,)  # the tryout's values reach the previews
-    assert w.status.compiled.text().startswith("Last compiled at ")
+    assert w.tryout.metadata.class_name == "RainbowRippleEffect" and w.tryout.values()["Frequency"] == (18.0,)
+    assert differs(frame(w), colour_wheel())  # the Custom Image tab shows the effect
+    assert w.status.compiled.text().startswith("Last compiled at ") and w.status.error_text == ""
     assert "class RainbowRippleEffect" in w.tabs.csharp.code()
     assert "Class RainbowRippleEffect" in w.tabs.vb.code()
     assert "#version 330" in w.tabs.glsl.code()
@@ -70,19 +124,20 @@ def test_without_a_file_the_default_sample_is_compiled_and_applied(qtbot, make) 
 
 def test_an_error_is_underlined_and_shown_red_and_the_last_good_effect_stays(qtbot, make) -> None:
     w = started(qtbot, make())
-    good_cs = w.tabs.csharp.code()
+    good_cs, good = w.tabs.csharp.code(), frame(w)
     broken = w.document.text.replace("return color;", "return colr;")
     type_text(qtbot, w, broken)
     line = broken[: broken.index("colr")].count("\n") + 1
     errors = [m for m in w.editor.markers if m.severity == "error"]
     assert errors and errors[0].line == line
     assert f"RainbowRipple.fx({line},12): error X3004: undeclared identifier 'colr'" in w.status.error_text
-    assert len(w.previews.builds) == 1 and w.tabs.csharp.code() == good_cs
+    assert np.array_equal(frame(w), good) and w.tabs.csharp.code() == good_cs
     assert w.status.unsaved.isVisibleTo(w)
     w.status.error.double_clicked.emit()
     assert w.editor.cursor_line_column()[0] == line and w.editor.highlighted_line == line
-    type_text(qtbot, w, broken.replace("colr", "color"))
-    assert w.status.error_text == "" and w.editor.markers == [] and len(w.previews.builds) == 2
+    type_text(qtbot, w, broken.replace("colr", "color.bgra"))
+    assert w.status.error_text == "" and w.editor.markers == []
+    assert differs(frame(w), good)  # the fixed shader is on screen now
 
 
 def test_diagnostics_list_click_jumps_to_the_spot(qtbot, make) -> None:
@@ -123,20 +178,50 @@ def test_apply_writes_cs_vb_and_json_into_a_class_folder(qtbot, make, tmp_path: 
 
 def test_remove_effect_keeps_it_off_until_the_next_apply(qtbot, make) -> None:
     w = started(qtbot, make())
+    with_effect = frame(w)
     w.actions["remove"].trigger()
-    assert w.previews.removed == 1
+    assert np.array_equal(frame(w), colour_wheel())
+    assert "Effect removed" in w.statusBar().currentMessage()
     type_text(qtbot, w, w.document.text + "\n// more\n")
-    assert len(w.previews.builds) == 1
+    assert np.array_equal(frame(w), colour_wheel())  # typing does not bring it back
     with qtbot.waitSignal(w.applied, timeout=20000):
         w.actions["apply"].trigger()
-    assert len(w.previews.builds) == 2
+    assert np.array_equal(frame(w), with_effect)
 
 
-def test_tryout_changes_reach_the_previews(qtbot, make) -> None:
-    w = started(qtbot, make())
-    w.tryout.value_changed.emit("Tint", (0.9,))
-    w.tryout.sampler_changed.emit(1, None)
-    assert w.previews.parameters["Tint"] == (0.9,) and w.previews.samplers == {1: None}
+def test_a_moved_slider_changes_the_preview_and_survives_a_recompile(qtbot, make, shader_file: Path, grey: str) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    assert w.open_image(grey)
+    assert near(pixel(w), GREY)  # Gain 1
+    slide(w, "Gain", 2.0)
+    assert w.tryout.values()["Gain"] == (2.0,) and near(pixel(w), (200, 200, 200, 255))
+    type_text(qtbot, w, SHADER + "// an edit that keeps the parameter\n")
+    assert w.tryout.values()["Gain"] == (2.0,) and near(pixel(w), (200, 200, 200, 255))
+
+
+def test_a_new_default_value_wins_in_the_tryout_panel_and_the_preview(qtbot, make, shader_file: Path, grey: str) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    assert w.open_image(grey)
+    slide(w, "Gain", 2.0)
+    type_text(qtbot, w, SHADER.replace("<defaultValue>1<", "<defaultValue>0.5<"))
+    assert w.tryout.values()["Gain"] == (0.5,)
+    assert near(pixel(w), (100, 100, 100, 128))  # Gain 0.5 halves the alpha too: premultiplied
+
+
+def test_a_texture_chosen_for_a_second_input_reaches_the_preview(qtbot, make, tmp_path: Path, grey: str) -> None:
+    shader = tmp_path / "Second.fx"
+    shader.write_text(SECOND_INPUT, encoding="utf-8")
+    blue = tmp_path / "blue.png"
+    save_image(blue, np.full((4, 4, 4), (0, 0, 255, 255), np.uint8))
+    w = started(qtbot, make(), str(shader))
+    assert w.open_image(grey)
+    assert pixel(w) == (0, 0, 0, 0)  # no texture yet: the input reads transparent black
+    picker = w.tryout.sampler_row(1).picker
+    with qtbot.waitSignal(w.tryout.sampler_changed, timeout=1000) as blocker:
+        assert picker.load(str(blue))
+    assert blocker.args[0] == 1 and pixel(w) == (0, 0, 255, 255)
+    picker.clear()
+    assert pixel(w) == (0, 0, 0, 0)
 
 
 def test_save_writes_the_file_and_clears_the_unsaved_tip(qtbot, make, shader_file: Path) -> None:
@@ -191,17 +276,20 @@ def test_bad_files_give_a_message_and_lose_nothing(qtbot, make, dialogs, tmp_pat
     assert w.editor.toPlainText().startswith("// keep me")
 
 
-def test_an_unreadable_file_is_reported(qtbot, make, dialogs, tmp_path: Path, monkeypatch) -> None:
-    f = tmp_path / "locked.fx"
-    f.write_text(SHADER, encoding="utf-8")
-    real = Path.read_bytes
+def unreadable(folder: Path) -> Path:
+    """A shader file this process may not read. chmod 000 means nothing to root, but a write-only
+    kernel setting (mode 0200) refuses even root a read."""
+    f = folder / "locked.fx"
+    if os.geteuid() == 0:
+        f.symlink_to("/proc/sys/vm/drop_caches")
+    else:
+        f.write_text(SHADER, encoding="utf-8")
+        f.chmod(0)
+    return f
 
-    def locked(self: Path) -> bytes:  # chmod 000 means nothing to root, so refuse here
-        if self == f:
-            raise PermissionError(13, "Permission denied", str(self))
-        return real(self)
 
-    monkeypatch.setattr(Path, "read_bytes", locked)
+def test_an_unreadable_file_is_reported(qtbot, make, dialogs, tmp_path: Path) -> None:
+    f = unreadable(tmp_path)
     w = started(qtbot, make())
     assert not w.open_file(str(f))
     assert "permission denied" in dialogs.informed[-1][1] and w.document.path is None
@@ -257,27 +345,34 @@ def test_layout_last_file_and_image_come_back_at_the_next_start(qtbot, make, sha
     assert w.close()
     again = started(qtbot, make())
     assert again.document.path == shader_file
-    assert again.previews.custom_image == str(image) and again.previews.stretch == "fill"
+    # Gain.fx at its default Gain of 1 shows the picture as it is, at its own size while hidden.
+    assert np.abs(frame(again).astype(int) - unpremultiply(load_image(image)).astype(int)).max() <= 1
     again.show()
+    view = again.previews.view("Custom Image")
+    assert again.actions["stretch_fill"].isChecked() and view.image_rect() == view.rect()  # 'fill' fills the tab
     top, bottom = again.splitter.sizes()  # offscreen windows may differ in size: compare the split
     assert abs(top / (top + bottom) - sizes[0] / sum(sizes)) < 0.02
-    assert again.settings.values.animation_seconds == 9.25 and again.tryout.duration == 9.25
+    assert again.settings.values.animation_seconds == 9.25 and again.tryout.row("Gain").duration == 9.25
     assert again.recent_files() == [str(shader_file)]
 
 
 def test_a_bad_image_is_reported_not_raised(qtbot, make, dialogs, tmp_path: Path) -> None:
     w = started(qtbot, make())
+    shown = frame(w)
     assert not w.open_image(str(tmp_path / "missing.png"))
     assert "no such file" in dialogs.informed[-1][1]
+    assert np.array_equal(frame(w), shown)
 
 
-def test_screenshot_saves_the_current_frame_as_png(qtbot, make, tmp_path: Path) -> None:
-    w = started(qtbot, make())
-    w.previews.set_parameter("Gain", (2.0,))
+def test_screenshot_saves_the_current_frame_as_png(qtbot, make, shader_file: Path, grey: str, tmp_path: Path) -> None:
+    w = started(qtbot, make(), str(shader_file))
+    assert w.open_image(grey)
+    slide(w, "Gain", 2.0)
     w.actions["screenshot"].trigger()
-    (png,) = (tmp_path / "data" / "screenshots").glob("RainbowRippleEffect_*.png")
+    (png,) = (tmp_path / "data" / "screenshots").glob("GainEffect_*.png")
     image = load_image(png)
-    assert image.shape == (8, 8, 4) and image[0, 0, 0] == 255 and image[0, 0, 3] == 255
+    assert image.shape == (4, 4, 4) and near(tuple(int(v) for v in image[1, 1]), (200, 200, 200, 255))
+    assert str(png) in w.statusBar().currentMessage()
 
 
 def test_new_shader_creates_a_file_from_the_template(qtbot, make, dialogs, tmp_path: Path) -> None:
@@ -286,7 +381,7 @@ def test_new_shader_creates_a_file_from_the_template(qtbot, make, dialogs, tmp_p
     with qtbot.waitSignal(w.controller.delivered, timeout=20000):
         assert w.new_shader()
     assert w.document.path == tmp_path / "color modifier.fx"
-    assert w.previews.builds[-1].metadata.class_name == "ColorModifierEffect"
+    assert w.tryout.metadata.class_name == "ColorModifierEffect" and "class ColorModifierEffect" in w.tabs.csharp.code()
     assert class_name_for(Path("3d-warp.fx")) == "Shader3dWarpEffect"
 
 
@@ -328,7 +423,8 @@ def test_loader_opens_samples_and_tutorials(qtbot, make) -> None:
     ripple = next(f for f in files if f.endswith("Ripple.fx"))
     with qtbot.waitSignal(w.controller.delivered, timeout=20000):
         w.loader.samples.file_activated.emit(ripple)
-    assert w.document.path == Path(ripple) and w.previews.builds[-1].ok
+    assert w.document.path == Path(ripple) and w.status.error_text == ""
+    assert w.tryout.metadata.class_name == "RippleEffect" and "Amplitude" in w.tryout.values()
 
 
 def test_change_location_sets_your_folder(make, dialogs, tmp_path: Path) -> None:
@@ -356,8 +452,8 @@ def test_status_tips_follow_the_book(qtbot, make) -> None:
     qtbot.waitUntil(lambda: w.status.busy.isHidden(), timeout=20000)
 
 
-def test_settings_panel_edits_the_settings_and_follows_them(make, tmp_path: Path) -> None:
-    w = make()
+def test_settings_panel_edits_the_settings_and_follows_them(qtbot, make, tmp_path: Path) -> None:
+    w = started(qtbot, make())
     panel = w.settings_panel
     panel.namespace.setText("Studio.Fx")
     panel.namespace.editingFinished.emit()
@@ -365,7 +461,7 @@ def test_settings_panel_edits_the_settings_and_follows_them(make, tmp_path: Path
     panel.animation.setValue(4.5)
     assert (w.settings.values.namespace, w.settings.values.indent_spaces, w.settings.values.animation_seconds) == (
         "Studio.Fx", 2, 4.5)
-    assert w.editor.indent_text == "  " and w.tryout.duration == 4.5
+    assert w.editor.indent_text == "  " and w.tryout.row("Phase").duration == 4.5
     w.settings.update(output_folder=str(tmp_path / "out"), target="wpf_ps3")
     assert panel.output.text() == str(tmp_path / "out") and panel.target.currentData() == "wpf_ps3"
 
