@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from PySide6.QtCore import QPoint, QPointF, Qt
 from PySide6.QtTest import QTest
-from shazzam.app.inspector import InspectorPanel, inspect
+from shazzam.app.inspector import MAX_TRACE_ROWS, InspectorPanel, inspect
 from shazzam.app.preview import PreviewArea
 from shazzam.compiler.pipeline import BuildOptions, build_effect
 from shazzam.runtime.context import create_context
@@ -217,24 +217,25 @@ def test_a_precision_the_back_end_rejects_is_a_clear_message(area, qtbot, tmp_pa
     assert area.precision == "fp32"
 
 
-LOOP = """float4 main(float2 uv : TEXCOORD) : COLOR {
+# 2500 assignments to s: more than the panel lists (MAX_TRACE_ROWS).
+LONG_LOOP = """float4 main(float2 uv : TEXCOORD) : COLOR {
     float s = 0;
-    for (int i = 0; i < 8; i++) { s += uv.x; }
-    return float4(s / 8, 0, 0, 1);
+    for (int i = 0; i < 50; i++) { for (int j = 0; j < 50; j++) { s += uv.x; } }
+    return float4(s / 2500, 0, 0, 1);
 }
 """
 
 
-def test_a_long_trace_lists_its_first_rows_and_says_how_many_more(area, qtbot, tmp_path, monkeypatch):
-    monkeypatch.setattr("shazzam.app.inspector.MAX_TRACE_ROWS", 5)
-    show_at_natural_size(area, qtbot, tmp_path, LOOP, 4, 4)
+def test_a_long_trace_lists_its_first_rows_and_says_how_many_more(area, qtbot, tmp_path):
+    show_at_natural_size(area, qtbot, tmp_path, LONG_LOOP, 4, 4)
     panel = InspectorPanel()
     qtbot.addWidget(panel)
     result = panel.show_probe(area.probe(3, 0))
     s_values = [e.value for e in result.trace if e.name == "s"]
-    assert s_values[-1] == pytest.approx(8 * 3.5 / 4, abs=1e-6) and len(s_values) == 9
-    assert panel.trace.topLevelItemCount() == 6
-    assert f"{len(result.trace) - 5} more" in panel.trace.topLevelItem(5).text(2)
+    assert s_values[-1] == pytest.approx(2500 * 3.5 / 4, abs=1e-6) and len(s_values) == 2501
+    assert len(result.trace) > MAX_TRACE_ROWS
+    assert panel.trace.topLevelItemCount() == MAX_TRACE_ROWS + 1
+    assert f"{len(result.trace) - MAX_TRACE_ROWS} more" in panel.trace.topLevelItem(MAX_TRACE_ROWS).text(2)
 
 
 def test_ctrl_click_inspects_without_the_mode_and_leaves_the_split_alone(area, qtbot, tmp_path):

@@ -405,20 +405,16 @@ def test_sample_tabs_show_the_sample_pictures(area, qtbot):
 
 
 def test_without_opengl_the_previews_say_why_and_nothing_crashes(qtbot, monkeypatch):
-    import shazzam.app.preview as preview_module
     from shazzam.runtime.context import ContextError
 
-    def no_gl(_ctx):
-        raise ContextError("no headless OpenGL 3.3 context could be created")
-
-    monkeypatch.setattr(preview_module, "RenderService", no_gl)
+    monkeypatch.setenv("SHAZZAM_GL", "no-such-backend")  # no context can be made: as on a machine without GL
     area = PreviewArea()
     qtbot.addWidget(area)
     area.set_parameter("Red", (0.5,))
     area.set_sampler_image(1, None)
     area.remove_effect()
     assert area.current_frame() is None
-    assert "no headless OpenGL" in area.view("Custom Image").message
+    assert "No preview" in area.view("Custom Image").message and "SHAZZAM_GL" in area.view("Custom Image").message
     with pytest.raises(ContextError):
         area.set_build(build(RED))
 
