@@ -1,5 +1,5 @@
 """The inspector inside the editor: View menu entries, the dock, jumping to the source line,
-health counts in the status bar, and the precision choice (including a mode the back end lacks)."""
+health counts in the status bar, and the precision choice (including previews that cannot take it)."""
 
 from __future__ import annotations
 
@@ -83,17 +83,16 @@ def test_choosing_fp16_in_the_view_menu_changes_the_preview(window, qtbot):
     assert not np.array_equal(window.previews.current_frame(), before)
 
 
-def test_a_precision_the_back_end_lacks_says_so_and_stays_in_fp32(window, qtbot, monkeypatch):
-    # A GLSL back end from before fp16 existed: it rejects the mode with ValueError.
-    def no_fp16(module, *, precision="fp32", diags=None):
-        raise ValueError(f"unknown precision {precision!r} (one of fp32)")
-
-    monkeypatch.setattr("shazzam.app.render_service.emit_glsl", no_fp16)
-    window.actions["precision_fp16"].trigger()
-    assert window.previews.precision == "fp32"
-    assert window.actions["precision_fp32"].isChecked() and not window.actions["precision_fp16"].isChecked()
-    message = window.statusBar().currentMessage()
-    assert "fp16 preview is not available" in message and "unknown precision 'fp16'" in message
+def test_a_precision_the_previews_cannot_show_says_so_and_stays_in_fp32(qtbot, tmp_path: Path, monkeypatch):
+    monkeypatch.setenv("SHAZZAM_GL", "no-such-backend")  # previews without OpenGL take no precision mode
+    w = MainWindow(temp_store(tmp_path), AppPaths(tmp_path / "data"), ScriptedDialogs())
+    qtbot.addWidget(w)
+    w.actions["precision_fp16"].trigger()
+    assert w.previews.precision == "fp32"
+    assert w.actions["precision_fp32"].isChecked() and not w.actions["precision_fp16"].isChecked()
+    message = w.statusBar().currentMessage()
+    assert "No preview" in message and "SHAZZAM_GL" in message
+    assert w.inspector.panel.message_label.text() == message  # the dock says it too
 
 
 def test_the_inspected_pixel_follows_an_edit_of_the_shader(window, qtbot):
