@@ -408,6 +408,9 @@ class Effect:
                 register in self.shader.mipmapped_samplers,
             )
         fbo.use()
+        # A discarded pixel shows what lies under the effect: in WPF an empty, transparent
+        # intermediate. Reused targets still hold the last frame, so clear them first.
+        fbo.clear(0.0, 0.0, 0.0, 0.0)
         ctx.disable(moderngl.BLEND | moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         self._vao.render(moderngl.TRIANGLES, vertices=3, instances=instances)
         self.renderer.stats.renders += 1
