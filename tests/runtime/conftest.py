@@ -6,7 +6,8 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import pytest
-from runtime_helpers import FakeGlsl, fragment, metadata
+from runtime_helpers import fragment, metadata
+from shazzam.compiler.back.glsl import GlslShader
 from shazzam.compiler.metadata import ConstantInfo
 from shazzam.compiler.types import SamplerDim
 from shazzam.runtime.context import create_context
@@ -37,13 +38,15 @@ def make_effect(renderer: Renderer) -> MakeEffect:
         constant_count: int = 0, int_count: int = 0, bool_count: int = 0, profile: str = "ps_2_0",
     ) -> Effect:  # fmt: skip
         source = fragment(body, constants=constant_count, ints=int_count, bools=bool_count, samplers=samplers)
-        shader = FakeGlsl(
+        shader = GlslShader(
             source,
             constant_count=constant_count,
             int_count=int_count,
             bool_count=bool_count,
             samplers={n: SamplerDim.D2 for n in range(samplers)},
             mipmapped_samplers=mipmapped,
+            uses_vpos=False,
+            uses_derivatives=False,
         )
         return renderer.effect(shader, metadata(constants, samplers, profile))
 

@@ -1,26 +1,9 @@
 """Helpers for the runtime tests: hand-written GLSL following docs/ARCHITECTURE.md's ABI and
-hand-built metadata, standing in for the compiler's output."""
+hand-built metadata, so the runtime is tested apart from the compiler."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 from shazzam.compiler.metadata import ConstantInfo, EffectMetadata, SamplerInfo
-from shazzam.compiler.types import SamplerDim
-
-
-@dataclass
-class FakeGlsl:
-    """Stands in for compiler.back.glsl.GlslShader: the same fields."""
-
-    source: str
-    constant_count: int = 0
-    int_count: int = 0
-    bool_count: int = 0
-    samplers: dict[int, SamplerDim] = field(default_factory=dict)
-    mipmapped_samplers: frozenset[int] = frozenset()
-    uses_vpos: bool = False
-    uses_derivatives: bool = False
 
 
 def fragment(body: str, *, constants: int = 0, ints: int = 0, bools: int = 0, samplers: int = 0) -> str:

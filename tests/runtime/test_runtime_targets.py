@@ -2,12 +2,22 @@
 
 import numpy as np
 import pytest
-from runtime_helpers import FakeGlsl, fragment
+from runtime_helpers import fragment
+from shazzam.compiler.back.glsl import GlslShader
 from shazzam.compiler.metadata import EffectMetadata
 
 META = EffectMetadata("T", "N", "", "wpf", "ps_2_0", "main", "t.fx")
 # 333.7 is beyond RGBA8's range and not a half float: each target shows what it stores.
-SHADER = FakeGlsl(fragment("shz_color = vec4(0.25, 333.7, -0.5, 1.0);"))
+SHADER = GlslShader(
+    fragment("shz_color = vec4(0.25, 333.7, -0.5, 1.0);"),
+    constant_count=0,
+    int_count=0,
+    bool_count=0,
+    samplers={},
+    mipmapped_samplers=frozenset(),
+    uses_vpos=False,
+    uses_derivatives=False,
+)
 
 
 # Half floats are 0.25 apart between 256 and 512; drivers may round (333.75) or truncate (333.5,
