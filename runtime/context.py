@@ -1,7 +1,10 @@
 """Headless OpenGL contexts for the renderer: EGL first, OSMesa as the fallback.
 
 Every renderer API takes a ``moderngl.Context``; this module only makes one when nobody else
-(the editor's QOpenGLWidget) provides it. ``SHAZZAM_GL=egl|osmesa`` forces a back end.
+(the editor's QOpenGLWidget) provides it. ``SHAZZAM_GL=egl|osmesa|native`` forces a back end.
+On Windows and macOS, where neither EGL nor OSMesa is usual, the platform's own standalone
+context (WGL, CGL: moderngl's default) comes first; on Linux it is the last resort (GLX needs
+an X display).
 
 EGL goes through glcontext (moderngl's standalone context). glcontext has no OSMesa back end,
 so OSMesa is driven through ctypes: a core-profile context made current on a small client-side
@@ -14,10 +17,18 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import os
+import sys
 
 import moderngl
 
-BACKENDS = ("egl", "osmesa")
+BACKENDS = ("egl", "osmesa", "native")
+
+
+def default_order(platform: str = sys.platform) -> tuple[str, ...]:
+    """The back ends to try, best first, on a platform (`sys.platform`'s spelling)."""
+    if platform.startswith(("win", "darwin")):
+        return ("native", "egl", "osmesa")
+    return BACKENDS
 _GL_VERSION = 330
 _MISSING_HELP = (
     "no headless OpenGL 3.3 context could be created; it needs Mesa's libEGL.so.1 and libGL.so.1 "
@@ -46,19 +57,20 @@ def create_context(prefer: str | None = None) -> moderngl.Context:
     otherwise EGL with OSMesa as the fallback. Raises ContextError naming what is missing."""
     forced = prefer or os.environ.get("SHAZZAM_GL") or None
     if forced is not None and forced not in BACKENDS:
-        raise ContextError(f"unknown OpenGL back end {forced!r} (SHAZZAM_GL must be 'egl' or 'osmesa')")
-    order = (forced,) if forced else BACKENDS
+        raise ContextError(f"unknown OpenGL back end {forced!r} (SHAZZAM_GL must be one of {', '.join(BACKENDS)})")
+    order = (forced,) if forced else default_order()
+    makers = {"egl": _egl_context, "osmesa": _osmesa_context, "native": _native_context}
     failures: list[str] = []
     for name in order:
         try:
-            return _egl_context() if name == "egl" else _osmesa_context()
+            return makers[name]()
         except Exception as exc:  # each back end fails in its own way (OSError, moderngl.Error, ...)
             failures.append(f"{name}: {exc}")
     raise ContextError(f"{_MISSING_HELP}. Tried {'; '.join(failures)}")
 
 
 def backend_of(ctx: moderngl.Context) -> str:
-    """'egl', 'osmesa', or 'external' for a context this module did not make."""
+    """'egl', 'osmesa', 'native', or 'external' for a context this module did not make."""
     extra = ctx.extra if isinstance(ctx.extra, dict) else {}
     return extra.get("shazzam_gl", "external")
 
@@ -68,6 +80,12 @@ def _egl_context() -> moderngl.Context:
         raise ContextError("libEGL.so.1 not found (package libegl1)")
     ctx = moderngl.create_standalone_context(require=_GL_VERSION, backend="egl")
     ctx.extra = {"shazzam_gl": "egl"}
+    return ctx
+
+
+def _native_context() -> moderngl.Context:
+    ctx = moderngl.create_standalone_context(require=_GL_VERSION)
+    ctx.extra = {"shazzam_gl": "native"}
     return ctx
 
 

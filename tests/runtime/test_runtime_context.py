@@ -49,7 +49,10 @@ RENDER_SCRIPT = textwrap.dedent(
 @pytest.mark.parametrize("backend", gl.BACKENDS)
 def test_each_backend_renders_a_pass_through_exactly(backend):
     env = {**os.environ, "SHAZZAM_GL": backend}
-    result = subprocess.run([sys.executable, "-c", RENDER_SCRIPT], env=env, capture_output=True, text=True, timeout=120)
+    command = [sys.executable, "-c", RENDER_SCRIPT]
+    if backend == "native" and sys.platform.startswith("linux"):
+        command = ["xvfb-run", "-a", *command]  # Linux's native context is GLX: it needs an X server
+    result = subprocess.run(command, env=env, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     name, version = result.stdout.split()
     assert name == backend and int(version) >= 330
@@ -57,8 +60,14 @@ def test_each_backend_renders_a_pass_through_exactly(backend):
 
 def test_unknown_backend_is_rejected(monkeypatch):
     monkeypatch.setenv("SHAZZAM_GL", "vulkan")
-    with pytest.raises(gl.ContextError, match="SHAZZAM_GL must be 'egl' or 'osmesa'"):
+    with pytest.raises(gl.ContextError, match="SHAZZAM_GL must be one of egl, osmesa, native"):
         gl.create_context()
+
+
+def test_windows_and_macos_try_their_own_context_first_linux_last():
+    assert gl.default_order("win32")[0] == "native"
+    assert gl.default_order("darwin")[0] == "native"
+    assert gl.default_order("linux") == ("egl", "osmesa", "native")
 
 
 def test_missing_libraries_name_the_libraries_and_debian_packages(monkeypatch):
