@@ -275,7 +275,6 @@ class InspectorDock(QDockWidget):
         window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self)
         self.hide()  # until the user inspects a pixel or asks for it
         previews = window.previews
-        self.supported = all(hasattr(previews, name) for name in ("pixel_inspected", "health_changed", "set_precision"))
         actions: dict[str, QAction] = window.actions
         menu = _view_menu(window)
         menu.addSeparator()
@@ -299,10 +298,9 @@ class InspectorDock(QDockWidget):
         self._refresh.setSingleShot(True)
         self._refresh.setInterval(REFRESH_MS)
         self._refresh.timeout.connect(self._refresh_probe)
-        if self.supported:
-            previews.pixel_inspected.connect(self._inspected)
-            previews.health_changed.connect(self._health_changed)
-            previews.frame_rendered.connect(self._frame_rendered)
+        previews.pixel_inspected.connect(self._inspected)
+        previews.health_changed.connect(self._health_changed)
+        previews.frame_rendered.connect(self._frame_rendered)
 
     def _add(self, menu: QMenu, actions: dict[str, QAction], key: str, text: str, shortcut: str | None,
              slot: Any, signal: str = "toggled") -> QAction:
@@ -310,7 +308,6 @@ class InspectorDock(QDockWidget):
         action.setCheckable(True)
         if shortcut:
             action.setShortcut(QKeySequence(shortcut))
-        action.setEnabled(self.supported)
         getattr(action, signal).connect(slot)
         menu.addAction(action)
         actions[key] = action
@@ -335,7 +332,7 @@ class InspectorDock(QDockWidget):
         try:
             previews.set_precision(mode)
         except ValueError as exc:
-            current = getattr(previews, "precision", "fp32")
+            current = previews.precision
             self.precision_actions[current].setChecked(True)
             self.window_.statusBar().showMessage(str(exc), 10000)
             self.panel.set_message(str(exc))

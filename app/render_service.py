@@ -13,7 +13,7 @@ from typing import Any
 
 import moderngl
 import numpy as np
-from shazzam.compiler.back.glsl import emit_glsl
+from shazzam.compiler.back.glsl import PRECISIONS, emit_glsl
 from shazzam.compiler.diagnostics import CompileError
 from shazzam.compiler.metadata import EffectMetadata, SamplerInfo
 from shazzam.compiler.types import SamplerDim
@@ -22,7 +22,6 @@ from shazzam.runtime.effect import Effect, Renderer, Texture
 from shazzam.runtime.health import HealthReport, health
 
 MAX_RENDER_SIDE = 4096  # a huge 'none'-stretched image is shown scaled down past this
-PRECISIONS = ("fp32", "fp24", "fp16")  # the GLSL back end's precision modes (docs/precision.md)
 
 PASS_THROUGH_GLSL = """#version 330 core
 in vec2 shz_uv;
@@ -141,8 +140,6 @@ class RenderService:
             raise ValueError(f"{precision} preview needs the shader's IR, which this build lacks")
         try:
             return emit_glsl(module, precision=precision)
-        except ValueError as exc:  # a back end without that mode
-            raise ValueError(f"{precision} preview is not available: {exc}") from exc
         except CompileError as exc:
             first = exc.diagnostics[0].message if exc.diagnostics else str(exc)
             raise ValueError(f"{precision} preview cannot translate this shader: {first}") from exc

@@ -2,8 +2,8 @@
 and the status strip bottom right, with Shazzam's menus and shortcuts.
 
 The window wires plain models (Document, Settings, CompileState) to their views and to the
-preview engineer's PreviewArea and TryoutPanel (built by injectable factories, so tests can
-use stand-ins). Every user question goes through `Dialogs`, so tests never block on a modal box.
+PreviewArea and TryoutPanel (built by injectable factories, so tests can give every window one
+shared GL context). Every user question goes through `Dialogs`, so tests never block on a modal box.
 """
 
 from __future__ import annotations
@@ -170,14 +170,12 @@ class MainWindow(QMainWindow):
         self.tryout.value_changed.connect(self.previews.set_parameter)
         self.tryout.sampler_changed.connect(self.previews.set_sampler_image)
         self.tryout.sampler_changed.connect(self._remember_texture)
-        for source in (self.previews, self.tryout):  # pictures, clips or textures that could not be used
-            for name in ("error_occurred", "failed"):
-                if hasattr(source, name):
-                    getattr(source, name).connect(lambda m: self.statusBar().showMessage(m, 10000))
+        # pictures, clips or textures that could not be used
+        for failed in (self.previews.error_occurred, self.tryout.failed):
+            failed.connect(lambda m: self.statusBar().showMessage(m, 10000))
         self.previews.custom_image_changed.connect(lambda p: self._remember("last_image", p))
         self.previews.media_changed.connect(lambda p: self._remember("last_media", p))
-        if hasattr(self.tryout, "set_default_duration"):
-            self.tryout.set_default_duration(self.settings.values.animation_seconds)
+        self.tryout.set_default_duration(self.settings.values.animation_seconds)
 
     # ------------------------------------------------------------------ session
     def restore_session(self) -> None:
@@ -437,7 +435,7 @@ class MainWindow(QMainWindow):
     def _picker(self, register: int) -> Any:
         try:
             return self.tryout.sampler_row(register).picker
-        except (AttributeError, KeyError):
+        except KeyError:  # that input is gone from the shader
             return None
 
     def _remember_texture(self, register: int, _image: object) -> None:
@@ -480,7 +478,7 @@ class MainWindow(QMainWindow):
         v = self.settings.values
         if "indent_spaces" in names:
             self.editor.indent_text = v.indent
-        if "animation_seconds" in names and hasattr(self.tryout, "set_default_duration"):
+        if "animation_seconds" in names:
             self.tryout.set_default_duration(v.animation_seconds)
         if "your_folder" in names:
             self.loader.set_folder(v.your_folder)
