@@ -1,6 +1,6 @@
 """The whole editor, real previews and Tryout panel included (headless GL): open a sample, apply
-it, move a slider and watch the pixels, switch the target, break and fix the source, take a
-screenshot, save, and get unsaved work back after a crash."""
+it, move a slider and watch the pixels, take a screenshot, save, and get unsaved work back after
+a crash. (Target switches and errors shown in the editor are proven in test_window.py.)"""
 
 from __future__ import annotations
 
@@ -68,35 +68,6 @@ def test_open_a_sample_apply_and_a_slider_changes_the_pixels(qtbot, make) -> Non
     w.actions["remove"].trigger()
     plain = frame(w)
     assert np.abs(plain.astype(int) - after.astype(int)).max() > 40
-
-
-def test_switching_the_target_changes_the_csharp(qtbot, make) -> None:
-    w = make()
-    with qtbot.waitSignal(w.controller.delivered, timeout=30000):
-        w.open_file(str(RIPPLE))
-    wpf = w.tabs.csharp.code()
-    with qtbot.waitSignal(w.controller.delivered, timeout=30000):
-        w.settings.update(target="silverlight")
-    assert wpf != w.tabs.csharp.code() and "UIPropertyMetadata" in wpf
-    assert "UIPropertyMetadata" not in w.tabs.csharp.code()
-
-
-def test_an_error_is_underlined_and_in_the_status_bar_until_fixed(qtbot, make) -> None:
-    w = make()
-    with qtbot.waitSignal(w.controller.delivered, timeout=30000):
-        w.open_file(str(RIPPLE))
-    good = frame(w)
-    text = w.document.text
-    broken = text.replace("return tex2D", "return tex2E", 1)
-    with qtbot.waitSignal(w.controller.delivered, timeout=30000):
-        w.editor.setPlainText(broken)
-    line = broken[: broken.index("tex2E")].count("\n") + 1
-    assert any(m.severity == "error" and m.line == line for m in w.editor.markers)
-    assert f"Ripple.fx({line}," in w.status.error_text and "tex2E" in w.status.error_text
-    assert np.array_equal(frame(w), good)  # the last good effect stays on screen
-    with qtbot.waitSignal(w.controller.delivered, timeout=30000):
-        w.editor.setPlainText(text)
-    assert w.status.error_text == "" and w.editor.markers == []
 
 
 def test_screenshot_saves_what_the_preview_shows(qtbot, make, tmp_path: Path) -> None:
