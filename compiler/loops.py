@@ -21,6 +21,7 @@ import struct
 from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
+from .ir_walk import child_statements, children, expressions
 from .types import ScalarKind, ScalarType, VectorType
 
 MAX_TRIPS = 4096  # a counting loop running longer than this is treated as unbounded
@@ -75,13 +76,13 @@ def _reachable_loops(module: ir.Module) -> set[Loop]:
             s = stack.pop()
             if isinstance(s, ir.For | ir.While | ir.DoWhile):
                 loops.add(s)
-            exprs = _stmt_exprs(s)
+            exprs = expressions(s)
             while exprs:
                 e = exprs.pop()
                 if isinstance(e, ir.Call):
                     pending.append(e.function)
-                exprs.extend(_expr_children(e))
-            stack.extend(_child_stmts(s))
+                exprs.extend(children(e))
+            stack.extend(child_statements(s))
     return loops
 
 
@@ -234,47 +235,15 @@ def _has_continue(s: ir.Stmt) -> bool:
         return True
     if isinstance(s, ir.For | ir.While | ir.DoWhile):
         return False  # a continue there belongs to the inner loop
-    return any(_has_continue(c) for c in _child_stmts(s))
+    return any(_has_continue(c) for c in child_statements(s))
 
 
 # --------------------------------------------------------------------------- writes
-def _child_stmts(s: ir.Stmt) -> list[ir.Stmt]:
-    if isinstance(s, ir.Block):
-        return list(s.body)
-    if isinstance(s, ir.If):
-        return [s.then] + ([s.otherwise] if s.otherwise else [])
-    if isinstance(s, ir.For):
-        return [*s.init, s.body]
-    if isinstance(s, ir.While | ir.DoWhile):
-        return [s.body]
-    if isinstance(s, ir.Switch):
-        return [x for c in s.cases for x in c.body]
-    return []
-
-
-def _stmt_exprs(s: ir.Stmt) -> list[ir.Expr]:
-    exprs = [getattr(s, n, None) for n in ("expr", "condition", "init", "value", "selector")]
-    if isinstance(s, ir.For):
-        exprs.extend(s.step)
-    return [e for e in exprs if isinstance(e, ir.Expr)]
-
-
 def _writes(s: ir.Stmt, var: ir.Variable) -> bool:
     """Whether the statement (anything nested in it) may write `var`."""
-    if any(_mentions_write(e, var) for e in _stmt_exprs(s)):
+    if any(_mentions_write(e, var) for e in expressions(s)):
         return True
-    return any(_writes(c, var) for c in _child_stmts(s))
-
-
-def _expr_children(e: ir.Expr) -> list[ir.Expr]:
-    out = []
-    for name in ("base", "index", "operand", "left", "right", "condition", "if_true", "if_false", "target", "value"):
-        child = getattr(e, name, None)
-        if isinstance(child, ir.Expr):
-            out.append(child)
-    for name in ("args", "exprs"):
-        out.extend(getattr(e, name, ()) or ())
-    return out
+    return any(_writes(c, var) for c in child_statements(s))
 
 
 def _root(e: ir.Expr) -> ir.Variable | None:
@@ -292,13 +261,13 @@ def _mentions_write(e: ir.Expr, var: ir.Variable) -> bool:
                 return True
     if isinstance(e, ir.IntrinsicCall) and any(_root(e.args[i]) is var for i in e.out_args):
         return True
-    return any(_mentions_write(c, var) for c in _expr_children(e))
+    return any(_mentions_write(c, var) for c in children(e))
 
 
 def _mentions(e: ir.Expr, var: ir.Variable) -> bool:
     if isinstance(e, ir.VarRef):
         return e.var is var
-    return any(_mentions(c, var) for c in _expr_children(e))
+    return any(_mentions(c, var) for c in children(e))
 
 
 # --------------------------------------------------------------------------- evaluation

@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 
 from .. import ir
 from ..diagnostics import CompileError, Diagnostic, Diagnostics, Severity
+from ..ir_walk import children, expressions, statements
 from ..loops import MAX_TRIPS, loop_bounds
 from ..types import (
     ArrayType,
@@ -499,7 +500,10 @@ def _emit(module: ir.Module, precision: str) -> GlslShader:
         global_names[var] = unique(f"g_{clean(var.name)}", ctx.taken)
         uniform_inits.append((var, read_registers(var.type, kind, var.register.index, ctx)))
 
-    static_locals = [d for fn in module.functions if fn.body for d in _static_declares(fn.body)]
+    static_locals = [
+        d for fn in module.functions for d in statements(fn.body)
+        if isinstance(d, ir.Declare) and d.var.kind is ir.VarKind.STATIC_LOCAL
+    ]
     for decl in static_locals:
         global_names[decl.var] = unique(f"g_{clean(decl.var.name)}", ctx.taken)
 
@@ -603,33 +607,8 @@ def _main(
     return ["void main() {", *fe.body_text(), "}"], flags["vpos"]
 
 
-def _static_declares(s: ir.Stmt) -> list[ir.Declare]:
-    found: list[ir.Declare] = []
-    if isinstance(s, ir.Declare) and s.var.kind is ir.VarKind.STATIC_LOCAL:
-        found.append(s)
-    for child in _child_stmts(s):
-        found.extend(_static_declares(child))
-    return found
-
-
-def _child_stmts(s: ir.Stmt) -> list[ir.Stmt]:
-    if isinstance(s, ir.Block):
-        return list(s.body)
-    if isinstance(s, ir.If):
-        return [s.then] + ([s.otherwise] if s.otherwise else [])
-    if isinstance(s, ir.For):
-        return [*s.init, s.body]
-    if isinstance(s, ir.While | ir.DoWhile):
-        return [s.body]
-    if isinstance(s, ir.Switch):
-        return [x for c in s.cases for x in c.body]
-    return []
-
-
 def _sampler_uses(module: ir.Module) -> dict[ir.Variable, SamplerDim]:
     """Generic `sampler` declarations take the dimension of the texture function that reads them."""
-    from .glsl_expr import children
-
     found: dict[ir.Variable, SamplerDim] = {}
 
     def visit_expr(e: ir.Expr) -> None:
@@ -643,20 +622,10 @@ def _sampler_uses(module: ir.Module) -> dict[ir.Variable, SamplerDim]:
         for c in children(e):
             visit_expr(c)
 
-    def visit(s: ir.Stmt) -> None:
-        for name in ("expr", "condition", "init", "value", "selector"):
-            x = getattr(s, name, None)
-            if isinstance(x, ir.Expr):
-                visit_expr(x)
-        if isinstance(s, ir.For):
-            for x in s.step:
-                visit_expr(x)
-        for c in _child_stmts(s):
-            visit(c)
-
     for fn in module.functions:
-        if fn.body is not None:
-            visit(fn.body)
+        for s in statements(fn.body):
+            for e in expressions(s):
+                visit_expr(e)
     return found
 
 

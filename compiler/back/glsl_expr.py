@@ -15,10 +15,11 @@ Float literals are rounded once, in Python.
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from .. import ir
+from ..ir_walk import children
 from ..types import (
     ArrayType,
     MatrixType,
@@ -53,16 +54,6 @@ _SIMPLE = re.compile(r"^(?:[A-Za-z_][A-Za-z0-9_]*|[0-9.eE+-]+u?|true|false)$")
 def is_simple(text: str) -> bool:
     """An identifier or literal: safe to repeat without re-evaluating anything."""
     return bool(_SIMPLE.match(text))
-
-
-def children(e: ir.Expr) -> Iterator[ir.Expr]:
-    for name in ("base", "index", "operand", "left", "right", "condition", "if_true", "if_false", "target", "value"):
-        child = getattr(e, name, None)
-        if isinstance(child, ir.Expr):
-            yield child
-    for name in ("args", "exprs"):
-        for child in getattr(e, name, ()) or ():
-            yield child
 
 
 _EFFECT_INTRINSICS = {"clip", "sincos", "modf", "frexp"}

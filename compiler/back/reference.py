@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from .. import ir
+from ..ir_walk import statements
 from ..types import (
     ArrayType,
     MatrixType,
@@ -236,7 +237,7 @@ class _Evaluator:
         return color.astype(np.float64), self.discarded
 
     def _init_static_locals(self, stmt: ir.Stmt | None) -> None:
-        for s in _walk_statements(stmt):
+        for s in statements(stmt):
             if isinstance(s, ir.Declare) and s.var.kind is ir.VarKind.STATIC_LOCAL:
                 self.env[s.var] = self.eval(s.init) if s.init is not None else self.zero(s.var.type)
 
@@ -657,23 +658,3 @@ def _as_rgba(v: np.ndarray) -> np.ndarray:
     return np.concatenate([flat, pad], axis=1)
 
 
-def _walk_statements(s: ir.Stmt | None):
-    if s is None:
-        return
-    yield s
-    if isinstance(s, ir.Block):
-        for c in s.body:
-            yield from _walk_statements(c)
-    elif isinstance(s, ir.If):
-        yield from _walk_statements(s.then)
-        yield from _walk_statements(s.otherwise)
-    elif isinstance(s, ir.For):
-        for c in s.init:
-            yield from _walk_statements(c)
-        yield from _walk_statements(s.body)
-    elif isinstance(s, ir.While | ir.DoWhile):
-        yield from _walk_statements(s.body)
-    elif isinstance(s, ir.Switch):
-        for case in s.cases:
-            for c in case.body:
-                yield from _walk_statements(c)
