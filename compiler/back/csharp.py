@@ -6,59 +6,41 @@ Generated from metadata alone; byte-stable (same metadata and options, same text
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
-from ..metadata import ConstantInfo, EffectMetadata
+from ..metadata import ConstantInfo, EffectMetadata, SamplerInfo
 from . import dotnet
-from .dotnet import DotNetOptions, Resolved
-
-TypeNamer = Callable[[str], str]  # framework type name -> how the code spells it
+from .dotnet import DotNetOptions, Line, Resolved, TypeNamer
 
 _CS_TYPES = {"Double": "double", "Single": "float", "Int32": "int", "Boolean": "bool"}
 
 
 def generate_csharp(meta: EffectMetadata, options: DotNetOptions | None = None) -> str:
     """C# source for `meta`; dotnet.UnsafeNameError when a name or value cannot be written safely."""
-    r = dotnet.resolve(meta, options or DotNetOptions())
-    hidden = dotnet.hidden_types(meta)
+    return dotnet.generate(meta, options, CSHARP)
 
-    def t(name: str) -> str:  # a framework type, spelt in full where a property hides it
-        return f"global::{dotnet.FRAMEWORK_TYPES[name]}.{name}" if name in hidden else name
 
-    cls = meta.class_name
-    out: list[tuple[int, str]] = [(0, line) for line in dotnet.header("//", meta.source_file)]
-    out += [(0, ""), (0, f"namespace {r.namespace}"), (0, "{")]
+def _opening(r: Resolved, t: TypeNamer) -> list[Line]:
+    out: list[Line] = [(0, ""), (0, f"namespace {r.namespace}"), (0, "{")]
     out += [(1, f"using {ns};") for ns in r.imports]
     out += [(0, "")]
-    out += [(1, line) for line in dotnet.doc_comment("///", meta.description)]
-    out += [(1, f"public class {cls} : {t('ShaderEffect')}"), (1, "{")]
+    out += [(1, line) for line in dotnet.doc_comment("///", r.meta.description)]
+    return out + [(1, f"public class {r.meta.class_name} : {t('ShaderEffect')}"), (1, "{")]
 
+
+def _sampler_field(s: SamplerInfo, r: Resolved, t: TypeNamer) -> str:
+    return (f"public static readonly {t('DependencyProperty')} {s.property_name}Property = "
+            f'{t("ShaderEffect")}.RegisterPixelShaderSamplerProperty("{s.property_name}", '
+            f"typeof({r.meta.class_name}), {s.register});")  # fmt: skip
+
+
+def _constant_field(c: ConstantInfo, r: Resolved, t: TypeNamer) -> str:
     dp = t("DependencyProperty")
-    for s in meta.samplers:
-        out += [
-            (2, f"public static readonly {dp} {s.property_name}Property = "
-                f'{t("ShaderEffect")}.RegisterPixelShaderSamplerProperty("{s.property_name}", typeof({cls}), {s.register});'),
-            (0, ""),
-        ]  # fmt: skip
-    metadata_type = t("UIPropertyMetadata" if r.target == "wpf" else "PropertyMetadata")
-    for c in meta.constants:
-        out += [
-            (2, f"public static readonly {dp} {c.property_name}Property = "
-                f'{dp}.Register("{c.property_name}", typeof({_type(c, t)}), typeof({cls}), '
-                f"new {metadata_type}({_default(c, t)}, PixelShaderConstantCallback({c.register})));"),
-            (0, ""),
-        ]  # fmt: skip
-
-    out += _constructor(r, t)
-    for s in meta.samplers:
-        out += [(0, "")] + _property(s.property_name, t("Brush"), dotnet.doc_comment("///", s.summary))
-    for c in meta.constants:
-        out += [(0, "")] + _property(c.property_name, _type(c, t), dotnet.doc_comment("///", c.summary))
-    out += [(1, "}"), (0, "}")]
-    return "".join((r.indent * level + text).rstrip() + "\n" for level, text in out)
+    return (f"public static readonly {dp} {c.property_name}Property = "
+            f'{dp}.Register("{c.property_name}", typeof({_type(c, t)}), typeof({r.meta.class_name}), '
+            f"new {t(dotnet.property_metadata_type(r.target))}({_default(c, t)}, "
+            f"PixelShaderConstantCallback({c.register})));")  # fmt: skip
 
 
-def _constructor(r: Resolved, t: TypeNamer) -> list[tuple[int, str]]:
+def _constructor(r: Resolved, t: TypeNamer) -> list[Line]:
     uri = dotnet.string_literal(r.uri, '\\"')
     lines = [
         (2, f"public {r.meta.class_name}()"),
@@ -68,12 +50,11 @@ def _constructor(r: Resolved, t: TypeNamer) -> list[tuple[int, str]]:
         (3, "this.PixelShader = pixelShader;"),
         (0, ""),
     ]
-    names = [s.property_name for s in r.meta.samplers] + [c.property_name for c in r.meta.constants]
-    lines += [(3, f"this.UpdateShaderValue({name}Property);") for name in names]
+    lines += [(3, f"this.UpdateShaderValue({name}Property);") for name in dotnet.property_names(r.meta)]
     return lines + [(2, "}")]
 
 
-def _property(name: str, type_name: str, doc: list[str]) -> list[tuple[int, str]]:
+def _property(name: str, type_name: str, doc: list[str]) -> list[Line]:
     return [(2, line) for line in doc] + [
         (2, f"public {type_name} {dotnet.csharp_identifier(name)}"),
         (2, "{"),
@@ -107,3 +88,17 @@ def _default(c: ConstantInfo, t: TypeNamer) -> str:
     if kind == "Color":
         return f"{t('Color')}.FromArgb({', '.join(str(b) for b in dotnet.argb_bytes(v))})"
     return f"new {t(kind)}({', '.join(dotnet.double_text(x) + 'D' for x in v)})"
+
+
+CSHARP = dotnet.Language(
+    comment="//",
+    doc="///",
+    qualifier="global::",
+    opening=_opening,
+    sampler_field=_sampler_field,
+    constant_field=_constant_field,
+    constructor=_constructor,
+    property=_property,
+    type_of=_type,
+    closing=((1, "}"), (0, "}")),
+)

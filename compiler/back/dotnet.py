@@ -13,9 +13,10 @@ import math
 import re
 import struct
 import unicodedata
+from collections.abc import Callable
 from dataclasses import dataclass
 
-from ..metadata import DOTNET_COMPONENTS, EffectMetadata
+from ..metadata import DOTNET_COMPONENTS, ConstantInfo, EffectMetadata, SamplerInfo
 from ..values import color_byte, format_number
 
 IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -330,3 +331,59 @@ def header(prefix: str, source_file: object) -> list[str]:
         f"{prefix} </auto-generated>",
         rule,
     ]
+
+
+# --------------------------------------------------------------------------- the class skeleton
+Line = tuple[int, str]  # indentation level, text
+TypeNamer = Callable[[str], str]  # framework type name -> how the code spells it
+
+
+@dataclass(frozen=True)
+class Language:
+    """How one .NET language writes each part of the wrapper class; `generate` puts them in order."""
+
+    comment: str  # line comment: "//" or "'"
+    doc: str  # doc comment: "///" or "'''"
+    qualifier: str  # before a framework type's namespace where a property hides its short name
+    opening: Callable[[Resolved, TypeNamer], list[Line]]  # after the banner, up to the class body
+    sampler_field: Callable[[SamplerInfo, Resolved, TypeNamer], str]  # its dependency property
+    constant_field: Callable[[ConstantInfo, Resolved, TypeNamer], str]
+    constructor: Callable[[Resolved, TypeNamer], list[Line]]
+    property: Callable[[str, str, list[str]], list[Line]]  # name, type, doc lines: the CLR wrapper
+    type_of: Callable[[ConstantInfo, TypeNamer], str]  # a constant's .NET type, as the language names it
+    closing: tuple[Line, ...]
+
+
+def generate(meta: EffectMetadata, options: DotNetOptions | None, lang: Language) -> str:
+    """The wrapper class of `meta` in `lang`: banner, opening, one dependency property per sampler
+    and constant, the constructor, the CLR properties, closing. UnsafeNameError when a name or
+    value cannot be written safely."""
+    r = resolve(meta, options or DotNetOptions())
+    hidden = hidden_types(meta)
+
+    def t(name: str) -> str:  # a framework type, spelt in full where a property hides it
+        return f"{lang.qualifier}{FRAMEWORK_TYPES[name]}.{name}" if name in hidden else name
+
+    out: list[Line] = [(0, line) for line in header(lang.comment, meta.source_file)]
+    out += lang.opening(r, t)
+    for s in meta.samplers:
+        out += [(2, lang.sampler_field(s, r, t)), (0, "")]
+    for c in meta.constants:
+        out += [(2, lang.constant_field(c, r, t)), (0, "")]
+    out += lang.constructor(r, t)
+    for s in meta.samplers:
+        out += [(0, "")] + lang.property(s.property_name, t("Brush"), doc_comment(lang.doc, s.summary))
+    for c in meta.constants:
+        out += [(0, "")] + lang.property(c.property_name, lang.type_of(c, t), doc_comment(lang.doc, c.summary))
+    out += lang.closing
+    return "".join((r.indent * level + text).rstrip() + "\n" for level, text in out)
+
+
+def property_names(meta: EffectMetadata) -> list[str]:
+    """Every dependency property, samplers first: what the constructor updates."""
+    return [s.property_name for s in meta.samplers] + [c.property_name for c in meta.constants]
+
+
+def property_metadata_type(target: str) -> str:
+    """WPF's constants take UIPropertyMetadata, Silverlight's (which lacks it) PropertyMetadata."""
+    return "UIPropertyMetadata" if target == "wpf" else "PropertyMetadata"

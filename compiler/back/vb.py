@@ -5,58 +5,40 @@ Generated from metadata alone; byte-stable (same metadata and options, same text
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
-from ..metadata import ConstantInfo, EffectMetadata
+from ..metadata import ConstantInfo, EffectMetadata, SamplerInfo
 from . import dotnet
-from .dotnet import DotNetOptions, Resolved
-
-TypeNamer = Callable[[str], str]  # framework type name -> how the code spells it
+from .dotnet import DotNetOptions, Line, Resolved, TypeNamer
 
 _VB_TYPES = {"Double": "Double", "Single": "Single", "Int32": "Integer", "Boolean": "Boolean"}
 
 
 def generate_vb(meta: EffectMetadata, options: DotNetOptions | None = None) -> str:
     """VB source for `meta`; dotnet.UnsafeNameError when a name or value cannot be written safely."""
-    r = dotnet.resolve(meta, options or DotNetOptions())
-    hidden = dotnet.hidden_types(meta)
+    return dotnet.generate(meta, options, VB)
 
-    def t(name: str) -> str:  # a framework type, spelt in full where a property hides it
-        return f"Global.{dotnet.FRAMEWORK_TYPES[name]}.{name}" if name in hidden else name
 
-    cls = meta.class_name
-    out: list[tuple[int, str]] = [(0, line) for line in dotnet.header("'", meta.source_file)]
-    out += [(0, "")] + [(0, f"Imports {ns}") for ns in r.imports]
+def _opening(r: Resolved, t: TypeNamer) -> list[Line]:
+    out: list[Line] = [(0, "")] + [(0, f"Imports {ns}") for ns in r.imports]
     out += [(0, ""), (0, f"Namespace {r.namespace}"), (0, "")]
-    out += [(1, line) for line in dotnet.doc_comment("'''", meta.description)]
-    out += [(1, f"Public Class {cls}"), (2, f"Inherits {t('ShaderEffect')}"), (0, "")]
+    out += [(1, line) for line in dotnet.doc_comment("'''", r.meta.description)]
+    return out + [(1, f"Public Class {r.meta.class_name}"), (2, f"Inherits {t('ShaderEffect')}"), (0, "")]
 
+
+def _sampler_field(s: SamplerInfo, r: Resolved, t: TypeNamer) -> str:
+    return (f"Public Shared ReadOnly {s.property_name}Property As {t('DependencyProperty')} = "
+            f'{t("ShaderEffect")}.RegisterPixelShaderSamplerProperty("{s.property_name}", '
+            f"GetType({r.meta.class_name}), {s.register})")  # fmt: skip
+
+
+def _constant_field(c: ConstantInfo, r: Resolved, t: TypeNamer) -> str:
     dp = t("DependencyProperty")
-    for s in meta.samplers:
-        out += [
-            (2, f"Public Shared ReadOnly {s.property_name}Property As {dp} = "
-                f'{t("ShaderEffect")}.RegisterPixelShaderSamplerProperty("{s.property_name}", GetType({cls}), {s.register})'),
-            (0, ""),
-        ]  # fmt: skip
-    metadata_type = t("UIPropertyMetadata" if r.target == "wpf" else "PropertyMetadata")
-    for c in meta.constants:
-        out += [
-            (2, f"Public Shared ReadOnly {c.property_name}Property As {dp} = "
-                f'{dp}.Register("{c.property_name}", GetType({_type(c, t)}), GetType({cls}), '
-                f"New {metadata_type}({_default(c, t)}, PixelShaderConstantCallback({c.register})))"),
-            (0, ""),
-        ]  # fmt: skip
-
-    out += _constructor(r, t)
-    for s in meta.samplers:
-        out += [(0, "")] + _property(s.property_name, t("Brush"), dotnet.doc_comment("'''", s.summary))
-    for c in meta.constants:
-        out += [(0, "")] + _property(c.property_name, _type(c, t), dotnet.doc_comment("'''", c.summary))
-    out += [(1, "End Class"), (0, "End Namespace")]
-    return "".join((r.indent * level + text).rstrip() + "\n" for level, text in out)
+    return (f"Public Shared ReadOnly {c.property_name}Property As {dp} = "
+            f'{dp}.Register("{c.property_name}", GetType({_type(c, t)}), GetType({r.meta.class_name}), '
+            f"New {t(dotnet.property_metadata_type(r.target))}({_default(c, t)}, "
+            f"PixelShaderConstantCallback({c.register})))")  # fmt: skip
 
 
-def _constructor(r: Resolved, t: TypeNamer) -> list[tuple[int, str]]:
+def _constructor(r: Resolved, t: TypeNamer) -> list[Line]:
     uri = dotnet.string_literal(r.uri, '""')
     # The local is not called `pixelShader`: VB ignores case, and that is the inherited property.
     lines = [
@@ -67,12 +49,11 @@ def _constructor(r: Resolved, t: TypeNamer) -> list[tuple[int, str]]:
         (3, "Me.PixelShader = shader"),
         (0, ""),
     ]
-    names = [s.property_name for s in r.meta.samplers] + [c.property_name for c in r.meta.constants]
-    lines += [(3, f"Me.UpdateShaderValue({name}Property)") for name in names]
+    lines += [(3, f"Me.UpdateShaderValue({name}Property)") for name in dotnet.property_names(r.meta)]
     return lines + [(2, "End Sub")]
 
 
-def _property(name: str, type_name: str, doc: list[str]) -> list[tuple[int, str]]:
+def _property(name: str, type_name: str, doc: list[str]) -> list[Line]:
     return [(2, line) for line in doc] + [
         (2, f"Public Property {dotnet.vb_identifier(name)}() As {type_name}"),
         (3, "Get"),
@@ -108,3 +89,17 @@ def _default(c: ConstantInfo, t: TypeNamer) -> str:
     if kind == "Color":
         return f"{t('Color')}.FromArgb({', '.join(str(b) for b in dotnet.argb_bytes(v))})"
     return f"New {t(kind)}({', '.join(_vb_double(x) for x in v)})"
+
+
+VB = dotnet.Language(
+    comment="'",
+    doc="'''",
+    qualifier="Global.",
+    opening=_opening,
+    sampler_field=_sampler_field,
+    constant_field=_constant_field,
+    constructor=_constructor,
+    property=_property,
+    type_of=_type,
+    closing=((1, "End Class"), (0, "End Namespace")),
+)
