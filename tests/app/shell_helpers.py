@@ -1,5 +1,5 @@
 """Helpers for the editor-shell tests: scripted answers to the user's questions, a temporary
-settings store and a small shader with one parameter."""
+settings store, a small shader with one parameter, and a build that must compile."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ from pathlib import Path
 
 from PySide6.QtCore import QSettings
 from shazzam.app.dialogs import Dialogs
+from shazzam.compiler.pipeline import Build, BuildOptions, build_effect
 
 SHADER = """sampler2D input : register(s0);
 /// <summary>How bright.</summary>
@@ -53,3 +54,9 @@ class ScriptedDialogs(Dialogs):
 def temp_store(tmp_path: Path) -> QSettings:
     return QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
 
+
+def build(text: str, name: str = "Test.fx") -> Build:
+    """The effect built from `text`; fails the test, listing the diagnostics, when it does not compile."""
+    b = build_effect(text, name, BuildOptions())
+    assert b.ok, [d.format() for d in b.diagnostics]
+    return b

@@ -10,11 +10,10 @@ from PySide6.QtCore import QPoint, QPointF, Qt
 from PySide6.QtTest import QTest
 from shazzam.app.inspector import MAX_TRACE_ROWS, InspectorPanel, inspect
 from shazzam.app.preview import PreviewArea
-from shazzam.compiler.pipeline import BuildOptions, build_effect
-from shazzam.runtime.context import create_context
 from shazzam.runtime.health import NAN
 from shazzam.runtime.images import save_image
 from shazzam.runtime.oracle import render_reference
+from shell_helpers import build
 
 UV = """float4 main(float2 uv : TEXCOORD) : COLOR {
     float2 d = uv - 0.5;
@@ -43,27 +42,6 @@ float4 main(float2 uv : TEXCOORD) : COLOR {
     return scaled;
 }
 """
-
-
-def build(text: str):
-    b = build_effect(text, "Test.fx", BuildOptions())
-    assert b.ok, [d.format() for d in b.diagnostics]
-    return b
-
-
-@pytest.fixture(scope="module")
-def gl():
-    return create_context()
-
-
-@pytest.fixture
-def area(qtbot, gl):
-    preview = PreviewArea(context=gl)
-    qtbot.addWidget(preview)
-    preview.resize(400, 300)
-    preview.show()
-    qtbot.waitExposed(preview)
-    return preview
 
 
 def picture(tmp_path: Path, w: int, h: int) -> str:

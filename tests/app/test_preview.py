@@ -13,9 +13,8 @@ from shazzam.app.image_view import fit_rect
 from shazzam.app.media import multimedia
 from shazzam.app.preview import PreviewArea
 from shazzam.app.tryout import TryoutPanel
-from shazzam.compiler.pipeline import BuildOptions, build_effect
-from shazzam.runtime.context import create_context
 from shazzam.runtime.images import ImageError, premultiply, save_image
+from shell_helpers import build
 
 TEXTURES = Path(__file__).resolve().parents[2] / "textures"
 
@@ -44,27 +43,6 @@ float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(input, uv) * 0.0 + tex2
 HALF_RED = """sampler2D input : register(s0);
 float4 main(float2 uv : TEXCOORD) : COLOR { return float4(0.5, 0, 0, 0.5) + tex2D(input, uv) * 0.0; }
 """
-
-
-def build(text: str, name: str = "Test.fx"):
-    b = build_effect(text, name, BuildOptions())
-    assert b.ok, [d.format() for d in b.diagnostics]
-    return b
-
-
-@pytest.fixture(scope="module")
-def gl():
-    return create_context()
-
-
-@pytest.fixture
-def area(qtbot, gl):
-    preview = PreviewArea(context=gl)
-    qtbot.addWidget(preview)
-    preview.resize(400, 300)
-    preview.show()
-    qtbot.waitExposed(preview)
-    return preview
 
 
 def show(area: PreviewArea, qtbot, title: str) -> None:

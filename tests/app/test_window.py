@@ -14,7 +14,6 @@ from shazzam.app.preview import PreviewArea
 from shazzam.app.settings import AppPaths, textures_folder
 from shazzam.app.tryout import TryoutPanel
 from shazzam.app.window import MainWindow, class_name_for
-from shazzam.runtime.context import create_context
 from shazzam.runtime.images import load_image, save_image, unpremultiply
 from shell_helpers import SHADER, ScriptedDialogs, temp_store
 
@@ -24,11 +23,6 @@ SECOND_INPUT = """sampler2D input : register(s0);
 sampler2D Overlay : register(s1);
 float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(Overlay, uv); }
 """
-
-
-@pytest.fixture(scope="module")
-def gl():
-    return create_context()  # one headless context for every window of this module
 
 
 @pytest.fixture
