@@ -33,9 +33,9 @@ from .check_expr import check_expr, coerce, resolve_type
 from .check_stmt import (
     always_returns,
     check_block,
-    declarator_type,
     declare_struct,
     declare_typedef,
+    variable_type,
     written_variables,
 )
 from .convert import ERROR, is_error
@@ -95,10 +95,7 @@ def _global_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[
     static, const = "static" in q, "const" in q
     out = []
     for d in decl.declarators:
-        t = declarator_type(ctx, base, d) if not is_error(base) else ERROR
-        if isinstance(t, VoidType):
-            ctx.diags.error("SZ1004", f"'{d.name}': variables cannot be void", d.name_span)
-            t = ERROR
+        t = variable_type(ctx, base, d)
         init = None
         if d.initializer is not None and not isinstance(d.initializer, ast.StateBlock):
             init = check_initializer(ctx, d.initializer, t)

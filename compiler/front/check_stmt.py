@@ -79,6 +79,18 @@ def declarator_type(ctx: Ctx, base: Type, d: ast.Declarator) -> Type:
     return resolve_type_dims(ctx, base, d.array_dims, unsized)
 
 
+def variable_type(ctx: Ctx, base: Type, d: ast.Declarator) -> Type:
+    """The type a declared variable (global or local) gets: ERROR after an error in its base type
+    or its declarator, or for `void` (SZ1004)."""
+    if is_error(base):
+        return ERROR
+    t = declarator_type(ctx, base, d)
+    if isinstance(t, VoidType):
+        ctx.diags.error("SZ1004", f"'{d.name}': variables cannot be void", d.name_span)
+        return ERROR
+    return t
+
+
 # --------------------------------------------------------------------------- locals
 def _local_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[ir.Stmt]:
     if base is None:
@@ -87,10 +99,7 @@ def _local_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[i
     const = "const" in decl.qualifiers
     out: list[ir.Stmt] = []
     for d in decl.declarators:
-        t = declarator_type(ctx, base, d) if not is_error(base) else ERROR
-        if isinstance(t, VoidType):
-            ctx.diags.error("SZ1004", f"'{d.name}': variables cannot be void", d.name_span)
-            t = ERROR
+        t = variable_type(ctx, base, d)
         init = None
         if d.initializer is not None:
             init = check_initializer(ctx, d.initializer, t)
