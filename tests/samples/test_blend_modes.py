@@ -13,8 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from shazzam.compiler.pipeline import BuildOptions, build_effect
-from shazzam.runtime.context import create_context
+from samples_helpers import premultiplied, sample_effect
 from shazzam.runtime.effect import Renderer
 
 BLEND = Path(__file__).resolve().parents[2] / "samples" / "blend"
@@ -124,23 +123,8 @@ def reference(mode: str, top: tuple[np.ndarray, np.ndarray], base: tuple[np.ndar
     return np.concatenate([rgb, (a_s + a_b * (1 - a_s))[..., None]], axis=-1)
 
 
-def premultiplied(colour: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    return np.ascontiguousarray(np.concatenate([colour * alpha[..., None], alpha[..., None]], axis=-1).astype(np.float32))
-
-
-@pytest.fixture(scope="module")
-def renderer():
-    r = Renderer(create_context())
-    yield r
-    r.release()
-
-
 def render(renderer: Renderer, name: str, inputs: list[np.ndarray], **values: float) -> np.ndarray:
-    text = (BLEND / f"{name}.fx").read_text(encoding="utf-8")
-    profile = "ps_3_0" if text.startswith("// Profile: ps_3_0") else "ps_2_0"
-    build = build_effect(text, f"{name}.fx", BuildOptions(profile=profile, languages=()))
-    assert build.ok and build.glsl is not None, [d.format() for d in build.diagnostics]
-    effect = renderer.effect(build.glsl, build.metadata)
+    effect = sample_effect(renderer, BLEND / f"{name}.fx")
     for register, image in enumerate(inputs):
         effect.set_input(register, image, filter="nearest")
     for key, value in values.items():

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from samples_helpers import declared_profile
 from shazzam.compiler.back.glsl import emit_glsl
 from shazzam.compiler.diagnostics import Diagnostics
 from shazzam.compiler.driver import Compilation, compile_file
@@ -26,8 +27,6 @@ from shazzam.compiler.metadata import EffectMetadata
 from shazzam.compiler.source import SourceFile
 from shazzam.compiler.tags import FileTags, read_tags
 from shazzam.compiler.types import SamplerType, TextureType
-from shazzam.runtime.context import create_context
-from shazzam.runtime.effect import Renderer
 from shazzam.runtime.images import load_image, save_image
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -36,7 +35,6 @@ GOLDEN = Path(__file__).resolve().parent / "golden"
 SIZE = (128, 96)  # (w, h)
 UPDATE_GOLDEN = os.environ.get("SHAZZAM_UPDATE_GOLDEN") == "1"
 
-_PROFILE = re.compile(r"^\s*//\s*Profile:\s*(\S+)")
 _IDENTITY = re.compile(r"^\s*//\s*Identity:\s*true\b", re.MULTILINE | re.IGNORECASE)
 
 SAMPLE_FILES = sorted(SAMPLES.rglob("*.fx"))
@@ -44,12 +42,6 @@ SAMPLE_FILES = sorted(SAMPLES.rglob("*.fx"))
 
 def _id(path: Path) -> str:
     return path.relative_to(SAMPLES).as_posix()
-
-
-def declared_profile(text: str) -> str:
-    first = text.splitlines()[0] if text else ""
-    match = _PROFILE.match(first)
-    return match.group(1) if match else "ps_2_0"
 
 
 def compile_sample(path: Path) -> tuple[Compilation, EffectMetadata | None, list]:
@@ -122,13 +114,6 @@ def third_input(w: int, h: int) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------- fixtures
-@pytest.fixture(scope="module")
-def renderer():
-    r = Renderer(create_context())
-    yield r
-    r.release()
-
-
 @pytest.fixture(scope="module")
 def inputs(renderer) -> dict[int, tuple[np.ndarray, object]]:
     """Register -> (image, uploaded texture), uploaded once for the whole module."""

@@ -12,8 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from shazzam.compiler.pipeline import BuildOptions, build_effect
-from shazzam.runtime.context import create_context
+from samples_helpers import premultiplied, sample_effect
 from shazzam.runtime.effect import Renderer
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -32,24 +31,12 @@ def picture() -> np.ndarray:
     y, x = np.mgrid[0:H, 0:W] / np.array([H, W])[:, None, None]
     rgb = np.stack([0.5 + 0.45 * np.sin(x * 23), 0.5 + 0.45 * np.cos(y * 17 + x * 5), x * 0.8 + 0.1], axis=-1)
     alpha = np.where(y > 0.8, 0.5, 1.0)
-    return np.ascontiguousarray(np.concatenate([rgb * alpha[..., None], alpha[..., None]], axis=-1).astype(np.float32))
-
-
-@pytest.fixture(scope="module")
-def renderer():
-    r = Renderer(create_context())
-    yield r
-    r.release()
+    return premultiplied(rgb, alpha)
 
 
 def render(renderer: Renderer, name: str, inputs: dict[str, np.ndarray], filter: str = "nearest", **values) -> np.ndarray:
-    path = MULTI / f"{name}.fx"
-    text = path.read_text(encoding="utf-8")
-    profile = "ps_3_0" if text.startswith("// Profile: ps_3_0") else "ps_2_0"
-    build = build_effect(text, str(path), BuildOptions(profile=profile, languages=()))
-    assert build.ok and build.glsl is not None, [d.format() for d in build.diagnostics]
-    effect = renderer.effect(build.glsl, build.metadata)
-    assert {s.name for s in build.metadata.samplers} == set(inputs), "the test must feed every input"
+    effect = sample_effect(renderer, MULTI / f"{name}.fx")
+    assert {s.name for s in effect.metadata.samplers} == set(inputs), "the test must feed every input"
     for sampler_name, image in inputs.items():
         effect.set_input(sampler_name, image, filter=filter)
     for key, value in values.items():

@@ -12,8 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from shazzam.compiler.pipeline import BuildOptions, build_effect
-from shazzam.runtime.context import create_context
+from samples_helpers import premultiplied, sample_effect
 from shazzam.runtime.effect import Renderer
 from shazzam.runtime.images import load_image, to_float
 
@@ -31,14 +30,7 @@ def picture(seed: int) -> np.ndarray:
     rgb = np.stack([0.5 + 0.5 * np.sin(x * 7 + p[0]) * np.cos(y * 5 + p[1]) for p in phases], axis=-1)
     rgb[(x > 0.6) & (y < 0.3)] = rng.random(3)
     alpha = np.where((x < 0.2) & (y > 0.7), 0.4, 1.0)
-    return np.ascontiguousarray(np.concatenate([rgb * alpha[..., None], alpha[..., None]], axis=-1).astype(np.float32))
-
-
-@pytest.fixture(scope="module")
-def renderer():
-    r = Renderer(create_context())
-    yield r
-    r.release()
+    return premultiplied(rgb, alpha)
 
 
 @pytest.fixture(scope="module")
@@ -48,12 +40,8 @@ def inputs() -> dict[int, np.ndarray]:
 
 
 def render_at(renderer: Renderer, path: Path, inputs: dict[int, np.ndarray], progress: float) -> np.ndarray:
-    text = path.read_text(encoding="utf-8")
-    profile = "ps_3_0" if text.startswith("// Profile: ps_3_0") else "ps_2_0"
-    build = build_effect(text, str(path), BuildOptions(profile=profile, languages=()))
-    assert build.ok and build.glsl is not None, [d.format() for d in build.diagnostics]
-    effect = renderer.effect(build.glsl, build.metadata)
-    for sampler in build.metadata.samplers:
+    effect = sample_effect(renderer, path)
+    for sampler in effect.metadata.samplers:
         effect.set_input(sampler.register, inputs[sampler.register], filter="nearest")
     effect.set("Progress", progress)
     return effect.render(SIZE, float_output=True)
