@@ -1,29 +1,13 @@
 """Operators, swizzles, indexing, members, l-values and error recovery."""
 
 import pytest
+from check_helpers import init_of, located, shader
 from shazzam.compiler import ir
 from shazzam.compiler.driver import compile_hlsl
 from shazzam.compiler.types import MatrixType, ScalarKind, ScalarType, VectorType
 
 F = ScalarKind.FLOAT
 BOOL = ScalarKind.BOOL
-
-
-def shader(body: str, pre: str = "", profile: str = "ps_2_0"):
-    """`body` inside main; main's first body line is line 3 + the number of lines in `pre`."""
-    return compile_hlsl(f"{pre}\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{{\n{body}\n}}\n", profile=profile)
-
-
-def located(c) -> list[tuple[int, int, str, str]]:
-    return [(d.span.line, d.span.column, d.code, d.message) for d in c.diagnostics if d.span is not None]
-
-
-def init_of(c, name: str) -> ir.Expr:
-    assert c.ok, [d.format() for d in c.diagnostics]
-    for s in c.module.entry.body.body:
-        if isinstance(s, ir.Declare) and s.var.name == name:
-            return s.init
-    raise AssertionError(name)
 
 
 @pytest.mark.parametrize(

@@ -1,14 +1,11 @@
 """Functions (overloads, prototypes, recursion, parameters, return paths) and statements."""
 
+from check_helpers import located
 from shazzam.compiler import ir
 from shazzam.compiler.driver import compile_hlsl
 from shazzam.compiler.types import ScalarKind, ScalarType
 
 MAIN = "float4 main(float2 uv : TEXCOORD) : COLOR\n"
-
-
-def located(c) -> list[tuple[int, int, str, str]]:
-    return [(d.span.line, d.span.column, d.code, d.message) for d in c.diagnostics if d.span is not None]
 
 
 def returned_call(c) -> ir.Expr:

@@ -1,14 +1,11 @@
 """Globals (kinds, registers, WPF's limits), the entry point and profile rules."""
 
 import pytest
+from check_helpers import located
 from shazzam.compiler import consteval, ir
 from shazzam.compiler.driver import compile_hlsl
 
 MAIN = "float4 main(float2 uv : TEXCOORD) : COLOR { return 1; }\n"
-
-
-def located(c) -> list[tuple[int, int, str, str]]:
-    return [(d.span.line, d.span.column, d.code, d.message) for d in c.diagnostics if d.span is not None]
 
 
 def registers(c) -> dict[str, tuple[str, bool]]:

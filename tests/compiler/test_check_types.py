@@ -1,5 +1,6 @@
 """Type names, implicit and explicit conversions, constructors and initializer lists."""
 
+from check_helpers import located, shader
 from shazzam.compiler import ir
 from shazzam.compiler.driver import compile_hlsl
 from shazzam.compiler.types import (
@@ -14,15 +15,6 @@ from shazzam.compiler.types import (
 )
 
 F = ScalarKind.FLOAT
-
-
-def shader(body: str, pre: str = "", profile: str = "ps_2_0"):
-    """`body` inside main; main's first body line is line 3 + the number of lines in `pre`."""
-    return compile_hlsl(f"{pre}\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{{\n{body}\n}}\n", profile=profile)
-
-
-def located(c) -> list[tuple[int, int, str, str]]:
-    return [(d.span.line, d.span.column, d.code, d.message) for d in c.diagnostics if d.span is not None]
 
 
 def local(c, name: str) -> ir.Declare:

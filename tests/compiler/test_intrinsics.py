@@ -1,8 +1,8 @@
 """The intrinsic table: every pixel-shader intrinsic of the book, argument promotion, mul, profiles."""
 
 import pytest
+from check_helpers import init_of, shader
 from shazzam.compiler import ir
-from shazzam.compiler.driver import compile_hlsl
 from shazzam.compiler.front.intrinsics import INTRINSICS, UNAVAILABLE
 from shazzam.compiler.types import MatrixType, ScalarKind, ScalarType, VectorType
 
@@ -19,18 +19,6 @@ BOOK_INTRINSICS = [
     "tex3D", "tex3Dbias", "tex3Dgrad", "tex3Dlod", "tex3Dproj", "texCUBE", "texCUBEbias", "texCUBEgrad",
     "texCUBElod", "texCUBEproj",
 ]
-
-
-def shader(body: str, pre: str = "", profile: str = "ps_2_0"):
-    return compile_hlsl(f"{pre}\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{{\n{body}\n}}\n", profile=profile)
-
-
-def init_of(c, name: str) -> ir.Expr:
-    assert c.ok, [d.format() for d in c.diagnostics]
-    for s in c.module.entry.body.body:
-        if isinstance(s, ir.Declare) and s.var.name == name:
-            return s.init
-    raise AssertionError(name)
 
 
 def test_every_book_intrinsic_is_in_the_table():
