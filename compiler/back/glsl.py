@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 
 from .. import ir
 from ..diagnostics import CompileError, Diagnostic, Diagnostics, Severity
+from ..front.check import register_count  # the checker's layout: the registers it assigned
 from ..ir_walk import children, expressions, statements
 from ..loops import MAX_TRIPS, loop_bounds
 from ..types import (
@@ -349,30 +350,17 @@ def zero_value(t: Type, ctx: ModuleContext) -> str:
 
 
 # --------------------------------------------------------------------------- registers
-def register_count(t: Type) -> int:
-    """Registers a uniform of this type takes (D3D9, column_major matrices)."""
-    if isinstance(t, ArrayType):
-        return t.length * register_count(t.element)
-    if isinstance(t, StructType):
-        return sum(register_count(f.type) for f in t.fields)
-    if isinstance(t, MatrixType):
-        return t.cols
-    if isinstance(t, VectorType) and t.kind is ScalarKind.BOOL:
-        return t.size  # bool registers hold one bool each
-    return 1
-
-
 def read_registers(t: Type, kind: str, index: int, ctx: ModuleContext) -> str:
     """The GLSL value of a uniform of type t stored from register `index` of bank `kind` on."""
     if isinstance(t, ArrayType):
-        step = register_count(t.element)
+        step = register_count(t.element, kind)
         parts = [read_registers(t.element, kind, index + i * step, ctx) for i in range(t.length)]
         return f"{type_name(t, ctx.structs)}({', '.join(parts)})"
     if isinstance(t, StructType):
         parts = []
         for f in t.fields:
             parts.append(read_registers(f.type, kind, index, ctx))
-            index += register_count(f.type)
+            index += register_count(f.type, kind)
         return f"{ctx.structs[t]}({', '.join(parts)})"
     if isinstance(t, SamplerType):
         raise UnsupportedError("samplers are not constants")
@@ -496,7 +484,7 @@ def _emit(module: ir.Module, precision: str) -> GlslShader:
         if var.register is None or var.register.kind not in counts or isinstance(base_t, TextureType):
             continue  # no value to read: an unused uniform without a register, or a texture object
         kind = var.register.kind
-        counts[kind] = max(counts[kind], var.register.index + register_count(var.type))
+        counts[kind] = max(counts[kind], var.register.index + register_count(var.type, kind))
         global_names[var] = unique(f"g_{clean(var.name)}", ctx.taken)
         uniform_inits.append((var, read_registers(var.type, kind, var.register.index, ctx)))
 

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from .. import ir
+from ..front.check import register_count  # the checker's layout: the registers it assigned
 from ..ir_walk import statements
 from ..types import (
     ArrayType,
@@ -194,13 +195,13 @@ class _Evaluator:
 
     def _from_registers(self, t: Type, kind: str, index: int) -> Value:
         if isinstance(t, ArrayType):
-            step = _register_count(t.element)
+            step = register_count(t.element, kind)
             return [self._from_registers(t.element, kind, index + k * step) for k in range(t.length)]
         if isinstance(t, StructType):
             out, reg = {}, index
             for f in t.fields:
                 out[f.name] = self._from_registers(f.type, kind, reg)
-                reg += _register_count(f.type)
+                reg += register_count(f.type, kind)
             return out
         file = {"c": self.registers.c, "i": self.registers.i, "b": self.registers.b}[kind]
         dt = self.kind_dtype(t.kind)  # type: ignore[attr-defined]
@@ -603,16 +604,6 @@ def convert(v: np.ndarray, src: Type, dst: Type, ev: _Evaluator) -> np.ndarray:
 def _f32(v: np.ndarray) -> np.ndarray:
     """float64 values as the nearest float32, in float32's range (a float register or literal)."""
     return reference_math.fit32(np.asarray(v, np.float64).astype(np.float32).astype(np.float64))
-
-
-def _register_count(t: Type) -> int:
-    if isinstance(t, MatrixType):
-        return t.cols
-    if isinstance(t, ArrayType):
-        return t.length * _register_count(t.element)
-    if isinstance(t, StructType):
-        return sum(_register_count(f.type) for f in t.fields)
-    return 1
 
 
 def _where(mask: np.ndarray, new: Value, old: Value) -> Value:

@@ -25,6 +25,16 @@ def test_abi_declarations_and_register_counts():
     assert not sh.uses_vpos and not sh.uses_derivatives
 
 
+def test_bool_vectors_take_one_float_register_each_as_the_checker_assigns():
+    # bool vectors live in c registers (one per vector, like a float vector): element 1 of a bool2[2]
+    # at c0 is c1, and a struct's field after a bool3 starts one register on.
+    sh = compile_glsl("bool2 flags[2] : register(c0); struct S { bool3 a; float b; }; S s : register(c2);"
+                      "float4 main(float2 uv : TEXCOORD) : COLOR { return flags[1].x ? s.b : 0; }",
+                      profile="ps_3_0")  # fmt: skip
+    assert sh.constant_count == 4
+    assert "notEqual(shz_c[1].xy, vec2(0.0))" in sh.source and "shz_c[3].x" in sh.source
+
+
 def test_samplers_read_with_lod_bias_or_gradients_are_mipmapped():
     sh = compile_glsl("sampler2D a : register(s0); sampler2D b : register(s1); sampler2D c : register(s2);"
                       "sampler2D d : register(s3); float4 main(float2 uv : TEXCOORD) : COLOR {"
