@@ -752,22 +752,26 @@ class _Parser:
     def _block_rest(self, open_: Token) -> ast.Block:
         """The statements of a block whose `{` is `open_`, through its `}`."""
         body: list[ast.Stmt] = []
-        toks = self.toks
-        while True:
-            t = toks[self.pos]
-            if t.kind is _PUNCT and t.text == "}":
-                self.pos += 1
-                break
-            if t.kind is _EOF:
-                self._unexpected()  # report only: the block ends with the file
-                break
-            if self._at_definition():
-                self._unclosed(open_)
-                break
+        while not self._braces_end(open_):
             stmt = self._recovering_statement()
             if stmt is not None:
                 body.append(stmt)
         return ast.Block(_cover(open_.span, self._prev().span), body)
+
+    def _braces_end(self, open_: Token) -> bool:
+        """Whether the statements inside the `{` `open_` end here: at their `}` (consumed), or,
+        reported, at the end of the file or at the next top-level definition (the `}` is missing)."""
+        t = self.toks[self.pos]
+        if t.kind is _PUNCT and t.text == "}":
+            self.pos += 1
+            return True
+        if t.kind is _EOF:
+            self._unexpected()  # report only: the braces end with the file
+            return True
+        if self._at_definition():
+            self._unclosed(open_)
+            return True
+        return False
 
     def _recovering_statement(self) -> ast.Stmt | None:
         """A statement, or None after a syntax error in it (reported, and skipped)."""
@@ -978,18 +982,8 @@ class _Parser:
         selector = self._paren_condition()
         open_ = self._expect("{")
         cases: list[ast.Case] = []
-        toks = self.toks
-        while True:
-            t = toks[self.pos]
-            if t.kind is _PUNCT and t.text == "}":
-                self.pos += 1
-                break
-            if t.kind is _EOF:
-                self._unexpected()
-                break
-            if self._at_definition():
-                self._unclosed(open_)
-                break
+        while not self._braces_end(open_):
+            t = self.toks[self.pos]
             start, depth = self.pos, self.depth
             try:
                 if t.kind is _IDENT and t.text in ("case", "default"):
