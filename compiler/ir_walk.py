@@ -1,4 +1,5 @@
-"""Walking the typed IR: what a statement holds (statements, expressions) and an expression's operands.
+"""Walking the typed IR: what a statement holds (statements, expressions), an expression's
+operands, and the variables code may write.
 
 Every pass that looks through function bodies (loop bounds, static locals, generic sampler
 dimensions, writes to a variable) walks with these, so a new IR node is taught to all of them here.
@@ -59,3 +60,41 @@ def children(e: ir.Expr) -> list[ir.Expr]:
     for name in _EXPR_LIST_FIELDS:
         out.extend(getattr(e, name, ()) or ())
     return out
+
+
+def root_variable(target: ir.Expr) -> ir.Variable | None:
+    """The variable an l-value writes into, through swizzles, indexing and members (None: not one)."""
+    while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+        target = target.base
+    return target.var if isinstance(target, ir.VarRef) else None
+
+
+def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
+    """Ids of the variables a statement or expression may write: assignment targets and out
+    arguments (of user functions and intrinsics), anywhere inside it."""
+    found: set[int] = set()
+
+    def add(target: ir.Expr) -> None:
+        var = root_variable(target)
+        if var is not None:
+            found.add(id(var))
+
+    stack: list[object] = [code]
+    while stack:  # a loop over statements and expressions alike, so deep code cannot overflow
+        x = stack.pop()
+        if isinstance(x, ir.Assign):
+            add(x.target)
+        elif isinstance(x, ir.Call):
+            for a, p in zip(x.args, x.function.params, strict=False):
+                if p.direction is not ir.Direction.IN:
+                    add(a)
+        elif isinstance(x, ir.IntrinsicCall):
+            for i in x.out_args:
+                add(x.args[i])
+        if isinstance(x, ir.Expr | ir.Stmt | ir.SwitchCase):
+            for child in vars(x).values():
+                if isinstance(child, ir.Expr | ir.Stmt | ir.SwitchCase):
+                    stack.append(child)
+                elif isinstance(child, list):
+                    stack.extend(child)
+    return found

@@ -21,7 +21,7 @@ import struct
 from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
-from .ir_walk import child_statements, children, expressions
+from .ir_walk import child_statements, children, expressions, written_variables
 from .types import ScalarKind, ScalarType, VectorType
 
 MAX_TRIPS = 4096  # a counting loop running longer than this is treated as unbounded
@@ -204,7 +204,7 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, consts: dict, siblings: lis
     if not (isinstance(last, ir.ExprStmt) and isinstance(last.expr, ir.Assign) and isinstance(last.expr.target, ir.VarRef)):
         return None
     counter = last.expr.target.var
-    if any(_writes(x, counter) for x in body[:-1]) or _mentions_write(s.condition, counter):
+    if any(_writes(x, counter) for x in body[:-1]) or _writes(s.condition, counter):
         return None
     start = _last_definition(siblings, counter)
     if start is None:
@@ -239,29 +239,9 @@ def _has_continue(s: ir.Stmt) -> bool:
 
 
 # --------------------------------------------------------------------------- writes
-def _writes(s: ir.Stmt, var: ir.Variable) -> bool:
-    """Whether the statement (anything nested in it) may write `var`."""
-    if any(_mentions_write(e, var) for e in expressions(s)):
-        return True
-    return any(_writes(c, var) for c in child_statements(s))
-
-
-def _root(e: ir.Expr) -> ir.Variable | None:
-    while isinstance(e, ir.Swizzle | ir.Index | ir.Member | ir.MatrixElements):
-        e = e.base
-    return e.var if isinstance(e, ir.VarRef) else None
-
-
-def _mentions_write(e: ir.Expr, var: ir.Variable) -> bool:
-    if isinstance(e, ir.Assign) and _root(e.target) is var:
-        return True
-    if isinstance(e, ir.Call):
-        for arg, p in zip(e.args, e.function.params, strict=False):
-            if p.direction is not ir.Direction.IN and _root(arg) is var:
-                return True
-    if isinstance(e, ir.IntrinsicCall) and any(_root(e.args[i]) is var for i in e.out_args):
-        return True
-    return any(_mentions_write(c, var) for c in children(e))
+def _writes(code: ir.Stmt | ir.Expr, var: ir.Variable) -> bool:
+    """Whether the statement or expression (anything nested in it) may write `var`."""
+    return id(var) in written_variables(code)
 
 
 def _mentions(e: ir.Expr, var: ir.Variable) -> bool:

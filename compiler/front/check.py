@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from .. import ir
 from ..diagnostics import Diagnostics
+from ..ir_walk import written_variables
 from ..source import Span
 from ..types import (
     ArrayType,
@@ -36,7 +37,6 @@ from .check_stmt import (
     declare_struct,
     declare_typedef,
     variable_type,
-    written_variables,
 )
 from .convert import ERROR, is_error
 from .initializers import check_initializer

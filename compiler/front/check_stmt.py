@@ -382,35 +382,4 @@ def is_object(t: Type) -> bool:
 
 
 __all__ = ["always_returns", "check_block", "declarator_type", "declare_struct", "declare_typedef", "is_object",
-           "written_variables"]
-
-
-def written_variables(s: ir.Stmt) -> set[int]:
-    """Ids of the variables a statement may write: assignment targets and out arguments."""
-    found: set[int] = set()
-    stack: list[object] = [s]
-    while stack:  # a loop over statements and expressions alike, so deep code cannot overflow
-        x = stack.pop()
-        if isinstance(x, ir.Assign):
-            _add_root(x.target, found)
-        elif isinstance(x, ir.Call):
-            for a, p in zip(x.args, x.function.params, strict=False):
-                if p.direction is not ir.Direction.IN:
-                    _add_root(a, found)
-        elif isinstance(x, ir.IntrinsicCall):
-            for i in x.out_args:
-                _add_root(x.args[i], found)
-        if isinstance(x, ir.Expr | ir.Stmt | ir.SwitchCase):
-            for child in vars(x).values():
-                if isinstance(child, ir.Expr | ir.Stmt | ir.SwitchCase):
-                    stack.append(child)
-                elif isinstance(child, list):
-                    stack.extend(child)
-    return found
-
-
-def _add_root(target: ir.Expr, found: set[int]) -> None:
-    while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
-        target = target.base
-    if isinstance(target, ir.VarRef):
-        found.add(id(target.var))
+           "variable_type"]
