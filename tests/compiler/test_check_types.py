@@ -3,6 +3,7 @@
 from check_helpers import located, shader
 from shazzam.compiler import ir
 from shazzam.compiler.driver import compile_hlsl
+from shazzam.compiler.ir_walk import statements
 from shazzam.compiler.types import (
     ArrayType,
     MatrixType,
@@ -18,23 +19,9 @@ F = ScalarKind.FLOAT
 
 
 def local(c, name: str) -> ir.Declare:
-    def walk(stmts):
-        for s in stmts:
-            if isinstance(s, ir.Declare) and s.var.name == name:
-                return s
-            for child in (getattr(s, "body", None), getattr(s, "then", None)):
-                if isinstance(child, list):
-                    found = walk(child)
-                elif isinstance(child, ir.Stmt):
-                    found = walk([child])
-                else:
-                    found = None
-                if found:
-                    return found
-        return None
-
+    """The first declaration of `name` anywhere in main."""
     assert c.ok, [d.format() for d in c.diagnostics]
-    found = walk(c.module.entry.body.body)
+    found = next((s for s in statements(c.module.entry.body) if isinstance(s, ir.Declare) and s.var.name == name), None)
     assert found is not None, name
     return found
 
