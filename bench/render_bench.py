@@ -42,15 +42,18 @@ def run(renderer: Renderer, shaders: list[Shader], repeats: int, reference_subse
     rows = []
     ratios: dict[tuple[int, int], list[float]] = {s: [] for s in SIZES}
     gpu_times: dict[tuple[int, int], list[float]] = {s: [] for s in SIZES}
-    subset = {s.name for s in shaders[:: max(1, len(shaders) // reference_subset)]}
+    # numpy at 4K takes tens of seconds a sample: every sample at 512x512, a spread at 1080p, a
+    # few of those at 4K, so the whole benchmark stays within its ten minutes.
+    spread = [s.name for s in shaders[:: max(1, len(shaders) // reference_subset)]]
+    subsets = {SIZES[0]: {s.name for s in shaders}, SIZES[1]: set(spread), SIZES[2]: set(spread[::3])}
     for shader in shaders:
         cells = [shader.name]
         for size in SIZES:
             build, effect, images = prepare(renderer, shader, size)
-            gpu = gpu_frame_time(renderer, effect, size, repeats if size[0] < 3000 else max(2, repeats // 2))
+            gpu = gpu_frame_time(renderer, effect, size, repeats if size[0] < 1000 else max(3, repeats // 3))
             gpu_times[size].append(gpu)
             ref = None
-            if size == SIZES[0] or shader.name in subset:
+            if shader.name in subsets[size]:
                 t = time.perf_counter()
                 render_reference(
                     build.compilation.module,
@@ -83,7 +86,8 @@ def run(renderer: Renderer, shaders: list[Shader], repeats: int, reference_subse
     text = (
         f"GL = the runtime's moderngl context ({renderer.ctx.info.get('GL_RENDERER', '?')}), render + readback into a "
         "preallocated RGBA8 array, median of repeated frames. numpy f32 = the reference back end in float32, one "
-        f"run; it runs on every sample at 512x512 and on {len(subset)} evenly spaced samples at the larger sizes.\n\n"
+        f"run; it runs on every sample at 512x512, on {len(subsets[SIZES[1]])} evenly spaced samples at 1920x1080 "
+        f"and on {len(subsets[SIZES[2]])} of those at 3840x2160.\n\n"
         + table(["size", "median GL frame (ms)", "frames/s", "median numpy/GL"], summary_rows)
         + "\n\n<details><summary>Per sample</summary>\n\n"
         + table(header, rows)
