@@ -35,7 +35,9 @@ def run(renderer: Renderer, shaders: list[Shader], size: tuple[int, int], repeat
     worst: dict[tuple[str, str], tuple[float, str]] = {}
     for shader in shaders:
         build = build_effect(shader.source, shader.name, BuildOptions(profile=shader.profile))
-        images = {s.register: test_image(*size, seed=s.register) for s in build.metadata.samplers}
+        # Float inputs: llvmpipe filters 8-bit textures in 8-bit fixed point (NOTES.md), which would
+        # count the texture unit's rounding as the shader's error.
+        images = {s.register: test_image(*size, seed=s.register).astype(np.float32) / 255 for s in build.metadata.samplers}
         reference = render_reference(
             build.compilation.module, build.metadata, size, inputs=images, mipmapped=build.glsl.mipmapped_samplers
         )
@@ -90,7 +92,7 @@ def run(renderer: Renderer, shaders: list[Shader], size: tuple[int, int], repeat
             ]
         )
     text = (
-        f"Each sample at {size[0]}x{size[1]} with its defaults on the benchmark's test image; error = |GPU - float64 "
+        f"Each sample at {size[0]}x{size[1]} with its defaults on the benchmark's test image (float32 textures); error = |GPU - float64 "
         "reference| after both are clamped (and, for RGBA8, the reference rounded to bytes as the target stores it). "
         "Targets are real GL render targets (RGBA16F read back as half floats).\n\n"
         + table(
