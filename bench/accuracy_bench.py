@@ -58,10 +58,11 @@ def run(renderer: Renderer, shaders: list[Shader], size: tuple[int, int], repeat
                 got = _render(effect, size, target)
                 err = np.abs(got - exact[target])
                 seconds = median_time(lambda e=effect, t=target: _render(e, size, t), repeats, warmup=1)
-                stats = per_mode.setdefault((precision, target), {"time": [], "max": [], "mean": []})
+                stats = per_mode.setdefault((precision, target), {"time": [], "max": [], "mean": [], "beyond": []})
                 stats["time"].append(seconds)
                 stats["max"].append(float(err.max()))
                 stats["mean"].append(float(err.mean()))
+                stats["beyond"].append(float((err > 1 / 255 + 1e-9).mean()))
                 if float(err.max()) > worst.get((precision, target), (-1.0, ""))[0]:
                     worst[(precision, target)] = (float(err.max()), shader.name)
             for reg in images:
@@ -78,6 +79,7 @@ def run(renderer: Renderer, shaders: list[Shader], size: tuple[int, int], repeat
             "within": within,
             "count": len(s["max"]),
             "worst": worst[(precision, target)][1],
+            "beyond": max(s["beyond"]),
         }
         points.append(row)
         rows.append(
@@ -88,6 +90,7 @@ def run(renderer: Renderer, shaders: list[Shader], size: tuple[int, int], repeat
                 f"{row['max_error'] * 255:.2f}/255",
                 f"{row['mean_error'] * 255:.4f}/255",
                 f"{within}/{len(s['max'])}",
+                f"{row['beyond'] * 100:.2f} %",
                 row["worst"],
             ]
         )
@@ -96,7 +99,16 @@ def run(renderer: Renderer, shaders: list[Shader], size: tuple[int, int], repeat
         "reference| after both are clamped (and, for RGBA8, the reference rounded to bytes as the target stores it). "
         "Targets are real GL render targets (RGBA16F read back as half floats).\n\n"
         + table(
-            ["precision", "target", "median frame (ms)", "max error", "mean error", "samples within 1/255", "worst sample"],
+            [
+                "precision",
+                "target",
+                "median frame (ms)",
+                "max error",
+                "mean error",
+                "samples within 1/255",
+                "most pixels beyond 1/255 in one sample",
+                "worst sample",
+            ],
             rows,
         )
     )
