@@ -92,6 +92,21 @@ def main(argv: list[str] | None = None) -> int:
     figures["library samples at 3840x2160 (GPU time), median frames/s"] = f"{statistics.median(f for f, _ in fps):.0f} over {len(fps)} samples"
     figures["slowest sample at 4K"] = f"{fps[0][1]}: {fps[0][0]:.0f} frames/s"
     figures["fastest sample at 4K"] = f"{fps[-1][1]}: {fps[-1][0]:.0f} frames/s"
+    # The precision previews round every intermediate in GLSL: what that costs on a real GPU.
+    for name in ("blur/GaussianBlur.fx", "distortion/Ripple.fx", "colour/Sepia.fx"):
+        shader = next((s for s in library if s.name == name), None)
+        if shader is None:
+            continue
+        times = {}
+        for precision in ("fp32", "fp24", "fp16"):
+            b = build_effect(shader.source, shader.name, BuildOptions(profile=shader.profile, precision=precision))
+            e = renderer.effect(b.glsl, b.metadata)
+            for s in b.metadata.samplers:
+                e.set_input(s.register, image)
+            times[precision] = gpu_seconds_per_frame(ctx, e, max(10, args.frames // 10))
+        figures[f"{name} at 4K, fp32 / fp24 / fp16 preview"] = " / ".join(
+            f"{times[p] * 1e3:.2f} ms" for p in ("fp32", "fp24", "fp16")
+        )
     data = {
         "renderer": ctx.info.get("GL_RENDERER", "?"),
         "date": f"{datetime.datetime.now(datetime.UTC):%Y-%m-%d}",
