@@ -462,7 +462,7 @@ class MainWindow(QMainWindow):
                 folder = output / build.metadata.class_name
                 source = folder / f"{build.metadata.class_name}.fx"
                 write_atomic(source, result.text)
-                error = run_fxc(fxc, source, result.options.profile, result.options.entry,
+                error = run_fxc(fxc, source, build.metadata.profile, result.options.entry,
                                 folder / f"{build.metadata.class_name}.ps")
                 if error:
                     self.status.set_error(f"fxc: {error.splitlines()[0]}")

@@ -71,7 +71,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--lang", default="cs,vb", type=_languages, help="wrapper languages: cs, vb or cs,vb (default)")
     p.add_argument("--target", default="wpf", type=str.lower, choices=("wpf", "silverlight"),
                    help="default target; a <target> tag overrides it")  # fmt: skip
-    p.add_argument("--profile", default="ps_2_0", choices=("ps_2_0", "ps_3_0"), help="shader model (default ps_2_0)")
+    p.add_argument("--profile", default="ps_2_0", choices=("ps_2_0", "ps_3_0"),
+                   help="default shader model (ps_2_0); a <profile> tag overrides it")  # fmt: skip
     p.add_argument("--entry", default="main", help="entry point (default main)")
     p.add_argument("--namespace", metavar="NS", help="default namespace (Shazzam.Shaders); a <namespace> tag overrides it")
     p.add_argument("--json", action="store_true", help="print diagnostics and metadata as JSON on stdout")
@@ -164,7 +165,7 @@ def _compile_one(path: Path, args: argparse.Namespace, classes: dict[str, str]) 
         result.diagnostics.append(Diagnostic(Severity.ERROR, E_OUTPUT, f"cannot write {e.filename or folder}: {e.strerror or e}", None))
         return result
     if args.fxc:
-        _run_fxc(args.fxc, path, folder / f"{meta.class_name}.ps", args.profile, args.entry, result)
+        _run_fxc(args.fxc, path, folder / f"{meta.class_name}.ps", meta.profile, args.entry, result)
     return result
 
 

@@ -13,6 +13,7 @@ from .front.parser import parse
 from .front.preprocess import preprocess
 from .loops import check_loops
 from .source import SourceFile
+from .tags import declared_profile
 
 MAX_SOURCE_BYTES = 4 * 1024 * 1024
 
@@ -46,9 +47,14 @@ def compile_hlsl(
     defines: Mapping[str, str] | None = None,
     read_file: Callable[[Path], str] | None = None,
 ) -> Compilation:
-    """Preprocess, parse and check `text`. Syntax errors stop before type checking (as fxc)."""
+    """Preprocess, parse and check `text`. Syntax errors stop before type checking (as fxc).
+
+    `profile` is the default shader model: a `<profile>` tag in the main file overrides it, and
+    the module's `profile` is the one it was checked for.
+    """
     source = SourceFile(filename, text)
     diags = Diagnostics()
+    profile = declared_profile(source, profile, diags)
     tokens = preprocess(source, diags, include_dirs=include_dirs, defines=defines, read_file=read_file)
     module = None
     if not diags.has_errors:
@@ -80,7 +86,8 @@ def compile_file(
 ) -> Compilation:
     """`compile_hlsl` on a file; a file that cannot be read gives an X1507 diagnostic, not an exception.
 
-    The file's own folder is searched for `#include "..."` first, as fxc does.
+    The file's own folder is searched for `#include "..."` first, as fxc does. `profile` is the
+    default that a `<profile>` tag overrides.
     """
     path = Path(path)
     problem = None

@@ -1,6 +1,7 @@
 """Shazzam tags: the XML-like `///` comments that describe an effect and its parameters.
 
     /// <class>Swirl</class>                      class level: <class> <namespace> <description> <target>
+    /// <profile>ps_3_0</profile>                 <profile>
     /// <summary>How far it swirls</summary>      parameter level, in the `///` block right above
     /// <minValue>0</minValue>                    a global declaration: <summary> <minValue>
     /// <maxValue>10</maxValue>                   <maxValue> <defaultValue> <type>
@@ -11,6 +12,7 @@ and class-level tags may be anywhere in the file's `///` lines. A tag may run ov
 lines. Tag text is data: XML's five entities and character references are decoded, nothing else
 is interpreted. Malformed tags get a warning at the tag and are ignored; this module never fails.
 Checking a value against the parameter's type is compiler.effect's job (it knows the type).
+`<profile>` is read here (`declared_profile`) because the driver needs it before type checking.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ from dataclasses import dataclass, field
 from .diagnostics import Diagnostics
 from .source import SourceFile, Span
 
-CLASS_TAGS = ("class", "namespace", "description", "target")
+CLASS_TAGS = ("class", "namespace", "description", "target", "profile")
 PARAMETER_TAGS = ("summary", "minValue", "maxValue", "defaultValue", "type")
 KNOWN_TAGS = CLASS_TAGS + PARAMETER_TAGS
 
@@ -29,6 +31,9 @@ W_UNKNOWN_TAG = "SZ3001"
 W_UNCLOSED_TAG = "SZ3002"
 W_STRAY_CLOSING_TAG = "SZ3003"
 W_DUPLICATE_TAG = "SZ3004"
+W_BAD_PROFILE = "SZ3005"
+
+PROFILES = ("ps_2_0", "ps_3_0")  # the values <profile> takes
 
 _DOC_LINE = re.compile(r"[ \t]*///")
 _OPEN = re.compile(r"<([A-Za-z_][\w.\-]*)\s*(/?)>")
@@ -98,6 +103,25 @@ def read_tags(source: SourceFile, diags: Diagnostics) -> FileTags:
                 target.append(tag)
         blocks[line - 1] = TagSet(tuple(params))
     return FileTags(source, TagSet(tuple(class_tags)), blocks)
+
+
+def declared_profile(source: SourceFile, default: str, diags: Diagnostics) -> str:
+    """The shader model the file's `<profile>` tag names, else `default` (the editor's setting,
+    `--profile`). A value that is no profile warns at the tag and falls back to `default`.
+
+    Only that warning goes to `diags`: the tags' own syntax is reported once, by compiler.effect.
+    """
+    if "<profile" not in source.text:  # most files: no second read of the tags on every keystroke pause
+        return default
+    tag = read_tags(source, Diagnostics()).class_tags.get("profile")
+    if tag is None:
+        return default
+    if tag.value in PROFILES:
+        return tag.value
+    near = next((p for p in PROFILES if p == tag.value.lower().replace(".", "_")), None)
+    hint = f"did you mean {near}?" if near else f"it takes {' or '.join(PROFILES)}"
+    diags.warning(W_BAD_PROFILE, f"<profile> '{tag.value}' is no shader model ({hint}); compiling for {default}, the default", tag.span)
+    return default
 
 
 def decode_entities(text: str) -> str:

@@ -83,7 +83,8 @@ def parser() -> argparse.ArgumentParser:
                    help=f"the animation period in seconds (default {DEFAULT_DURATION:g})")  # fmt: skip
     p.add_argument("--float", action="store_true", help="render and write float (unclamped) pixels")
     p.add_argument("--health", action="store_true", help="report NaN, infinite and out-of-range pixels")
-    p.add_argument("--profile", choices=("ps_2_0", "ps_3_0"), default="ps_2_0", help="shader model (default ps_2_0)")
+    p.add_argument("--profile", choices=("ps_2_0", "ps_3_0"), default="ps_2_0",
+                   help="default shader model (ps_2_0); a <profile> tag overrides it")  # fmt: skip
     p.add_argument("--precision", choices=("fp32", "fp24", "fp16"), default="fp32",
                    help="float format of every intermediate (default fp32; fp24: ps_2_0's minimum, fp16: half)")  # fmt: skip
     p.add_argument("--out", metavar="OUT", help="output image (default: EFFECT's name with .png, here)")
