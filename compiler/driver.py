@@ -14,6 +14,7 @@ from .front.preprocess import preprocess
 from .loops import check_loops
 from .source import SourceFile
 from .tags import declared_profile
+from .uninit import check_uninitialized
 
 MAX_SOURCE_BYTES = 4 * 1024 * 1024
 
@@ -63,6 +64,8 @@ def compile_hlsl(
             module = check(unit, diags, profile=profile, entry=entry)
     if module is not None:
         _check_unrolling(module, diags)
+        if not diags.has_errors:  # fxc's optimiser warns (X4000) only about code that compiles
+            check_uninitialized(module, diags)
     return Compilation(source, module, list(diags))
 
 

@@ -1,0 +1,389 @@
+"""fxc's warning X4000, "use of potentially uninitialized variable (name)": a definite-assignment
+dataflow over the checked IR.
+
+One forward pass per function reachable from the entry point (fxc compiles nothing else). The
+state at each point maps every tracked variable to the bit mask of its components that are
+assigned on *every* path reaching that point; an unreachable point has no state (None), so
+`return`, `discard`, `break` and `continue` paths drop out of the merge that follows them.
+
+What is tracked: locals declared without an initialiser, and `out` parameters (which start
+unassigned). Everything else is assigned from the start: `in`/`inout` parameters, locals with an
+initialiser, static locals and globals (zero-initialised or set by the application).
+
+Granularity: scalars, vectors and matrices per component (row-major), so `float4 c; c.rgb = x;
+return c;` warns about `c.a`. Arrays and structs are one unit, approximated optimistically: a write
+to any element or member assigns the whole, so the analysis never warns where every element is
+written one by one (fxc, which tracks elements, may then warn where we do not). A vector or matrix
+indexed by a non-constant index is approximated the same way: the write assigns every component it
+may reach, and the read needs only one of them assigned.
+
+Control flow: `if` merges both branches (intersection; no `else` merges with the state before;
+a constant condition keeps only the branch taken, as fxc's folding does). A loop whose body may
+run zero times assigns nothing; one that runs at least once (a static trip count >= 1 from
+`loops.loop_bounds`, which fxc knows because it unrolls, or a `do` loop) assigns what its first
+iteration assigns on every path to its end, intersected with its `break`s; `for (;;)` and
+`while (true)` leave only through their `break`s. Reads in a loop body are checked against the
+first iteration's state, the weakest (later iterations only add assignments to outer variables).
+`switch`: each case starts from the selector's state merged with the fall-through of the case
+before; the exit merges every `break`, the last case's fall-through, and the state before the
+switch when there is no `default`. Loop bounds are upper bounds (a nested `j < i` loop counts its
+largest trip), so a loop that runs zero times on its first outer iteration may be missed.
+
+Calls: an `out` argument (user functions and intrinsics such as sincos) is assigned by the call;
+an `inout` argument is read first. An `out` parameter must be fully assigned when its function
+returns: the warning names it at the `return` statement, or at the parameter when the function
+falls off its end. A parameter never assigned at all is the checker's error X3508, not said again.
+Each variable is warned about once, at its first potentially uninitialized read in the pass's
+evaluation order (source order, except that a `for` loop's step is visited after its body).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from . import ir
+from .consteval import fold
+from .diagnostics import Diagnostics
+from .ir_walk import child_statements, children, expressions, written_variables
+from .loops import Loop, loop_bounds
+from .source import Span
+from .types import ArrayType, MatrixType, ScalarType, Type, VectorType
+
+State = dict[ir.Variable, int]  # variable -> mask of its components assigned on every path
+_PATH_NODES = (ir.VarRef, ir.Swizzle, ir.MatrixElements, ir.Index, ir.Member)
+
+
+def check_uninitialized(module: ir.Module, diags: Diagnostics) -> None:
+    """Add X4000 warnings for reads of variables that some path leaves unassigned."""
+    bounds: dict[Loop, int | None] = {}
+    for fn in _reachable_functions(module):
+        _Flow(module, diags, bounds, fn).run()
+
+
+def _reachable_functions(module: ir.Module) -> list[ir.Function]:
+    """The entry point and every function it calls, directly or not."""
+    seen: dict[int, ir.Function] = {}
+    pending = [module.entry] if module.entry is not None else []
+    while pending:
+        fn = pending.pop()
+        if id(fn) in seen or fn.body is None:
+            continue
+        seen[id(fn)] = fn
+        stack: list[ir.Stmt] = [fn.body]
+        while stack:
+            s = stack.pop()
+            exprs = expressions(s)
+            while exprs:
+                e = exprs.pop()
+                if isinstance(e, ir.Call):
+                    pending.append(e.function)
+                exprs.extend(children(e))
+            stack.extend(child_statements(s))
+    return list(seen.values())
+
+
+def _components(t: Type) -> tuple[int, ...] | None:
+    """The component indices a whole variable of type `t` has; None: tracked as one unit."""
+    if isinstance(t, ScalarType):
+        return (0,)
+    if isinstance(t, VectorType):
+        return tuple(range(t.size))
+    if isinstance(t, MatrixType):
+        return tuple(range(t.rows * t.cols))
+    return None
+
+
+def _mask(components: tuple[int, ...]) -> int:
+    m = 0
+    for c in components:
+        m |= 1 << c
+    return m
+
+
+def _constant_index(e: ir.Expr) -> int | None:
+    value = e.value if isinstance(e, ir.Const) else fold(e)
+    if value is None or len(value) != 1 or isinstance(value[0], bool):
+        return None
+    return int(value[0])
+
+
+@dataclass
+class _Path:
+    """An l-value-shaped expression: its root variable and which of the root's components it
+    names (None: the whole root), `loose` when a non-constant index makes that a may-set."""
+
+    var: ir.Variable
+    components: tuple[int, ...] | None
+    loose: bool
+    indices: list[ir.Expr]  # index subexpressions: evaluated (read) wherever the path is
+
+
+def _path(e: ir.Expr) -> _Path | None:
+    if isinstance(e, ir.VarRef):
+        return _Path(e.var, _components(e.var.type), False, [])
+    if not isinstance(e, _PATH_NODES):
+        return None
+    p = _path(e.base)  # type: ignore[attr-defined]
+    if p is None:
+        return None
+    comps = p.components
+    if isinstance(e, ir.Member) or comps is None:
+        if isinstance(e, ir.Index):
+            p.indices.append(e.index)
+        p.components = None
+        return p
+    try:
+        if isinstance(e, ir.Swizzle):
+            p.components = tuple(comps[c] for c in e.components)
+        elif isinstance(e, ir.MatrixElements):
+            cols = e.base.type.cols  # type: ignore[attr-defined]
+            p.components = tuple(comps[r * cols + c] for r, c in e.elements)
+        else:  # Index into a vector (one component) or a matrix (one row)
+            assert isinstance(e, ir.Index)
+            p.indices.append(e.index)
+            base = e.base.type
+            width = base.cols if isinstance(base, MatrixType) else 1
+            if isinstance(base, ArrayType):
+                p.components = None
+                return p
+            k = _constant_index(e.index)
+            if k is None or not 0 <= k * width < len(comps):
+                p.loose = True
+            else:
+                p.components = comps[k * width : (k + 1) * width]
+    except (IndexError, AttributeError):  # a malformed selection: treat as the whole variable
+        p.components = None
+    return p
+
+
+@dataclass
+class _Target:
+    """Where `break` (and, for loops, `continue`) states of the innermost construct collect."""
+
+    is_loop: bool
+    breaks: list[State] = field(default_factory=list)
+    continues: list[State] = field(default_factory=list)
+
+
+def _merge(*states: State | None) -> State | None:
+    """The intersection of the reachable states (None: none is reachable)."""
+    live = [s for s in states if s is not None]
+    if not live:
+        return None
+    if len(live) == 1:
+        return live[0]
+    first, rest = live[0], live[1:]
+    return {v: m & _and(rest, v) for v, m in first.items()}
+
+
+def _and(states: list[State], var: ir.Variable) -> int:
+    m = -1
+    for s in states:
+        m &= s.get(var, 0)
+    return m
+
+
+class _Flow:
+    """The analysis of one function."""
+
+    def __init__(self, module: ir.Module, diags: Diagnostics, bounds: dict, fn: ir.Function) -> None:
+        self.module, self.diags, self.bounds, self.fn = module, diags, bounds, fn
+        self.full: dict[ir.Variable, int] = {}  # tracked variable -> mask of all its components
+        self.warned: set[int] = set()
+        self.targets: list[_Target] = []
+        self.outs = [p for p in fn.params if p.direction is ir.Direction.OUT]
+
+    def run(self) -> None:
+        assert self.fn.body is not None
+        state: State = {}
+        if self.outs:
+            written = written_variables(self.fn.body)
+            self.outs = [p for p in self.outs if id(p) in written]  # never written: X3508 says so
+        for p in self.outs:
+            self._track(p, state)
+        end = self._stmt(self.fn.body, state)
+        if end is not None:
+            for p in self.outs:
+                self._check_out(p, end, p.span)
+
+    # ---------------------------------------------------------------- variables
+    def _track(self, var: ir.Variable, state: State) -> None:
+        comps = _components(var.type)
+        self.full[var] = _mask(comps) if comps is not None else 1
+        state[var] = 0
+
+    def _warn(self, var: ir.Variable, span: Span | None) -> None:
+        self.warned.add(id(var))
+        self.diags.warning("X4000", f"use of potentially uninitialized variable ({var.name})", span)
+
+    def _check_out(self, p: ir.Variable, state: State, span: Span | None) -> None:
+        if id(p) not in self.warned and state.get(p, 0) != self.full[p]:
+            self._warn(p, span)
+
+    def _read(self, p: _Path, span: Span | None, state: State) -> None:
+        full = self.full.get(p.var)
+        if full is None or id(p.var) in self.warned:
+            return
+        needed = full if p.components is None else _mask(p.components)
+        have = state.get(p.var, 0) & needed
+        if (have == 0) if p.loose else (have != needed):
+            self._warn(p.var, span)
+
+    def _write(self, target: ir.Expr, state: State) -> None:
+        p = _path(target)
+        if p is None:
+            self._expr(target, state)
+            return
+        for index in p.indices:
+            self._expr(index, state)
+        full = self.full.get(p.var)
+        if full is not None:
+            state[p.var] = state.get(p.var, 0) | (full if p.components is None else _mask(p.components))
+
+    # ---------------------------------------------------------------- expressions
+    def _expr(self, e: ir.Expr, state: State) -> None:
+        """Check the reads of `e` and apply its writes, in evaluation order."""
+        if isinstance(e, _PATH_NODES):
+            p = _path(e)
+            if p is not None:
+                for index in p.indices:
+                    self._expr(index, state)
+                self._read(p, e.span, state)
+                return
+        if isinstance(e, ir.Assign):
+            self._expr(e.value, state)
+            self._write(e.target, state)
+            return
+        if isinstance(e, ir.Call):
+            for a, p in zip(e.args, e.function.params, strict=False):
+                if p.direction is not ir.Direction.OUT:
+                    self._expr(a, state)  # in and inout arguments are read (copied in)
+            for a, p in zip(e.args, e.function.params, strict=False):
+                if p.direction is not ir.Direction.IN:
+                    self._write(a, state)
+            return
+        if isinstance(e, ir.IntrinsicCall):
+            for i, a in enumerate(e.args):
+                if i not in e.out_args:
+                    self._expr(a, state)
+            for i in e.out_args:
+                self._write(e.args[i], state)
+            return
+        for child in children(e):
+            self._expr(child, state)
+
+    # ---------------------------------------------------------------- statements
+    def _stmt(self, s: ir.Stmt, state: State | None) -> State | None:
+        """The state after `s`, given the state before it (None: unreachable, nothing checked)."""
+        if state is None:
+            return None
+        if isinstance(s, ir.Block):
+            for inner in s.body:
+                state = self._stmt(inner, state)
+            return state
+        if isinstance(s, ir.Declare):
+            if s.init is not None:
+                self._expr(s.init, state)
+            elif s.var.kind is ir.VarKind.LOCAL:
+                self._track(s.var, state)
+            return state
+        if isinstance(s, ir.ExprStmt):
+            self._expr(s.expr, state)
+            return state
+        if isinstance(s, ir.If):
+            return self._if(s, state)
+        if isinstance(s, ir.Return):
+            if s.value is not None:
+                self._expr(s.value, state)
+            for p in self.outs:
+                self._check_out(p, state, s.span)
+            return None
+        if isinstance(s, ir.Discard):
+            return None
+        if isinstance(s, ir.Break):
+            if self.targets:
+                self.targets[-1].breaks.append(state)
+            return None
+        if isinstance(s, ir.Continue):
+            loop = next((t for t in reversed(self.targets) if t.is_loop), None)
+            if loop is not None:
+                loop.continues.append(state)
+            return None
+        if isinstance(s, ir.For | ir.While | ir.DoWhile):
+            return self._loop(s, state)
+        if isinstance(s, ir.Switch):
+            return self._switch(s, state)
+        return state
+
+    def _if(self, s: ir.If, state: State) -> State | None:
+        self._expr(s.condition, state)
+        taken = _constant_truth(s.condition)
+        if taken is True:
+            return self._stmt(s.then, state)
+        if taken is False:
+            return self._stmt(s.otherwise, state) if s.otherwise is not None else state
+        then = self._stmt(s.then, dict(state))
+        otherwise = self._stmt(s.otherwise, dict(state)) if s.otherwise is not None else state
+        return _merge(then, otherwise)
+
+    def _loop(self, s: Loop, state: State) -> State | None:
+        if isinstance(s, ir.For):
+            for init in s.init:
+                state = self._stmt(init, state)  # type: ignore[assignment]
+                if state is None:
+                    return None
+        condition = s.condition
+        forever = condition is None or _constant_truth(condition) is True
+        if condition is not None and not isinstance(s, ir.DoWhile):
+            self._expr(condition, state)
+        target = _Target(is_loop=True)
+        self.targets.append(target)
+        try:
+            end = self._stmt(s.body, dict(state))
+        finally:
+            self.targets.pop()
+        end = _merge(end, *target.continues)
+        if end is not None:
+            if isinstance(s, ir.For):
+                for step in s.step:
+                    self._expr(step, end)
+            elif isinstance(s, ir.DoWhile):
+                self._expr(s.condition, end)
+        if forever:
+            return _merge(*target.breaks)
+        if self._runs_once(s):
+            return _merge(end, *target.breaks)
+        return _merge(state, end, *target.breaks)
+
+    def _runs_once(self, s: Loop) -> bool:
+        if isinstance(s, ir.DoWhile):
+            return True
+        if not self.bounds:
+            self.bounds.update(loop_bounds(self.module))  # once per module, and only when needed
+            self.bounds.setdefault(s, None)  # non-empty even for a module whose loops are not found
+        trips = self.bounds.get(s)
+        return trips is not None and trips >= 1
+
+    def _switch(self, s: ir.Switch, state: State) -> State | None:
+        self._expr(s.selector, state)
+        target = _Target(is_loop=False)
+        self.targets.append(target)
+        fallthrough: State | None = None
+        try:
+            for case in s.cases:
+                current = _merge(dict(state), fallthrough)
+                for inner in case.body:
+                    current = self._stmt(inner, current)
+                fallthrough = current
+        finally:
+            self.targets.pop()
+        has_default = any(None in case.labels for case in s.cases)
+        return _merge(fallthrough, *target.breaks, None if has_default else state)
+
+
+def _constant_truth(condition: ir.Expr) -> bool | None:
+    """True/False for a condition fxc folds, None when it depends on the pixel."""
+    value = condition.value if isinstance(condition, ir.Const) else fold(condition)
+    if value is None or len(value) != 1:
+        return None
+    return bool(value[0])
