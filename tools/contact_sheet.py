@@ -3,8 +3,8 @@
     .venv/bin/python tools/contact_sheet.py                       # samples/contact_sheet.png
     .venv/bin/python tools/contact_sheet.py --out sheet.png --size 128x96 --columns 10
 
-Each sample is compiled for the profile its first line declares (`// Profile: ps_3_0`, else
-ps_2_0), rendered headless with the built-in sample pictures and textures as inputs (chosen
+Each sample is compiled for the profile its `/// <profile>ps_3_0</profile>` tag declares (else
+ps_2_0, the default), rendered headless with the built-in sample pictures and textures as inputs (chosen
 from the sampler's name: a `NormalMap` gets a normal map, a `ColorMap` a 256x1 colour map...),
 and drawn over a checkerboard so transparency shows. A sample that does not build or render
 gets a red tile with the reason printed on the console. The module's functions are also what
@@ -25,7 +25,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SAMPLES = ROOT / "samples"
 TEXTURES = ROOT / "textures"
 
-_PROFILE = re.compile(r"^\s*//\s*Profile:\s*(ps_[23]_0)\b")
+DEFAULT_PROFILE = "ps_2_0"  # what a sample without a <profile> tag is compiled for
 
 # What a sampler gets, by (lower-case) words in its name, first match wins; other samplers get
 # the sample photos, a different one per register so that two-input effects show both.
@@ -57,10 +57,12 @@ class Rendered:
 
 
 def declared_profile(text: str) -> str:
-    """The profile a sample's first line asks for; ps_2_0 when it names none."""
-    first = text.splitlines()[0] if text else ""
-    match = _PROFILE.match(first)
-    return match.group(1) if match else "ps_2_0"
+    """The profile a sample's `<profile>` tag asks for; the default when it names none (or a bad one)."""
+    from shazzam.compiler.diagnostics import Diagnostics
+    from shazzam.compiler.source import SourceFile
+    from shazzam.compiler.tags import declared_profile as tagged
+
+    return tagged(SourceFile("sample.fx", text), DEFAULT_PROFILE, Diagnostics())
 
 
 def sample_files(root: Path = SAMPLES) -> list[Path]:
@@ -81,7 +83,7 @@ def build(path: Path):
     from shazzam.compiler.pipeline import BuildOptions, build_effect
 
     text = path.read_text(encoding="utf-8")
-    result = build_effect(text, str(path), BuildOptions(profile=declared_profile(text), languages=()))
+    result = build_effect(text, str(path), BuildOptions(profile=DEFAULT_PROFILE, languages=()))
     errors = [d for d in result.diagnostics if d.is_error]
     if errors or result.metadata is None or result.glsl is None:
         reason = errors[0].format() if errors else "no metadata or GLSL"

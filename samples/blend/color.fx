@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>ColorBlendEffect</class>
 /// <description>Color blend mode: the top layer's hue and saturation with the base layer's luminosity; good for tinting.</description>
+/// <profile>ps_3_0</profile>
 
 // Photoshop's "Color" blend mode as a two-input effect.
 // input (s0) is the top (blend) layer, BaseLayer (s1) the layer underneath; both arrive

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>HueBlendEffect</class>
 /// <description>Hue blend mode: the top layer's hue with the base layer's saturation and luminosity.</description>
+/// <profile>ps_3_0</profile>
 
 // Photoshop's "Hue" blend mode as a two-input effect.
 // input (s0) is the top (blend) layer, BaseLayer (s1) the layer underneath; both arrive

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>LuminosityBlendEffect</class>
 /// <description>Luminosity blend mode: the top layer's luminosity with the base layer's hue and saturation.</description>
+/// <profile>ps_3_0</profile>
 
 // Photoshop's "Luminosity" blend mode as a two-input effect.
 // input (s0) is the top (blend) layer, BaseLayer (s1) the layer underneath; both arrive

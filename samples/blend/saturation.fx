@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>SaturationBlendEffect</class>
 /// <description>Saturation blend mode: the top layer's saturation with the base layer's hue and luminosity.</description>
+/// <profile>ps_3_0</profile>
 
 // Photoshop's "Saturation" blend mode as a two-input effect.
 // input (s0) is the top (blend) layer, BaseLayer (s1) the layer underneath; both arrive

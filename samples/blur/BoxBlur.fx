@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>BoxBlurEffect</class>
 /// <description>Averages a square neighbourhood of each pixel evenly: a simple, slightly boxy-looking blur.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>DirectionalBlurEffect</class>
 /// <description>Smears the picture along one direction, like a photo of something moving fast (motion blur).</description>
 

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>GaussianBlurEffect</class>
 /// <description>A smooth, natural-looking blur that weights each neighbour by a bell curve of its distance (a 7x7 Gaussian kernel).</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Blur radius in pixels of the input; the kernel's standard deviation is half of it.</summary>
 /// <minValue>0</minValue>

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PoissonDiskBlurEffect</class>
 /// <description>A round, soft-edged blur from twelve taps scattered irregularly over a disc, so no grid pattern shows (lens-like bokeh).</description>
 

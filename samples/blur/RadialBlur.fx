@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>RadialBlurEffect</class>
 /// <description>Blurs the picture in circles around a point, as if it spun during the exposure (spin blur).</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>The centre of the spin.</summary>
 /// <minValue>0,0</minValue>

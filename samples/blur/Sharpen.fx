@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>SharpenEffect</class>
 /// <description>Crispens fine detail with a small Laplacian kernel: each pixel is pushed away from the average of its four neighbours.</description>
 

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>TiltShiftEffect</class>
 /// <description>Keeps a horizontal band sharp and blurs more and more above and below it, which makes real scenes look like miniature models.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Vertical position of the sharp band (0 top, 1 bottom).</summary>
 /// <minValue>0</minValue>

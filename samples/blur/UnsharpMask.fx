@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>UnsharpMaskEffect</class>
 /// <description>The darkroom sharpening trick: subtracts a blurred copy to find the edges, then adds them back stronger.</description>
 

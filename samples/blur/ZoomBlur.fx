@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ZoomBlurEffect</class>
 /// <description>Streaks the picture outwards from a point, as if the camera zoomed in during the exposure (a telescopic blur).</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>BloomEffect</class>
 /// <description>Makes bright areas glow and bleed into their surroundings, like an over-exposed lens.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>BrightExtractEffect</class>
 /// <description>Keeps only the parts of the picture brighter than a threshold, rescaled to full range; the first stage of a bloom.</description>
 

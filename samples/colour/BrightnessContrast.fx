@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>BrightnessContrastEffect</class>
 /// <description>Lifts or lowers the brightness and stretches or squeezes the contrast around mid-grey.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>CartoonColorEffect</class>
 /// <description>Flattens the shading into a few bands of brightness while keeping (and boosting) the hue, like cel-painted animation.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ChannelMixerEffect</class>
 /// <description>Builds each output channel as a weighted mix of the input's red, green and blue, like a darkroom channel mixer.</description>
 

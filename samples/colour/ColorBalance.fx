@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ColorBalanceEffect</class>
 /// <description>Shifts the colour of the shadows, midtones and highlights separately, like the colour wheels of a grading tool.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ColorKeyAlphaEffect</class>
 /// <description>Makes one colour transparent, like a green-screen key; colours near it become partly transparent.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ColorReplaceEffect</class>
 /// <description>Replaces one colour (and those near it) with another, keeping the shading of the original.</description>
 

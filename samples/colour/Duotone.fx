@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>DuotoneEffect</class>
 /// <description>Maps the brightness of the picture onto a gradient between two inks, as in two-colour printing.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>GammaEffect</class>
 /// <description>Applies a gamma curve, brightening or darkening the midtones while black and white stay put.</description>
 

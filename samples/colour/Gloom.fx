@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>GloomEffect</class>
 /// <description>The dark twin of bloom: shadows spread and deepen while colours wash out, for a moody, overcast look.</description>
 

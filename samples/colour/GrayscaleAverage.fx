@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>GrayscaleAverageEffect</class>
 /// <description>Converts the picture to grey by averaging red, green and blue equally; flatter than a luma mix, blues look lighter.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>GrayscaleLightnessEffect</class>
 /// <description>Converts the picture to grey with the HSL lightness, the midpoint of the strongest and weakest channel; saturated colours stay mid-grey.</description>
 

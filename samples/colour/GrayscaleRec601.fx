@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>GrayscaleRec601Effect</class>
 /// <description>Converts the picture to grey with the Rec. 601 (NTSC/SDTV) luma weights, the classic television mix.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>GrayscaleRec709Effect</class>
 /// <description>Converts the picture to grey with the Rec. 709 (HDTV/sRGB) luma weights, which favour green more than Rec. 601.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>HueShiftEffect</class>
 /// <description>Rotates every hue around the colour wheel, keeping brightness and saturation.</description>
 

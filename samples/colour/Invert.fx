@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>InvertEffect</class>
 /// <description>Turns the picture into its colour negative.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>LevelsEffect</class>
 /// <description>Photo-editor levels: remaps the input black and white points, bends the midtones and sets the output range.</description>
 

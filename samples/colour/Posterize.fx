@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PosterizeEffect</class>
 /// <description>Reduces each colour channel to a few levels, like a screen print with a limited palette.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>SaturationEffect</class>
 /// <description>Makes colours more vivid or washes them out towards grey.</description>
 

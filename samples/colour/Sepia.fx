@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>SepiaEffect</class>
 /// <description>Gives the picture the warm brown cast of an old sepia-toned photograph.</description>
 

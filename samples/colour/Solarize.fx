@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>SolarizeEffect</class>
 /// <description>Inverts the tones brighter than a threshold, the Sabattier effect of partly re-exposed photographic film.</description>
 

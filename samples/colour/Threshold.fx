@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ThresholdEffect</class>
 /// <description>Turns every pixel pure black or pure white depending on its brightness, with an optional soft edge.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>TintEffect</class>
 /// <description>Multiplies the picture by a colour, as if seen through tinted glass.</description>
 

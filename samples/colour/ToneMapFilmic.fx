@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ToneMapFilmicEffect</class>
 /// <description>A film-like tone curve (a rational fit of the ACES reference transform): punchy contrast, a toe in the shadows and soft highlight roll-off.</description>
 

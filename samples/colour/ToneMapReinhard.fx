@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ToneMapReinhardEffect</class>
 /// <description>Exposes the picture brighter and rolls the highlights off smoothly with Reinhard's extended operator instead of clipping them.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>VibranceEffect</class>
 /// <description>Boosts the saturation of dull colours more than that of already vivid ones, so skin tones do not turn garish.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>BandedSwirlEffect</class>
 /// <description>Concentric rings around a point, each rotated by its own amount, like the rings of a combination lock turned out of line.</description>
 

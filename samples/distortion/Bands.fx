@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>BandsEffect</class>
 /// <description>Slices the picture into horizontal strips and slides each one sideways by its own amount, like a glitching video signal.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>BarrelDistortionEffect</class>
 /// <description>Bows straight lines outwards like a wide-angle or fisheye lens, using the polynomial radial lens model.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>BulgeEffect</class>
 /// <description>Pushes the picture outwards inside a circle, as if a ball were pressing up from behind the surface.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ChromaticAberrationEffect</class>
 /// <description>Splits the colours towards the edges of the picture, like a cheap lens that focuses red, green and blue at slightly different sizes.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>FisheyeEffect</class>
 /// <description>Views the picture through a round fisheye lens: the middle swells, straight lines curve, and the lens edge squeezes a wide view into a circle.</description>
 

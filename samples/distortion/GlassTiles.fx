@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>GlassTilesEffect</class>
 /// <description>Views the picture through a wall of bevelled glass blocks: each block bends the view and catches light on its edges.</description>
 

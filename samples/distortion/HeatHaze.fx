@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>HeatHazeEffect</class>
 /// <description>Shimmering air above a hot road: the picture wavers in small rising ripples that are strongest at the bottom; animate Time.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>KaleidoscopeEffect</class>
 /// <description>Repeats one wedge of the picture around a point with mirrored copies, like the view down a kaleidoscope.</description>
 

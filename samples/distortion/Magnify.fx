@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>MagnifyEffect</class>
 /// <description>A round magnifying glass with a hard rim that enlarges the picture under it.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>MirrorEffect</class>
 /// <description>Reflects one side of the picture onto the other across a vertical and/or horizontal mirror line.</description>
 

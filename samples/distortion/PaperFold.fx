@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PaperFoldEffect</class>
 /// <description>Folds the right-hand part of the picture back over itself along a vertical crease, showing the shaded back of the page.</description>
 

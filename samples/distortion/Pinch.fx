@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PinchEffect</class>
 /// <description>Pulls the picture in towards a point, as if the surface were pinched and drawn backwards.</description>
 

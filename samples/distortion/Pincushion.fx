@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PincushionEffect</class>
 /// <description>Pinches straight lines inwards like a telephoto lens; with matching settings it also corrects the bulge of a barrel-distorted photo.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PivotEffect</class>
 /// <description>Turns and scales the picture about a pivot point of your choice; the pivot stays fixed on screen.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>DiagonalPixelateEffect</class>
 /// <description>Breaks the picture into flat-coloured diamonds, a pixelation on a grid turned by 45 degrees.</description>
 

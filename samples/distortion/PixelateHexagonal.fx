@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>HexPixelateEffect</class>
 /// <description>Breaks the picture into flat-coloured hexagons, like a honeycomb mosaic.</description>
 

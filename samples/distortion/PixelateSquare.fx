@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PixelateEffect</class>
 /// <description>Breaks the picture into big square-ish blocks of flat colour, like an extreme close-up of a low-resolution screen.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PolarCoordinatesEffect</class>
 /// <description>Wraps the rectangular picture round into a disc: its width becomes the angle and its height the radius, bottom edge at the centre, like a "tiny planet".</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>PolarUnwrapEffect</class>
 /// <description>The inverse of the polar wrap: unrolls the picture around a centre into a strip, angle across and distance from the centre down.</description>
 

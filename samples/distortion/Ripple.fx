@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>RippleEffect</class>
 /// <description>Circular waves spread out from a point, as if a stone dropped into water; animate Phase to make them travel.</description>
 

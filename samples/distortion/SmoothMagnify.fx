@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>SmoothMagnifyEffect</class>
 /// <description>A magnifying lens whose edge blends smoothly into the surrounding picture instead of a hard rim.</description>
 

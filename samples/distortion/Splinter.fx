@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>SplinterEffect</class>
 /// <description>Shatters the picture into wedge-shaped shards around a point; each shard is pushed out and turned by its own random amount.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Point the cracks radiate from.</summary>
 /// <minValue>0,0</minValue>

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>SwirlEffect</class>
 /// <description>Twists the picture around a point; the twist is strongest at the centre and fades to nothing at the edge of the swirl.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>TilesEffect</class>
 /// <description>Repeats the whole picture as a grid of small tiles separated by grout lines.</description>
 

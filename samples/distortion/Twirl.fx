@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>TwirlEffect</class>
 /// <description>A soft whirlpool: the picture turns around a point by an amount that dies away smoothly (Gaussian falloff), with no visible rim.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>WaveEffect</class>
 /// <description>Wobbles the picture with crossing sine waves, like a flag or a reflection on moving water; animate Phase.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>AngularGradientEffect</class>
 /// <description>A conic gradient: the colour sweeps around a centre like the hand of a clock, from one colour to another and back.</description>
 

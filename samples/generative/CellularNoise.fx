@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>CellularNoiseEffect</class>
 /// <description>Worley (cellular) noise: random points scattered on a grid, each pixel shaded by its distance to the nearest one, like cells, scales or cracked mud.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Number of cells across the element's height.</summary>
 /// <minValue>1</minValue>

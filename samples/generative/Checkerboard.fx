@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>CheckerboardEffect</class>
 /// <description>Fills the element with a checkerboard of two colours, the usual backdrop for showing transparency.</description>
 

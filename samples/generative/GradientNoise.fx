@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>GradientNoiseEffect</class>
 /// <description>Perlin-style gradient noise: random slopes on a grid, blended smoothly and summed over octaves, shown as marble-like veins or plain noise.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Size of the largest features: grid cells across the element's height.</summary>
 /// <minValue>1</minValue>

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>HslWheelEffect</class>
 /// <description>Draws an HSL colour wheel: hue goes round, saturation grows from grey at the centre to the rim, lightness is a parameter.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>HsvWheelEffect</class>
 /// <description>Draws an HSV colour wheel: hue goes round, saturation grows from the white centre to the rim, value is a parameter.</description>
 

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>JuliaEffect</class>
 /// <description>Draws a Julia set, the Mandelbrot set's cousin where the constant is fixed and the starting point varies; move Constant to reshape it.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>The constant c of z^2 + c (x real, y imaginary); points near the Mandelbrot set's edge give the richest shapes.</summary>
 /// <type>Vector</type>

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>LinearGradientEffect</class>
 /// <description>Fills the element with a straight colour gradient between two points, inside the element's own shape.</description>
 

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>MandelbrotEffect</class>
 /// <description>Draws the Mandelbrot set with smooth, banded colouring of the escape time; pan with Center and dive in with Zoom.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Point of the complex plane at the middle of the element (x real, y imaginary).</summary>
 /// <type>Vector</type>

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>PlasmaEffect</class>
 /// <description>The classic demo-scene plasma: interfering sine waves mapped through a cycling colour palette; animate Time.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Animation time in seconds.</summary>
 /// <minValue>0</minValue>

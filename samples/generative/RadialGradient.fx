@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>RadialGradientEffect</class>
 /// <description>Fills the element with a round colour gradient spreading from a centre, inside the element's own shape.</description>
 

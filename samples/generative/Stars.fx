@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>StarsEffect</class>
 /// <description>A twinkling star field over a deep night-sky gradient; each star has its own place, size, colour and twinkle; animate Time.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Number of star cells across the element's height (about one star per cell).</summary>
 /// <minValue>4</minValue>

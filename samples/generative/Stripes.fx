@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>StripesEffect</class>
 /// <description>Fills the element with parallel bands of two colours at any angle, with adjustable width and soft or hard edges.</description>
 

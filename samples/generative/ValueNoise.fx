@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>ValueNoiseEffect</class>
 /// <description>Soft cloudy noise: random values on a grid, smoothly interpolated and summed over several octaves (fractal value noise).</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Size of the largest features: grid cells across the element's height.</summary>
 /// <minValue>1</minValue>

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>SphereTextureMapEffect</class>
 /// <description>Wraps a second texture around a lit sphere and floats the globe over the input.</description>
+/// <profile>ps_3_0</profile>
 // ps_3_0: atan2 and asin expand to long polynomial approximations; with the lighting they
 // do not fit ps_2_0's 64 arithmetic instruction slots.
 

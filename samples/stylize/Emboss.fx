@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>EmbossEffect</class>
 /// <description>Turns the picture into a grey relief, as if pressed into metal and lit from one side.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>FilmGrainEffect</class>
 /// <description>Adds fine, animated photographic grain, strongest in the midtones as on real film; animate Time for a moving grain.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>FrostedGlassEffect</class>
 /// <description>The picture seen through frosted glass: every pixel shows a randomly displaced neighbour, blurring it into a fine speckle.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>FrostyOutlineEffect</class>
 /// <description>Coats the edges of the picture in glittering frost: icy white outlines with a crystalline, jittered texture over a cooled picture.</description>
 

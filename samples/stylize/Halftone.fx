@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>HalftoneEffect</class>
 /// <description>Prints the picture as a screen of dots on a rotated grid, bigger dots where it is darker, like a newspaper photo.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>NightVisionEffect</class>
 /// <description>The view through night-vision goggles: amplified green brightness, noise, and a round eyepiece mask.</description>
 

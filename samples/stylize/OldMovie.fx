@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>OldMovieEffect</class>
 /// <description>Makes the picture look like a worn film print: sepia, flickering exposure, vertical scratches, dust and dark corners; animate Time.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Animation time in seconds; the scratches and flicker change with it.</summary>
 /// <minValue>0</minValue>

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ParametricEdgeEffect</class>
 /// <description>Outlines the edges of the picture in a colour of your choice, with adjustable thickness and sensitivity, over the original or a flat background.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>ScanlinesEffect</class>
 /// <description>Imitates an old CRT monitor: dark gaps between horizontal scan lines, a faint RGB phosphor mask and a slight bloom of bright lines.</description>
 

@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>SketchEffect</class>
 /// <description>Redraws the picture as a pencil sketch on paper: dark outlines where the brightness changes, diagonal hatching in the shadows.</description>
 

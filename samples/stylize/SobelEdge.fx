@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>SobelEdgeEffect</class>
 /// <description>Finds the edges of the picture with the Sobel operator and draws them bright on black, like a line drawing in negative.</description>
 

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>ToonEffect</class>
 /// <description>A cartoon look: colours flattened into a few bands and dark ink outlines drawn along the edges.</description>
+/// <profile>ps_3_0</profile>
 
 /// <summary>Number of colour levels per channel.</summary>
 /// <minValue>2</minValue>

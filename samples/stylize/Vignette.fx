@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>VignetteEffect</class>
 /// <description>Darkens (or tints) the picture towards its edges, drawing the eye to the centre like an old lens.</description>
 

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>BurnTransitionEffect</class>
 /// <description>The input burns away from a noisy glowing edge, and the second picture is behind it.</description>
+/// <profile>ps_3_0</profile>
 // ps_3_0: two octaves of value noise (two four-lane hashes, some 30 slots each, and their
 // interpolation) are beyond ps_2_0's 64 arithmetic instruction slots.
 

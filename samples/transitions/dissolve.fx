@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>DissolveTransitionEffect</class>
 /// <description>Dissolves the input into the second picture grain by grain, driven by noise.</description>
+/// <profile>ps_3_0</profile>
 // ps_3_0: the value noise and the per-grain hash (two hashes of some 30 slots each in ps_2_0,
 // plus the interpolation) do not fit ps_2_0's 64 arithmetic slots.
 

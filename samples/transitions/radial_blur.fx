@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>RadialBlurTransitionEffect</class>
 /// <description>Both pictures streak outwards from a centre, as if zooming at speed, while one replaces the other.</description>
+/// <profile>ps_3_0</profile>
 
 // A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
 // replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).

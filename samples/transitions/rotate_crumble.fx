@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>RotateCrumbleTransitionEffect</class>
 /// <description>Tiles of the input spin and shrink away one after another, revealing the second picture.</description>
+/// <profile>ps_3_0</profile>
 
 // A transition from input (s0, the picture shown now) to Texture2 (s1, the picture that
 // replaces it). Animate Progress from 0 (only input) to 1 (only Texture2).

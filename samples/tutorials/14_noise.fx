@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>Lesson14FilmGrainEffect</class>
 /// <description>Lesson 14: noise. Adds animated film grain made from a hash function and value noise.</description>
+/// <profile>ps_3_0</profile>
 
 // ---------------------------------------------------------------------------------------------
 // Lesson 14 - Noise
@@ -20,7 +20,7 @@
 // layers ("octaves") at double the frequency and half the strength gives fractal noise.
 // Hashes are expensive: one costs some 45 instruction slots in ps_2_0, so the five this shader
 // uses would not fit in ps_2_0's 64 (not even two would). That is
-// why the first line asks for ps_3_0 (lesson 15 says more). In ps_2_0, read a noise *texture*
+// why its <profile> tag asks for ps_3_0 (lesson 15 says more). In ps_2_0, read a noise *texture*
 // instead (lesson 13's idea): one texture read instead of five hashes.
 // ---------------------------------------------------------------------------------------------
 

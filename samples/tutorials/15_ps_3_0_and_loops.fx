@@ -1,11 +1,13 @@
-// Profile: ps_3_0
 /// <class>Lesson15BoxBlurEffect</class>
 /// <description>Lesson 15: ps_3_0 and loops. A blur whose number of samples is a parameter, something only ps_3_0 can do.</description>
+/// <profile>ps_3_0</profile>
 
 // ---------------------------------------------------------------------------------------------
 // Lesson 15 - Beyond ps_2_0: shader model 3 and loops
 // ---------------------------------------------------------------------------------------------
-// The first line of this file tells Shazzam to compile for ps_3_0. Silverlight and WPF 3.5
+// The `/// <profile>ps_3_0</profile>` tag at the top tells Shazzam to compile this file for
+// ps_3_0, whatever default the Settings panel's target (or shazzam-compile's --profile) gives;
+// a file without the tag is compiled for that default, usually ps_2_0. Silverlight and WPF 3.5
 // only run ps_2_0, which allows 64 arithmetic and 32 texture instructions, 32 constant
 // registers and no real loops or branches (loops are unrolled, so their count must be a
 // compile-time constant). WPF 4 and later also run ps_3_0:

@@ -1,6 +1,6 @@
-// Profile: ps_3_0
 /// <class>Lesson16OldFilmEffect</class>
 /// <description>Lesson 16: putting it together. An old film look from everything so far: sepia through colour maths, a vignette from coordinates, jitter from distortion, grain and scratches from noise.</description>
+/// <profile>ps_3_0</profile>
 
 // ---------------------------------------------------------------------------------------------
 // Lesson 16 - Putting it together

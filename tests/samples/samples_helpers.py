@@ -10,20 +10,22 @@ import numpy as np
 from shazzam.compiler.pipeline import BuildOptions, build_effect
 from shazzam.runtime.effect import Effect, Renderer
 
-_PROFILE = re.compile(r"^\s*//\s*Profile:\s*(\S+)")
+# Read with a pattern of its own, not the compiler's tag reader: the tests then check that the
+# compiler's effective profile is the one the file declares.
+_PROFILE = re.compile(r"^///\s*<profile>\s*(\S+?)\s*</profile>", re.MULTILINE)
 
 
 def declared_profile(text: str) -> str:
-    """The profile a sample's first line names (`// Profile: ps_3_0`); ps_2_0 when it names none."""
-    first = text.splitlines()[0] if text else ""
-    match = _PROFILE.match(first)
+    """The profile a sample's `/// <profile>ps_3_0</profile>` tag names; ps_2_0 when it names none."""
+    match = _PROFILE.search(text)
     return match.group(1) if match else "ps_2_0"
 
 
 def sample_effect(renderer: Renderer, path: Path) -> Effect:
-    """The sample at `path` compiled for its declared profile; fails the test when it does not build."""
+    """The sample at `path` built as the editor would (ps_2_0 by default, its `<profile>` tag
+    overriding that); fails the test when it does not build."""
     text = path.read_text(encoding="utf-8")
-    build = build_effect(text, str(path), BuildOptions(profile=declared_profile(text), languages=()))
+    build = build_effect(text, str(path), BuildOptions(profile="ps_2_0", languages=()))
     assert build.ok and build.glsl is not None, [d.format() for d in build.diagnostics]
     return renderer.effect(build.glsl, build.metadata)
 

@@ -3,7 +3,8 @@ profile, carries the Shazzam tags the editor and the wrapper generators need, ha
 name, and renders something sensible with its defaults (finite, not one flat colour, valid
 premultiplied RGBA, different from its input), pinned by a golden image.
 
-The profile is read from the first line (`// Profile: ps_3_0`; ps_2_0 when absent). A file whose
+Each is compiled with the default profile ps_2_0; a ps_3_0 sample says so with a `<profile>` tag,
+which must override that default. A file whose
 defaults deliberately leave the picture unchanged says `// Identity: true` in its header.
 Golden images live in tests/samples/golden/ (128x96, premultiplied RGBA8 stored as straight-alpha
 PNG); `SHAZZAM_UPDATE_GOLDEN=1` rewrites them.
@@ -46,7 +47,7 @@ def _id(path: Path) -> str:
 
 def compile_sample(path: Path) -> tuple[Compilation, EffectMetadata | None, list]:
     """Compilation, metadata (None if the compile failed) and every diagnostic of both steps."""
-    compilation = compile_file(path, profile=declared_profile(path.read_text(encoding="utf-8")))
+    compilation = compile_file(path, profile="ps_2_0")  # the default; a <profile> tag overrides it
     diagnostics = list(compilation.diagnostics)
     if not compilation.ok:
         return compilation, None, diagnostics
@@ -139,6 +140,12 @@ def test_class_names_are_unique_across_the_library():
             clashes.append(f"{name}: {seen[name]} and {_id(path)}")
         seen[name] = _id(path)
     assert not clashes, "duplicate class names:\n" + "\n".join(clashes)
+
+
+def test_no_sample_declares_its_profile_with_the_old_comment():
+    """`// Profile: ps_3_0` was read by our tests only; the editor and the CLIs read `<profile>`."""
+    old = [_id(p) for p in SAMPLE_FILES if re.search(r"^\s*//\s*Profile:", p.read_text(encoding="utf-8"), re.MULTILINE)]
+    assert not old, "use /// <profile>ps_3_0</profile> instead of // Profile: in " + ", ".join(old)
 
 
 def read_tags_of(path: Path) -> FileTags:

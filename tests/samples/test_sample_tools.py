@@ -18,9 +18,9 @@ GOOD = """/// <class>HalfEffect</class>
 sampler2D input : register(s0);
 float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(input, uv) * 0.5; }
 """
-LOOKUP = """// Profile: ps_3_0
-/// <class>LookupEffect</class>
+LOOKUP = """/// <class>LookupEffect</class>
 /// <description>Looks colours up.</description>
+/// <profile>ps_3_0</profile>
 sampler2D input : register(s0);
 sampler2D ColorMap : register(s1);
 float4 main(float2 uv : TEXCOORD) : COLOR { return tex2D(ColorMap, float2(tex2D(input, uv).r, 0.5)); }
@@ -60,10 +60,11 @@ def library(tmp_path: Path) -> Path:
     return tmp_path
 
 
-def test_profile_comes_from_the_first_line_only(sheet_tool):
+def test_profile_comes_from_the_profile_tag_else_ps_2_0(sheet_tool):
     assert sheet_tool.declared_profile(LOOKUP) == "ps_3_0"
     assert sheet_tool.declared_profile(GOOD) == "ps_2_0"
-    assert sheet_tool.declared_profile("float x;\n// Profile: ps_3_0\n") == "ps_2_0"
+    assert sheet_tool.declared_profile("// Profile: ps_3_0\nfloat x;\n") == "ps_2_0"  # the old comment is not read
+    assert sheet_tool.declared_profile("/// <profile>ps_9_0</profile>\nfloat x;\n") == "ps_2_0"
 
 
 def test_preview_inputs_are_chosen_by_sampler_name_and_exist(sheet_tool):
