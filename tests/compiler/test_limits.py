@@ -383,44 +383,48 @@ def test_texture_kill_counts_as_a_texture_instruction():
 
 
 def test_an_expression_nested_thousands_deep_still_gets_an_estimate():
-    terms = " + ".join(f"uv.x * {i}.5" for i in range(3000))
-    e = est(f"return tex2D(input, uv) * ({terms});")
+    # built in the IR directly: tex2D(input, uv) * (x + x * 0.5 + x * 1.5 + ...), 3000 terms deep
+    m = module("return tex2D(input, uv) * uv.x;")
+    ret = m.entry.body.body[-1] if isinstance(m.entry.body, ir.Block) else m.entry.body
+    assert isinstance(ret, ir.Return) and isinstance(ret.value, ir.Binary)
+    x = ret.value.right
+    chain = x
+    for i in range(3000):
+        term = ir.Binary(x.type, None, "*", x, ir.Const(x.type, None, (i + 0.5,) * 4))
+        chain = ir.Binary(x.type, None, "+", chain, term)
+    ret.value = ir.Binary(x.type, None, "*", ret.value.left, chain)
+    e = estimate(m)
     assert e.texture == 1
     assert e.arithmetic >= 3000
+    assert e.functions == ()  # the flat count: no per-function breakdown
 
 
 # --------------------------------------------------------------------------- the sample library
-def _profile(text: str) -> str:
-    first = text.splitlines()[0] if text else ""
-    return "ps_3_0" if first.replace(" ", "").lower() == "//profile:ps_3_0" else "ps_2_0"
-
-
 SAMPLE_FILES = sorted(SAMPLES.glob("**/*.fx"))
 
 
-def test_every_ps_2_0_sample_is_within_the_ps_2_0_limits(capsys):
+def test_every_sample_is_within_the_limits_of_its_profile(capsys):
+    """Built as the editor builds them: ps_2_0 unless the sample's `<profile>` tag says ps_3_0."""
     assert SAMPLE_FILES
     over = []
     for path in SAMPLE_FILES:
         text = path.read_text(encoding="utf-8")
-        profile = _profile(text)
-        build = build_effect(text, path.name, BuildOptions(profile=profile, languages=(), glsl=False))
+        build = build_effect(text, path.name, BuildOptions(profile="ps_2_0", languages=(), glsl=False))
         module = build.compilation.module
         assert module is not None and build.ok, [d.format() for d in build.diagnostics if d.is_error]
         diags = Diagnostics()
         e = check_limits(module, diags)
         with capsys.disabled():
-            print(f"{path.relative_to(SAMPLES)} {profile}: {e.arithmetic} arithmetic, {e.texture} texture, "
+            print(f"{path.relative_to(SAMPLES)} {module.profile}: {e.arithmetic} arithmetic, {e.texture} texture, "
                   f"depth {e.dependent_depth}, {e.temporaries} temps, {e.constants} constants, "
                   f"{e.executed} executed")
-        if profile == "ps_2_0" and list(diags):
+        if list(diags):
             over.append((str(path.relative_to(SAMPLES)), [d.message for d in diags]))
     assert over == []
 
 
 @pytest.mark.parametrize("path", SAMPLE_FILES[:1])
 def test_estimate_is_a_pure_function_of_the_module(path):
-    text = path.read_text(encoding="utf-8")
-    m = compile_hlsl(text, path.name, profile=_profile(text)).module
+    m = compile_hlsl(path.read_text(encoding="utf-8"), path.name).module
     assert m is not None
     assert estimate(m) == estimate(m)
