@@ -1,4 +1,3 @@
-// Profile: ps_2_0
 /// <class>RainbowRippleEffect</class>
 /// <description>Rings of waves spread from a point; each crest bends the picture and tints it with a shifting rainbow. Animate Phase to make the water move.</description>
 

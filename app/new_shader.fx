@@ -1,6 +1,6 @@
-// Profile: ps_2_0
 /// <class>{class_name}</class>
 /// <description>What {class_name} does, in one sentence.</description>
+// For shader model 3 (loops, tex2Dlod, 224 registers), add the line /// <profile>ps_3_0</profile> above.
 
 // The element the effect is applied to.
 sampler2D input : register(s0);

@@ -18,8 +18,12 @@ class Shader:
 
 
 def profile_of(source: str) -> str:
-    first = source.splitlines()[0] if source else ""
-    return "ps_3_0" if "ps_3_0" in first else "ps_2_0"
+    """The profile a sample's `<profile>` tag declares, else ps_2_0 (what the compiler would pick)."""
+    from shazzam.compiler.diagnostics import Diagnostics
+    from shazzam.compiler.source import SourceFile
+    from shazzam.compiler.tags import declared_profile
+
+    return declared_profile(SourceFile("sample.fx", source), "ps_2_0", Diagnostics())
 
 
 def samples() -> list[Shader]:

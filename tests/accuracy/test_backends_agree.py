@@ -14,7 +14,6 @@ has the measurements.
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import numpy as np
@@ -31,7 +30,6 @@ SAMPLES = sorted((ROOT / "samples").rglob("*.fx"))
 # rounding tie, not a semantic difference (docs/accuracy.md measures it).
 SIZE = (64, 32)
 STEP = 1.0 / 255.0
-_PROFILE = re.compile(r"^\s*//\s*Profile:\s*(\S+)")
 
 # sample -> (largest fraction of pixels allowed beyond 1/255, why)
 _ESCAPE = (
@@ -55,11 +53,6 @@ TOLERANCE_8BIT: dict[str, tuple[float, str]] = {
 
 def _id(path: Path) -> str:
     return path.relative_to(ROOT / "samples").as_posix()
-
-
-def profile_of(text: str) -> str:
-    match = _PROFILE.match(text.splitlines()[0]) if text else None
-    return match.group(1) if match else "ps_2_0"
 
 
 def clamped(raw: np.ndarray) -> np.ndarray:
@@ -91,7 +84,7 @@ def settings(metadata, setting: str) -> dict[str, object]:
 @pytest.mark.parametrize("path", SAMPLES, ids=_id)
 def test_sample_renders_the_same_through_both_back_ends(path: Path, setting: str, renderer, pictures):
     text = path.read_text(encoding="utf-8")
-    b = build(text, profile_of(text), path.name)
+    b = build(text, "ps_2_0", path.name)  # the default; a ps_3_0 sample's <profile> tag overrides it
     inputs = {s.register: pictures[s.register] for s in b.metadata.samplers}
     values = settings(b.metadata, setting)
     out = clamped(gpu(renderer, b, SIZE, inputs=inputs, values=values))
@@ -102,7 +95,7 @@ def test_sample_renders_the_same_through_both_back_ends(path: Path, setting: str
 @pytest.mark.parametrize("path", SAMPLES, ids=_id)
 def test_sample_renders_the_same_from_8bit_inputs(path: Path, renderer, pictures):
     text = path.read_text(encoding="utf-8")
-    b = build(text, profile_of(text), path.name)
+    b = build(text, "ps_2_0", path.name)  # the default; a ps_3_0 sample's <profile> tag overrides it
     inputs = {s.register: (pictures[s.register] * 255 + 0.5).astype(np.uint8) for s in b.metadata.samplers}
     out = clamped(gpu(renderer, b, SIZE, inputs=inputs))
     ref = render_reference(
