@@ -25,7 +25,7 @@ E_WRAPPER = "SZ3201"  # a wrapper that cannot be generated safely (shazzam-compi
 
 @dataclass(frozen=True)
 class BuildOptions:
-    profile: str = "ps_2_0"
+    profile: str = "ps_2_0"  # a default that a <profile> tag overrides
     target: str = "wpf"  # or 'silverlight'; a <target> tag overrides it
     namespace: str | None = None  # a default that a <namespace> tag overrides
     class_name: str | None = None  # overrides <class>
