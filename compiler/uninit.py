@@ -44,42 +44,32 @@ from dataclasses import dataclass, field
 from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
-from .ir_walk import child_statements, children, expressions, written_variables
+from .ir_walk import children, written_variables
 from .loops import Loop, loop_bounds
 from .source import Span
-from .types import ArrayType, MatrixType, ScalarType, Type, VectorType
+from .types import MatrixType, ScalarType, Type, VectorType
 
 State = dict[ir.Variable, int]  # variable -> mask of its components assigned on every path
 _PATH_NODES = (ir.VarRef, ir.Swizzle, ir.MatrixElements, ir.Index, ir.Member)
 
 
 def check_uninitialized(module: ir.Module, diags: Diagnostics) -> None:
-    """Add X4000 warnings for reads of variables that some path leaves unassigned."""
+    """Add X4000 warnings for reads of variables that some path leaves unassigned.
+
+    The functions analysed are the entry point and those its live code calls (found by the same
+    pass, so reachability costs no walk of its own): fxc compiles nothing else.
+    """
     bounds: dict[Loop, int | None] = {}
-    for fn in _reachable_functions(module):
-        _Flow(module, diags, bounds, fn).run()
-
-
-def _reachable_functions(module: ir.Module) -> list[ir.Function]:
-    """The entry point and every function it calls, directly or not."""
-    seen: dict[int, ir.Function] = {}
+    seen: set[int] = set()
     pending = [module.entry] if module.entry is not None else []
     while pending:
         fn = pending.pop()
         if id(fn) in seen or fn.body is None:
             continue
-        seen[id(fn)] = fn
-        stack: list[ir.Stmt] = [fn.body]
-        while stack:
-            s = stack.pop()
-            exprs = expressions(s)
-            while exprs:
-                e = exprs.pop()
-                if isinstance(e, ir.Call):
-                    pending.append(e.function)
-                exprs.extend(children(e))
-            stack.extend(child_statements(s))
-    return list(seen.values())
+        seen.add(id(fn))
+        flow = _Flow(module, diags, bounds, fn)
+        flow.run()
+        pending.extend(flow.callees)
 
 
 def _components(t: Type) -> tuple[int, ...] | None:
@@ -119,41 +109,41 @@ class _Path:
 
 
 def _path(e: ir.Expr) -> _Path | None:
-    if isinstance(e, ir.VarRef):
-        return _Path(e.var, _components(e.var.type), False, [])
-    if not isinstance(e, _PATH_NODES):
+    """The path `e` names, or None when it is not a variable seen through selections."""
+    chain: list[ir.Expr] = []
+    while isinstance(e, _PATH_NODES) and not isinstance(e, ir.VarRef):  # a loop: chains may be deep
+        chain.append(e)
+        e = e.base  # type: ignore[attr-defined]
+    if not isinstance(e, ir.VarRef):
         return None
-    p = _path(e.base)  # type: ignore[attr-defined]
-    if p is None:
-        return None
-    comps = p.components
-    if isinstance(e, ir.Member) or comps is None:
-        if isinstance(e, ir.Index):
-            p.indices.append(e.index)
-        p.components = None
-        return p
-    try:
-        if isinstance(e, ir.Swizzle):
-            p.components = tuple(comps[c] for c in e.components)
-        elif isinstance(e, ir.MatrixElements):
-            cols = e.base.type.cols  # type: ignore[attr-defined]
-            p.components = tuple(comps[r * cols + c] for r, c in e.elements)
-        else:  # Index into a vector (one component) or a matrix (one row)
-            assert isinstance(e, ir.Index)
-            p.indices.append(e.index)
-            base = e.base.type
-            width = base.cols if isinstance(base, MatrixType) else 1
-            if isinstance(base, ArrayType):
-                p.components = None
-                return p
-            k = _constant_index(e.index)
-            if k is None or not 0 <= k * width < len(comps):
-                p.loose = True
-            else:
-                p.components = comps[k * width : (k + 1) * width]
-    except (IndexError, AttributeError):  # a malformed selection: treat as the whole variable
-        p.components = None
+    p = _Path(e.var, _components(e.var.type), False, [])
+    for sel in reversed(chain):
+        if isinstance(sel, ir.Index):
+            p.indices.append(sel.index)
+        if p.components is not None:
+            p.components = _select(sel, p.components, p)
     return p
+
+
+def _select(sel: ir.Expr, comps: tuple[int, ...], p: _Path) -> tuple[int, ...] | None:
+    """The root components `sel` picks out of its base's `comps` (None: the whole root)."""
+    try:
+        if isinstance(sel, ir.Swizzle):
+            return tuple(comps[c] for c in sel.components)
+        if isinstance(sel, ir.MatrixElements):
+            cols = sel.base.type.cols  # type: ignore[attr-defined]
+            return tuple(comps[r * cols + c] for r, c in sel.elements)
+        if isinstance(sel, ir.Index) and isinstance(sel.base.type, VectorType | MatrixType | ScalarType):
+            base = sel.base.type
+            width = base.cols if isinstance(base, MatrixType) else 1
+            k = _constant_index(sel.index)
+            if k is None or not 0 <= k * width < len(comps):
+                p.loose = True  # any of them
+                return comps
+            return comps[k * width : (k + 1) * width]
+    except (IndexError, AttributeError):  # a malformed selection: treat as the whole variable
+        pass
+    return None
 
 
 @dataclass
@@ -176,6 +166,11 @@ def _merge(*states: State | None) -> State | None:
     return {v: m & _and(rest, v) for v, m in first.items()}
 
 
+def _gains(before: State, after: State) -> bool:
+    """Whether `after` assigns a component of a variable live `before` that `before` does not."""
+    return any(after.get(v, 0) & ~m for v, m in before.items())
+
+
 def _and(states: list[State], var: ir.Variable) -> int:
     m = -1
     for s in states:
@@ -192,6 +187,7 @@ class _Flow:
         self.warned: set[int] = set()
         self.targets: list[_Target] = []
         self.outs = [p for p in fn.params if p.direction is ir.Direction.OUT]
+        self.callees: list[ir.Function] = []
 
     def run(self) -> None:
         assert self.fn.body is not None
@@ -229,48 +225,62 @@ class _Flow:
         if (have == 0) if p.loose else (have != needed):
             self._warn(p.var, span)
 
-    def _write(self, target: ir.Expr, state: State) -> None:
-        p = _path(target)
-        if p is None:
-            self._expr(target, state)
-            return
-        for index in p.indices:
-            self._expr(index, state)
+    def _write(self, p: _Path, state: State) -> None:
         full = self.full.get(p.var)
         if full is not None:
             state[p.var] = state.get(p.var, 0) | (full if p.components is None else _mask(p.components))
 
-    # ---------------------------------------------------------------- expressions
-    def _expr(self, e: ir.Expr, state: State) -> None:
-        """Check the reads of `e` and apply its writes, in evaluation order."""
-        if isinstance(e, _PATH_NODES):
-            p = _path(e)
-            if p is not None:
-                for index in p.indices:
-                    self._expr(index, state)
-                self._read(p, e.span, state)
-                return
-        if isinstance(e, ir.Assign):
-            self._expr(e.value, state)
-            self._write(e.target, state)
+    def _expr(self, root: ir.Expr, state: State) -> None:
+        """Check the reads of `root` and apply its writes, in evaluation order.
+
+        An explicit stack (last in, first out), not recursion: expressions may nest thousands deep.
+        Its items are expressions to evaluate, or a finished path to read ("read") or write ("write").
+        """
+        stack: list[ir.Expr | tuple[str, _Path, Span | None]] = [root]
+        while stack:
+            item = stack.pop()
+            if isinstance(item, tuple):
+                kind, p, span = item
+                if kind == "read":
+                    self._read(p, span, state)
+                else:
+                    self._write(p, state)
+                continue
+            e = item
+            if isinstance(e, _PATH_NODES):
+                p = _path(e)
+                if p is not None:
+                    stack.append(("read", p, e.span))
+                    stack.extend(reversed(p.indices))
+                    continue
+            if isinstance(e, ir.Assign):
+                self._push_write(stack, e.target)
+                stack.append(e.value)
+            elif isinstance(e, ir.Call):
+                self.callees.append(e.function)
+                params = e.function.params
+                pairs = list(zip(e.args, params, strict=False))
+                for a, p_ in reversed(pairs):  # after the call: out and inout arguments are written
+                    if p_.direction is not ir.Direction.IN:
+                        self._push_write(stack, a)
+                for a, p_ in reversed(pairs):  # first: in and inout arguments are read (copied in)
+                    if p_.direction is not ir.Direction.OUT:
+                        stack.append(a)
+            elif isinstance(e, ir.IntrinsicCall):
+                for i in reversed(e.out_args):
+                    self._push_write(stack, e.args[i])
+                stack.extend(reversed([a for i, a in enumerate(e.args) if i not in e.out_args]))
+            else:
+                stack.extend(reversed(children(e)))
+
+    def _push_write(self, stack: list, target: ir.Expr) -> None:
+        """Schedule a write to `target`: its index expressions are read first."""
+        p = _path(target)
+        if p is None:
+            stack.append(target)
             return
-        if isinstance(e, ir.Call):
-            for a, p in zip(e.args, e.function.params, strict=False):
-                if p.direction is not ir.Direction.OUT:
-                    self._expr(a, state)  # in and inout arguments are read (copied in)
-            for a, p in zip(e.args, e.function.params, strict=False):
-                if p.direction is not ir.Direction.IN:
-                    self._write(a, state)
-            return
-        if isinstance(e, ir.IntrinsicCall):
-            for i, a in enumerate(e.args):
-                if i not in e.out_args:
-                    self._expr(a, state)
-            for i in e.out_args:
-                self._write(e.args[i], state)
-            return
-        for child in children(e):
-            self._expr(child, state)
+        stack.append(("write", p, None))
+        stack.extend(reversed(p.indices))
 
     # ---------------------------------------------------------------- statements
     def _stmt(self, s: ir.Stmt, state: State | None) -> State | None:
@@ -351,8 +361,9 @@ class _Flow:
                 self._expr(s.condition, end)
         if forever:
             return _merge(*target.breaks)
-        if self._runs_once(s):
-            return _merge(end, *target.breaks)
+        once = _merge(end, *target.breaks)  # the exit if the body runs at least once
+        if once is not None and _gains(state, once) and self._runs_once(s):  # the trip count only when it matters
+            return once
         return _merge(state, end, *target.breaks)
 
     def _runs_once(self, s: Loop) -> bool:
