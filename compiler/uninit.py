@@ -343,9 +343,12 @@ class _Flow:
                 if state is None:
                     return None
         condition = s.condition
-        forever = condition is None or _constant_truth(condition) is True
+        truth = None if condition is None else _constant_truth(condition)
+        forever = condition is None or truth is True
         if condition is not None and not isinstance(s, ir.DoWhile):
             self._expr(condition, state)
+            if truth is False:
+                return state  # the body never runs: fxc drops it, and so nothing in it is checked
         target = _Target(is_loop=True)
         self.targets.append(target)
         try:

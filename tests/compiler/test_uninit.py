@@ -537,3 +537,32 @@ def test_check_uninitialized_adds_warnings_to_the_given_collector(profile):
     found = Diagnostics()
     check_uninitialized(c.module, found)
     assert [(d.severity.value, d.code, d.span.line, d.span.column) for d in found] == [("warning", "X4000", 3, 51)]
+
+
+def test_a_counting_while_loop_runs_its_body_at_least_once():
+    assert uninit("""\
+        float4 main(float2 uv : TEXCOORD) : COLOR
+        {
+            float4 c;
+            int i = 0;
+            while (i < 3)
+            {
+                c = i;
+                i++;
+            }
+            return c;
+        }
+        """, profile="ps_2_0") == []
+
+
+def test_the_body_of_a_loop_whose_condition_is_constant_false_is_not_analysed():
+    assert uninit("""\
+        float4 main(float2 uv : TEXCOORD) : COLOR
+        {
+            float4 c;
+            while (false)
+                c += 1;
+            c = 0;
+            return c;
+        }
+        """) == []
