@@ -230,6 +230,7 @@ class _Flow:
         if full is not None:
             state[p.var] = state.get(p.var, 0) | (full if p.components is None else _mask(p.components))
 
+    # ---------------------------------------------------------------- expressions
     def _expr(self, root: ir.Expr, state: State) -> None:
         """Check the reads of `root` and apply its writes, in evaluation order.
 
