@@ -33,6 +33,9 @@ Calls: an `out` argument (user functions and intrinsics such as sincos) is assig
 an `inout` argument is read first. An `out` parameter must be fully assigned when its function
 returns: the warning names it at the `return` statement, or at the parameter when the function
 falls off its end. A parameter never assigned at all is the checker's error X3508, not said again.
+Known difference from fxc, which unrolls before it looks: a condition on a loop counter is not
+folded per iteration, so `for (i = 0; i < 4; i++) { if (i == 0) best = x; ... }` followed by a
+read of `best` warns here and not in fxc (write such code with an initialiser).
 Each variable is warned about once, at its first potentially uninitialized read in the pass's
 evaluation order (source order, except that a `for` loop's step is visited after its body).
 """
