@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import stat
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -95,10 +96,14 @@ def compile_file(
     path = Path(path)
     problem = None
     text = ""
+    data = b""
     try:
-        size = path.stat().st_size
+        info = path.stat()
+        size = info.st_size
         if size > MAX_SOURCE_BYTES:
             problem = f"failed to open source file: '{path}' is {size} bytes, more than the 4 MB a shader may have"
+        elif not (stat.S_ISREG(info.st_mode) or stat.S_ISDIR(info.st_mode)):  # /dev/zero, a FIFO: never ends
+            problem = f"failed to open source file: '{path}' is not a regular file"
         else:
             data = path.read_bytes()
             text = data.decode("utf-8-sig")
@@ -107,7 +112,9 @@ def compile_file(
     except IsADirectoryError:
         problem = f"failed to open source file: '{path}' is a folder"
     except UnicodeDecodeError as exc:
-        problem = f"failed to open source file: '{path}' is not UTF-8 text (byte {exc.start})"
+        problem = f"failed to open source file: '{path}' is not UTF-8 text ({_undecodable(data, exc.start)})"
+    except ValueError as exc:  # a path with a NUL character
+        problem = f"failed to open source file: {str(path)!r} ({exc})"
     except OSError as exc:
         problem = f"failed to open source file: '{path}' ({exc.strerror or exc})"
     if problem is not None:
@@ -117,3 +124,12 @@ def compile_file(
         return Compilation(source, None, list(diags))
     return compile_hlsl(text, str(path), profile=profile, entry=entry,
                         include_dirs=(path.parent, *include_dirs), defines=defines, read_file=read_file)
+
+
+def _undecodable(data: bytes, at: int) -> str:
+    """Where a file stops being UTF-8, for the user: UTF-16 by its BOM, else line and column."""
+    if data[:2] in (b"\xff\xfe", b"\xfe\xff"):
+        return "it is UTF-16: save it as UTF-8"
+    line = data.count(b"\n", 0, at) + 1
+    column = at - (data.rfind(b"\n", 0, at) + 1) + 1
+    return f"byte 0x{data[at]:02x} at line {line}, column {column}; save it as UTF-8"

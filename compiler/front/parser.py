@@ -1076,6 +1076,8 @@ class _Parser:
             t = toks[self.pos]
             if t.kind is not _PUNCT:
                 break
+            if len(prefixes) + self.depth > MAX_NESTING:  # the checker recurses through each one
+                raise self._too_deep()
             if t.text in _PREFIX_OPS:
                 self.pos += 1
                 prefixes.append((t, None, []))

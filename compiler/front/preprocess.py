@@ -38,10 +38,18 @@ BAD_DIRECTIVE_SYNTAX = "SZ1012"  # malformed #include / #line / #ifdef
 BAD_PASTE = "SZ1013"
 EXTRA_TOKENS = "SZ1014"  # warning
 PRAGMA_IGNORED = "SZ1015"  # note
+EXPANSION_TOO_LARGE = "SZ1016"  # macros that expand exponentially (`#define A B B` chains)
 OPEN_FAILED = "X1507"
 ERROR_DIRECTIVE = "X1501"
 
 MAX_INCLUDE_DEPTH = 32
+# Tokens all macro expansions of one compile may produce: far above any real shader, low enough
+# that a hostile `#define A B B` chain stops in well under a second instead of eating all memory.
+MAX_EXPANDED_TOKENS = 1 << 18
+MAX_EXPANSION_DEPTH = 256  # macros expanding inside macros (each token's hide set is that long)
+MAX_EXPR_DEPTH = 256  # parentheses and prefix operators in one #if expression
+MAX_INCLUDE_BYTES = 4 * 1024 * 1024  # as the main file (compiler.driver)
+_INT_BITS = 64  # #if arithmetic is C's intmax_t: it wraps instead of growing without bound
 
 _IDENT = TokenKind.IDENT
 _PUNCT = TokenKind.PUNCT
@@ -76,8 +84,16 @@ class Macro:
 
 
 def default_read_file(path: Path) -> str:
-    """UTF-8 (a BOM is fine); files saved by old Windows editors fall back to cp1252."""
-    data = path.read_bytes()
+    """UTF-8 (a BOM is fine); files saved by old Windows editors fall back to cp1252.
+
+    Only regular files of at most MAX_INCLUDE_BYTES are read (OSError otherwise): `/dev/zero`
+    or a FIFO would never end."""
+    if not path.is_file():
+        raise OSError(f"{path} is not a regular file")
+    with open(path, "rb") as f:
+        data = f.read(MAX_INCLUDE_BYTES + 1)
+    if len(data) > MAX_INCLUDE_BYTES:
+        raise OSError(f"{path} is larger than {MAX_INCLUDE_BYTES // (1024 * 1024)} MB")
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError:
@@ -145,6 +161,7 @@ class _Preprocessor:
     guards: dict[str, str] = field(default_factory=dict)  # file key -> its include-guard macro
     once: set[str] = field(default_factory=set)  # files that said #pragma once
     active_files: list[str] = field(default_factory=list)  # the #include stack, by file key
+    expanded_tokens: int = 0  # produced by macro expansion so far (MAX_EXPANDED_TOKENS)
 
     def __post_init__(self) -> None:
         for name in _BUILTINS:
@@ -524,7 +541,7 @@ class _Preprocessor:
         while pending:
             item = pending.pop()
             tok, hide = item
-            if tok.kind is _IDENT:
+            if tok.kind is _IDENT and self.expanded_tokens <= MAX_EXPANDED_TOKENS:
                 m = macros.get(tok.text)
                 if m is not None and tok.text not in hide and self._invoke(m, tok, hide, pending, cursor):
                     continue
@@ -543,6 +560,9 @@ class _Preprocessor:
                 new = Token(TokenKind.STRING, quoted, tok.span, root.file.name, "", tok.space_before)
             pending.append((new, hide))
             return True
+        if len(hide) >= MAX_EXPANSION_DEPTH:
+            self._stop(f"macros expand inside each other more than {MAX_EXPANSION_DEPTH} levels deep", tok)
+            return False
         if m.params is None:
             result = self._substitute(m, tok, [], hide | {m.name})
         else:
@@ -557,8 +577,28 @@ class _Preprocessor:
                 return False
             args, rparen_hide = collected
             result = self._substitute(m, tok, args, (hide & rparen_hide) | {m.name})
+        if not self._spend(len(result), tok):
+            return True  # the budget is spent: the rest of the expansion is dropped
         pending.extend(reversed(result))
         return True
+
+    def _spend(self, n: int, tok: Token) -> bool:
+        """Count `n` expanded tokens; False (and one error) past the budget."""
+        if self.expanded_tokens + n <= MAX_EXPANDED_TOKENS:
+            self.expanded_tokens += n
+            return True
+        self._stop(f"macro expansion produces more than {MAX_EXPANDED_TOKENS} tokens (a macro that expands exponentially?)", tok)
+        return False
+
+    def _stop(self, message: str, tok: Token) -> None:
+        """Report runaway expansion once, at the outermost use, and expand no macro after it."""
+        if self.expanded_tokens > MAX_EXPANDED_TOKENS:
+            return
+        self.expanded_tokens = MAX_EXPANDED_TOKENS + 1
+        root = tok.span
+        while root.expanded_from is not None:
+            root = root.expanded_from
+        self.diags.error(EXPANSION_TOO_LARGE, message, root)
 
     @staticmethod
     def _next_is_lparen(pending: list[Item], cursor: _Cursor | None) -> bool:
@@ -673,6 +713,8 @@ class _Preprocessor:
                         items: list[Item] = []
                         self._expand(list(reversed(args[p])), None, items)
                         expanded[p] = items
+                    if len(res) + self.expanded_tokens > MAX_EXPANDED_TOKENS:
+                        break  # `F(x) x x x ...` of a huge argument: _invoke reports it
                     res.extend((a, h | hide if h else hide) for a, h in expanded[p])
                 k += 1
                 continue
@@ -709,6 +751,7 @@ class _ExprParser:
         self.toks = toks
         self.k = 0
         self.where = where
+        self.depth = 0  # open parentheses, conditionals and prefix operators (MAX_EXPR_DEPTH)
 
     def _peek(self) -> Token | None:
         return self.toks[self.k] if self.k < len(self.toks) else None
@@ -719,15 +762,24 @@ class _ExprParser:
             raise _ExprError(f"expected '{text}' in #if expression", t.span if t else self.where)
         self.k += 1
 
+    def _enter(self, span: Span) -> None:
+        self.depth += 1
+        if self.depth > MAX_EXPR_DEPTH:  # deeper would exhaust Python's stack
+            raise _ExprError(f"#if expression nested more than {MAX_EXPR_DEPTH} levels deep", span)
+
     def ternary(self) -> int:
+        t = self._peek()
+        self._enter(t.span if t else self.where)
         cond = self.binary(1)
         t = self._peek()
         if t is None or not t.is_punct("?"):
+            self.depth -= 1
             return cond
         self.k += 1
         yes = self.ternary()
         self._expect(":")
         no = self.ternary()
+        self.depth -= 1
         return yes if cond else no
 
     def binary(self, min_prec: int) -> int:
@@ -758,14 +810,26 @@ class _ExprParser:
                 self._expect(")")
                 return value
             if t.text in ("-", "+", "!", "~"):
+                self._enter(t.span)
                 v = self.unary()
-                return {"-": -v, "+": v, "!": int(not v), "~": ~v}[t.text]
+                self.depth -= 1
+                return _wrap({"-": -v, "+": v, "!": int(not v), "~": ~v}[t.text])
         if t.kind is TokenKind.FLOAT:
             raise _ExprError("floating-point constant in #if expression", t.span)
         raise _ExprError(f"unexpected '{t.text}' in #if expression", t.span)
 
 
+def _wrap(v: int) -> int:
+    """`v` as a 64-bit two's-complement integer (C's intmax_t)."""
+    half = 1 << (_INT_BITS - 1)
+    return (v + half) % (1 << _INT_BITS) - half
+
+
 def _apply(op: Token, a: int, b: int) -> int:
+    return _wrap(_apply_exact(op, a, b))
+
+
+def _apply_exact(op: Token, a: int, b: int) -> int:
     o = op.text
     if o in ("/", "%"):
         if b == 0:

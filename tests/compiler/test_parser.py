@@ -727,7 +727,8 @@ def test_deep_nesting_is_an_error_not_a_crash() -> None:
     unit, diags = parse_text(
         f"float a = {deep_parens};\nvoid f() {deep_blocks}\nfloat b = {'-' * 2000}1;\nfloat c;"
     )
-    assert [d.code for d in diags] == ["SZ0100", "SZ0100"]
+    # 2000 prefix operators are nesting too (the checker recurses through each): located, not SZ0002
+    assert [(d.code, d.span.line) for d in diags] == [("SZ0100", 1), ("SZ0100", 2), ("SZ0100", 3)]
     assert isinstance(unit.items[-1], ast.VarDecl) and unit.items[-1].declarators[0].name == "c"
 
 

@@ -1,0 +1,137 @@
+"""Hostile shader text through `shazzam-compile` and the pipeline: every attack ends in a located
+diagnostic, quickly and in bounded memory, never a traceback, a hang or an internal error."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from shazzam.compiler.pipeline import build_effect, build_file
+
+MAIN = "float4 main(float2 uv : TEXCOORD) : COLOR { return EXPR; }\n"
+
+
+def compile_cli(path: Path, timeout: float = 20) -> subprocess.CompletedProcess:
+    """shazzam-compile in its own process with a time limit and a 1.5 GB address-space limit, so
+    a runaway expansion fails the test instead of the machine."""
+    limit = "import resource; resource.setrlimit(resource.RLIMIT_AS, (1536 << 20, 1536 << 20)); "
+    code = limit + "import sys; from shazzam.compiler.cli import main; sys.exit(main(sys.argv[1:]))"
+    return subprocess.run([sys.executable, "-c", code, "--check", str(path)], capture_output=True,
+                          text=True, timeout=timeout, env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"})  # fmt: skip
+
+
+def located_error(stderr: str, path: Path, code: str) -> str:
+    """The first line of stderr, checked to be `path(line,col): error code: ...`."""
+    first = stderr.splitlines()[0]
+    assert first.startswith(f"{path}("), stderr[:500]
+    assert f"): error {code}:" in first, stderr[:500]
+    assert "Traceback" not in stderr and "SZ3299" not in stderr
+    return first
+
+
+def test_exponential_object_macros_stop_with_a_located_error(tmp_path: Path):
+    # 30 levels of `#define A B B` would make 2**30 tokens.
+    defines = "".join(f"#define A{i} A{i + 1} A{i + 1}\n" for i in range(30)) + "#define A30 1\n"
+    path = tmp_path / "bomb.fx"
+    path.write_text(defines + MAIN.replace("EXPR", "A0"))
+    done = compile_cli(path)
+    assert done.returncode == 1
+    assert "more than 262144 tokens" in located_error(done.stderr, path, "SZ1016")
+    assert "(32," in done.stderr.splitlines()[0]  # the use of A0, in main
+
+
+def test_five_thousand_chained_macros_stop_at_the_expansion_depth(tmp_path: Path):
+    defines = "".join(f"#define A{i} A{i + 1} A{i + 1}\n" for i in range(5000)) + "#define A5000 1\n"
+    path = tmp_path / "chain.fx"
+    path.write_text(defines + MAIN.replace("EXPR", "A0"))
+    done = compile_cli(path)
+    assert "levels deep" in located_error(done.stderr, path, "SZ1016")
+
+
+def test_exponential_function_macro_arguments_stop(tmp_path: Path):
+    path = tmp_path / "args.fx"
+    path.write_text("#define F(x) x x\n" + MAIN.replace("EXPR", "F(" * 40 + "1" + ")" * 40))
+    done = compile_cli(path)
+    located_error(done.stderr, path, "SZ1016")
+
+
+def test_include_of_dev_zero_is_refused_not_read(tmp_path: Path):
+    path = tmp_path / "zero.fx"
+    path.write_text('#include "/dev/zero"\n' + MAIN.replace("EXPR", "1"))
+    done = compile_cli(path)
+    assert "'/dev/zero'" in located_error(done.stderr, path, "X1507")
+
+
+def test_main_file_that_is_a_device_is_refused_not_read():
+    done = compile_cli(Path("/dev/zero"))
+    assert done.returncode == 1
+    assert done.stderr.startswith("error X1507: failed to open source file: '/dev/zero' is not a regular file")
+
+
+@pytest.mark.parametrize("name", ["/tmp", "itself"])
+def test_include_of_a_folder_or_itself_is_a_located_error(tmp_path: Path, name: str):
+    path = tmp_path / "inc.fx"
+    target = "inc.fx" if name == "itself" else name
+    path.write_text(f'#include "{target}"\n' + MAIN.replace("EXPR", "1"))
+    build = build_file(path)
+    assert not build.ok
+    assert build.errors[0].location()[1:] == (1, 1)
+
+
+def test_if_expression_nested_100k_deep_is_a_located_error():
+    build = build_effect("#if " + "(" * 100_000 + "1" + ")" * 100_000 + "\n#endif\n" + MAIN.replace("EXPR", "1"))
+    (error,) = build.errors
+    assert (error.code, error.location()[1]) == ("SZ1009", 1)
+    assert "nested more than 256 levels" in error.message
+
+
+def test_if_arithmetic_wraps_at_64_bits_instead_of_growing():
+    # 2**32 * 2**32 * ... as Python ints would take kilobytes of digits; C's intmax_t wraps to 0.
+    expr = " * ".join(["4294967296"] * 20000)
+    build = build_effect(f"#if ({expr}) != 0\n#error no\n#endif\n" + MAIN.replace("EXPR", "1"))
+    assert build.ok, [d.format() for d in build.errors]
+
+
+def test_100k_prefix_operators_are_a_nesting_error_with_a_location():
+    build = build_effect(MAIN.replace("EXPR", "-" * 100_000 + "1"))
+    (error,) = build.errors
+    assert error.code == "SZ0100" and error.span is not None
+
+
+@pytest.mark.parametrize(
+    ("label", "text"),
+    [
+        ("nested parentheses", MAIN.replace("EXPR", "(" * 100_000 + "1" + ")" * 100_000)),
+        ("nested blocks", "float4 main(float2 uv : TEXCOORD) : COLOR { " + "{" * 10_000 + "}" * 10_000 + " return 1; }"),
+    ],
+)
+def test_deep_nesting_is_a_located_error(label: str, text: str):
+    build = build_effect(text)
+    assert build.errors and build.errors[0].code == "SZ0100" and build.errors[0].span is not None, label
+
+
+def test_undecodable_files_are_refused_with_their_name(tmp_path: Path):
+    for name, data in [("random.fx", bytes(range(256)) * 40), ("utf16.fx", MAIN.encode("utf-16"))]:
+        path = tmp_path / name
+        path.write_bytes(data)
+        (error,) = build_file(path).errors
+        assert error.code == "X1507" and str(path) in error.message and "UTF-8" in error.message
+
+
+def test_hostile_class_names_become_identifiers():
+    for raw in ["Fo\0o", "Foo\u202eBar\u200b", "Foo<summary>bar", "Foo\n/// Bar"]:
+        build = build_effect(f"/// <class>{raw}</class>\n" + MAIN.replace("EXPR", "1"))
+        assert build.ok and build.metadata is not None
+        assert build.metadata.class_name.isidentifier() and build.metadata.class_name.isascii(), raw
+
+
+def test_comment_terminators_in_tags_stay_inside_the_wrappers_comments():
+    text = "/// <description>]]> */ \" <!-- --> </description>\n" + MAIN.replace("EXPR", "1")
+    build = build_effect(text)
+    assert build.ok and build.csharp is not None and build.vb is not None
+    for code, comment in ((build.csharp, "///"), (build.vb, "'''")):
+        assert "]]>" not in code and "<!--" not in code  # XML-escaped in the doc comments
+        assert all(line.strip().startswith(comment) for line in code.splitlines() if "*/" in line)
