@@ -41,8 +41,11 @@ def start_xvfb(first: int = 99, size: str = "1600x1000x24") -> tuple[subprocess.
     raise RuntimeError(f"could not start Xvfb on any display from :{first}")
 
 
-def capture(out: Path, timeout: float, size: tuple[int, int]) -> float | None:
-    """Open the window, wait for the first frame with the effect; returns the seconds it took."""
+def capture(
+    out: Path, timeout: float, size: tuple[int, int], preview_tab: str | None = None, code_tab: str | None = None
+) -> float | None:
+    """Open the window, wait for the first frame with the effect; returns the seconds it took.
+    `preview_tab` and `code_tab` (tab titles) are brought forward before the picture is taken."""
     from PySide6.QtCore import QEventLoop, QSettings, QTimer
     from PySide6.QtWidgets import QApplication
 
@@ -61,6 +64,11 @@ def capture(out: Path, timeout: float, size: tuple[int, int]) -> float | None:
         def frame() -> None:
             if window.state.last_good is not None and not first_frame:
                 first_frame.append(time.perf_counter() - started)
+                if preview_tab:
+                    window.previews.show_tab(preview_tab)
+                if code_tab:
+                    titles = [window.tabs.tabText(i) for i in range(window.tabs.count())]
+                    window.tabs.setCurrentIndex(next(i for i, t in enumerate(titles) if t.startswith(code_tab)))
                 QTimer.singleShot(400, loop.quit)  # let the other widgets paint too
 
         window.previews.frame_rendered.connect(frame)
@@ -84,6 +92,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=DEFAULT_OUT, help="PNG to write (default: %(default)s)")
     p.add_argument("--timeout", type=float, default=30.0, help="seconds to wait for the first frame")
     p.add_argument("--size", default="1400x900", help="window size WxH")
+    p.add_argument("--preview-tab", help="preview tab to show, e.g. 'Sample 1'")
+    p.add_argument("--code-tab", help="code tab to show, e.g. 'Tryout' or 'Generated C#'")
     args = p.parse_args(argv)
     width, height = (int(v) for v in args.size.lower().split("x"))
     xvfb = None
@@ -92,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
         os.environ["DISPLAY"] = display
     os.environ["QT_QPA_PLATFORM"] = "xcb"
     try:
-        seconds = capture(args.out, args.timeout, (width, height))
+        seconds = capture(args.out, args.timeout, (width, height), args.preview_tab, args.code_tab)
     finally:
         if xvfb is not None:
             xvfb.terminate()
