@@ -13,7 +13,8 @@ generators turn them into C#/VB literals.
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+import math
+from dataclasses import MISSING, asdict, dataclass, field, fields
 from typing import Any
 
 SCHEMA_VERSION = 1
@@ -102,26 +103,72 @@ class EffectMetadata:
 
     @classmethod
     def from_json(cls, text: str) -> EffectMetadata:
-        data: dict[str, Any] = json.loads(text)
+        """Read metadata JSON back. Anything malformed (not JSON, wrong types, missing or unknown
+        keys, non-finite numbers) raises ValueError naming the offending key."""
+        try:
+            data = json.loads(text)
+        except RecursionError:
+            raise ValueError("effect metadata: the JSON is nested too deeply") from None
+        if not isinstance(data, dict):
+            raise ValueError(f"effect metadata: expected a JSON object, got {type(data).__name__}")
         version = data.get("schema_version")
         if version != SCHEMA_VERSION:
             raise ValueError(f"unsupported effect metadata schema version {version!r} (expected {SCHEMA_VERSION})")
+        return _read(cls, data, "effect metadata")
 
-        def loc(d: dict[str, Any] | None) -> Location | None:
-            return Location(**d) if d else None
 
-        samplers = tuple(SamplerInfo(**{**s, "location": loc(s.get("location"))}) for s in data["samplers"])
-        constants = tuple(
-            ConstantInfo(
-                **{
-                    **c,
-                    "minimum": tuple(c["minimum"]),
-                    "maximum": tuple(c["maximum"]),
-                    "default": tuple(c["default"]),
-                    "location": loc(c.get("location")),
-                }
-            )
-            for c in data["constants"]
-        )
-        rest = {k: v for k, v in data.items() if k not in ("samplers", "constants")}
-        return cls(**rest, samplers=samplers, constants=constants)
+def _read(cls: type, data: object, where: str) -> Any:
+    """An instance of dataclass `cls` from a JSON object, every field checked against its type."""
+    if not isinstance(data, dict):
+        raise ValueError(f"{where}: expected an object, got {type(data).__name__}")
+    known = {f.name: f for f in fields(cls)}
+    unknown = sorted(set(data) - set(known))
+    if unknown:
+        raise ValueError(f"{where}: unknown key {unknown[0]!r}")
+    values = {}
+    for name, f in known.items():
+        if name not in data:
+            if f.default is MISSING and f.default_factory is MISSING:
+                raise ValueError(f"{where}: missing key {name!r}")
+            continue
+        values[name] = _value(f.type, data[name], f"{where}.{name}")
+    result = cls(**values)
+    if cls is ConstantInfo:
+        if result.dotnet_type not in DOTNET_COMPONENTS:
+            raise ValueError(f"{where}.dotnet_type: unknown .NET type {result.dotnet_type!r}")
+        n = DOTNET_COMPONENTS[result.dotnet_type]
+        for key in ("minimum", "maximum", "default"):
+            if len(getattr(result, key)) != n:
+                raise ValueError(f"{where}.{key}: a {result.dotnet_type} has {n} component(s)")
+    return result
+
+
+def _value(annotation: str, value: object, where: str) -> Any:
+    """One field's JSON value as `annotation` (the dataclass field's type, as text) says."""
+    if annotation == "str":
+        if not isinstance(value, str):
+            raise ValueError(f"{where}: expected a string, got {type(value).__name__}")
+        return value
+    if annotation == "int":
+        if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+            raise ValueError(f"{where}: expected a non-negative whole number, got {value!r:.40}")
+        return value
+    if annotation == "tuple[float, ...]":
+        items = value if isinstance(value, list) else None
+        if items is None or not all(isinstance(v, int | float) and not isinstance(v, bool) for v in items):
+            raise ValueError(f"{where}: expected a list of numbers, got {value!r:.40}")
+        try:
+            numbers = tuple(float(v) for v in items)
+        except OverflowError:
+            raise ValueError(f"{where}: a number too large for a double") from None
+        if not all(math.isfinite(v) for v in numbers):
+            raise ValueError(f"{where}: numbers must be finite, got {value!r:.40}")
+        return numbers
+    if annotation == "Location | None":
+        return None if value is None else _read(Location, value, where)
+    nested = {"tuple[SamplerInfo, ...]": SamplerInfo, "tuple[ConstantInfo, ...]": ConstantInfo}.get(annotation)
+    if nested is not None:
+        if not isinstance(value, list):
+            raise ValueError(f"{where}: expected a list, got {type(value).__name__}")
+        return tuple(_read(nested, item, f"{where}[{i}]") for i, item in enumerate(value))
+    raise ValueError(f"{where}: unsupported field type {annotation}")  # a field added without a reader

@@ -15,9 +15,12 @@ from shazzam.compiler.metadata import ConstantInfo
 
 def phase(t: float, duration: float) -> float:
     """0 at the start of a period, 1 half-way, back to 0 at its end; eased (cosine) in and out."""
-    if duration <= 0:
-        raise ValueError(f"animation duration must be positive, got {duration}")
-    return 0.5 - 0.5 * math.cos(2.0 * math.pi * (t / duration))
+    if not (duration > 0 and math.isfinite(duration)):
+        raise ValueError(f"animation duration must be a positive number of seconds, got {duration}")
+    if not math.isfinite(t):
+        raise ValueError(f"animation time must be a finite number of seconds, got {t}")
+    # fmod first: t / duration may overflow (1e308 / 1e-3), and cos(inf) raises
+    return 0.5 - 0.5 * math.cos(2.0 * math.pi * (math.fmod(t, duration) / duration))
 
 
 def animate(constant: ConstantInfo, t: float, duration: float) -> tuple[float, ...]:

@@ -21,6 +21,7 @@ on stderr, compile errors in fxc's format), 2 a usage error.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Iterator, Sequence
 from pathlib import Path
@@ -62,11 +63,21 @@ def _positive(kind: type):
             value = kind(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-        if not value > 0:
-            raise argparse.ArgumentTypeError(f"must be positive, got {text!r}")
+        if not (value > 0 and math.isfinite(value)):
+            raise argparse.ArgumentTypeError(f"must be a positive finite number, got {text!r}")
         return value
 
     return parse
+
+
+def _finite(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"must be a finite number, got {text!r}")
+    return value
 
 
 def parser() -> argparse.ArgumentParser:
@@ -77,7 +88,7 @@ def parser() -> argparse.ArgumentParser:
                    help="a parameter value (WPF text such as 0.5, 0.2,0.4, #FF336699)")  # fmt: skip
     p.add_argument("--size", type=_size, metavar="WxH", help="output size (default: the first input's, else 512x512)")
     when = p.add_mutually_exclusive_group()
-    when.add_argument("--time", type=float, metavar="T", help="render the parameter animation at T seconds")
+    when.add_argument("--time", type=_finite, metavar="T", help="render the parameter animation at T seconds")
     when.add_argument("--frames", type=_positive(int), metavar="N", help="write N frames of one animation period")
     p.add_argument("--duration", type=_positive(float), default=DEFAULT_DURATION, metavar="S",
                    help=f"the animation period in seconds (default {DEFAULT_DURATION:g})")  # fmt: skip

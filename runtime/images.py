@@ -143,8 +143,12 @@ def load_image(path: str | os.PathLike[str]) -> np.ndarray:
     Raises ImageError (file name and reason) for a missing, corrupt, truncated, huge or
     unsupported file."""
     name = str(path)
-    if not Path(name).is_file():
-        raise ImageError(f"{name}: no such file")
+    _check_path(name)
+    p = Path(name)
+    if not p.is_file():
+        if p.is_dir():
+            raise ImageError(f"{name}: is a folder, not an image")
+        raise ImageError(f"{name}: {'is not a regular file' if p.exists() else 'no such file'}")
     config = oiio.ImageSpec()
     config.attribute("oiio:UnassociatedAlpha", 1)  # give us the file's straight alpha untouched
     inp = oiio.ImageInput.open(name, config)
@@ -177,8 +181,14 @@ def save_image(path: str | os.PathLike[str], image: np.ndarray) -> None:
     Formats without alpha (JPEG) get the colour composited over black, which is premultiplied RGB.
     Raises ImageError when the format is unknown or the write fails."""
     name = str(path)
+    _check_path(name)
     if image.ndim != 3 or image.shape[2] != 4:
         raise ImageError(f"{name}: expected an RGBA image (h, w, 4), got shape {image.shape}")
+    if image.shape[0] == 0 or image.shape[1] == 0:
+        raise ImageError(f"{name}: cannot write an image with no pixels ({image.shape[1]}x{image.shape[0]})")
+    folder = Path(name).absolute().parent
+    if not folder.is_dir():
+        raise ImageError(f"{name}: cannot write image (folder {folder} does not exist)")
     out = oiio.ImageOutput.create(name)
     if out is None:
         raise ImageError(f"{name}: unsupported image format ({_reason(oiio.geterror())})")
@@ -216,6 +226,12 @@ def _file_pixels(image: np.ndarray, file_format: str, has_alpha: bool) -> tuple[
         clean = np.clip(np.nan_to_num(data, nan=0.0), 0.0, 1.0)
         return (clean * 65535.0 + 0.5).astype(np.uint16), "uint16"
     return to_uint8(data), "uint8"
+
+
+def _check_path(name: str) -> None:
+    """OpenImageIO would cut a name at a NUL character and use another file than the one named."""
+    if "\0" in name:
+        raise ImageError(f"{name!r}: a file name cannot contain a NUL character")
 
 
 def _reason(message: str) -> str:

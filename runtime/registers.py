@@ -38,7 +38,10 @@ def components(name: str, dotnet_type: str, value: object) -> tuple[float, ...]:
     for item in items:
         if not isinstance(item, bool | int | float | np.number | np.bool_):
             raise ValueError(f"parameter {name!r} ({dotnet_type}) takes numbers, got {item!r}")
-        number = float(item)
+        try:
+            number = float(item)
+        except OverflowError:  # an int past 1e308: no double holds it
+            raise ValueError(f"parameter {name!r} ({dotnet_type}) takes numbers a double can hold, got {item!r}") from None
         if dotnet_type in ("Int32", "Boolean"):
             if not math.isfinite(number) or number != int(number):
                 raise ValueError(f"parameter {name!r} ({dotnet_type}) takes a whole number, got {item!r}")

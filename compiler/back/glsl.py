@@ -96,6 +96,9 @@ def emit_glsl(module: ir.Module, *, precision: str = "fp32", diags: Diagnostics 
     except Exception as e:  # noqa: BLE001 (every failure becomes a diagnostic)
         if isinstance(e, UnsupportedError):
             error = Diagnostic(Severity.ERROR, "SZ3100", e.message, e.span)
+        elif isinstance(e, RecursionError):  # the emitter recurses once per operator
+            message = "expression nested too deeply for the GLSL back end (hundreds of operators): split it into several statements"
+            error = Diagnostic(Severity.ERROR, "SZ3100", message, _deepest_expression(module))
         else:  # a back-end bug: still a diagnostic, never a traceback in the editor
             message = f"internal error in the GLSL back end ({type(e).__name__}: {e}); please report this shader"
             error = Diagnostic(Severity.ERROR, "SZ3199", message, module.entry.span if module.entry else None)
@@ -103,6 +106,22 @@ def emit_glsl(module: ir.Module, *, precision: str = "fp32", diags: Diagnostics 
             raise CompileError([error]) from None
         diags.add(error)
         return None  # type: ignore[return-value]
+
+
+def _deepest_expression(module: ir.Module):
+    """The span of the statement-level expression with the deepest operand tree (found without
+    recursion: it is what made the emitter recurse too deeply); the entry's span if none."""
+    best, best_depth = (module.entry.span if module.entry else None), 0
+    for function in module.functions:
+        for statement in statements(function.body):
+            for root in expressions(statement):
+                stack = [(root, 1)]
+                while stack:
+                    e, depth = stack.pop()
+                    if depth > best_depth and root.span is not None:
+                        best, best_depth = root.span, depth
+                    stack.extend((c, depth + 1) for c in children(e))
+    return best
 
 
 # --------------------------------------------------------------------------- module context
