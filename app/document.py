@@ -28,6 +28,8 @@ def read_source(path: str | os.PathLike[str]) -> str:
         size = p.stat().st_size
         if p.is_dir():
             raise DocumentError(f"{p}: is a folder, not a shader file")
+        if not p.is_file():  # /dev/zero, a FIFO: reading would never end
+            raise DocumentError(f"{p}: is not a regular file, not a shader file")
         if size > MAX_BYTES:
             raise DocumentError(
                 f"{p}: the file is {size / 1024 / 1024:.1f} MB; shader files over "
@@ -40,6 +42,8 @@ def read_source(path: str | os.PathLike[str]) -> str:
         raise DocumentError(f"{p}: permission denied") from None
     except OSError as e:
         raise DocumentError(f"{p}: cannot read the file ({e.strerror or e})") from None
+    if data[:2] in (b"\xff\xfe", b"\xfe\xff"):  # UTF-16's BOM: text, though full of NULs
+        raise DocumentError(f"{p}: this file is UTF-16; convert it to UTF-8 to edit it here")
     if b"\0" in data:
         raise DocumentError(f"{p}: this is a binary file, not shader source")
     try:

@@ -197,6 +197,7 @@ def _assign_registers(ctx: Ctx, globals_: list[ir.Variable]) -> None:
                 break
             used[(bank, i)] = v
         _check_limit(ctx, v, bank, n, limits)
+    first_free: dict[str, int] = {}  # per bank, below it every register is taken: no rescans from 0
     for v in uniforms:
         if v.register is not None:
             continue
@@ -204,7 +205,10 @@ def _assign_registers(ctx: Ctx, globals_: list[ir.Variable]) -> None:
         if bank is None:
             continue
         n = register_count(v.type, bank, id(v) in ctx.row_major)
-        start = 0
+        start = first_free.get(bank, 0)
+        while (bank, start) in used:
+            start += 1
+        first_free[bank] = start
         while any((bank, i) in used for i in range(start, start + n)):
             start += 1
         for i in range(start, start + n):

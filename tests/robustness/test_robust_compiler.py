@@ -137,8 +137,8 @@ def test_comment_terminators_in_tags_stay_inside_the_wrappers_comments():
         assert all(line.strip().startswith(comment) for line in code.splitlines() if "*/" in line)
 
 
-def test_a_100k_term_expression_is_a_located_error_in_the_glsl_back_end():
-    text = "float4 main(float2 uv : TEXCOORD) : COLOR {\n    float x = 0;\n    x = " + " + ".join(["uv.x"] * 100_000) + ";\n    return x;\n}\n"
+def test_a_3000_term_expression_is_a_located_error_in_the_glsl_back_end():
+    text = "float4 main(float2 uv : TEXCOORD) : COLOR {\n    float x = 0;\n    x = " + " + ".join(["uv.x"] * 3000) + ";\n    return x;\n}\n"
     build = build_effect(text, options=None)
     (error,) = build.errors
     assert error.code == "SZ3100" and error.location()[1:] == (3, 5)

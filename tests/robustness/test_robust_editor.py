@@ -1,0 +1,107 @@
+"""The editor against hostile files, pastes and drops: a message naming the file, the text the
+user has kept intact, and no exception out of a slot."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from PySide6.QtCore import QMimeData
+from shazzam.app.preview import PreviewArea
+from shazzam.app.settings import AppPaths
+from shazzam.app.tryout import TryoutPanel
+from shazzam.app.window import MainWindow
+from shazzam.runtime.context import create_context
+
+sys.path.insert(0, str(Path(__file__).parents[1] / "app"))  # the editor tests' scripted dialogs
+from shell_helpers import ScriptedDialogs, temp_store  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def gl():
+    return create_context()
+
+
+@pytest.fixture
+def dialogs() -> ScriptedDialogs:
+    return ScriptedDialogs()
+
+
+@pytest.fixture
+def window(tmp_path: Path, qtbot, gl, dialogs: ScriptedDialogs):
+    w = MainWindow(temp_store(tmp_path), AppPaths(tmp_path / "data"), dialogs,
+                   lambda parent: PreviewArea(parent, context=gl), TryoutPanel,
+                   compile_delay_ms=30, recovery_delay_ms=30)  # fmt: skip
+    qtbot.addWidget(w)
+    with qtbot.waitSignal(w.controller.delivered, timeout=20000):
+        w.start(None)
+    yield w
+    w.document.saved_text = w.document.text  # leave without questions
+    w.tryout.stop_all()
+    w.controller.wait()
+
+
+def test_reading_a_device_as_a_shader_is_refused_not_endless():
+    code = ("import resource; resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))\n"
+            "from shazzam.app.document import DocumentError, read_source\n"
+            "try:\n    read_source('/dev/zero')\nexcept DocumentError as e:\n    print(e)\n")  # fmt: skip
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=20)
+    assert done.stdout.strip() == "/dev/zero: is not a regular file, not a shader file", done.stderr[-500:]
+
+
+@pytest.mark.parametrize("kind", ["folder", "binary", "utf16"])
+def test_opening_an_unreadable_file_keeps_the_text_and_says_why(window: MainWindow, dialogs, tmp_path: Path, kind: str):
+    window.editor.setPlainText("float4 keep_me;")
+    path = tmp_path / f"{kind}.fx"
+    if kind == "folder":
+        path.mkdir()
+    else:
+        path.write_bytes(Path(sys.executable).read_bytes()[:4096] if kind == "binary" else "float4 x;".encode("utf-16"))
+    window.document.saved_text = window.document.text  # nothing unsaved: no question first
+    assert window.open_file(str(path)) is False
+    assert dialogs.informed and str(path) in dialogs.informed[-1][1]
+    assert {"folder": "is a folder", "binary": "binary file", "utf16": "UTF-16"}[kind] in dialogs.informed[-1][1]
+    assert window.editor.toPlainText() == "float4 keep_me;"
+
+
+def test_pasting_two_megabytes_keeps_every_character_and_compiles(window: MainWindow, qtbot):
+    # 27,000 redefinitions of one global: the register allocator once rescanned from c0 for each
+    # (quadratic: minutes); the paste must survive intact and the compile must come back.
+    before = window.editor.toPlainText()
+    pasted = ("float x = 1; // " + "y" * 60 + "\n") * 27_000
+    data = QMimeData()
+    data.setText(pasted)
+    with qtbot.waitSignal(window.controller.delivered, timeout=30000):
+        window.editor.moveCursor(window.editor.textCursor().MoveOperation.End)
+        window.editor.insertFromMimeData(data)
+    assert window.editor.toPlainText() == before + pasted
+    assert window.document.text == before + pasted
+
+
+def test_dropping_a_corrupt_image_shows_a_notice_naming_it(window: MainWindow, tmp_path: Path):
+    bad = tmp_path / "bad.png"
+    bad.write_bytes(b"\x89PNG\r\n\x1a\n" + b"\0" * 100)
+    folder = tmp_path / "folder.png"
+    folder.mkdir()
+    for path in (bad, folder):
+        window.previews._dropped(str(path))  # what ImageView.dropEvent calls
+        assert window.previews.custom.notice.startswith(f"Cannot open the dropped file: {path}")
+    assert "is a folder" in window.previews.custom.notice
+
+
+def test_a_billion_iteration_loop_at_ps_3_0_still_renders_a_frame(window: MainWindow, qtbot):
+    # The GLSL back end caps a loop past 4096 trips, so the preview comes back (measured: about
+    # 0.7 s for a 400x300 frame on llvmpipe); uncapped it would hold the editor for hours.
+    text = ("float N : register(c0);\nsampler2D input : register(s0);\n"
+            "float4 main(float2 uv : TEXCOORD) : COLOR { float s = 0; float k = 0;\n"
+            "  while (k < 1000000000.0) { s += sin(s * 1.0001 + uv.x); k += 1; }\n"
+            "  return float4(frac(s), 0, 0, 1); }\n")  # fmt: skip
+    with qtbot.waitSignal(window.controller.delivered, timeout=20000):
+        window.editor.setPlainText("/// <profile>ps_3_0</profile>\n" + text)
+    last = window.controller.state.last
+    assert last is not None and last.ok and last.build.metadata.profile == "ps_3_0"
+    assert "4096" in last.build.glsl.source  # the cap is in the shader the preview runs
+    with qtbot.waitSignal(window.previews.frame_rendered, timeout=60000):
+        window.previews.render_now()
