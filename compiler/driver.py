@@ -12,6 +12,7 @@ from .diagnostics import Diagnostic, Diagnostics
 from .front.check import check
 from .front.parser import parse
 from .front.preprocess import preprocess
+from .limits import SlotEstimate, check_limits
 from .loops import check_loops
 from .source import SourceFile
 from .tags import declared_profile
@@ -25,6 +26,7 @@ class Compilation:
     source: SourceFile
     module: ir.Module | None
     diagnostics: list[Diagnostic]
+    slots: SlotEstimate | None = None  # the estimated instruction slots (compiler.limits)
 
     @property
     def errors(self) -> list[Diagnostic]:
@@ -63,11 +65,13 @@ def compile_hlsl(
         unit = parse(tokens, diags)
         if not diags.has_errors:
             module = check(unit, diags, profile=profile, entry=entry)
+    slots = None
     if module is not None:
         _check_unrolling(module, diags)
         if not diags.has_errors:  # fxc's optimiser warns (X4000) only about code that compiles
             check_uninitialized(module, diags)
-    return Compilation(source, module, list(diags))
+            slots = check_limits(module, diags)
+    return Compilation(source, module, list(diags), slots)
 
 
 def _check_unrolling(module: ir.Module, diags: Diagnostics) -> None:
