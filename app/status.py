@@ -9,6 +9,7 @@ import datetime as dt
 from PySide6.QtCore import Signal
 from PySide6.QtGui import QMouseEvent
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QProgressBar, QWidget
+from shazzam.compiler.limits import SlotEstimate, limits_for
 
 _TIP = "QLabel {{ background: {bg}; color: #000; border: 1px solid {border}; border-radius: 3px; padding: 1px 6px; }}"
 
@@ -34,6 +35,9 @@ class StatusStrip(QWidget):
         self.error.setWordWrap(True)
         self.error.setToolTip("Double-click to go to the error")
         self.compiled = _Tip("#c9f5c9", "#080", self)
+        self.slots = _Tip("#e4ecf7", "#6b8bb8", self)
+        self.slots.setToolTip("Instruction slots the compiler estimates fxc would use, against the profile's limits")
+        self.slots.hide()
         self.unsaved = _Tip("#fff3a8", "#b90", self)
         self.unsaved.setText("Shader not saved")
         self.busy = QProgressBar(self)
@@ -46,6 +50,7 @@ class StatusStrip(QWidget):
         layout.setContentsMargins(2, 2, 2, 2)
         layout.addWidget(self.error, 1)
         layout.addStretch(0)
+        layout.addWidget(self.slots)
         layout.addWidget(self.compiled)
         layout.addWidget(self.busy)
         layout.addWidget(self.unsaved)
@@ -58,6 +63,19 @@ class StatusStrip(QWidget):
             return
         self.compiled.setText(f"Last compiled at {when:%H:%M:%S}")
         self.compiled.show()
+
+    def set_slots(self, estimate: SlotEstimate | None) -> None:
+        """The shader's estimated instruction slots against its profile's limits (None hides it)."""
+        if estimate is None:
+            self.slots.hide()
+            return
+        limits = limits_for(estimate.profile)
+        if limits.arithmetic is not None and limits.texture is not None:
+            text = f"{estimate.profile}: ≈{estimate.arithmetic}/{limits.arithmetic} arithmetic, ≈{estimate.texture}/{limits.texture} texture slots"
+        else:
+            text = f"{estimate.profile}: ≈{estimate.slots}/{limits.slots} slots"
+        self.slots.setText(text)
+        self.slots.show()
 
     def set_busy(self, busy: bool) -> None:
         self.busy.setVisible(busy)

@@ -406,6 +406,7 @@ class MainWindow(QMainWindow):
         build = result.build
         self.status.set_error("")
         self.status.set_compiled(self.state.compiled_at)
+        self.status.set_slots(build.compilation.slots)
         self.tabs.csharp.set_code(build.csharp)
         self.tabs.vb.set_code(build.vb)
         self.tabs.glsl.set_code(build.glsl.source if build.glsl is not None else None)

@@ -497,3 +497,20 @@ def test_files_replaced_by_other_editors_stay_watched(qtbot, make, dialogs, shad
         os.replace(tmp, shader_file)
         qtbot.waitUntil(lambda n=n: w.editor.toPlainText() == f"// version {n}\n", timeout=5000)
     assert [a[0] for a in dialogs.asked] == ["File changed", "File changed"]
+
+
+def test_the_status_strip_shows_the_estimated_instruction_slots_of_the_profile(make, qtbot):
+    w = started(qtbot, make())
+    type_text(qtbot, w, SHADER)
+    assert not w.status.slots.isHidden()
+    text = w.status.slots.text()
+    assert text.startswith("ps_2_0: ≈") and "/64 arithmetic" in text and "/32 texture slots" in text
+    heavier = SHADER.replace(
+        "return tex2D(input, uv) * Gain;",
+        "float4 c = tex2D(input, uv); c.rgb = sin(c.rgb) * cos(c.bgr) + sqrt(c.gbr); return c * Gain;",
+    )
+    type_text(qtbot, w, heavier)
+    arithmetic = int(w.status.slots.text().split("≈")[1].split("/")[0])
+    assert arithmetic > int(text.split("≈")[1].split("/")[0])
+    type_text(qtbot, w, "/// <profile>ps_3_0</profile>\n" + SHADER)
+    assert w.status.slots.text().startswith("ps_3_0: ≈") and "/512 slots" in w.status.slots.text()
