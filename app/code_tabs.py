@@ -27,6 +27,10 @@ from .code_editor import CodeEditor, Marker, monospace_font
 from .find_replace import FindReplaceBar
 from .highlighter import CodeHighlighter, VbHighlighter
 
+# A flood of diagnostics (200,000 stray characters) would freeze the editor for minutes as list
+# rows and underlines: the first ones are the useful ones, the rest are counted.
+MAX_SHOWN_DIAGNOSTICS = 1000
+MAX_MARKERS = 200  # underlines: each costs a text cursor, slow on a long line
 _SEVERITY_COLOURS = {"error": "#c00000", "warning": "#a07000", "note": "#555555"}
 
 
@@ -39,6 +43,8 @@ def markers_for(diagnostics: Sequence[Diagnostic], filename: str) -> list[Marker
             continue
         end_line, end_col = span.end_line_col
         out.append(Marker(span.line, span.column, end_line, end_col, d.severity.value, f"{d.code}: {d.message}"))
+        if len(out) == MAX_MARKERS:
+            break
     return out
 
 
@@ -95,7 +101,7 @@ class DiagnosticsList(QTreeWidget):
     def set_diagnostics(self, diagnostics: Sequence[Diagnostic], filename: str = "") -> None:
         """List them all; only those in `filename` (the edited file, not an include) jump."""
         self.clear()
-        for d in diagnostics:
+        for d in diagnostics[:MAX_SHOWN_DIAGNOSTICS]:
             file, line, col = d.location()
             here = d.span is not None and (not filename or d.span.file.origin.name == filename)
             item = QTreeWidgetItem([d.severity.value, d.code, d.message, Path(file).name, str(line or ""), str(col or "")])
@@ -104,6 +110,10 @@ class DiagnosticsList(QTreeWidget):
             item.setData(0, Qt.ItemDataRole.UserRole, (line, col) if here else (0, 0))
             item.setToolTip(2, d.format())
             self.addTopLevelItem(item)
+        if len(diagnostics) > MAX_SHOWN_DIAGNOSTICS:
+            more = QTreeWidgetItem(["…", "", f"{len(diagnostics) - MAX_SHOWN_DIAGNOSTICS} more not listed", "", "", ""])
+            more.setData(0, Qt.ItemDataRole.UserRole, (0, 0))
+            self.addTopLevelItem(more)
         for i in (0, 1, 3, 4, 5):
             self.resizeColumnToContents(i)
 

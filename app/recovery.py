@@ -73,14 +73,16 @@ class RecoveryStore:
                 record = json.loads(f.read_text(encoding="utf-8"))
                 text = record["text"]
                 pid = int(record.get("pid", 0))
-            except (OSError, ValueError, KeyError, TypeError):
+                path = record.get("path")
+                saved_at = float(record.get("saved_at", 0))
+                entry = RecoveryEntry(f.stem, Path(path) if path else None, text, saved_at, f)
+                if pid and pid != os.getpid() and _pid_alive(pid):
+                    continue
+            except (OSError, ValueError, KeyError, TypeError, AttributeError, OverflowError, RecursionError):
                 continue  # a torn or foreign file is not ours to offer
             if not isinstance(text, str):
                 continue
-            if pid and pid != os.getpid() and _pid_alive(pid):
-                continue
-            path = record.get("path")
-            out.append(RecoveryEntry(f.stem, Path(path) if path else None, text, float(record.get("saved_at", 0)), f))
+            out.append(entry)
         return sorted(out, key=lambda e: -e.saved_at)
 
     @staticmethod

@@ -105,3 +105,33 @@ def test_a_billion_iteration_loop_at_ps_3_0_still_renders_a_frame(window: MainWi
     assert "4096" in last.build.glsl.source  # the cap is in the shader the preview runs
     with qtbot.waitSignal(window.previews.frame_rendered, timeout=60000):
         window.previews.render_now()
+
+
+def test_hostile_recovery_files_are_skipped_and_good_ones_kept(tmp_path: Path):
+    from shazzam.app.recovery import RecoveryStore
+
+    hostile = {
+        "list": "[1, 2]", "string": '"text"', "deep": "[" * 100_000 + "]" * 100_000,
+        "bad_time": '{"text": "a", "saved_at": "yesterday"}', "bad_path": '{"text": "a", "path": 5}',
+        "huge_pid": '{"text": "a", "pid": 1e300}', "huge_int_pid": '{"text": "a", "pid": ' + "9" * 40 + "}",
+        "text_number": '{"text": 5}', "torn": '{"text": "a', "binary": "\udcff",
+    }  # fmt: skip
+    for name, content in hostile.items():
+        (tmp_path / f"{name}.json").write_text(content, encoding="utf-8", errors="surrogateescape")
+    RecoveryStore(tmp_path, session="good").write("float4 kept;", None)
+    (entry,) = RecoveryStore(tmp_path).pending()
+    assert entry.text == "float4 kept;"
+
+
+def test_a_flood_of_diagnostics_is_listed_up_to_a_limit(window: MainWindow, qtbot):
+    # 200,000 stray characters once froze the editor for minutes (a row and an underline each).
+    from shazzam.app.code_tabs import MAX_MARKERS, MAX_SHOWN_DIAGNOSTICS
+
+    text = "@ " * 20_000 + "\nfloat4 main(float2 uv : TEXCOORD) : COLOR { return 1; }\n"
+    with qtbot.waitSignal(window.controller.delivered, timeout=30000):
+        window.editor.setPlainText(text)
+    listed = window.tabs.diagnostics
+    assert listed.topLevelItemCount() == MAX_SHOWN_DIAGNOSTICS + 1
+    assert listed.topLevelItem(MAX_SHOWN_DIAGNOSTICS).text(2) == f"{20_000 - MAX_SHOWN_DIAGNOSTICS} more not listed"
+    assert len(window.editor.markers) == MAX_MARKERS
+    assert window.editor.toPlainText() == text
