@@ -102,9 +102,21 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def _attach_sizes(argv: Sequence[str]) -> list[str]:
+    """`--size -5x3` as `--size=-5x3`: argparse takes `-5x3` for an option and would only say
+    'expected one argument'; attached, the size check explains what is wrong."""
+    out: list[str] = []
+    for arg in argv:
+        if out and out[-1] == "--size" and arg.startswith("-") and arg[1:2].isdigit():
+            out[-1] = f"--size={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     try:
-        args = parser().parse_args(argv)  # usage errors: argparse prints them and exits 2
+        args = parser().parse_args(_attach_sizes(sys.argv[1:] if argv is None else argv))  # usage errors: exit 2
         if args.frames is not None and args.frames > MAX_FRAMES:
             parser().error(f"--frames is at most {MAX_FRAMES}")
     except SystemExit as exit_:

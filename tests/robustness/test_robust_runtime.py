@@ -53,10 +53,10 @@ def test_a_huge_time_over_a_tiny_duration_still_renders(capsys, effect_file: Pat
     assert 0.0 <= phase(1e308, 1e-300) <= 1.0
 
 
-@pytest.mark.parametrize("size", ["--size=100000x100000", "--size=0x0", "--size=-5x3", "--size=axb"])
-def test_impossible_sizes_are_usage_errors(capsys, effect_file: Path, tmp_path: Path, size: str):
-    code, err = render(capsys, effect_file, size, "--out", tmp_path / "o.png")
-    assert code == 2 and "--size" in err
+@pytest.mark.parametrize("size", ["100000x100000", "0x0", "-5x3", "axb"])
+def test_impossible_sizes_are_usage_errors_that_say_why(capsys, effect_file: Path, tmp_path: Path, size: str):
+    code, err = render(capsys, effect_file, "--size", size, "--out", tmp_path / "o.png")
+    assert code == 2 and "argument --size: size must" in err
 
 
 def test_too_many_frames_is_a_usage_error(capsys, effect_file: Path, tmp_path: Path):
