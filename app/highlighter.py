@@ -12,6 +12,7 @@ from pygments.token import Comment, Keyword, Name, Number, Operator, String, Tok
 from PySide6.QtGui import QColor, QFont, QSyntaxHighlighter, QTextCharFormat, QTextDocument
 
 _IN_COMMENT = 1
+MAX_HIGHLIGHTED_LINE = 10_000  # characters; longer lines are left plain
 
 
 def _format(color: str, bold: bool = False, italic: bool = False) -> QTextCharFormat:
@@ -56,6 +57,10 @@ class CodeHighlighter(QSyntaxHighlighter):
         return None
 
     def highlightBlock(self, text: str) -> None:  # noqa: N802 (Qt's name)
+        if len(text) > MAX_HIGHLIGHTED_LINE:  # a minified or hostile line: pygments takes seconds on it
+            still_open = self.previousBlockState() == _IN_COMMENT and "*/" not in text
+            self.setCurrentBlockState(_IN_COMMENT if still_open else 0)
+            return
         start = 0
         self.setCurrentBlockState(0)
         if self.block_comments and self.previousBlockState() == _IN_COMMENT:

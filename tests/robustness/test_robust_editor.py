@@ -135,3 +135,21 @@ def test_a_flood_of_diagnostics_is_listed_up_to_a_limit(window: MainWindow, qtbo
     assert listed.topLevelItem(MAX_SHOWN_DIAGNOSTICS).text(2) == f"{20_000 - MAX_SHOWN_DIAGNOSTICS} more not listed"
     assert len(window.editor.markers) == MAX_MARKERS
     assert window.editor.toPlainText() == text
+
+
+def test_a_megabyte_line_is_left_plain_and_a_comment_carries_over_it(qtbot):
+    # pygments took about 15 s on one 1 MB line (a minified or hostile file), freezing the editor.
+    from PySide6.QtWidgets import QPlainTextEdit
+    from shazzam.app.highlighter import MAX_HIGHLIGHTED_LINE, HlslHighlighter
+
+    edit = QPlainTextEdit()
+    qtbot.addWidget(edit)
+    highlighter = HlslHighlighter(edit.document())
+    edit.setPlainText("/* open\n" + "a + " * 250_000 + "\nstill comment */ float x;\n" + "b" * (MAX_HIGHLIGHTED_LINE + 1))
+    doc = edit.document()
+    long_line = doc.findBlockByNumber(1)
+    assert long_line.layout().formats() == []  # nothing coloured on it
+    assert long_line.userState() == 1  # inside the block comment still
+    assert doc.findBlockByNumber(2).layout().formats()  # the next line is highlighted again
+    assert doc.findBlockByNumber(3).userState() == 0
+    assert highlighter.document() is doc
