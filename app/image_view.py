@@ -82,8 +82,10 @@ class ImageView(QWidget):
         self.setMinimumSize(64, 48)
         self.source_size: tuple[int, int] | None = None
         self.stretch = "uniform"
-        self.frame: np.ndarray | None = None  # premultiplied RGBA8, render_size()
+        self.frame: np.ndarray | None = None  # premultiplied RGBA8, render_size() or reduced (slow shaders)
+        self.full_size: tuple[int, int] | None = None  # the (w, h) the frame stands for, shown scaled to it
         self.message = ""
+        self.notice = ""  # a small line in the corner (a preview kept at reduced resolution)
         self._qimage: QImage | None = None
         self.overlay: np.ndarray | None = None  # premultiplied RGBA8 drawn over the frame (health)
         self._overlay_qimage: QImage | None = None
@@ -129,7 +131,8 @@ class ImageView(QWidget):
         return (max(1, min(MAX_RENDER_SIDE, w)), max(1, min(MAX_RENDER_SIDE, h)))
 
     def frame_pixel(self, pos: QPointF) -> tuple[int, int] | None:
-        """The frame's pixel (x, y) under a widget position; None off the picture or without one."""
+        """The full-resolution frame's pixel (x, y) under a widget position (a reduced frame stands
+        for the full size); None off the picture or without one."""
         rect = self.image_rect()
         if self.frame is None or rect.width() <= 0 or rect.height() <= 0:
             return None
@@ -137,7 +140,7 @@ class ImageView(QWidget):
         fy = (pos.y() - rect.y()) / rect.height()
         if not (0.0 <= fx < 1.0 and 0.0 <= fy < 1.0):
             return None
-        h, w = self.frame.shape[:2]
+        w, h = self.frame_size()
         return (min(w - 1, int(fx * w)), min(h - 1, int(fy * h)))
 
     def set_stretch(self, mode: str) -> None:
@@ -151,8 +154,18 @@ class ImageView(QWidget):
             self.geometry_changed.emit()
 
     # ---- content
-    def set_frame(self, frame: np.ndarray | None) -> None:
+    def frame_size(self) -> tuple[int, int]:
+        """The (w, h) the shown frame stands for (its own size unless it was rendered reduced)."""
+        if self.full_size is not None:
+            return self.full_size
+        return (0, 0) if self.frame is None else (self.frame.shape[1], self.frame.shape[0])
+
+    def is_reduced(self) -> bool:
+        return self.frame is not None and self.frame_size() != (self.frame.shape[1], self.frame.shape[0])
+
+    def set_frame(self, frame: np.ndarray | None, full_size: tuple[int, int] | None = None) -> None:
         self.frame = frame
+        self.full_size = full_size
         self._qimage = qimage_of(frame) if frame is not None else None
         self.update()
 
@@ -165,6 +178,11 @@ class ImageView(QWidget):
     def set_message(self, text: str) -> None:
         self.message = text
         self.update()
+
+    def set_notice(self, text: str) -> None:
+        if text != self.notice:
+            self.notice = text
+            self.update()
 
     def display_frame(self) -> np.ndarray | None:
         """What this view shows of the effect, premultiplied RGBA8 (Compare joins its halves)."""
@@ -184,6 +202,8 @@ class ImageView(QWidget):
         painter.fillRect(self.rect(), self.palette().window())
         rect = self.image_rect()
         if self._qimage is not None and not rect.isEmpty():
+            # a reduced frame (a slow shader) is scaled up: bilinear, not blocks
+            painter.setRenderHint(QPainter.RenderHint.SmoothPixmapTransform, True)
             painter.fillRect(rect, self._checker)
             self.draw_frame(painter, rect)
             if self._overlay_qimage is not None:
@@ -195,6 +215,12 @@ class ImageView(QWidget):
         if self.message:
             painter.setPen(QPen(QColor(200, 40, 40)))
             painter.drawText(self.rect().adjusted(12, 12, -12, -12), Qt.AlignmentFlag.AlignCenter | Qt.TextFlag.TextWordWrap, self.message)
+        if self.notice:
+            box = painter.fontMetrics().boundingRect(self.notice).adjusted(-4, -2, 4, 2)
+            box.moveBottomLeft(self.rect().bottomLeft() + QPoint(6, -6))
+            painter.fillRect(box, QColor(0, 0, 0, 160))
+            painter.setPen(QPen(QColor(255, 255, 255)))
+            painter.drawText(box, Qt.AlignmentFlag.AlignCenter, self.notice)
         painter.end()
 
     def draw_frame(self, painter: QPainter, rect: QRect) -> None:
@@ -218,10 +244,11 @@ class CompareView(ImageView):
         self._plain_qimage: QImage | None = None
         self.setCursor(Qt.CursorShape.SplitHCursor)
 
-    def set_frames(self, plain: np.ndarray | None, effect: np.ndarray | None) -> None:
+    def set_frames(self, plain: np.ndarray | None, effect: np.ndarray | None,
+                   full_size: tuple[int, int] | None = None) -> None:
         self.plain = plain
         self._plain_qimage = qimage_of(plain) if plain is not None else None
-        self.set_frame(effect)
+        self.set_frame(effect, full_size)
 
     def set_split(self, fraction: float) -> None:
         fraction = min(1.0, max(0.0, fraction))

@@ -56,6 +56,7 @@ class PixelProbe:
     values: Mapping[str, tuple[float, ...]] = field(default_factory=dict)  # by HLSL name
     inputs: Mapping[int, np.ndarray] = field(default_factory=dict)  # sampler register -> premultiplied image
     precision: str = "fp32"
+    shown_size: tuple[int, int] | None = None  # the frame as rendered, when smaller than `size` (a slow shader)
 
 
 @dataclass(frozen=True)
@@ -111,6 +112,9 @@ def inspect(probe: PixelProbe) -> Inspection:
     stored = quantize(np.asarray(reference, np.float64))
     disagree = tuple(bool(abs(int(a) - int(b)) > TOLERANCE_BYTES) for a, b in zip(gpu_bytes, stored, strict=True))
     notes = []
+    if probe.shown_size is not None and probe.shown_size != probe.size:
+        notes.append(f"The preview shows a reduced {probe.shown_size[0]}×{probe.shown_size[1]} frame (a slow "
+                     "shader): the GPU colour is its nearest pixel's, the reference is this pixel's.")
     if probe.precision != "fp32":
         notes.append(f"The GPU emulates {probe.precision}; the reference computes in float64.")
     sampled = probe.build.glsl is not None and bool(probe.build.glsl.samplers)

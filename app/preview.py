@@ -13,10 +13,18 @@ controls stay as they are when it is off; Ctrl+click inspects without the mode, 
 UI), the numerical health overlay (`set_health_visible`: each render is also classified raw, see
 runtime/health.py) and the precision the previews emulate (`set_precision`: fp32, fp24 or fp16,
 through the GLSL back end).
+
+Adaptive resolution (a CPU rasterizer can take seconds for a heavy ps_3_0 loop, and renders run
+on the UI thread): each frame is timed; after one slower than the budget the next ones render at
+a half, quarter or eighth of the linear size (AdaptiveResolution), scaled up smoothly by the view.
+Once no render was asked for `settle_ms`, one full-size frame follows if it should take less than
+the ceiling; otherwise the view stays reduced and says so in a corner. Screenshots
+(`current_frame`) are always full size; the inspector gets full-resolution pixel coordinates.
 """
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +41,7 @@ from shazzam.runtime.images import ImageError, checkerboard, load_image, unpremu
 from .image_view import STRETCH_MODES, CompareView, ImageView
 from .inspector import PixelProbe
 from .media import MediaSource
-from .render_service import RenderService, TextureSlot
+from .render_service import AdaptiveResolution, RenderService, TextureSlot
 from .sample_ui import SampleUiView
 from .settings import textures_folder
 
@@ -109,6 +117,10 @@ class PreviewArea(QTabWidget):
         self._pending.setSingleShot(True)
         self._pending.setInterval(0)
         self._pending.timeout.connect(self.render_now)
+        self.adaptive = AdaptiveResolution()
+        self._settle = QTimer(self)  # the interaction has stopped: a full-size frame, if affordable
+        self._settle.setSingleShot(True)
+        self._settle.timeout.connect(self._settled)
         folder = textures_folder()
         wheel = _load_or_none(folder / "colour_wheel.png")  # shown at once: Custom Image is the first tab
         self._pages: list[_Page] = []
@@ -210,6 +222,8 @@ class PreviewArea(QTabWidget):
         page = self._pages[self.currentIndex()]
         if self._pending.isActive() or page.view.frame is None:
             self.render_now()
+        if page.view.is_reduced():  # a screenshot waits for the full-size frame, however slow
+            self.render_now(full_size=True)
         frame = page.view.display_frame()
         return None if frame is None else unpremultiply(frame)
 
@@ -255,8 +269,12 @@ class PreviewArea(QTabWidget):
         if self._pending.isActive() or page.view.frame is None:
             self.render_now()
         frame = page.view.frame
-        if frame is None or self.service is None or not (0 <= y < frame.shape[0] and 0 <= x < frame.shape[1]):
+        w, h = page.view.frame_size()
+        if frame is None or self.service is None or not (0 <= y < h and 0 <= x < w):
             return None
+        # (x, y) is a full-resolution pixel; a reduced frame shows its colour at the nearest pixel.
+        shown_w, shown_h = frame.shape[1], frame.shape[0]
+        rx, ry = min(shown_w - 1, int((x + 0.5) * shown_w / w)), min(shown_h - 1, int((y + 0.5) * shown_h / h))
         service = self.service
         build = service.build if service.effect is not None else None
         values: dict[str, tuple[float, ...]] = {}
@@ -266,8 +284,8 @@ class PreviewArea(QTabWidget):
             inputs = dict(service.sampler_images)
             if page.image is not None:
                 inputs[0] = page.image
-        return PixelProbe(page.title, (x, y), (frame.shape[1], frame.shape[0]), frame[y, x].copy(), build, values,
-                          inputs, self.precision)
+        return PixelProbe(page.title, (x, y), (w, h), frame[ry, rx].copy(), build, values,
+                          inputs, self.precision, shown_size=(shown_w, shown_h))
 
     def inspect_pixel(self, x: int, y: int) -> PixelProbe | None:
         probe = self.probe(x, y)
@@ -305,8 +323,10 @@ class PreviewArea(QTabWidget):
         if not self._pending.isActive():
             self._pending.start()
 
-    def render_now(self) -> None:
+    def render_now(self, full_size: bool = False) -> None:
+        """Render the visible tab now: at the adaptive resolution, or at full size when asked."""
         self._pending.stop()
+        self._settle.stop()
         page = self._pages[self.currentIndex()]
         if self.service is None:
             page.view.set_message(self.gl_error)
@@ -323,13 +343,20 @@ class PreviewArea(QTabWidget):
         try:
             self.service.make_current()
             texture = page.slot.get(self.service.renderer, page.image)
-            size = page.view.render_size()
-            frame = self.service.render(texture, size)
+            full = page.view.render_size()
+            size = full if full_size else self.adaptive.size(full)
+            started = time.perf_counter()
+            frame = self.service.render(texture, size)  # reads the pixels back: the GL work is done
+            self.adaptive.record(size, full, time.perf_counter() - started)
             if isinstance(page.view, CompareView):
-                page.view.set_frames(self.service.render(texture, size, plain=True), frame)
+                page.view.set_frames(self.service.render(texture, size, plain=True), frame, full)
             else:
-                page.view.set_frame(frame)
+                page.view.set_frame(frame, full)
             page.view.set_message(page.notice)
+            if size == full:
+                page.view.set_notice("")
+            else:
+                self._settle.start(self.adaptive.policy.settle_ms)
             if self.health_visible:
                 report = self.service.health(texture, size)
                 page.view.set_overlay(overlay(report) if report is not None else None)
@@ -341,6 +368,17 @@ class PreviewArea(QTabWidget):
             self.error_occurred.emit(f"cannot render the preview: {exc}")
             return
         self.frame_rendered.emit()
+
+    def _settled(self) -> None:
+        """No render asked for a while: show the full-size frame if it is affordable, else say why not."""
+        view = self._pages[self.currentIndex()].view
+        if not view.is_reduced() or view.frame is None:
+            return
+        full = view.frame_size()
+        if self.adaptive.affordable(full):
+            self.render_now(full_size=True)
+        else:
+            view.set_notice(self.adaptive.notice((view.frame.shape[1], view.frame.shape[0]), full))
 
     # ---- events
     def _tab_changed(self, _index: int) -> None:

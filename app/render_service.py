@@ -8,6 +8,7 @@ another PreviewArea (or anything else) may have made its own context current in 
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -53,6 +54,74 @@ _PASS_THROUGH_META = EffectMetadata(
     source_file="",
     samplers=(SamplerInfo("input", 0, "sampler2D"),),
 )
+
+
+@dataclass(frozen=True)
+class AdaptivePolicy:
+    """How the previews trade resolution for responsiveness on a slow rasterizer (llvmpipe)."""
+
+    budget_s: float = 0.05  # a frame slower than this makes the next ones smaller
+    ceiling_s: float = 2.0  # a settled view renders full size only when it should take less than this
+    settle_ms: int = 300  # no render asked for this long: the interaction has stopped
+    max_divisor: int = 8  # the floor: 1/8 of the view's linear size...
+    min_side: int = 32  # ...but never below this many pixels on the shorter side
+
+
+def reduced_size(full: tuple[int, int], divisor: int) -> tuple[int, int]:
+    """``full`` divided by ``divisor`` on each side (at least one pixel)."""
+    return (max(1, round(full[0] / divisor)), max(1, round(full[1] / divisor)))
+
+
+class AdaptiveResolution:
+    """Which linear divisor (1, 2, 4, 8) the next preview frame renders at, from the last frame's
+    measured time. Drops right after a slow frame; comes back only through a full-size frame that
+    was fast (the settle render), so reduced frames do not flicker between sizes."""
+
+    def __init__(self, policy: AdaptivePolicy | None = None) -> None:
+        self.policy = policy or AdaptivePolicy()
+        self.divisor = 1
+        self._last: tuple[int, float] | None = None  # (pixels, seconds) of the last frame
+
+    def max_divisor(self, full: tuple[int, int]) -> int:
+        divisor = 1
+        while divisor * 2 <= self.policy.max_divisor and min(full) / (divisor * 2) >= self.policy.min_side:
+            divisor *= 2
+        return divisor
+
+    def size(self, full: tuple[int, int]) -> tuple[int, int]:
+        return reduced_size(full, min(self.divisor, self.max_divisor(full)))
+
+    def estimate(self, size: tuple[int, int]) -> float | None:
+        """Seconds a frame of ``size`` should take: the last time times the area ratio."""
+        if self._last is None:
+            return None
+        pixels, seconds = self._last
+        return seconds * (size[0] * size[1]) / max(1, pixels)
+
+    def affordable(self, full: tuple[int, int]) -> bool:
+        estimate = self.estimate(full)
+        return estimate is None or estimate <= self.policy.ceiling_s
+
+    def record(self, size: tuple[int, int], full: tuple[int, int], seconds: float) -> None:
+        """A frame of ``size`` (the view wants ``full``) took ``seconds``."""
+        self._last = (size[0] * size[1], seconds)
+        if seconds <= self.policy.budget_s:
+            if size == full:
+                self.divisor = 1
+            return
+        # Halve the linear size until the estimate fits the budget or the floor is reached.
+        limit = self.max_divisor(full)
+        divisor = 1
+        while divisor < limit and (self.estimate(reduced_size(full, divisor)) or 0.0) > self.policy.budget_s:
+            divisor *= 2
+        self.divisor = divisor
+
+    def notice(self, shown: tuple[int, int], full: tuple[int, int]) -> str:
+        """What the view says while it stays reduced because a full frame would take too long."""
+        if shown == full:
+            return ""
+        fraction = max(1, round(full[0] / max(1, shown[0])))
+        return f"preview at 1/{fraction} resolution: this shader is slow here"
 
 
 class TextureSlot:
@@ -160,6 +229,11 @@ class RenderService:
         self._values = kept
         for register, texture in self._samplers.items():
             effect.set_input(register, texture)
+        # One pixel at once: llvmpipe compiles the program at its first draw (~30 ms), which would
+        # otherwise make a cheap shader's first frame look slow to AdaptiveResolution. An error
+        # here is the preview's own render's to report.
+        with contextlib.suppress(moderngl.Error):
+            effect.render((1, 1))
         self.effect = effect
         self.metadata = build.metadata
         self.build = build
