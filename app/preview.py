@@ -118,6 +118,7 @@ class PreviewArea(QTabWidget):
         self._pending.setInterval(0)
         self._pending.timeout.connect(self.render_now)
         self.adaptive = AdaptiveResolution()
+        self._warmed: tuple[int, int] | None = None  # (effect, texture) ids last drawn
         self._settle = QTimer(self)  # the interaction has stopped: a full-size frame, if affordable
         self._settle.setSingleShot(True)
         self._settle.timeout.connect(self._settled)
@@ -345,6 +346,12 @@ class PreviewArea(QTabWidget):
             texture = page.slot.get(self.service.renderer, page.image)
             full = page.view.render_size()
             size = full if full_size else self.adaptive.size(full)
+            warm = (id(self.service.effect), id(texture))
+            if warm != self._warmed:
+                # One pixel first: llvmpipe compiles a program for its inputs at the first draw
+                # (~30-80 ms), which would make a cheap shader's first frame look slow.
+                self._warmed = warm
+                self.service.render(texture, (1, 1))
             started = time.perf_counter()
             frame = self.service.render(texture, size)  # reads the pixels back: the GL work is done
             self.adaptive.record(size, full, time.perf_counter() - started)

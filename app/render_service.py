@@ -8,7 +8,6 @@ another PreviewArea (or anything else) may have made its own context current in 
 
 from __future__ import annotations
 
-import contextlib
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -229,11 +228,6 @@ class RenderService:
         self._values = kept
         for register, texture in self._samplers.items():
             effect.set_input(register, texture)
-        # One pixel at once: llvmpipe compiles the program at its first draw (~30 ms), which would
-        # otherwise make a cheap shader's first frame look slow to AdaptiveResolution. An error
-        # here is the preview's own render's to report.
-        with contextlib.suppress(moderngl.Error):
-            effect.render((1, 1))
         self.effect = effect
         self.metadata = build.metadata
         self.build = build
