@@ -71,7 +71,7 @@ def run(renderer: Renderer, shaders: list[Shader], frames: int) -> tuple[str, di
         [f"parameter change → new frame, {PREVIEW[0]}x{PREVIEW[1]}, median sample", f"{statistics.median(medians) * 1000:.2f} ms"],
         ["same, p95 over samples", f"{percentile(medians, 95) * 1000:.2f} ms"],
         ["same, slowest sample", f"{max(medians) * 1000:.2f} ms"],
-        ["programs compiled during the parameter sweeps (one per sample expected)", str(recompiles)],
+        ["programs compiled during the parameter sweeps (the earlier tables compiled them all: 0 expected)", str(recompiles)],
         [
             "editor under Xvfb: window creation → first frame with the effect",
             f"{start[0]:.2f} s" if start else "not measured",

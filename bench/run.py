@@ -58,22 +58,22 @@ def main(argv: list[str] | None = None) -> int:
     ]
     results: dict[str, object] = {}
     if 1 in sections:
-        print("1. compile latency ...", flush=True)
+        print(f"1. compile latency ... (at {time.perf_counter() - started:.0f} s)", flush=True)
         text, results["compile"] = compile_bench.run(shaders, repeats=repeats * 3)
         parts += ["", "## 1. Compile latency", "", text]
     if 2 in sections:
-        print("2. render time ...", flush=True)
-        text, results["render"] = render_bench.run(renderer, library, repeats, reference_subset=4 if args.quick else 8)
+        print(f"2. render time ... (at {time.perf_counter() - started:.0f} s)", flush=True)
+        text, results["render"] = render_bench.run(renderer, library, repeats, reference_subset=4 if args.quick else 6)
         parts += ["", "## 2. Render time", "", text, "", _gpu_section()]
     if 3 in sections:
-        print("3. speed against error ...", flush=True)
-        text, points = accuracy_bench.run(renderer, library, (128, 96) if args.quick else (256, 192), repeats)
+        print(f"3. speed against error ... (at {time.perf_counter() - started:.0f} s)", flush=True)
+        text, points = accuracy_bench.run(renderer, library, (128, 96) if args.quick else (192, 144), max(3, repeats // 2))
         results["accuracy"] = points
         png = Path(args.out).with_name("accuracy.png")
         plot.speed_vs_error(points, png)
         parts += ["", "## 3. Speed against error", "", text, "", f"![speed against error]({png.name})"]
     if 4 in sections:
-        print("4. interaction ...", flush=True)
+        print(f"4. interaction ... (at {time.perf_counter() - started:.0f} s)", flush=True)
         text, results["interaction"] = interaction_bench.run(renderer, library, frames=10 if args.quick else 30)
         parts += ["", "## 4. Interaction", "", text]
     parts += ["", f"Benchmark wall time: {time.perf_counter() - started:.0f} s.", ""]
