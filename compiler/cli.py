@@ -23,9 +23,9 @@ from typing import Any
 from .back.dotnet import DotNetOptions, checked_assembly, folder_segments
 from .diagnostics import Diagnostic, Severity
 from .metadata import EffectMetadata
-from .pipeline import BuildOptions, build_file
+from .pipeline import E_WRAPPER, BuildOptions, build_file
 
-E_OUTPUT = "SZ3201"  # a generated file that cannot be written or generated
+E_OUTPUT = E_WRAPPER  # one code for an output that cannot be generated or written
 E_FXC = "SZ3202"  # the configured fxc failed
 E_INTERNAL = "SZ3299"
 FXC_TIMEOUT_S = 120
