@@ -145,12 +145,20 @@ HALF = ScalarType(ScalarKind.HALF)
 FLOAT = ScalarType(ScalarKind.FLOAT)
 DOUBLE = ScalarType(ScalarKind.DOUBLE)
 SAMPLER2D = SamplerType(SamplerDim.D2)
+# one value per kind: building a frozen dataclass costs more than looking one up, and the
+# checker asks for scalar types of a kind on every operator
+SCALARS = {kind: ScalarType(kind) for kind in ScalarKind}
 
 NumericType = ScalarType | VectorType | MatrixType
 
 
+# The numeric classes have no subclasses: a set lookup of the exact class is the checker's
+# cheapest test, and it runs several times per operator of every expression
+_NUMERIC_CLASSES = frozenset((ScalarType, VectorType, MatrixType))
+
+
 def is_numeric(t: Type) -> bool:
-    return isinstance(t, ScalarType | VectorType | MatrixType)
+    return type(t) in _NUMERIC_CLASSES
 
 
 def scalar_kind(t: Type) -> ScalarKind:
@@ -161,11 +169,12 @@ def scalar_kind(t: Type) -> ScalarKind:
 
 def shape(t: Type) -> tuple[int, int]:
     """(rows, cols): scalar (1, 1), vector n (1, n), matrix r x c (r, c)."""
-    if isinstance(t, ScalarType):
+    cls = type(t)
+    if cls is ScalarType:
         return 1, 1
-    if isinstance(t, VectorType):
+    if cls is VectorType:
         return 1, t.size
-    if isinstance(t, MatrixType):
+    if cls is MatrixType:
         return t.rows, t.cols
     raise TypeError(f"{t} has no shape")
 
@@ -183,7 +192,7 @@ def component_count(t: Type) -> int:
 def with_kind(t: Type, kind: ScalarKind) -> Type:
     """The same shape with another component kind (float3 -> bool3)."""
     if isinstance(t, ScalarType):
-        return ScalarType(kind)
+        return SCALARS[kind]
     if isinstance(t, VectorType):
         return VectorType(kind, t.size)
     if isinstance(t, MatrixType):
@@ -199,7 +208,7 @@ def vector_or_scalar(kind: ScalarKind, size: int) -> ScalarType | VectorType:
 def from_shape(kind: ScalarKind, rows: int, cols: int, prefer_vector: bool = True) -> NumericType:
     """The numeric type of a shape: (1, 1) scalar, (1, n) vector (or 1xn matrix), else matrix."""
     if rows == 1 and cols == 1:
-        return ScalarType(kind)
+        return SCALARS[kind]
     if rows == 1 and prefer_vector:
         return VectorType(kind, cols)
     return MatrixType(kind, rows, cols)

@@ -359,6 +359,7 @@ def _function(ctx: Ctx, d: ast.FunctionDecl) -> None:
     fn.is_inline = "inline" in d.modifiers
     ctx.current, ctx.loop_depth, ctx.switch_depth = info, 0, 0
     ctx.dynamic.clear()
+    ctx.dynamic_pending.clear()
     ctx.push()
     try:
         for p in params:

@@ -142,17 +142,8 @@ def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
 def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> ir.Expr:
     if is_error(left.type) or is_error(right.type):
         return error_expr(e.span)
-    for side in (left, right):
-        if not is_numeric(side.type):
-            # fxc's choice of message depends on the operator
-            if op in ("==", "!="):
-                ctx.diags.error("X3020", "type mismatch", e.span, (f"'{side.type}' cannot be compared", side.span))
-            elif op in _BITS:
-                ctx.diags.error("X3082", "int or unsigned int type required", side.span)
-            else:
-                ctx.diags.error("X3022", "scalar, vector, or matrix expected", side.span,
-                                (f"this operand is a '{side.type}'", side.span))
-            return error_expr(e.span)
+    if not (is_numeric(left.type) and is_numeric(right.type)):
+        return _not_numeric(ctx, op, left, right, e)
     # the same type on both sides is its own common type (most operators in real code): no search
     ct = left.type if left.type == right.type else common_type([left.type, right.type])
     if ct is None:
@@ -169,10 +160,23 @@ def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> 
             ct = with_kind(ct, ScalarKind.INT)
     elif op in _ARITH and ct.kind is ScalarKind.BOOL:
         ct = with_kind(ct, ScalarKind.INT)
-    a = coerce(ctx, left, ct)
-    b = coerce(ctx, right, ct)
+    a = left if left.type == ct else coerce(ctx, left, ct)
+    b = right if right.type == ct else coerce(ctx, right, ct)
     result = with_kind(ct, ScalarKind.BOOL) if op in _COMPARE else ct
     return ir.Binary(result, e.span, op, a, b)
+
+
+def _not_numeric(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> ir.Expr:
+    side = left if not is_numeric(left.type) else right
+    # fxc's choice of message depends on the operator
+    if op in ("==", "!="):
+        ctx.diags.error("X3020", "type mismatch", e.span, (f"'{side.type}' cannot be compared", side.span))
+    elif op in _BITS:
+        ctx.diags.error("X3082", "int or unsigned int type required", side.span)
+    else:
+        ctx.diags.error("X3022", "scalar, vector, or matrix expected", side.span,
+                        (f"this operand is a '{side.type}'", side.span))
+    return error_expr(e.span)
 
 
 def _unary(ctx: Ctx, e: ast.Unary) -> ir.Expr:

@@ -42,7 +42,7 @@ ERROR = ErrorType()
 
 
 def is_error(t: Type) -> bool:
-    return isinstance(t, ErrorType)
+    return type(t) is ErrorType
 
 
 def error_expr(span: Span | None) -> ir.Expr:
@@ -51,7 +51,12 @@ def error_expr(span: Span | None) -> ir.Expr:
 
 def is_scalar_like(t: Type) -> bool:
     """Scalars, one-component vectors and 1x1 matrices: these splat to any shape."""
-    return is_numeric(t) and shape(t) == (1, 1)
+    cls = type(t)
+    if cls is ScalarType:
+        return True
+    if cls is VectorType:
+        return t.size == 1
+    return cls is MatrixType and t.rows == 1 and t.cols == 1
 
 
 def _mode(src: Type, dst: Type, explicit: bool) -> ir.ConvertMode | None:
@@ -110,7 +115,7 @@ def convert(
     Implicit truncation warns X3206 at `span` (the expression by default), as fxc does.
     """
     src = expr.type
-    if src == dst or is_error(src) or is_error(dst):
+    if src is dst or src == dst or type(src) is ErrorType or type(dst) is ErrorType:
         return expr
     span = span or expr.span
     if is_numeric(src) and is_numeric(dst):
@@ -195,6 +200,9 @@ def common_type(types: list[Type]) -> Type | None:
     matrices to the smallest rows and columns; a vector never meets a matrix (unless one of
     them has one component, or their shapes are 1xN and N).
     """
+    if len(types) == 2 and type(types[0]) is ScalarType and type(types[1]) is ScalarType:
+        # the usual operands of an operator (`x * 0.5`, `i + 1`): the higher rank, no search
+        return types[0] if types[0].kind >= types[1].kind else types[1]
     kind = max(t.kind for t in types)
     shaped = [t for t in types if not is_scalar_like(t)]
     if not shaped:

@@ -17,6 +17,11 @@ from .scope import Ctx
 
 def dynamic_source(ctx: Ctx, e: ir.Expr) -> str | None:
     """What makes `e` an effect-property value ("the uniform 'n'"), or None."""
+    _settle(ctx)
+    return _source(ctx, e)
+
+
+def _source(ctx: Ctx, e: ir.Expr) -> str | None:
     stack = [e]  # a loop, not recursion: long generated expressions are fine
     while stack:
         x = stack.pop()
@@ -33,15 +38,25 @@ def dynamic_source(ctx: Ctx, e: ir.Expr) -> str | None:
 
 
 def note_assignment(ctx: Ctx, target: ir.Expr, value: ir.Expr | None) -> None:
-    """After `target = value` (or a declaration), remember a local that now holds a uniform's value."""
+    """After `target = value` (or a declaration), remember a local that may now hold a uniform's value.
+
+    Only recorded here: the values are walked when a loop condition asks (`_settle`), in the
+    order they were assigned, which gives the same answer as walking each at once, and code
+    without loops (most of it, and all of a long generated function) never pays for the walk."""
     if ctx.shader_model >= 3 or value is None:
         return
     while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
         target = target.base
-    if not isinstance(target, ir.VarRef) or target.var.kind not in (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL):
-        return
-    if id(target.var) in ctx.dynamic:
-        return
-    source = dynamic_source(ctx, value)
-    if source is not None:
-        ctx.dynamic[id(target.var)] = f"'{target.var.name}' (set from {source})"
+    if isinstance(target, ir.VarRef) and target.var.kind in (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL):
+        ctx.dynamic_pending.append((target.var, value))
+
+
+def _settle(ctx: Ctx) -> None:
+    """Walk the assignments recorded since the last loop condition, in order."""
+    for var, value in ctx.dynamic_pending:
+        if id(var) in ctx.dynamic:
+            continue
+        source = _source(ctx, value)
+        if source is not None:
+            ctx.dynamic[id(var)] = f"'{var.name}' (set from {source})"
+    ctx.dynamic_pending.clear()
