@@ -19,6 +19,7 @@ Checking a value against the parameter's type is compiler.effect's job (it knows
 
 from __future__ import annotations
 
+import bisect
 import re
 from dataclasses import dataclass, field
 
@@ -39,7 +40,7 @@ W_BAD_ENTRY = "SZ3006"
 PROFILES = ("ps_2_0", "ps_3_0")  # the values <profile> takes
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-_DOC_LINE = re.compile(r"[ \t]*///")
+_DOC_LINES = re.compile(r"^[ \t]*///(.*)$", re.MULTILINE)
 _OPEN = re.compile(r"<([A-Za-z_][\w.\-]*)\s*(/?)>")
 _CLOSE = re.compile(r"</\s*([A-Za-z_][\w.\-]*)\s*>")
 _ENTITY = re.compile(r"&(lt|gt|amp|quot|apos|#[0-9]{1,8}|#x[0-9A-Fa-f]{1,8});")  # longer numbers stay as written
@@ -87,16 +88,9 @@ def read_tags(source: SourceFile, diags: Diagnostics) -> FileTags:
     """Parse every `///` block of `source`; warnings for malformed tags go to `diags`."""
     class_tags: list[Tag] = []
     blocks: dict[int, TagSet] = {}
-    line = 1
-    while line <= source.line_count:
-        if not _DOC_LINE.match(source.line_text(line)):
-            line += 1
-            continue
-        first = line
-        while line <= source.line_count and _DOC_LINE.match(source.line_text(line)):
-            line += 1
+    for last, lines in _doc_blocks(source):
         params: list[Tag] = []
-        for tag in _parse_block(source, first, line - 1, diags):
+        for tag in _parse_block(source, lines, diags):
             target = class_tags if tag.name in CLASS_TAGS else params
             earlier = next((t for t in target if t.name == tag.name), None)
             if earlier is not None:
@@ -105,8 +99,20 @@ def read_tags(source: SourceFile, diags: Diagnostics) -> FileTags:
                 diags.warning(W_DUPLICATE_TAG, f"a second <{tag.name}> tag is ignored ({where}{hint})", tag.span)
             else:
                 target.append(tag)
-        blocks[line - 1] = TagSet(tuple(params))
+        blocks[last] = TagSet(tuple(params))
     return FileTags(source, TagSet(tuple(class_tags)), blocks)
+
+
+def _doc_blocks(source: SourceFile) -> list[tuple[int, list[tuple[int, str]]]]:
+    """The runs of consecutive `///` lines: (last line, [(file offset of a line's text after
+    `///`, that text), ...]). One regular-expression scan of the file, not a test per line."""
+    runs: list[list[tuple[int, int, str]]] = []  # (line, offset, text) of each line of a run
+    for m in _DOC_LINES.finditer(source.text):
+        line = source.line_col(m.start())[0]
+        if not runs or runs[-1][-1][0] != line - 1:
+            runs.append([])
+        runs[-1].append((line, m.start(1), m.group(1)))
+    return [(run[-1][0], [(offset, text) for _, offset, text in run]) for run in runs]
 
 
 def declared_profile(source: SourceFile, default: str, diags: Diagnostics) -> str:
@@ -165,21 +171,24 @@ def _is_skippable(text: str) -> bool:
     return not s or (s.startswith("//") and not s.startswith("///"))
 
 
-def _parse_block(source: SourceFile, first: int, last: int, diags: Diagnostics) -> list[Tag]:
-    # The block's text without the `///` prefixes, with each character's offset in the file.
-    chars: list[str] = []
-    offsets: list[int] = []
-    for line in range(first, last + 1):
-        start = source.offset_of(line) + _DOC_LINE.match(source.line_text(line)).end()  # type: ignore[union-attr]
-        body = source.line_text(line)[start - source.offset_of(line) :]
-        chars.extend(body)
-        offsets.extend(range(start, start + len(body)))
-        chars.append("\n")
-        offsets.append(start + len(body))
-    text = "".join(chars)
+def _parse_block(source: SourceFile, lines: list[tuple[int, str]], diags: Diagnostics) -> list[Tag]:
+    # The block's text without the `///` prefixes, a line break after each line; a position in
+    # it maps back to the file through the line it falls in (`starts`: where each line begins
+    # in `text`, `origins`: where that line's text begins in the file).
+    text = "".join(body + "\n" for _, body in lines)
+    starts, origins = [], []
+    at = 0
+    for origin, body in lines:
+        starts.append(at)
+        origins.append(origin)
+        at += len(body) + 1
+
+    def offset(a: int) -> int:
+        k = bisect.bisect_right(starts, a) - 1
+        return origins[k] + a - starts[k]
 
     def span(a: int, b: int) -> Span:
-        return Span(source, offsets[a], offsets[b - 1] + 1 if b > a else offsets[a])
+        return Span(source, offset(a), offset(b - 1) + 1 if b > a else offset(a))
 
     tags: list[Tag] = []
     pos = 0

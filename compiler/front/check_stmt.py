@@ -26,6 +26,7 @@ from .convert import ERROR, error_expr, is_error, is_scalar_like
 from .dynamic import dynamic_source, note_assignment
 from .initializers import check_initializer, init_list_length
 from .scope import Ctx
+from .typenames import with_dims
 
 _BOOL = ScalarType(ScalarKind.BOOL)
 _INT = ScalarType(ScalarKind.INT)
@@ -66,8 +67,6 @@ def declare_typedef(ctx: Ctx, d: ast.TypedefDecl) -> None:
 
 def resolve_type_dims(ctx: Ctx, base: Type, dims: list[ast.Expr | None], unsized: int | None = None,
                       where: Span | None = None) -> Type:
-    from .typenames import with_dims
-
     return with_dims(ctx, base, dims, const_int, unsized, where) if dims else base
 
 
