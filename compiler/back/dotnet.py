@@ -311,12 +311,11 @@ def hidden_types(meta: EffectMetadata) -> frozenset[str]:
     A property of the very type it is named after (`Color Color`) hides nothing: both languages
     resolve `Color.FromArgb` to the type then.
     """
-    hidden = set()
+    types_by_name: dict[str, set[str]] = {}  # a property's name, lower-cased -> the types it has
     props = [(c.property_name, c.dotnet_type) for c in meta.constants] + [(s.property_name, "Brush") for s in meta.samplers]
-    for type_name in FRAMEWORK_TYPES:
-        if any(p.lower() == type_name.lower() and t != type_name for p, t in props):
-            hidden.add(type_name)
-    return frozenset(hidden)
+    for p, t in props:
+        types_by_name.setdefault(p.lower(), set()).add(t)
+    return frozenset(name for name in FRAMEWORK_TYPES if types_by_name.get(name.lower(), {name}) - {name})
 
 
 # --------------------------------------------------------------------------- literals and text
@@ -357,7 +356,9 @@ def doc_lines(text: str) -> list[str]:
     """
     lines = []
     for raw in _LINE_BREAKS.split(text):
-        clean = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp", "Cs") else ch for ch in raw)
+        # printable ASCII (nearly every summary) has none of those characters: no per-character look
+        clean = raw if raw.isascii() and raw.isprintable() else "".join(
+            " " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp", "Cs") else ch for ch in raw)
         clean = " ".join(clean.split())
         if clean:
             lines.append(clean.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;"))
@@ -376,7 +377,7 @@ def doc_comment(prefix: str, text: str) -> list[str]:
 
 def string_literal(text: str, quote_escape: str) -> str:
     """A string literal of checked ASCII text; refuses anything else rather than trusting escapes."""
-    if not all(" " <= ch <= "~" for ch in text) or "\\" in text:
+    if not (text.isascii() and text.isprintable()) or "\\" in text:  # printable ASCII: " " to "~"
         raise UnsafeNameError(f"{text!r} cannot be written as a string literal")
     return '"' + text.replace('"', quote_escape) + '"'
 
