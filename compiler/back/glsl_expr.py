@@ -206,7 +206,7 @@ class ExprEmitter:
             return self.pinned[id(e)]
         method = getattr(self, "_" + type(e).__name__)
         text = method(e)
-        if not keeps_format(e):
+        if self.ctx.reduced is not None and not keeps_format(e):  # fp32 rounds nothing: no look
             text = self.ctx.rounded(text, e.type)
         return text
 

@@ -12,6 +12,7 @@ import re
 
 from .. import consteval, ir
 from ..types import (
+    SCALARS,
     ArrayType,
     MatrixType,
     SamplerDim,
@@ -98,22 +99,22 @@ def _int(ctx: Ctx, e: ast.IntLiteral) -> ir.Expr:
         shown = str(value) if value < 1 << 64 else "of more than 64 bits"
         ctx.diags.warning("SZ0202", f"integer literal {shown} does not fit in 32 bits; it is truncated", e.span)
         value &= 0xFFFFFFFF
-    return ir.Const(ScalarType(kind), e.span, (value,))
+    return ir.Const(SCALARS[kind], e.span, (value,))
 
 
 def _float(ctx: Ctx, e: ast.FloatLiteral) -> ir.Expr:
-    return ir.Const(ScalarType(_LITERAL_KINDS.get(e.suffix, ScalarKind.FLOAT)), e.span, (float(e.value),))
+    return ir.Const(SCALARS[_LITERAL_KINDS.get(e.suffix, ScalarKind.FLOAT)], e.span, (float(e.value),))
 
 
 def _bool(ctx: Ctx, e: ast.BoolLiteral) -> ir.Expr:
-    return ir.Const(ScalarType(ScalarKind.BOOL), e.span, (bool(e.value),))
+    return ir.Const(SCALARS[ScalarKind.BOOL], e.span, (bool(e.value),))
 
 
 def _name(ctx: Ctx, e: ast.Name) -> ir.Expr:
     var = ctx.lookup(e.name)
     if var is None:
         if e.name in ("true", "false"):
-            return ir.Const(ScalarType(ScalarKind.BOOL), e.span, (e.name == "true",))
+            return ir.Const(SCALARS[ScalarKind.BOOL], e.span, (e.name == "true",))
         if e.name in ctx.functions or e.name in INTRINSICS:
             ctx.diags.error("X3000", f"'{e.name}' is a function: call it with (...)", e.span)
         else:
@@ -238,7 +239,7 @@ def _conditional(ctx: Ctx, e: ast.Conditional) -> ir.Expr:
         if a.type != b.type:
             ctx.diags.error("X3020", "type mismatch", e.span, (f"the branches are '{a.type}' and '{b.type}'", e.span))
             return error_expr(e.span)
-        return ir.Select(a.type, e.span, coerce(ctx, cond, ScalarType(ScalarKind.BOOL)), a, b)
+        return ir.Select(a.type, e.span, coerce(ctx, cond, SCALARS[ScalarKind.BOOL]), a, b)
     ct = common_type([a.type, b.type])
     if ct is None:
         ctx.diags.error("X3020", "type mismatch", e.span, (f"the branches are '{a.type}' and '{b.type}'", e.span))
@@ -250,7 +251,7 @@ def _conditional(ctx: Ctx, e: ast.Conditional) -> ir.Expr:
             ctx.diags.error("X3020", "dimension of conditional does not match value", cond.span)
             return error_expr(e.span)
         ct = with_kind(cond.type, ct.kind)
-    cond_t = ScalarType(ScalarKind.BOOL) if is_scalar_like(cond.type) else with_kind(ct, ScalarKind.BOOL)
+    cond_t = SCALARS[ScalarKind.BOOL] if is_scalar_like(cond.type) else with_kind(ct, ScalarKind.BOOL)
     return ir.Select(ct, e.span, coerce(ctx, cond, cond_t), coerce(ctx, a, ct), coerce(ctx, b, ct))
 
 
@@ -381,8 +382,8 @@ def _index(ctx: Ctx, e: ast.Index) -> ir.Expr:
         ctx.diags.error("X3120", "invalid type for index - index must be a scalar, or a vector with the correct "
                         "number of dimensions", index.span)
         return error_expr(e.span)
-    index = coerce(ctx, index, ScalarType(ScalarKind.INT) if index.type.kind is not ScalarKind.UINT
-                   else ScalarType(ScalarKind.UINT))
+    index = coerce(ctx, index, SCALARS[ScalarKind.INT] if index.type.kind is not ScalarKind.UINT
+                   else SCALARS[ScalarKind.UINT])
     value = consteval.fold(index)
     if value is not None and not 0 <= int(value[0]) < length:
         ctx.diags.error("X3504", "array index out of bounds", index.span)

@@ -14,6 +14,7 @@ from .. import ir
 from ..diagnostics import Diagnostics
 from ..source import Span
 from ..types import (
+    SCALARS,
     ArrayType,
     MatrixType,
     ScalarKind,
@@ -157,7 +158,7 @@ def _struct_cast(expr: ir.Expr, src: StructType, dst: StructType, diags: Diagnos
 
 def _const_values(values: tuple, src: Type, dst: Type, mode: ir.ConvertMode) -> tuple:
     kind = dst.kind
-    vals = tuple(cast_scalar(v, kind) for v in values)
+    vals = (cast_scalar(values[0], kind),) if len(values) == 1 else tuple(cast_scalar(v, kind) for v in values)
     if mode is ir.ConvertMode.SPLAT:
         return vals[:1] * component_count(dst)
     return vals
@@ -165,16 +166,17 @@ def _const_values(values: tuple, src: Type, dst: Type, mode: ir.ConvertMode) -> 
 
 def cast_scalar(v: bool | int | float, kind: ScalarKind) -> bool | int | float:
     """One component converted to `kind` the way HLSL does (float -> int truncates toward zero)."""
+    if kind >= ScalarKind.HALF:  # half, float, double: the usual case, first
+        return float(v)
     if kind is ScalarKind.BOOL:
         return bool(v)
-    if kind is ScalarKind.INT or kind is ScalarKind.UINT:
-        if isinstance(v, float):
-            if v != v or v in (float("inf"), float("-inf")):
-                return 0
-            v = int(v)
-        v = int(v) & 0xFFFFFFFF
-        return v - (1 << 32) if kind is ScalarKind.INT and v >= 1 << 31 else v
-    return float(v)
+    # int and uint
+    if isinstance(v, float):
+        if v != v or v in (float("inf"), float("-inf")):
+            return 0
+        v = int(v)
+    v = int(v) & 0xFFFFFFFF
+    return v - (1 << 32) if kind is ScalarKind.INT and v >= 1 << 31 else v
 
 
 def _zero_cast(expr: ir.Expr, dst: Type, diags: Diagnostics) -> ir.Expr | None:
@@ -209,7 +211,7 @@ def common_type(types: list[Type]) -> Type | None:
         first = types[0]
         if all(type(t) is type(first) for t in types):
             return with_kind(first, kind)
-        return ScalarType(kind)
+        return SCALARS[kind]
     vecs = [t for t in shaped if isinstance(t, VectorType)]
     mats = [t for t in shaped if isinstance(t, MatrixType)]
     if vecs and mats:

@@ -22,12 +22,12 @@ from dataclasses import dataclass
 
 from ..types import (
     FLOAT,
+    SCALARS,
     VOID,
     MatrixType,
     SamplerDim,
     SamplerType,
     ScalarKind,
-    ScalarType,
     Type,
     VectorType,
     from_shape,
@@ -167,7 +167,7 @@ def match(intr: Intrinsic, args: list[Type]) -> Match | None:
         elif intr.kinds == "numeric" and kind is ScalarKind.BOOL:
             kind = ScalarKind.INT
         shaped = [args[i] for i in intr.shaped]
-        g = common_type(shaped) if shaped else ScalarType(kind)
+        g = common_type(shaped) if shaped else SCALARS[kind]
         if g is None:
             return None
         g = with_kind(g, kind)
@@ -184,7 +184,7 @@ def match(intr: Intrinsic, args: list[Type]) -> Match | None:
                 return None
             params.append(a)
             continue
-        t = ScalarType(kind) if p == "S" else (g if p in _GENERIC else _FIXED[p])
+        t = SCALARS[kind] if p == "S" else (g if p in _GENERIC else _FIXED[p])
         assert t is not None
         c = conversion_cost(a, t)
         if c is None or (i in intr.out_args and c != 0):
@@ -200,9 +200,9 @@ def _result(pattern: str, g: Type | None, kind: ScalarKind) -> Type:
     if pattern in _FIXED:
         return _FIXED[pattern]
     if pattern == "S":
-        return ScalarType(kind)
+        return SCALARS[kind]
     if pattern == "b":
-        return ScalarType(ScalarKind.BOOL)
+        return SCALARS[ScalarKind.BOOL]
     assert g is not None
     if pattern == "bT":
         return with_kind(g, ScalarKind.BOOL)
@@ -227,7 +227,7 @@ def match_mul(intr: Intrinsic, args: list[Type]) -> Match | None:
     if is_scalar_like(a) or is_scalar_like(b):
         other = b if is_scalar_like(a) else a
         t = with_kind(other, kind)
-        s = ScalarType(kind)
+        s = SCALARS[kind]
         pa, pb = (s, t) if is_scalar_like(a) else (t, s)
         if is_scalar_like(a) and is_scalar_like(b):
             pa = pb = t = s
@@ -237,7 +237,7 @@ def match_mul(intr: Intrinsic, args: list[Type]) -> Match | None:
     if a_vec and b_vec:
         n = min(ac, bc)
         v = VectorType(kind, n)
-        return _mul_match(intr, args, (v, v), ScalarType(kind))
+        return _mul_match(intr, args, (v, v), SCALARS[kind])
     if a_vec:  # row vector times matrix
         n = min(ac, br)
         return _mul_match(intr, args, (VectorType(kind, n), MatrixType(kind, n, bc)),
