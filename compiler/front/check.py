@@ -360,6 +360,7 @@ def _function(ctx: Ctx, d: ast.FunctionDecl) -> None:
     ctx.current, ctx.loop_depth, ctx.switch_depth = info, 0, 0
     ctx.dynamic.clear()
     ctx.dynamic_pending.clear()
+    ctx.uniform_read = False
     ctx.push()
     try:
         for p in params:

@@ -122,6 +122,8 @@ def _name(ctx: Ctx, e: ast.Name) -> ir.Expr:
         return error_expr(e.span)
     if is_error(var.type):
         return error_expr(e.span)
+    if var.kind is ir.VarKind.UNIFORM:
+        ctx.uniform_read = True  # compiler.front.dynamic asks
     return ir.VarRef(var.type, e.span, var)
 
 

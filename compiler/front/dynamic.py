@@ -17,6 +17,9 @@ from .scope import Ctx
 
 def dynamic_source(ctx: Ctx, e: ir.Expr) -> str | None:
     """What makes `e` an effect-property value ("the uniform 'n'"), or None."""
+    if not ctx.uniform_read:  # no uniform read in this function yet: nothing in it can depend on one
+        ctx.dynamic_pending.clear()
+        return None
     _settle(ctx)
     return _source(ctx, e)
 
