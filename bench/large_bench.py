@@ -27,8 +27,10 @@ PROFILE = {"switch_cases": "ps_3_0"}
 
 
 def stage_times(shape: str, size: int) -> dict:
-    """Compile one input stage by stage, in this process: seconds per stage and the outcome."""
-    from shazzam.compiler import driver
+    """Compile one input stage by stage, in this process: seconds per stage and the outcome.
+    The total runs from the text to the first allocations after the compile (the collector's
+    restart and the freeing of the tokens and the tree included), modules imported before."""
+    from shazzam.compiler import driver, pipeline  # noqa: F401  (imported here: not timed)
 
     text = sized(SHAPES[shape], size)
     profile = PROFILE.get(shape, "ps_2_0")
@@ -42,10 +44,13 @@ def stage_times(shape: str, size: int) -> dict:
         return out
 
     with driver.cyclic_gc_paused():  # as compile_hlsl and build_effect run
-        return _stages(shape, text, profile, times, timed, started)
+        result = _stages(shape, text, profile, timed, times)
+    _ = [[] for _ in range(1000)]  # the allocations after a compile, where a collection would run
+    times["total"] = time.perf_counter() - started  # the collector's restart included
+    return result
 
 
-def _stages(shape, text, profile, times, timed, started) -> dict:
+def _stages(shape, text, profile, timed, times) -> dict:
     from shazzam.compiler import driver
     from shazzam.compiler.diagnostics import Diagnostics
     from shazzam.compiler.front.check import check
@@ -75,7 +80,6 @@ def _stages(shape, text, profile, times, timed, started) -> dict:
             driver._refuse_far_too_many_slots(module, slots, diags)
     compilation = driver.Compilation(source, module, list(diags), slots)
     build = timed("back end", _finish, compilation, BuildOptions(profile=profile, bytecode=True))  # as the editor builds
-    times["total"] = time.perf_counter() - started
     first_error = next((d for d in build.diagnostics if d.is_error), None)
     return {"shape": shape, "bytes": len(text.encode()), "times": times, "ok": build.ok,
             "error": f"{first_error.code}: {first_error.message[:80]}" if first_error else ""}  # fmt: skip

@@ -69,13 +69,22 @@ def cyclic_gc_paused() -> Iterator[None]:
     """Python's cycle collector off while a compile runs: the tokens, tree and IR of a large file
     are millions of objects that all live until the end, and each full collection walks all of
     them again (measured: a third to a half of a megabyte compile). Reference counting still
-    frees everything acyclic at once; the collector runs again as soon as the compile ends."""
+    frees everything acyclic at once; the collector runs again as soon as the compile ends.
+
+    Everything allocated meanwhile is still in the youngest generation then, so the first
+    collection after it would walk the whole result at once (measured: 0.4 s after a megabyte
+    compile, with the editor's UI waiting on the GIL). Freezing and unfreezing moves those
+    objects to the oldest generation without walking them: a later full collection still finds
+    any cycle among them, and a result dropped before then (the editor's previous build) is
+    freed by reference counting without ever being walked."""
     was_enabled = gc.isenabled()
     gc.disable()
     try:
         yield
     finally:
         if was_enabled:
+            gc.freeze()
+            gc.unfreeze()
             gc.enable()
 
 
