@@ -101,6 +101,27 @@ def test_the_cycle_collector_is_paused_only_while_a_compile_runs():
         gc.enable()
 
 
+def test_a_compile_result_is_not_left_for_the_collector_to_walk_at_its_restart():
+    import gc
+
+    from large_inputs import statements
+
+    collections = []
+
+    def note(phase: str, info: dict) -> None:
+        if phase == "start":
+            collections.append(info["generation"])
+
+    gc.collect()
+    gc.callbacks.append(note)
+    try:
+        compilation = compile_hlsl(statements(2000))  # some 80,000 objects, made while it was paused
+    finally:
+        gc.callbacks.remove(note)
+    assert compilation.module is not None
+    assert collections == []  # none as the collector restarts: the result went to the oldest generation
+
+
 def test_each_function_names_its_locals_on_its_own_and_never_as_a_global():
     from large_inputs import functions
     from shazzam.compiler.pipeline import BuildOptions, build_effect
