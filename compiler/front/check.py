@@ -84,6 +84,7 @@ def _check(unit: ast.TranslationUnit, diags: Diagnostics, profile: str, entry: s
     module.globals.extend(ctx.texture_samplers.values())  # the samplers `tex.Sample(s, uv)` reads through
     # After the reachable code is known: registers go to what it reads first, as fxc's.
     read = _read_globals(module, {id(v) for v in module.globals} | set(ctx.sample_states))
+    _judge_oversized(ctx, module, read)
     _drop_sample_only_states(ctx, module, read)
     _assign_registers(ctx, module.globals, read, bindings)
     return None if diags.has_errors else module
@@ -156,9 +157,9 @@ def _global_decl(ctx: Ctx, decl: ast.VarDecl, bindings: dict[int, Span], base: T
                           initializer=init, is_const=const)
         if "row_major" in q:
             ctx.row_major.add(id(var))
-        if kind is ir.VarKind.UNIFORM and not _fits_register_file(ctx, var, d):
-            var.type = ERROR  # said once, here: its uses are quiet
-        if d.register is not None and not is_error(var.type):
+        if kind is ir.VarKind.UNIFORM:
+            _note_oversized(ctx, var, d)
+        if d.register is not None and not is_error(var.type) and id(var) not in ctx.oversized:
             _explicit_register(ctx, var, d.register, bindings)
         prev = ctx.declare(var)
         if prev is not None:
@@ -194,20 +195,32 @@ def register_count(t: Type, bank: str, row_major: bool = False) -> int:
     return 1
 
 
-def _fits_register_file(ctx: Ctx, var: ir.Variable, d: ast.Declarator) -> bool:
-    """A uniform larger than its whole register file can never be bound: fxc's X4507, at the array
-    size that made it so large (in constant time: the count is arithmetic)."""
+def _note_oversized(ctx: Ctx, var: ir.Variable, d: ast.Declarator) -> None:
+    """A uniform larger than its whole register file can never be bound (found in constant time:
+    the count is arithmetic). The verdict waits for the code: fxc refuses it (X4507, at the array
+    size that made it so large) when the entry point reads it, and drops it when nothing does (an
+    effect file's vertex-shader matrices, say)."""
     bank = register_class(var.type, ctx.shader_model)
     if bank is None:
-        return True
+        return
     n = register_count(var.type, bank, id(var) in ctx.row_major)
     limit = _REGISTER_FILES[ctx.shader_model][bank]
-    if n <= limit:
-        return True
-    where = next((e.span for e in d.array_dims if e is not None), d.name_span)
-    ctx.diags.error("X4507", f"maximum {ctx.profile} {_BANK_NAMES[bank]} register index ({limit}) exceeded: "
-                    f"'{var.name}' needs {n} registers, the profile has {bank}0..{bank}{limit - 1}", where)
-    return False
+    if n > limit:
+        where = next((e.span for e in d.array_dims if e is not None), d.name_span)
+        message = (f"maximum {ctx.profile} {_BANK_NAMES[bank]} register index ({limit}) exceeded: "
+                   f"'{var.name}' needs {n} registers, the profile has {bank}0..{bank}{limit - 1}")
+        ctx.oversized[id(var)] = (var, message, where)
+
+
+def _judge_oversized(ctx: Ctx, module: ir.Module, read: set[int]) -> None:
+    """X4507 for an oversized uniform the code reads; a warning, and no place among the module's
+    globals (so no stage after this one sees its size), for one it does not."""
+    for var, message, where in ctx.oversized.values():
+        if id(var) in read:
+            ctx.diags.error("X4507", message, where)
+        else:
+            ctx.diags.warning("SZ0102", message + "; nothing reads it, so it gets no register (fxc drops it)", where)
+    module.globals[:] = [v for v in module.globals if id(v) not in ctx.oversized]
 
 
 def _explicit_register(ctx: Ctx, var: ir.Variable, binding: ast.RegisterBinding, bindings: dict[int, Span]) -> None:

@@ -46,6 +46,8 @@ class Ctx:
     dynamic: dict[int, str] = field(default_factory=dict)  # ids of locals set from uniforms (ps_2_x loops)
     dynamic_pending: list[tuple[ir.Variable, ir.Expr]] = field(default_factory=list)  # not yet walked
     uniform_read: bool = False  # whether the function being checked has read a uniform so far
+    # ids of uniforms larger than their register file -> (the variable, fxc's X4507 message, where)
+    oversized: dict[int, tuple[ir.Variable, str, Span]] = field(default_factory=dict)
     field_spans: dict[tuple[str, str], Span] = field(default_factory=dict)  # (struct, field) -> declaration
     # `tex.Sample(s, uv)`: the sampler fxc binds to each texture object (id of the texture ->
     # a sampler uniform on the texture's register number), added to the module's globals

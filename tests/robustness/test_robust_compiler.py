@@ -182,6 +182,17 @@ def test_a_uniform_larger_than_its_register_file_is_x4507_at_its_size():
     assert error.code == "X4507" and "(224)" in error.message and error.location()[1:] == (1, 12)
 
 
+@pytest.mark.parametrize("declaration", ["float4x3 bones[26];", "float4 big[60000] : register(c100);"])
+def test_an_unread_uniform_larger_than_its_register_file_only_warns_as_fxc_drops_it(declaration: str):
+    # an effect file's vertex-shader matrices beside the pixel shader fxc compiles (DirectX SDK's
+    # LocalDeformablePRT): fxc builds the pixel shader, the array gets no register
+    text = declaration + "\n" + MAIN.replace("EXPR", "1")
+    build = build_effect(text, options=BuildOptions(bytecode=True))
+    assert build.ok and build.bytecode is not None and not build.metadata.constants
+    (warning,) = [d for d in build.diagnostics if d.code == "SZ0102"]
+    assert "nothing reads it" in warning.message and warning.location()[1:] == (1, text.index("[") + 2)
+
+
 @pytest.mark.parametrize("register", ["s2147483648", "c99999999999999999999", "c224", "b16", "s" + "9" * 5000])
 def test_register_numbers_past_the_file_are_x4507_at_the_register(register: str):
     kind = {"s": "sampler2D", "c": "float", "b": "bool"}[register[0]]
