@@ -135,8 +135,13 @@ def measure(folder: Path) -> Result | None:
         result.refusal = "; ".join(d.format() for d in diags.errors) or "emit_d3d9 gave no shader"
         return result
     result.arithmetic, result.texture = shader.arithmetic, shader.texture
-    parsed = read_shader(shader.bytecode, source.name, Diagnostics())
-    if parsed is not None:
+    # Our own reader checks what the back end wrote (its validator should have refused the same).
+    read = Diagnostics()
+    parsed = read_shader(shader.bytecode, source.name, read)
+    if parsed is None:
+        result.notes.append("our reader refuses our bytecode: " + "; ".join(d.format() for d in read.errors))
+        result.ours = parse_listing(f"{profile}\n{shader.listing}")  # the back end's own notation
+    else:
         result.ours = parse_listing(disassemble(parsed))
     return result
 
