@@ -17,6 +17,7 @@ from ..types import (
     SCALARS,
     ArrayType,
     MatrixType,
+    NumericType,
     ScalarKind,
     ScalarType,
     StructType,
@@ -26,6 +27,7 @@ from ..types import (
     from_shape,
     is_numeric,
     shape,
+    vector_or_scalar,
     with_kind,
 )
 
@@ -131,6 +133,8 @@ def convert(
         return ir.Convert(dst, expr.span, expr, mode, explicit)
     if explicit and is_scalar_like(src) and isinstance(dst, StructType | ArrayType):
         return _zero_cast(expr, dst, diags)
+    if explicit and is_numeric(src) and isinstance(dst, ArrayType):
+        return _vector_to_array(expr, src, dst, diags)
     if isinstance(src, StructType) and isinstance(dst, StructType):
         return _struct_cast(expr, src, dst, diags, explicit)
     return None
@@ -154,6 +158,36 @@ def _struct_cast(expr: ir.Expr, src: StructType, dst: StructType, diags: Diagnos
             return None
         args.append(part)
     return ir.Construct(dst, expr.span, args)
+
+
+def _vector_to_array(expr: ir.Expr, src: NumericType, dst: ArrayType, diags: Diagnostics) -> ir.Expr | None:
+    """`(int[4])input.BlendIndices`: a vector's (or matrix's) components, in order, as the elements
+    of an array of as many scalars or vectors (fxc accepts the cast; the DirectX SDK's skinning
+    shaders use it). As for struct casts, only a value that reading twice cannot change is taken
+    apart; else None (X3017)."""
+    base = expr
+    while isinstance(base, ir.Member | ir.Swizzle):
+        base = base.base
+    element = dst.element
+    if not isinstance(base, ir.VarRef) or not isinstance(element, ScalarType | VectorType):
+        return None
+    per = component_count(element)
+    if per * dst.length != component_count(src):
+        return None
+    kind = src.kind
+    elements = []
+    for i in range(dst.length):
+        lanes = range(i * per, (i + 1) * per)
+        if isinstance(src, MatrixType):
+            part: ir.Expr = ir.MatrixElements(vector_or_scalar(kind, per), expr.span, expr,
+                                              tuple(divmod(k, src.cols) for k in lanes))
+        else:
+            part = ir.Swizzle(vector_or_scalar(kind, per), expr.span, expr, tuple(lanes))
+        converted = convert(part, element, diags, explicit=True)
+        if converted is None:
+            return None
+        elements.append(converted)
+    return ir.Construct(dst, expr.span, elements)
 
 
 def _const_values(values: tuple, src: Type, dst: Type, mode: ir.ConvertMode) -> tuple:

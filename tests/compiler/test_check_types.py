@@ -195,6 +195,20 @@ def test_zero_cast_of_a_struct_converts_the_scalar_to_every_field():
     assert [a.type for a in init.args] == [VectorType(F, 4), VectorType(F, 2), ScalarType(ScalarKind.INT)]
 
 
+def test_a_vector_cast_to_an_array_gives_its_components_in_order():
+    # the DirectX SDK's skinning code: `int IndexArray[4] = (int[4])In.BlendIndices;`
+    c = shader("float4 w = uv.xyxy; int n[4] = (int[4])w; float2 p[2] = (float2[2])w; return n[1] + p[1].x;")
+    ints, pairs = local(c, "n").init, local(c, "p").init
+    assert ints.type == ArrayType(ScalarType(ScalarKind.INT), 4) and len(ints.args) == 4
+    assert [a.operand.components for a in ints.args] == [(0,), (1,), (2,), (3,)]
+    assert [a.components for a in pairs.args] == [(0, 1), (2, 3)]
+
+
+def test_a_vector_cast_to_an_array_of_another_size_is_x3017():
+    c = shader("float4 w = 1; float a[3] = (float[3])w;\nreturn 1;")
+    assert [d.code for d in c.errors] == ["X3017"]
+
+
 def test_initializer_list_for_a_sampler_is_an_error_not_a_crash():
     c = compile_hlsl("sampler2D s = {1, 2};\nfloat4 main(float2 uv : TEXCOORD) : COLOR { return 1; }")
     assert [(d.code, d.span.line, d.span.column) for d in c.errors] == [("X3017", 1, 15)]
