@@ -118,3 +118,15 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
         for name in lists:
             extend(getattr(x, name) or ())
     return found
+
+
+_EFFECT_INTRINSICS = {"clip", "sincos", "modf", "frexp"}
+
+
+def has_effects(e: ir.Expr) -> bool:
+    """Whether evaluating `e` writes anything (or may discard the pixel)."""
+    if isinstance(e, ir.Assign | ir.Call):
+        return True
+    if isinstance(e, ir.IntrinsicCall) and (e.out_args or e.name in _EFFECT_INTRINSICS):
+        return True
+    return any(has_effects(c) for c in children(e))

@@ -19,7 +19,7 @@ from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING
 
 from .. import ir
-from ..ir_walk import children
+from ..ir_walk import has_effects
 from ..types import (
     ArrayType,
     MatrixType,
@@ -54,18 +54,6 @@ _SIMPLE = re.compile(r"^(?:[A-Za-z_][A-Za-z0-9_]*|[0-9.eE+-]+u?|true|false)$")
 def is_simple(text: str) -> bool:
     """An identifier or literal: safe to repeat without re-evaluating anything."""
     return bool(_SIMPLE.match(text))
-
-
-_EFFECT_INTRINSICS = {"clip", "sincos", "modf", "frexp"}
-
-
-def has_effects(e: ir.Expr) -> bool:
-    """Whether evaluating `e` writes anything (or may discard the pixel)."""
-    if isinstance(e, ir.Assign | ir.Call):
-        return True
-    if isinstance(e, ir.IntrinsicCall) and (e.out_args or e.name in _EFFECT_INTRINSICS):
-        return True
-    return any(has_effects(c) for c in children(e))
 
 
 def same_lvalue(a: ir.Expr, b: ir.Expr) -> bool:

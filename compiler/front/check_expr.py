@@ -11,6 +11,7 @@ import math
 import re
 
 from .. import consteval, ir
+from ..ir_walk import has_effects
 from ..types import (
     SCALARS,
     ArrayType,
@@ -34,6 +35,7 @@ from .convert import (
     ERROR,
     cast_scalar,
     common_type,
+    components_of,
     conversion_cost,
     convert,
     error_expr,
@@ -214,6 +216,8 @@ def _assign(ctx: Ctx, e: ast.Assign) -> ir.Expr:
     value = check_expr(ctx, e.value)
     if is_error(target.type) or is_error(value.type):
         return error_expr(e.span)
+    if isinstance(target, ir.Construct) and e.op == "=" and _assignable_parts(target, value):
+        return _assign_parts(ctx, target, value, e)
     if not require_lvalue(ctx, target):
         return error_expr(e.span)
     if e.op != "=":
@@ -226,6 +230,29 @@ def _assign(ctx: Ctx, e: ast.Assign) -> ir.Expr:
         return error_expr(e.span)
     note_assignment(ctx, target, value)
     return ir.Assign(target.type, e.span, target, coerce(ctx, value, target.type))
+
+
+def _assignable_parts(target: ir.Construct, value: ir.Expr) -> bool:
+    """`float4(dxSize, dx) = ddx(...)` (the DirectX SDK's parallax occlusion mapping, which fxc
+    builds): a numeric constructor of l-values as a target, each taking its run of the value's
+    components. Only for a value without effects, which may then be read once per part."""
+    return (is_numeric(target.type) and is_numeric(value.type) and not has_effects(value)
+            and all(is_numeric(a.type) and lvalue_problem(a) is None for a in target.args))
+
+
+def _assign_parts(ctx: Ctx, target: ir.Construct, value: ir.Expr, e: ast.Assign) -> ir.Expr:
+    whole = coerce(ctx, value, target.type)
+    if is_error(whole.type):
+        return error_expr(e.span)
+    writes: list[ir.Expr] = []
+    at = 0
+    for part in target.args:
+        n = component_count(part.type)
+        piece = components_of(whole, at, n)
+        writes.append(ir.Assign(part.type, e.span, part, coerce(ctx, piece, part.type)))
+        note_assignment(ctx, part, piece)
+        at += n
+    return ir.Sequence(target.type, e.span, [*writes, target])  # its value: the parts, written
 
 
 def _conditional(ctx: Ctx, e: ast.Conditional) -> ir.Expr:

@@ -160,6 +160,17 @@ def _struct_cast(expr: ir.Expr, src: StructType, dst: StructType, diags: Diagnos
     return ir.Construct(dst, expr.span, args)
 
 
+def components_of(x: ir.Expr, start: int, count: int) -> ir.Expr:
+    """`count` components of a numeric value from `start` on, in row-major order: a swizzle, or
+    matrix elements."""
+    t = x.type
+    kind = t.kind
+    if isinstance(t, MatrixType):
+        els = tuple(divmod(i, t.cols) for i in range(start, start + count))
+        return ir.MatrixElements(vector_or_scalar(kind, count), x.span, x, els)
+    return ir.Swizzle(vector_or_scalar(kind, count), x.span, x, tuple(range(start, start + count)))
+
+
 def _vector_to_array(expr: ir.Expr, src: NumericType, dst: ArrayType, diags: Diagnostics) -> ir.Expr | None:
     """`(int[4])input.BlendIndices`: a vector's (or matrix's) components, in order, as the elements
     of an array of as many scalars or vectors (fxc accepts the cast; the DirectX SDK's skinning
@@ -174,16 +185,9 @@ def _vector_to_array(expr: ir.Expr, src: NumericType, dst: ArrayType, diags: Dia
     per = component_count(element)
     if per * dst.length != component_count(src):
         return None
-    kind = src.kind
     elements = []
     for i in range(dst.length):
-        lanes = range(i * per, (i + 1) * per)
-        if isinstance(src, MatrixType):
-            part: ir.Expr = ir.MatrixElements(vector_or_scalar(kind, per), expr.span, expr,
-                                              tuple(divmod(k, src.cols) for k in lanes))
-        else:
-            part = ir.Swizzle(vector_or_scalar(kind, per), expr.span, expr, tuple(lanes))
-        converted = convert(part, element, diags, explicit=True)
+        converted = convert(components_of(expr, i * per, per), element, diags, explicit=True)
         if converted is None:
             return None
         elements.append(converted)

@@ -6,18 +6,16 @@ from .. import ir
 from ..diagnostics import Diagnostics
 from ..types import (
     ArrayType,
-    MatrixType,
     ScalarKind,
     ScalarType,
     StructType,
     Type,
     component_count,
     is_numeric,
-    vector_or_scalar,
 )
 from . import ast
 from .check_expr import check_expr, coerce, kind_only
-from .convert import convert, error_expr, is_error
+from .convert import components_of, convert, error_expr, is_error
 from .scope import Ctx
 
 
@@ -112,7 +110,7 @@ def _build(ctx: Ctx, t: Type, queue: list[tuple[ir.Expr, int]], span: object) ->
         if off == 0 and take == n:
             args.append(head)
         else:
-            args.append(_components(head, off, take))
+            args.append(components_of(head, off, take))
             if off + take < n:
                 queue.append((head, off + take))
         need -= take
@@ -121,15 +119,6 @@ def _build(ctx: Ctx, t: Type, queue: list[tuple[ir.Expr, int]], span: object) ->
         if out is not None:
             return out
     return ir.Construct(t, span, [kind_only(a, t.kind) for a in args])
-
-
-def _components(x: ir.Expr, start: int, count: int) -> ir.Expr:
-    t = x.type
-    kind = t.kind
-    if isinstance(t, MatrixType):
-        els = tuple(divmod(i, t.cols) for i in range(start, start + count))
-        return ir.MatrixElements(vector_or_scalar(kind, count), x.span, x, els)
-    return ir.Swizzle(vector_or_scalar(kind, count), x.span, x, tuple(range(start, start + count)))
 
 
 def init_list_length(ctx: Ctx, init: ast.Expr, element: Type) -> int | None:

@@ -209,6 +209,21 @@ def test_a_vector_cast_to_an_array_of_another_size_is_x3017():
     assert [d.code for d in c.errors] == ["X3017"]
 
 
+def test_a_constructor_of_variables_takes_an_assignment_part_by_part():
+    # the DirectX SDK's parallax occlusion mapping: `float4(dxSize, dx) = ddx(...)`
+    c = shader("float2 size, d; float4(size, d) = float4(uv, uv * 2);\nreturn float4(size, d);")
+    assert c.ok, [x.format() for x in c.diagnostics]
+    (stmt,) = [s for s in statements(c.module.entry.body) if isinstance(s, ir.ExprStmt)]
+    writes = stmt.expr.exprs[:-1]
+    assert [w.target.var.name for w in writes] == ["size", "d"]
+    assert [w.value.components for w in writes] == [(0, 1), (2, 3)]
+
+
+def test_a_constructor_target_with_an_effect_in_its_value_stays_x3025():
+    c = shader("float a, b; float2(a, b) = uv++;\nreturn a;")
+    assert [d.code for d in c.errors] == ["X3025"]
+
+
 def test_initializer_list_for_a_sampler_is_an_error_not_a_crash():
     c = compile_hlsl("sampler2D s = {1, 2};\nfloat4 main(float2 uv : TEXCOORD) : COLOR { return 1; }")
     assert [(d.code, d.span.line, d.span.column) for d in c.errors] == [("X3017", 1, 15)]
