@@ -36,6 +36,7 @@ E_WRAPPER = "SZ3201"
 # The D3D9 back end's limit errors (fxc's codes) and the warnings they become in a build: the
 # same codes compiler/limits.py gives its estimates.
 LIMIT_WARNINGS = {"X5608": "SZ5608", "X5609": "SZ5609", "X5426": "SZ5610", "X4505": "SZ5611", "X5589": "SZ5612"}
+_ESTIMATE_WARNINGS = frozenset(LIMIT_WARNINGS.values())  # compiler/limits.py's, before the .ps is counted
 
 
 @dataclass(frozen=True)
@@ -204,6 +205,8 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
                                   f"count; {hint})", d.span)
             if build.d3d9 is not None and compilation.slots is not None:
                 compilation.slots = counted(compilation.slots, build.d3d9)
+                # the real counts fit the profile: an estimate's warning that they would not is moot
+                build.diagnostics = [d for d in build.diagnostics if d.code not in _ESTIMATE_WARNINGS]
     build.diagnostics.extend(diags)
     return build
 

@@ -185,3 +185,27 @@ def test_ps_2_0_never_gets_a_rep():
     shader, errors = emitted((ESCAPING % "").replace("200", "3"))
     assert shader is not None, errors
     assert "rep" not in listing_of(shader.bytecode)
+
+
+ARRAY_TAIL = ("float2 offsets[31];\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n{\n"
+              "    float x = uv.x * 0.11 + uv.y * 0.22 + offsets[0].x * 0.33 + offsets[1].y * 0.44;\n"
+              "    return float4(x * 0.55, x * 0.66 + 0.77, x * 0.88 + 0.99, 1.5 + x * 1.25);\n}\n")
+
+
+def test_literals_take_the_registers_of_an_array_tail_the_code_never_reads_when_nothing_else_is_left():
+    # as fxc writes the DirectX SDK's HDRLighting: a 16-offset array read to element 8, the
+    # literals in the registers after it
+    shader, diags = emitted(ARRAY_TAIL)
+    assert shader is not None, diags
+    listing = listing_of(shader.bytecode)
+    assert "offsets      c0       2" in listing  # the CTAB: the two elements read, not the defs after them
+    defs = [line.split()[1].rstrip(",") for line in listing.splitlines() if line.strip().startswith("def ")]
+    assert len(defs) >= 2 and all(int(d[1:]) >= 2 for d in defs)  # in the unread tail, never c0/c1
+
+
+def test_an_estimate_past_the_limits_is_not_said_when_the_real_count_fits():
+    source = ARRAY_TAIL
+    estimated = build_effect(source, "Effect.fx", BuildOptions(languages=()))
+    assert "SZ5612" in [d.code for d in estimated.diagnostics]  # the whole array counted, and the literals
+    real = build_effect(source, "Effect.fx", BuildOptions(languages=(), bytecode=True))
+    assert real.bytecode is not None and "SZ5612" not in [d.code for d in real.diagnostics]

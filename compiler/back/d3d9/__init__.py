@@ -22,7 +22,7 @@ from ... import ir
 from ...diagnostics import Diagnostics
 from ...front.check import register_count
 from ...loops import UNROLL_LIMIT, loop_bounds
-from .asm import Fixed, Inst, Op, VReg
+from .asm import File, Fixed, Inst, Op, VReg
 from .builder import MAX_CODE, CodeTooLong
 from .ctab import constant_table
 from .encode import Declarations, encode, is_noop, physical_listing
@@ -110,8 +110,14 @@ def _emit(module: ir.Module, diags: Diagnostics, creator: str, profile: str, spa
         code = optimize(lowering.b.code, sm3)
         taken = _uniform_registers(module)
         limit = CONSTANTS[profile]
-        free = [r for r in range(max(taken, default=-1) + 1, limit)] + [r for r in range(limit) if r not in taken
-                                                                        and r <= max(taken, default=-1)]
+        top = max(taken, default=-1)
+        # Above every uniform first, then the holes between them; last, as fxc (which gives
+        # registers only to what the code reads, and trims an array to its last element read),
+        # the registers of uniforms or array tails the code never reads: a `def` there hides
+        # nothing the shader uses (the DirectX SDK's HDRLighting: a 16-offset array read to 9).
+        read = _constants_read(code)
+        free = ([r for r in range(top + 1, limit)] + [r for r in range(top + 1) if r not in taken]
+                + [r for r in sorted(taken) if r not in read and r < limit])
         try:
             defs = place_literals(code, free, sm3)
         except ConstantsExhausted:
@@ -134,7 +140,7 @@ def _emit(module: ir.Module, diags: Diagnostics, creator: str, profile: str, spa
         diags.error(e.code, e.message, e.span if e.span is not None else span)  # type: ignore[arg-type]
         return None
     decls = Declarations(defs=defs, defis=lowering.defis, inputs=list(lowering.inputs.values()), samplers=dict(lowering.samplers))
-    ctab = constant_table(module, profile, code, creator)
+    ctab = constant_table(module, profile, code, creator, defined={number for number, _ in defs})
     tokens = encode(profile, code, decls, ctab)
     data = bc.pack_tokens(tokens)
     report = validate(data)
@@ -175,6 +181,12 @@ def _over_limits(report: Report, profile: str) -> list[tuple[str, str]]:
         errors.append(("X5426", "Shader uses texture addressing operations in a dependency chain that is too "
                                 f"complex for the target shader model ({profile}) to handle."))
     return errors
+
+
+def _constants_read(code: list[Inst]) -> set[int]:
+    """The float constant registers the code reads (no operand is relatively addressed here)."""
+    return {src.reg.number for inst in code for src in inst.srcs
+            if isinstance(src.reg, Fixed) and src.reg.file is File.CONST}
 
 
 def _uniform_registers(module: ir.Module) -> set[int]:

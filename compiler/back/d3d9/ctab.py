@@ -58,10 +58,12 @@ def read_registers(code: list[Inst]) -> set[tuple[File, int]]:
     return {(s.reg.file, s.reg.number) for inst in code for s in inst.srcs if isinstance(s.reg, Fixed)}
 
 
-def constant_table(module: ir.Module, profile: str, code: list[Inst], creator: str) -> list[int]:
+def constant_table(module: ir.Module, profile: str, code: list[Inst], creator: str,
+                   defined: set[int] | frozenset[int] = frozenset()) -> list[int]:
     """The CTAB comment's tokens (comment token first), constants sorted by name as fxc sorts them,
-    flagged D3DXSHADER_NO_PRESHADER as fxc flags a pixel shader without a preshader."""
-    read = read_registers(code)
+    flagged D3DXSHADER_NO_PRESHADER as fxc flags a pixel shader without a preshader. `defined`:
+    the float registers the shader's `def`s fill (reading one reads a literal, not a uniform)."""
+    read = read_registers(code) - {(File.CONST, number) for number in defined}
     constants = []
     for var in module.uniforms:
         reg = var.register
