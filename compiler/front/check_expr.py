@@ -145,6 +145,15 @@ def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
 
 
 def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> ir.Expr:
+    lt, rt = left.type, right.type
+    if (type(lt) is ScalarType and type(rt) is ScalarType and op in _ARITH
+            and lt.kind is not ScalarKind.BOOL and rt.kind is not ScalarKind.BOOL):
+        # scalar arithmetic on numbers (not bools), most of what long generated code does: the
+        # higher rank, the other side converted, none of the general path's tests
+        ct = lt if lt.kind >= rt.kind else rt
+        a = left if lt is ct else coerce(ctx, left, ct)
+        b = right if rt is ct else coerce(ctx, right, ct)
+        return ir.Binary(ct, e.span, op, a, b)
     if is_error(left.type) or is_error(right.type):
         return error_expr(e.span)
     if not (is_numeric(left.type) and is_numeric(right.type)):
