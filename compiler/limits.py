@@ -261,6 +261,7 @@ class _Estimator:
         self.bounded = True
         self.versions: dict[ir.Variable, int] = {}  # writes so far: keys of expressions over them
         self.keys: dict[int, object] = {}  # id(expr) -> its key, for the current versions
+        self.interned: dict[tuple, int] = {}  # (operation, operand keys) -> its key
         self.seen: dict[object, _Val] = {}  # key -> value of an expression already computed
         self.seen_in: dict[object, _Def | None] = {}  # key -> the assignment that computed it
         self.purity: dict[ir.Function, bool] = {}
@@ -394,25 +395,27 @@ class _Estimator:
             ctx.deps.extend(defs)
 
     # ------------------------------------------------------------------ dead code
-    def open_def(self, var: ir.Variable | None, whole: bool) -> _Def | None:
+    def open_def(self, var: ir.Variable | None, whole: bool, value: ir.Expr) -> _Def | None:
         """Start tracking an assignment statement, if it is one dead-code elimination can judge."""
         if (var is None or var.kind not in (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL) or not self.counting
                 or self.loop_depth or len(self.frames) != 1 or self.ctx_def is not None):
             return None
         d = _Def(var, whole)
+        # Asked before the value is evaluated, whose key the evaluation then finds made (after the
+        # write every key is dropped, and asking then built the value's key a second time).
+        if self.key(value) is None:
+            d.root = True  # a call or a nested assignment: keep it
         self.ctx_def = d
         d.tally, self.tally = self.tally, d.tally  # swapped back in close_def
         return d
 
-    def close_def(self, d: _Def | None, value: ir.Expr) -> None:
+    def close_def(self, d: _Def | None) -> None:
         if d is None:
             return
         self.ctx_def = None
         mine, self.tally = self.tally, d.tally
         d.tally = mine
         self.tally.merge(mine)
-        if self.key(value) is None:
-            d.root = True  # a call or a nested assignment: keep it
         if d.whole and not self.branch_depth:  # in a branch, the old value may survive
             self.pending[d.var] = [d]
         else:
@@ -483,18 +486,18 @@ class _Estimator:
             self.const_vars.add(s.var)  # fxc zero-initialises: a constant until written
             self.zeros.add(s.var)
             return
-        d = self.open_def(s.var, True)
+        d = self.open_def(s.var, True, s.init)
         self.write(s.var, self.expr(s.init), True, s.span, _is_zero(s.init))
         if self._is_raw(s.init):
             self.raw_vars.add(s.var)  # a copy of the input: fxc reads t# itself
-        self.close_def(d, s.init)
+        self.close_def(d)
 
     def s_expr(self, s: ir.ExprStmt) -> None:
         e = s.expr
         if isinstance(e, ir.Assign) and not e.yields_old:
-            d = self.open_def(_root(e.target), isinstance(e.target, ir.VarRef))
+            d = self.open_def(_root(e.target), isinstance(e.target, ir.VarRef), e.value)
             self.expr(e)
-            self.close_def(d, e.value)
+            self.close_def(d)
             return
         self.expr(e)
 
@@ -744,20 +747,23 @@ class _Estimator:
         return handler(self, e)
 
     def key(self, e: ir.Expr) -> object:
-        """A structural key of a pure expression over the current variable versions, or None."""
-        cached = self.keys.get(id(e), _MISSING)
-        if cached is not _MISSING:
-            return cached
-        k = self._make_key(e)
-        self.keys[id(e)] = k
-        return k
+        """A structural key of a pure expression over the current variable versions, or None.
 
-    def _make_key(self, e: ir.Expr) -> object:
+        An operation's key is a small int: the number `interned` gave its (operation, operand
+        keys), so a key is hashed and compared in constant time however deep its expression
+        (nested tuples were hashed whole at every lookup). Leaves are their own flat tuples."""
         t = type(e)
         if t is ir.VarRef:
             return (id(e.var), self.versions.get(e.var, 0))
         if t is ir.Const:
             return ("c", e.value, e.type)
+        keys = self.keys
+        k = keys.get(id(e), _MISSING)
+        if k is _MISSING:
+            k = keys[id(e)] = self._make_key(e, t)
+        return k
+
+    def _make_key(self, e: ir.Expr, t: type) -> int | None:
         spec = _KEY_PARTS.get(t)
         if spec is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
             return None  # assignments, calls with out parameters: not pure
@@ -767,14 +773,20 @@ class _Estimator:
             out.append(getattr(e, a))
         if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
             out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
+        key = self.key
         for name in children:
             c = getattr(e, name)
             for x in (c if isinstance(c, list) else (c,)):
-                k = self.key(x)
+                k = key(x)
                 if k is None:
                     return None
                 out.append(k)
-        return tuple(out)
+        parts = tuple(out)
+        interned = self.interned
+        n = interned.get(parts)
+        if n is None:
+            n = interned[parts] = len(interned)
+        return n
 
     def pure(self, fn: ir.Function) -> bool:
         known = self.purity.get(fn)
@@ -1321,11 +1333,14 @@ def _heaviest(spans: dict[Span, int]) -> tuple[tuple[Span, int], ...]:
             continue  # dead code given back
         while span.expanded_from is not None:
             span = span.expanded_from
-        text = span.file.text
-        start = text.rfind("\n", 0, span.start) + 1
-        key = (id(span.file), start)
+        file = span.file
+        # the line's start from the file's table of line starts: a search back for the newline
+        # went through the whole line for every span on it (n**2 on a one-line megabyte)
+        start = file.offset_of(file.line_col(span.start)[0])
+        key = (id(file), start)
         entry = lines.get(key)
         if entry is None:
+            text = file.text
             end = text.find("\n", span.start)
             lines[key] = [Span(span.file, start, len(text) if end < 0 else end), n]
         else:
