@@ -90,14 +90,10 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
         if var is not None:
             found.add(id(var))
 
-    stack: list[ir.Stmt | ir.Expr] = [code]
+    stack: list[object] = [code]
     pop, push, extend = stack.pop, stack.append, stack.extend
     while stack:  # a loop over statements and expressions alike, so deep code cannot overflow
         x = pop()
-        if isinstance(x, ir.Stmt):  # through the walkers above: twice as fast as every field of every node
-            extend(child_statements(x))
-            extend(expressions(x))
-            continue
         t = type(x)
         if t is ir.Assign:
             add(x.target)
@@ -108,13 +104,39 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
         elif t is ir.IntrinsicCall:
             for i in x.out_args:
                 add(x.args[i])
-        # the operands, as `children` gives them, without building a list per node (the hot loop
-        # of every pass that asks what code writes)
-        single, lists = _operand_fields(t)
+        # every node's parts through one table lookup per class, without building a list per
+        # node (the hot loop of every pass that asks what code writes)
+        single, lists = _node_fields(t)
         for name in single:
             child = getattr(x, name)
-            if isinstance(child, ir.Expr):
+            if child is not None:
                 push(child)
         for name in lists:
             extend(getattr(x, name) or ())
     return found
+
+
+# What each statement holds: (fields of one statement or expression, fields of a list of them).
+# Switch cases are walked as nodes of their own (their bodies are lists of statements).
+_STMT_FIELDS: dict[type, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    ir.Block: ((), ("body",)),
+    ir.Declare: (("init",), ()),
+    ir.ExprStmt: (("expr",), ()),
+    ir.If: (("condition", "then", "otherwise"), ()),
+    ir.For: (("condition", "body"), ("init", "step")),
+    ir.While: (("condition", "body"), ()),
+    ir.DoWhile: (("body", "condition"), ()),
+    ir.Switch: (("selector",), ("cases",)),
+    ir.SwitchCase: ((), ("body",)),
+    ir.Return: (("value",), ()),
+}
+
+
+@functools.cache
+def _node_fields(cls: type) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The fields of a class of statement or expression that hold further statements or expressions."""
+    if issubclass(cls, ir.Const):
+        return (), ()  # a leaf: its `value` is numbers
+    if issubclass(cls, ir.Expr):
+        return _operand_fields(cls)
+    return _STMT_FIELDS.get(cls, ((), ()))

@@ -22,6 +22,7 @@ from __future__ import annotations
 import bisect
 import itertools
 import math
+import operator
 import struct
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -88,9 +89,17 @@ def _has_loops(module: ir.Module) -> bool:
 
 def _reachable_loops(module: ir.Module) -> set[Loop]:
     """Loops of the entry point and the functions it calls: fxc compiles nothing else."""
+    entry = module.entry
+    if entry is None:
+        return set()
+    if not any(isinstance(s, ir.For | ir.While | ir.DoWhile)
+               for fn in module.functions if fn is not entry for s in statements(fn.body)):
+        # only the entry point has loops: no call graph is needed (its walk of every expression
+        # costs as much as the rest of the loop search)
+        return {s for s in statements(entry.body) if isinstance(s, ir.For | ir.While | ir.DoWhile)}
     seen: set[int] = set()
     loops: set[Loop] = set()
-    pending = [module.entry] if module.entry is not None else []
+    pending = [entry]
     while pending:
         fn = pending.pop()
         if id(fn) in seen or fn.body is None:
@@ -128,17 +137,27 @@ class _Known:
     # the loop's own expressions see these; a definition is evaluated without them (its values
     # are those of where it stands, which later statements may have changed).
     before: dict[ir.Variable, ir.Expr] = field(default_factory=dict)
+    # id of an expression -> the variables it reads (`_variables`), shared by every _Known of one
+    # function's search: a loop's bound asks for its condition's variables four times over
+    read_by: dict[int, list[ir.Variable]] = field(default_factory=dict, compare=False)
 
     def with_before(self, before: dict[ir.Variable, ir.Expr]) -> _Known:
-        return _Known(self.values, self.definitions, before) if before else self
+        return _Known(self.values, self.definitions, before, self.read_by) if before else self
 
     def definition(self, var: ir.Variable) -> tuple[ir.Expr, _Known] | None:
         """The expression `var` holds, and what that expression may be evaluated with."""
         if var in self.before:
-            return self.before[var], _Known(self.values, self.definitions)
+            return self.before[var], _Known(self.values, self.definitions, read_by=self.read_by)
         if var in self.definitions:
-            return self.definitions[var], _Known(self.values, self.definitions)
+            return self.definitions[var], _Known(self.values, self.definitions, read_by=self.read_by)
         return None
+
+    def variables(self, e: ir.Expr) -> list[ir.Variable]:
+        """`_variables(e)`, found once per expression."""
+        found = self.read_by.get(id(e))
+        if found is None:
+            found = self.read_by[id(e)] = _variables(e)
+        return found
 
 
 def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> dict[ir.Variable, Value | tuple[Value, ...]]:
@@ -350,10 +369,12 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
         pass
     body = s.body.body if isinstance(s.body, ir.Block) else [s.body]
     read = _reads([s.condition], known)
-    if any(_writes(s.condition, v) for v in read):
+    written = written_variables(s.condition)
+    if any(id(v) in written for v in read):
         return None
+    body_writes = [written_variables(x) for x in body] if read else []  # once, for every counter
     for counter in read:  # the variable the body steps, once, at its top level
-        writes = [i for i, x in enumerate(body) if _writes(x, counter)]
+        writes = [i for i, ids in enumerate(body_writes) if id(counter) in ids]
         if len(writes) != 1:
             continue
         step = body[writes[0]]
@@ -424,7 +445,7 @@ def _reads(exprs: list[ir.Expr], known: _Known) -> dict[ir.Variable, None]:
     """The variables the expressions read, directly or through the single definitions they use
     (an ordered set: source order, so that every run tries the same counter first)."""
     found: dict[ir.Variable, None] = {}
-    pending = [v for e in exprs for v in _variables(e)]
+    pending = [v for e in exprs for v in known.variables(e)]
     pending.reverse()
     while pending:
         v = pending.pop()
@@ -433,21 +454,24 @@ def _reads(exprs: list[ir.Expr], known: _Known) -> dict[ir.Variable, None]:
         found[v] = None
         definition = known.definition(v) if v not in known.values else None
         if definition is not None:
-            pending.extend(reversed(_variables(definition[0])))
+            pending.extend(reversed(known.variables(definition[0])))
     return found
 
 
 def _through_definitions(exprs: list[ir.Expr], known: _Known) -> set[ir.Variable]:
     """The variables read through the single definitions the expressions use."""
-    direct = {v for e in exprs for v in _variables(e)}
+    direct = {v for e in exprs for v in known.variables(e)}
     inner = [found[0] for v in direct if (found := known.definition(v)) is not None]
     return set(_reads(inner, known)) if inner else set()
 
 
 # --------------------------------------------------------------------------- evaluation
+_FLOAT32 = struct.Struct("<f")
+
+
 def _f32(x: float) -> float:
     try:
-        return struct.unpack("<f", struct.pack("<f", x))[0]
+        return _FLOAT32.unpack(_FLOAT32.pack(x))[0]
     except OverflowError:
         return math.copysign(math.inf, x)
 
@@ -558,10 +582,14 @@ _INTRINSICS = {
 }
 
 
+_COMPARISONS = {"<": operator.lt, ">": operator.gt, "<=": operator.le, ">=": operator.ge, "==": operator.eq,
+                "!=": operator.ne}
+
+
 def _binary(op: str, a: Value, b: Value, operand_kind: ScalarKind, kind: ScalarKind) -> Value:
-    compare = {"<": a < b, ">": a > b, "<=": a <= b, ">=": a >= b, "==": a == b, "!=": a != b}
-    if op in compare:
-        return compare[op]
+    compare = _COMPARISONS.get(op)
+    if compare is not None:
+        return compare(a, b)
     if op == "&&":
         return bool(a) and bool(b)
     if op == "||":
