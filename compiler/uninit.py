@@ -54,6 +54,7 @@ from .types import MatrixType, ScalarType, Type, VectorType
 
 State = dict[ir.Variable, int]  # variable -> mask of its components assigned on every path
 _PATH_NODES = (ir.VarRef, ir.Swizzle, ir.MatrixElements, ir.Index, ir.Member)
+_SELECTIONS = frozenset(_PATH_NODES[1:])
 
 
 def check_uninitialized(module: ir.Module, diags: Diagnostics, known: dict[Loop, int | None] | None = None) -> None:
@@ -240,28 +241,41 @@ class _Flow:
 
         An explicit stack (last in, first out), not recursion: expressions may nest thousands deep.
         Its items are expressions to evaluate, or a finished path to read ("read") or write ("write").
+        A path without index expressions is read at once (nothing is evaluated before its read).
         """
         stack: list[ir.Expr | tuple[str, _Path, Span | None]] = [root]
+        pop, push, extend = stack.pop, stack.append, stack.extend
+        full = self.full
         while stack:
-            item = stack.pop()
-            if isinstance(item, tuple):
-                kind, p, span = item
+            e = pop()
+            t = type(e)
+            if t is tuple:
+                kind, p, span = e
                 if kind == "read":
                     self._read(p, span, state)
                 else:
                     self._write(p, state)
                 continue
-            e = item
-            if isinstance(e, _PATH_NODES):
+            if t is ir.VarRef:  # the commonest node: no path object for a whole variable
+                var = e.var
+                if var in full and id(var) not in self.warned and state.get(var, 0) & full[var] != full[var]:
+                    self._warn(var, e.span)
+                continue
+            if t is ir.Const:
+                continue
+            if t in _SELECTIONS:
                 p = _path(e)
                 if p is not None:
-                    stack.append(("read", p, e.span))
-                    stack.extend(reversed(p.indices))
+                    if p.indices:
+                        push(("read", p, e.span))
+                        extend(reversed(p.indices))
+                    else:
+                        self._read(p, e.span, state)
                     continue
-            if isinstance(e, ir.Assign):
+            if t is ir.Assign:
                 self._push_write(stack, e.target)
-                stack.append(e.value)
-            elif isinstance(e, ir.Call):
+                push(e.value)
+            elif t is ir.Call:
                 self.callees.append(e.function)
                 params = e.function.params
                 pairs = list(zip(e.args, params, strict=False))
@@ -270,16 +284,21 @@ class _Flow:
                         self._push_write(stack, a)
                 for a, p_ in reversed(pairs):  # first: in and inout arguments are read (copied in)
                     if p_.direction is not ir.Direction.OUT:
-                        stack.append(a)
-            elif isinstance(e, ir.IntrinsicCall):
+                        push(a)
+            elif t is ir.IntrinsicCall:
                 for i in reversed(e.out_args):
                     self._push_write(stack, e.args[i])
-                stack.extend(reversed([a for i, a in enumerate(e.args) if i not in e.out_args]))
+                extend(reversed([a for i, a in enumerate(e.args) if i not in e.out_args]))
+            elif t is ir.Binary:  # the commonest inner node: its operands without a list
+                push(e.right)
+                push(e.left)
             else:
-                stack.extend(reversed(children(e)))
+                extend(reversed(children(e)))
 
     def _push_write(self, stack: list, target: ir.Expr) -> None:
         """Schedule a write to `target`: its index expressions are read first."""
+        if type(target) is ir.VarRef and target.var not in self.full:
+            return  # a variable assigned from the start: its write changes nothing
         p = _path(target)
         if p is None:
             stack.append(target)
@@ -292,43 +311,45 @@ class _Flow:
         """The state after `s`, given the state before it (None: unreachable, nothing checked)."""
         if state is None:
             return None
-        if isinstance(s, ir.Block):
-            for inner in s.body:
-                state = self._stmt(inner, state)
-            return state
-        if isinstance(s, ir.Declare):
-            if s.init is not None:
-                self._expr(s.init, state)
-            elif s.var.kind is ir.VarKind.LOCAL:
-                self._track(s.var, state)
-            return state
-        if isinstance(s, ir.ExprStmt):
-            self._expr(s.expr, state)
-            return state
-        if isinstance(s, ir.If):
-            return self._if(s, state)
-        if isinstance(s, ir.Return):
-            if s.value is not None:
-                self._expr(s.value, state)
-            for p in self.outs:
-                self._check_out(p, state, s.span)
-            return None
-        if isinstance(s, ir.Discard):
-            return None
-        if isinstance(s, ir.Break):
-            if self.targets:
-                self.targets[-1].breaks.append(state)
-            return None
-        if isinstance(s, ir.Continue):
-            loop = next((t for t in reversed(self.targets) if t.is_loop), None)
-            if loop is not None:
-                loop.continues.append(state)
-            return None
-        if isinstance(s, ir.For | ir.While | ir.DoWhile):
-            return self._loop(s, state)
-        if isinstance(s, ir.Switch):
-            return self._switch(s, state)
+        handler = _STATEMENTS.get(type(s))
+        return state if handler is None else handler(self, s, state)
+
+    def _block(self, s: ir.Block, state: State | None) -> State | None:
+        for inner in s.body:
+            state = self._stmt(inner, state)
         return state
+
+    def _declare(self, s: ir.Declare, state: State) -> State:
+        if s.init is not None:
+            self._expr(s.init, state)
+        elif s.var.kind is ir.VarKind.LOCAL:
+            self._track(s.var, state)
+        return state
+
+    def _expr_stmt(self, s: ir.ExprStmt, state: State) -> State:
+        self._expr(s.expr, state)
+        return state
+
+    def _return(self, s: ir.Return, state: State) -> None:
+        if s.value is not None:
+            self._expr(s.value, state)
+        for p in self.outs:
+            self._check_out(p, state, s.span)
+        return None
+
+    def _discard(self, s: ir.Discard, state: State) -> None:
+        return None
+
+    def _break(self, s: ir.Break, state: State) -> None:
+        if self.targets:
+            self.targets[-1].breaks.append(state)
+        return None
+
+    def _continue(self, s: ir.Continue, state: State) -> None:
+        loop = next((t for t in reversed(self.targets) if t.is_loop), None)
+        if loop is not None:
+            loop.continues.append(state)
+        return None
 
     def _if(self, s: ir.If, state: State) -> State | None:
         self._expr(s.condition, state)
@@ -398,6 +419,23 @@ class _Flow:
             self.targets.pop()
         has_default = any(None in case.labels for case in s.cases)
         return _merge(fallthrough, *target.breaks, None if has_default else state)
+
+
+# statement class -> its transfer function (one lookup, not a chain of isinstance tests per statement)
+_STATEMENTS = {
+    ir.Block: _Flow._block,
+    ir.Declare: _Flow._declare,
+    ir.ExprStmt: _Flow._expr_stmt,
+    ir.If: _Flow._if,
+    ir.Return: _Flow._return,
+    ir.Discard: _Flow._discard,
+    ir.Break: _Flow._break,
+    ir.Continue: _Flow._continue,
+    ir.For: _Flow._loop,
+    ir.While: _Flow._loop,
+    ir.DoWhile: _Flow._loop,
+    ir.Switch: _Flow._switch,
+}
 
 
 def _constant_truth(condition: ir.Expr) -> bool | None:
