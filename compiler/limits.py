@@ -25,6 +25,8 @@ The model, in short (limits_costs.py has the per-intrinsic table):
 from __future__ import annotations
 
 import math
+import operator
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -322,8 +324,9 @@ class _Estimator:
             self.zeros.discard(var)
         if self.writes is not None:
             self.writes.append(var)
-        first = self.versions.get(var, 0) == 0
-        self.versions[var] = self.versions.get(var, 0) + 1
+        version = self.versions.get(var, 0)
+        first = version == 0
+        self.versions[var] = version + 1
         self.keys.clear()
         self.raw_vars.discard(var)
         if v.const and (whole or var in self.const_vars):
@@ -728,7 +731,7 @@ class _Estimator:
         handler = _EXPRS.get(t)
         if handler is None:
             return REG
-        if t in _CSE_NODES and self.counting:
+        if self.counting and t in _CSE_NODES:
             # fxc computes a repeated pure expression once (tex2D(input, uv) written twice is
             # one texld): the same operation on the same variable versions costs nothing again.
             k = self.key(e)
@@ -741,7 +744,7 @@ class _Estimator:
                     return hit
                 v = handler(self, e)
                 if not v.const:
-                    self.seen[k] = v._replace(fresh=False)
+                    self.seen[k] = _Val(False, v.depth, False)  # not fresh: (NamedTuple._replace is slow)
                     self.seen_in[k] = self.ctx_def
                 return v
         return handler(self, e)
@@ -767,20 +770,16 @@ class _Estimator:
         spec = _KEY_PARTS.get(t)
         if spec is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
             return None  # assignments, calls with out parameters: not pure
-        tag, attrs, children = spec
-        out: list[object] = [tag]
-        for a in attrs:
-            out.append(getattr(e, a))
+        tag, attrs, operands = spec
+        out: list[object] = [tag, *attrs(e)]
         if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
             out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
         key = self.key
-        for name in children:
-            c = getattr(e, name)
-            for x in (c if isinstance(c, list) else (c,)):
-                k = key(x)
-                if k is None:
-                    return None
-                out.append(k)
+        for x in operands(e):
+            k = key(x)
+            if k is None:
+                return None
+            out.append(k)
         parts = tuple(out)
         interned = self.interned
         n = interned.get(parts)
@@ -822,7 +821,7 @@ class _Estimator:
         if v.const:
             return CONST
         if e.op in ("-", "+"):
-            return v._replace(fresh=False)  # a source modifier
+            return _Val(v.const, v.depth, False)  # a source modifier
         self.emit(_register_rows(e.type), 0, e.span)
         return _Val(False, v.depth, True)
 
@@ -1008,7 +1007,7 @@ class _Estimator:
         self.emit(n, 0, e.span)
         result = _Val(False, depth, n > 0 or (name == "saturate" and vals[0].fresh))
         for i in e.out_args:
-            self.write(_root(e.args[i]), result._replace(fresh=True), isinstance(e.args[i], ir.VarRef))
+            self.write(_root(e.args[i]), _Val(result.const, result.depth, True), isinstance(e.args[i], ir.VarRef))
         return result
 
     def _intrinsic_slots(self, e: ir.IntrinsicCall, vals: list[_Val]) -> int:
@@ -1109,20 +1108,30 @@ class _Estimator:
         return max(peak, 1 if busy else 0)
 
 
-# node type -> (tag, attributes that distinguish it, child expressions) for CSE keys; the
-# operands' keys carry their types, so only conversions and constructors name theirs.
-_KEY_PARTS: dict[type, tuple[str, tuple[str, ...], tuple[str, ...]]] = {
-    ir.Swizzle: ("s", ("components",), ("base",)),
-    ir.MatrixElements: ("m", ("elements",), ("base",)),
-    ir.Member: ("f", ("field",), ("base",)),
-    ir.Index: ("i", (), ("base", "index")),
-    ir.Unary: ("u", ("op",), ("operand",)),
-    ir.Binary: ("b", ("op",), ("left", "right")),
-    ir.Select: ("?", (), ("condition", "if_true", "if_false")),
-    ir.Convert: ("x", ("mode", "type"), ("operand",)),
-    ir.Construct: ("n", ("type",), ("args",)),
-    ir.IntrinsicCall: ("t", ("name",), ("args",)),
-    ir.Call: ("call", ("function",), ("args",)),
+# node type -> (tag, its attributes that distinguish it, its operands) for CSE keys, as getters
+# of tuples (built once: a key is made for every node the walk meets); the operands' keys carry
+# their types, so only conversions and constructors name theirs.
+def _fields(*names: str) -> Callable[[object], tuple]:
+    if len(names) == 1:
+        (name,) = names
+        return lambda e: (getattr(e, name),)
+    return operator.attrgetter(*names)
+
+
+_NO_FIELDS: Callable[[object], tuple] = lambda e: ()  # noqa: E731
+_ARGS = operator.attrgetter("args")
+_KEY_PARTS: dict[type, tuple[str, Callable[[object], tuple], Callable[[object], Iterable[ir.Expr]]]] = {
+    ir.Swizzle: ("s", _fields("components"), _fields("base")),
+    ir.MatrixElements: ("m", _fields("elements"), _fields("base")),
+    ir.Member: ("f", _fields("field"), _fields("base")),
+    ir.Index: ("i", _NO_FIELDS, _fields("base", "index")),
+    ir.Unary: ("u", _fields("op"), _fields("operand")),
+    ir.Binary: ("b", _fields("op"), _fields("left", "right")),
+    ir.Select: ("?", _NO_FIELDS, _fields("condition", "if_true", "if_false")),
+    ir.Convert: ("x", _fields("mode", "type"), _fields("operand")),
+    ir.Construct: ("n", _fields("type"), _ARGS),
+    ir.IntrinsicCall: ("t", _fields("name"), _ARGS),
+    ir.Call: ("call", _fields("function"), _ARGS),
 }
 
 _CSE_NODES = frozenset((ir.Binary, ir.Unary, ir.IntrinsicCall, ir.Select, ir.Convert, ir.Construct, ir.Index,
