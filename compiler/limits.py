@@ -774,8 +774,15 @@ class _Estimator:
         out: list[object] = [tag, *attrs(e)]
         if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
             out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
-        key = self.key
+        key, versions = self.key, self.versions
         for x in operands(e):
+            tx = type(x)
+            if tx is ir.VarRef:  # the leaves' keys as `key` makes them, without a call per leaf
+                out.append((id(x.var), versions.get(x.var, 0)))
+                continue
+            if tx is ir.Const:
+                out.append(("c", x.value, x.type))
+                continue
             k = key(x)
             if k is None:
                 return None
