@@ -83,27 +83,21 @@ def root_variable(target: ir.Expr) -> ir.Variable | None:
 def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
     """Ids of the variables a statement or expression may write: assignment targets and out
     arguments (of user functions and intrinsics), anywhere inside it."""
-    found: set[int] = set()
-
-    def add(target: ir.Expr) -> None:
-        var = root_variable(target)
-        if var is not None:
-            found.add(id(var))
-
+    targets: list[ir.Expr] = []  # what is written, resolved to variables at the end
     stack: list[object] = [code]
     pop, push, extend = stack.pop, stack.append, stack.extend
     while stack:  # a loop over statements and expressions alike, so deep code cannot overflow
         x = pop()
         t = type(x)
         if t is ir.Assign:
-            add(x.target)
+            targets.append(x.target)
         elif t is ir.Call:
             for a, p in zip(x.args, x.function.params, strict=False):
                 if p.direction is not ir.Direction.IN:
-                    add(a)
+                    targets.append(a)
         elif t is ir.IntrinsicCall:
             for i in x.out_args:
-                add(x.args[i])
+                targets.append(x.args[i])
         # every node's parts through one table lookup per class, without building a list per
         # node (the hot loop of every pass that asks what code writes)
         single, lists = _node_fields(t)
@@ -113,6 +107,11 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
                 push(child)
         for name in lists:
             extend(getattr(x, name) or ())
+    found: set[int] = set()
+    for target in targets:
+        var = root_variable(target)
+        if var is not None:
+            found.add(id(var))
     return found
 
 

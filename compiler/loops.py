@@ -511,9 +511,10 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
     kind = _kind(e)
     if depth > 64:  # definitions of definitions: far deeper than any real shader's
         raise _NotConstant
-    if isinstance(e, ir.Const) and len(e.value) == 1:
+    t = type(e)  # compared by identity below: cheaper than a chain of isinstance calls
+    if t is ir.Const and len(e.value) == 1:
         return _cast(e.value[0], kind)
-    if isinstance(e, ir.VarRef):
+    if t is ir.VarRef:
         value = state.get(e.var)
         if value is None and (found := known.definition(e.var)) is not None:
             value = _value(found[0], state, found[1], depth + 1)
@@ -521,15 +522,15 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
             value = value[0]
         if value is not None and not isinstance(value, tuple):
             return _cast(value, kind)
-    elif isinstance(e, ir.Convert) and e.mode is not ir.ConvertMode.SPLAT:
+    elif t is ir.Convert and e.mode is not ir.ConvertMode.SPLAT:
         if e.mode is ir.ConvertMode.KIND or isinstance(e.operand.type, ScalarType):
             return _cast(_eval(e.operand, state, known, depth + 1), kind)
         return _cast(_value(e.operand, state, known, depth + 1)[0], kind)  # float4 -> float: the first
-    elif isinstance(e, ir.Swizzle) and len(e.components) == 1:
+    elif t is ir.Swizzle and len(e.components) == 1:
         vector = _value(e.base, state, known, depth + 1)
         if e.components[0] < len(vector):
             return _cast(vector[e.components[0]], kind)
-    elif isinstance(e, ir.Unary):
+    elif t is ir.Unary:
         v = _eval(e.operand, state, known, depth + 1)
         if e.op == "-":
             return _cast(-v, kind)
@@ -537,13 +538,13 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
             return not v
         if e.op == "+":
             return v
-    elif isinstance(e, ir.Binary):
+    elif t is ir.Binary:
         a, b = _eval(e.left, state, known, depth + 1), _eval(e.right, state, known, depth + 1)
         return _binary(e.op, a, b, _kind(e.left), kind)
-    elif isinstance(e, ir.Select):
+    elif t is ir.Select:
         c = _eval(e.condition, state, known, depth + 1)
         return _eval(e.if_true if _truthy(c) else e.if_false, state, known, depth + 1)
-    elif isinstance(e, ir.IntrinsicCall) and e.name in _INTRINSICS and not e.out_args:
+    elif t is ir.IntrinsicCall and e.name in _INTRINSICS and not e.out_args:
         args = [_eval(a, state, known, depth + 1) for a in e.args]
         return _cast(_INTRINSICS[e.name](*args), kind)
     folded = fold(e)  # `const` locals, constant arrays and what else consteval folds
