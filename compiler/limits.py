@@ -218,6 +218,9 @@ _RETURN = ir.Variable("<return>", ScalarType(ScalarKind.FLOAT), ir.VarKind.LOCAL
 _COMPARE = frozenset(("<", ">", "<=", ">="))
 _EQUALITY = frozenset(("==", "!="))
 _TEMP_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL, ir.VarKind.STATIC_GLOBAL)
+_READ_ONLY_KINDS = (ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL)
+_DEF_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL)  # assignments dead-code elimination judges
+_SELECTIONS = (ir.Swizzle, ir.MatrixElements, ir.Member, ir.Index)
 Loop = ir.For | ir.While | ir.DoWhile
 
 
@@ -316,7 +319,7 @@ class _Estimator:
     # ------------------------------------------------------------------ variables
     def write(self, var: ir.Variable | None, v: _Val, whole: bool, span: Span | None = None,
               zero: bool = False) -> None:
-        if var is None or var.kind in (ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL):
+        if var is None or var.kind in _READ_ONLY_KINDS:
             return
         if zero and whole:
             self.zeros.add(var)
@@ -400,7 +403,7 @@ class _Estimator:
     # ------------------------------------------------------------------ dead code
     def open_def(self, var: ir.Variable | None, whole: bool, value: ir.Expr) -> _Def | None:
         """Start tracking an assignment statement, if it is one dead-code elimination can judge."""
-        if (var is None or var.kind not in (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL) or not self.counting
+        if (var is None or var.kind not in _DEF_KINDS or not self.counting
                 or self.loop_depth or len(self.frames) != 1 or self.ctx_def is not None):
             return None
         d = _Def(var, whole)
@@ -974,7 +977,7 @@ class _Estimator:
     def e_assign(self, e: ir.Assign) -> _Val:
         v = self.expr(e.value)
         target = e.target
-        while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Member | ir.Index):
+        while isinstance(target, _SELECTIONS):
             if isinstance(target, ir.Index) and not self.expr(target.index).const:
                 t = target.base.type
                 self.emit(t.length if isinstance(t, ArrayType) else _components(t), 0, e.span)
@@ -1245,12 +1248,16 @@ def _is_float_mul(e: ir.Expr) -> bool:
 
 
 def _literal_value(e: ir.Expr) -> tuple | None:
-    while isinstance(e, ir.Convert):
+    t = type(e)  # compared by identity: asked of nearly every operand, most of them variables
+    while t is ir.Convert:
         e = e.operand
-    if isinstance(e, ir.Construct):  # float2(0, 0): literal components
+        t = type(e)
+    if t is ir.Const:
+        return e.value
+    if t is ir.Construct:  # float2(0, 0): literal components
         parts = [_literal_value(a) for a in e.args]
         return None if any(p is None for p in parts) else tuple(x for p in parts for x in p)
-    return e.value if isinstance(e, ir.Const) else None
+    return None
 
 
 def _is_zero(e: ir.Expr) -> bool:
@@ -1350,9 +1357,10 @@ def _heaviest(spans: dict[Span, int]) -> tuple[tuple[Span, int], ...]:
         while span.expanded_from is not None:
             span = span.expanded_from
         file = span.file
-        # the line's start from the file's table of line starts: a search back for the newline
-        # went through the whole line for every span on it (n**2 on a one-line megabyte)
-        start = file.offset_of(file.line_col(span.start)[0])
+        # the line's start from the file's table of line starts (its column says how far back):
+        # a search back for the newline went through the whole line for every span on it (n**2
+        # on a one-line megabyte)
+        start = span.start - file.line_col(span.start)[1] + 1
         key = (id(file), start)
         entry = lines.get(key)
         if entry is None:
