@@ -55,6 +55,7 @@ from .types import MatrixType, ScalarType, Type, VectorType
 State = dict[ir.Variable, int]  # variable -> mask of its components assigned on every path
 _PATH_NODES = (ir.VarRef, ir.Swizzle, ir.MatrixElements, ir.Index, ir.Member)
 _SELECTIONS = frozenset(_PATH_NODES[1:])
+_PLAIN_SELECTIONS = frozenset((ir.Swizzle, ir.MatrixElements, ir.Member))  # no index expression in them
 
 
 def check_uninitialized(module: ir.Module, diags: Diagnostics, known: dict[Loop, int | None] | None = None) -> None:
@@ -264,6 +265,11 @@ class _Flow:
             if t is ir.Const:
                 continue
             if t in _SELECTIONS:
+                root = e.base
+                while type(root) in _PLAIN_SELECTIONS:
+                    root = root.base
+                if t is not ir.Index and type(root) is ir.VarRef and root.var not in full:
+                    continue  # a part of a variable assigned from the start, no index to evaluate
                 p = _path(e)
                 if p is not None:
                     if p.indices:
@@ -289,8 +295,9 @@ class _Flow:
                 for i in reversed(e.out_args):
                     self._push_write(stack, e.args[i])
                 extend(reversed([a for i, a in enumerate(e.args) if i not in e.out_args]))
-            elif t is ir.Binary:  # the commonest inner node: its operands without a list
-                push(e.right)
+            elif t is ir.Binary:  # the commonest inner node: its operands without a list,
+                if type(e.right) is not ir.Const:  # and literals (which read nothing) not at all
+                    push(e.right)
                 push(e.left)
             else:
                 extend(reversed(children(e)))
