@@ -38,9 +38,12 @@ def statements(s: ir.Stmt | None) -> Iterator[ir.Stmt]:
     """`s` and every statement nested in it, each before its children (source order)."""
     if s is None:
         return
-    yield s
-    for child in child_statements(s):
-        yield from statements(child)
+    stack = [s]  # a stack, not nested generators: each level of those costs every statement below it
+    pop, extend = stack.pop, stack.extend
+    while stack:
+        x = pop()
+        yield x
+        extend(reversed(child_statements(x)))
 
 
 def expressions(s: ir.Stmt) -> list[ir.Expr]:

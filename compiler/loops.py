@@ -49,6 +49,11 @@ def loop_bounds(module: ir.Module) -> dict[Loop, int | None]:
     """Every loop of the module -> its static trip count (an upper bound), or None."""
     if not _has_loops(module):
         return {}  # the search below walks every expression of every function: not for nothing
+    return _search(module)
+
+
+def _search(module: ir.Module) -> dict[Loop, int | None]:
+    """`loop_bounds` of a module known to have loops."""
     # what each function writes, walked once for both uses below (a walk of every expression)
     written = {id(fn): written_variables(fn.body) for fn in module.functions if fn.body is not None}
     consts = _constant_globals(module, written)
@@ -69,7 +74,7 @@ def check_loops(module: ir.Module, diags: Diagnostics) -> dict[Loop, int | None]
     if not _has_loops(module):
         return {}  # no loop, no bounds: as loop_bounds finds
     live = _reachable_loops(module)
-    bounds = loop_bounds(module)
+    bounds = _search(module)
     for loop, trips in bounds.items():
         if loop in live and (trips is None or trips > UNROLL_LIMIT):
             diags.error(
