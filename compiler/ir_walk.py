@@ -76,6 +76,23 @@ def _operand_fields(cls: type) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return tuple(n for n in _EXPR_FIELDS if n in names), tuple(n for n in _EXPR_LIST_FIELDS if n in names)
 
 
+def nodes(code: ir.Stmt | ir.Expr) -> Iterator[object]:
+    """`code` and every statement, switch case and expression inside it, in no promised order
+    (for questions about the whole: does it call, write, discard...)."""
+    stack: list[object] = [code]
+    pop, push, extend = stack.pop, stack.append, stack.extend
+    while stack:
+        x = pop()
+        yield x
+        single, lists = _node_fields(type(x))
+        for name in single:
+            child = getattr(x, name)
+            if child is not None:
+                push(child)
+        for name in lists:
+            extend(getattr(x, name) or ())
+
+
 def root_variable(target: ir.Expr) -> ir.Variable | None:
     """The variable an l-value writes into, through swizzles, indexing and members (None: not one)."""
     while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):

@@ -34,7 +34,7 @@ from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
 from .front.check import register_count
-from .ir_walk import child_statements, children, expressions
+from .ir_walk import child_statements, children, expressions, nodes
 from .limits_costs import (
     VECTOR_INTRINSICS,
     determinant_slots,
@@ -267,8 +267,8 @@ class _Estimator:
         self.versions: dict[ir.Variable, int] = {}  # writes so far: keys of expressions over them
         self.keys: dict[int, object] = {}  # id(expr) -> its key, for the current versions
         self.interned: dict[tuple, int] = {}  # (operation, operand keys) -> its key
-        self.seen: dict[object, _Val] = {}  # key -> value of an expression already computed
-        self.seen_in: dict[object, _Def | None] = {}  # key -> the assignment that computed it
+        # key -> (value of an expression already computed, the assignment that computed it)
+        self.seen: dict[object, tuple[_Val, _Def | None]] = {}
         self.purity: dict[ir.Function, bool] = {}
         self.loop_depth = 0
         self.branch_depth = 0
@@ -741,14 +741,13 @@ class _Estimator:
             if k is not None:
                 hit = self.seen.get(k)
                 if hit is not None:
-                    made_by = self.seen_in.get(k)
+                    value, made_by = hit
                     if made_by is not None:
                         self._uses([made_by])
-                    return hit
+                    return value
                 v = handler(self, e)
-                if not v.const:
-                    self.seen[k] = _Val(False, v.depth, False)  # not fresh: (NamedTuple._replace is slow)
-                    self.seen_in[k] = self.ctx_def
+                if not v.const:  # stored not fresh (built directly: NamedTuple._replace is slow)
+                    self.seen[k] = (_Val(False, v.depth, False), self.ctx_def)
                 return v
         return handler(self, e)
 
@@ -1214,20 +1213,13 @@ def _pure(fn: ir.Function) -> bool:
     """A function whose result is all it does: only `in` parameters, no static or global writes."""
     if any(p.direction is not ir.Direction.IN for p in fn.params) or fn.body is None:
         return False
-    stack: list[object] = [fn.body]
-    while stack:
-        node = stack.pop()
+    for node in nodes(fn.body):
         if isinstance(node, ir.Assign):
             root = _root(node.target)
             if root is None or root.kind not in (ir.VarKind.LOCAL, ir.VarKind.PARAM):
                 return False
         if isinstance(node, ir.Call | ir.Discard) or (isinstance(node, ir.IntrinsicCall) and node.name == "clip"):
             return False  # nested calls may write; discard and clip are effects
-        for value in vars(node).values():
-            if isinstance(value, ir.Expr | ir.Stmt | ir.SwitchCase):
-                stack.append(value)
-            elif isinstance(value, list):
-                stack.extend(v for v in value if isinstance(v, ir.Expr | ir.Stmt | ir.SwitchCase))
     return True
 
 
