@@ -465,7 +465,7 @@ class _Estimator:
         while isinstance(e, ir.Convert):
             e = e.operand
         if isinstance(e, ir.Const):
-            self.literals.update(float(x) for x in e.value)
+            self.literals.update(map(float, e.value))
         elif isinstance(e, ir.Construct):
             for a in e.args:
                 self.literal(a)
@@ -731,6 +731,10 @@ class _Estimator:
     # ------------------------------------------------------------------ expressions
     def expr(self, e: ir.Expr) -> _Val:
         t = type(e)
+        if t is ir.Const:  # the leaves, the commonest nodes, without a handler call
+            return CONST
+        if t is ir.VarRef:
+            return self.read(e.var)
         handler = _EXPRS.get(t)
         if handler is None:
             return REG
@@ -801,12 +805,6 @@ class _Estimator:
         if known is None:
             known = self.purity[fn] = _pure(fn)
         return known
-
-    def e_const(self, e: ir.Const) -> _Val:
-        return CONST
-
-    def e_varref(self, e: ir.VarRef) -> _Val:
-        return self.read(e.var)
 
     def e_select_part(self, e: ir.Swizzle | ir.MatrixElements | ir.Member) -> _Val:
         return self.expr(e.base)
@@ -1161,9 +1159,7 @@ _STMTS = {
     ir.DoWhile: _Estimator.s_loop,
 }
 
-_EXPRS = {
-    ir.Const: _Estimator.e_const,
-    ir.VarRef: _Estimator.e_varref,
+_EXPRS = {  # constants and variable reads are answered by `expr` itself
     ir.Swizzle: _Estimator.e_select_part,
     ir.MatrixElements: _Estimator.e_select_part,
     ir.Member: _Estimator.e_select_part,
