@@ -793,12 +793,9 @@ class _Estimator:
             if k is None:
                 return None
             out.append(k)
-        parts = tuple(out)
         interned = self.interned
-        n = interned.get(parts)
-        if n is None:
-            n = interned[parts] = len(interned)
-        return n
+        # one lookup: the parts hash through types and enums, whose hashes are Python functions
+        return interned.setdefault(tuple(out), len(interned))
 
     def pure(self, fn: ir.Function) -> bool:
         known = self.purity.get(fn)
