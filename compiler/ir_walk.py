@@ -38,9 +38,12 @@ def statements(s: ir.Stmt | None) -> Iterator[ir.Stmt]:
     """`s` and every statement nested in it, each before its children (source order)."""
     if s is None:
         return
-    yield s
-    for child in child_statements(s):
-        yield from statements(child)
+    stack = [s]  # a stack, not nested generators: each level of those costs every statement below it
+    pop, extend = stack.pop, stack.extend
+    while stack:
+        x = pop()
+        yield x
+        extend(reversed(child_statements(x)))
 
 
 def expressions(s: ir.Stmt) -> list[ir.Expr]:
@@ -73,6 +76,23 @@ def _operand_fields(cls: type) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return tuple(n for n in _EXPR_FIELDS if n in names), tuple(n for n in _EXPR_LIST_FIELDS if n in names)
 
 
+def nodes(code: ir.Stmt | ir.Expr) -> Iterator[object]:
+    """`code` and every statement, switch case and expression inside it, in no promised order
+    (for questions about the whole: does it call, write, discard...)."""
+    stack: list[object] = [code]
+    pop, push, extend = stack.pop, stack.append, stack.extend
+    while stack:
+        x = pop()
+        yield x
+        single, lists = _node_fields(type(x))
+        for name in single:
+            child = getattr(x, name)
+            if child is not None:
+                push(child)
+        for name in lists:
+            extend(getattr(x, name) or ())
+
+
 def root_variable(target: ir.Expr) -> ir.Variable | None:
     """The variable an l-value writes into, through swizzles, indexing and members (None: not one)."""
     while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
@@ -83,41 +103,62 @@ def root_variable(target: ir.Expr) -> ir.Variable | None:
 def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
     """Ids of the variables a statement or expression may write: assignment targets and out
     arguments (of user functions and intrinsics), anywhere inside it."""
-    found: set[int] = set()
-
-    def add(target: ir.Expr) -> None:
-        var = root_variable(target)
-        if var is not None:
-            found.add(id(var))
-
-    stack: list[ir.Stmt | ir.Expr] = [code]
+    targets: list[ir.Expr] = []  # what is written, resolved to variables at the end
+    stack: list[object] = [code]
     pop, push, extend = stack.pop, stack.append, stack.extend
     while stack:  # a loop over statements and expressions alike, so deep code cannot overflow
         x = pop()
-        if isinstance(x, ir.Stmt):  # through the walkers above: twice as fast as every field of every node
-            extend(child_statements(x))
-            extend(expressions(x))
-            continue
         t = type(x)
         if t is ir.Assign:
-            add(x.target)
+            targets.append(x.target)
         elif t is ir.Call:
             for a, p in zip(x.args, x.function.params, strict=False):
                 if p.direction is not ir.Direction.IN:
-                    add(a)
+                    targets.append(a)
         elif t is ir.IntrinsicCall:
             for i in x.out_args:
-                add(x.args[i])
-        # the operands, as `children` gives them, without building a list per node (the hot loop
-        # of every pass that asks what code writes)
-        single, lists = _operand_fields(t)
+                targets.append(x.args[i])
+        # every node's parts through one table lookup per class, without building a list per
+        # node (the hot loop of every pass that asks what code writes)
+        single, lists = _node_fields(t)
         for name in single:
             child = getattr(x, name)
-            if isinstance(child, ir.Expr):
+            if child is not None:
                 push(child)
         for name in lists:
             extend(getattr(x, name) or ())
+    found: set[int] = set()
+    for target in targets:
+        var = root_variable(target)
+        if var is not None:
+            found.add(id(var))
     return found
+
+
+# What each statement holds: (fields of one statement or expression, fields of a list of them).
+# Switch cases are walked as nodes of their own (their bodies are lists of statements).
+_STMT_FIELDS: dict[type, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    ir.Block: ((), ("body",)),
+    ir.Declare: (("init",), ()),
+    ir.ExprStmt: (("expr",), ()),
+    ir.If: (("condition", "then", "otherwise"), ()),
+    ir.For: (("condition", "body"), ("init", "step")),
+    ir.While: (("condition", "body"), ()),
+    ir.DoWhile: (("body", "condition"), ()),
+    ir.Switch: (("selector",), ("cases",)),
+    ir.SwitchCase: ((), ("body",)),
+    ir.Return: (("value",), ()),
+}
+
+
+@functools.cache
+def _node_fields(cls: type) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The fields of a class of statement or expression that hold further statements or expressions."""
+    if issubclass(cls, ir.Const):
+        return (), ()  # a leaf: its `value` is numbers
+    if issubclass(cls, ir.Expr):
+        return _operand_fields(cls)
+    return _STMT_FIELDS.get(cls, ((), ()))
 
 
 _EFFECT_INTRINSICS = {"clip", "sincos", "modf", "frexp"}

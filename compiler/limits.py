@@ -25,6 +25,8 @@ The model, in short (limits_costs.py has the per-intrinsic table):
 from __future__ import annotations
 
 import math
+import operator
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -32,7 +34,7 @@ from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
 from .front.check import register_count
-from .ir_walk import child_statements, children, expressions
+from .ir_walk import child_statements, children, expressions, nodes
 from .limits_costs import (
     VECTOR_INTRINSICS,
     determinant_slots,
@@ -216,6 +218,9 @@ _RETURN = ir.Variable("<return>", ScalarType(ScalarKind.FLOAT), ir.VarKind.LOCAL
 _COMPARE = frozenset(("<", ">", "<=", ">="))
 _EQUALITY = frozenset(("==", "!="))
 _TEMP_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL, ir.VarKind.STATIC_GLOBAL)
+_READ_ONLY_KINDS = (ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL)
+_DEF_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL)  # assignments dead-code elimination judges
+_SELECTIONS = (ir.Swizzle, ir.MatrixElements, ir.Member, ir.Index)
 Loop = ir.For | ir.While | ir.DoWhile
 
 
@@ -261,8 +266,9 @@ class _Estimator:
         self.bounded = True
         self.versions: dict[ir.Variable, int] = {}  # writes so far: keys of expressions over them
         self.keys: dict[int, object] = {}  # id(expr) -> its key, for the current versions
-        self.seen: dict[object, _Val] = {}  # key -> value of an expression already computed
-        self.seen_in: dict[object, _Def | None] = {}  # key -> the assignment that computed it
+        self.interned: dict[tuple, int] = {}  # (operation, operand keys) -> its key
+        # key -> (value of an expression already computed, the assignment that computed it)
+        self.seen: dict[object, tuple[_Val, _Def | None]] = {}
         self.purity: dict[ir.Function, bool] = {}
         self.loop_depth = 0
         self.branch_depth = 0
@@ -313,7 +319,7 @@ class _Estimator:
     # ------------------------------------------------------------------ variables
     def write(self, var: ir.Variable | None, v: _Val, whole: bool, span: Span | None = None,
               zero: bool = False) -> None:
-        if var is None or var.kind in (ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL):
+        if var is None or var.kind in _READ_ONLY_KINDS:
             return
         if zero and whole:
             self.zeros.add(var)
@@ -321,8 +327,9 @@ class _Estimator:
             self.zeros.discard(var)
         if self.writes is not None:
             self.writes.append(var)
-        first = self.versions.get(var, 0) == 0
-        self.versions[var] = self.versions.get(var, 0) + 1
+        version = self.versions.get(var, 0)
+        first = version == 0
+        self.versions[var] = version + 1
         self.keys.clear()
         self.raw_vars.discard(var)
         if v.const and (whole or var in self.const_vars):
@@ -394,25 +401,27 @@ class _Estimator:
             ctx.deps.extend(defs)
 
     # ------------------------------------------------------------------ dead code
-    def open_def(self, var: ir.Variable | None, whole: bool) -> _Def | None:
+    def open_def(self, var: ir.Variable | None, whole: bool, value: ir.Expr) -> _Def | None:
         """Start tracking an assignment statement, if it is one dead-code elimination can judge."""
-        if (var is None or var.kind not in (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL) or not self.counting
+        if (var is None or var.kind not in _DEF_KINDS or not self.counting
                 or self.loop_depth or len(self.frames) != 1 or self.ctx_def is not None):
             return None
         d = _Def(var, whole)
+        # Asked before the value is evaluated, whose key the evaluation then finds made (after the
+        # write every key is dropped, and asking then built the value's key a second time).
+        if self.key(value) is None:
+            d.root = True  # a call or a nested assignment: keep it
         self.ctx_def = d
         d.tally, self.tally = self.tally, d.tally  # swapped back in close_def
         return d
 
-    def close_def(self, d: _Def | None, value: ir.Expr) -> None:
+    def close_def(self, d: _Def | None) -> None:
         if d is None:
             return
         self.ctx_def = None
         mine, self.tally = self.tally, d.tally
         d.tally = mine
         self.tally.merge(mine)
-        if self.key(value) is None:
-            d.root = True  # a call or a nested assignment: keep it
         if d.whole and not self.branch_depth:  # in a branch, the old value may survive
             self.pending[d.var] = [d]
         else:
@@ -456,7 +465,7 @@ class _Estimator:
         while isinstance(e, ir.Convert):
             e = e.operand
         if isinstance(e, ir.Const):
-            self.literals.update(float(x) for x in e.value)
+            self.literals.update(map(float, e.value))
         elif isinstance(e, ir.Construct):
             for a in e.args:
                 self.literal(a)
@@ -483,18 +492,18 @@ class _Estimator:
             self.const_vars.add(s.var)  # fxc zero-initialises: a constant until written
             self.zeros.add(s.var)
             return
-        d = self.open_def(s.var, True)
+        d = self.open_def(s.var, True, s.init)
         self.write(s.var, self.expr(s.init), True, s.span, _is_zero(s.init))
         if self._is_raw(s.init):
             self.raw_vars.add(s.var)  # a copy of the input: fxc reads t# itself
-        self.close_def(d, s.init)
+        self.close_def(d)
 
     def s_expr(self, s: ir.ExprStmt) -> None:
         e = s.expr
         if isinstance(e, ir.Assign) and not e.yields_old:
-            d = self.open_def(_root(e.target), isinstance(e.target, ir.VarRef))
+            d = self.open_def(_root(e.target), isinstance(e.target, ir.VarRef), e.value)
             self.expr(e)
-            self.close_def(d, e.value)
+            self.close_def(d)
             return
         self.expr(e)
 
@@ -722,71 +731,77 @@ class _Estimator:
     # ------------------------------------------------------------------ expressions
     def expr(self, e: ir.Expr) -> _Val:
         t = type(e)
+        if t is ir.Const:  # the leaves, the commonest nodes, without a handler call
+            return CONST
+        if t is ir.VarRef:
+            return self.read(e.var)
         handler = _EXPRS.get(t)
         if handler is None:
             return REG
-        if t in _CSE_NODES and self.counting:
+        if self.counting and t in _CSE_NODES:
             # fxc computes a repeated pure expression once (tex2D(input, uv) written twice is
             # one texld): the same operation on the same variable versions costs nothing again.
             k = self.key(e)
             if k is not None:
                 hit = self.seen.get(k)
                 if hit is not None:
-                    made_by = self.seen_in.get(k)
+                    value, made_by = hit
                     if made_by is not None:
                         self._uses([made_by])
-                    return hit
+                    return value
                 v = handler(self, e)
-                if not v.const:
-                    self.seen[k] = v._replace(fresh=False)
-                    self.seen_in[k] = self.ctx_def
+                if not v.const:  # stored not fresh (built directly: NamedTuple._replace is slow)
+                    self.seen[k] = (_Val(False, v.depth, False), self.ctx_def)
                 return v
         return handler(self, e)
 
     def key(self, e: ir.Expr) -> object:
-        """A structural key of a pure expression over the current variable versions, or None."""
-        cached = self.keys.get(id(e), _MISSING)
-        if cached is not _MISSING:
-            return cached
-        k = self._make_key(e)
-        self.keys[id(e)] = k
-        return k
+        """A structural key of a pure expression over the current variable versions, or None.
 
-    def _make_key(self, e: ir.Expr) -> object:
+        An operation's key is a small int: the number `interned` gave its (operation, operand
+        keys), so a key is hashed and compared in constant time however deep its expression
+        (nested tuples were hashed whole at every lookup). Leaves are their own flat tuples."""
         t = type(e)
         if t is ir.VarRef:
             return (id(e.var), self.versions.get(e.var, 0))
         if t is ir.Const:
             return ("c", e.value, e.type)
+        keys = self.keys
+        k = keys.get(id(e), _MISSING)
+        if k is _MISSING:
+            k = keys[id(e)] = self._make_key(e, t)
+        return k
+
+    def _make_key(self, e: ir.Expr, t: type) -> int | None:
         spec = _KEY_PARTS.get(t)
         if spec is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
             return None  # assignments, calls with out parameters: not pure
-        tag, attrs, children = spec
-        out: list[object] = [tag]
-        for a in attrs:
-            out.append(getattr(e, a))
+        tag, attrs, operands = spec
+        out: list[object] = [tag, *attrs(e)]
         if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
             out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
-        for name in children:
-            c = getattr(e, name)
-            for x in (c if isinstance(c, list) else (c,)):
-                k = self.key(x)
-                if k is None:
-                    return None
-                out.append(k)
-        return tuple(out)
+        key, versions = self.key, self.versions
+        for x in operands(e):
+            tx = type(x)
+            if tx is ir.VarRef:  # the leaves' keys as `key` makes them, without a call per leaf
+                out.append((id(x.var), versions.get(x.var, 0)))
+                continue
+            if tx is ir.Const:
+                out.append(("c", x.value, x.type))
+                continue
+            k = key(x)
+            if k is None:
+                return None
+            out.append(k)
+        interned = self.interned
+        # one lookup: the parts hash through types and enums, whose hashes are Python functions
+        return interned.setdefault(tuple(out), len(interned))
 
     def pure(self, fn: ir.Function) -> bool:
         known = self.purity.get(fn)
         if known is None:
             known = self.purity[fn] = _pure(fn)
         return known
-
-    def e_const(self, e: ir.Const) -> _Val:
-        return CONST
-
-    def e_varref(self, e: ir.VarRef) -> _Val:
-        return self.read(e.var)
 
     def e_select_part(self, e: ir.Swizzle | ir.MatrixElements | ir.Member) -> _Val:
         return self.expr(e.base)
@@ -810,7 +825,7 @@ class _Estimator:
         if v.const:
             return CONST
         if e.op in ("-", "+"):
-            return v._replace(fresh=False)  # a source modifier
+            return _Val(v.const, v.depth, False)  # a source modifier
         self.emit(_register_rows(e.type), 0, e.span)
         return _Val(False, v.depth, True)
 
@@ -956,7 +971,7 @@ class _Estimator:
     def e_assign(self, e: ir.Assign) -> _Val:
         v = self.expr(e.value)
         target = e.target
-        while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Member | ir.Index):
+        while isinstance(target, _SELECTIONS):
             if isinstance(target, ir.Index) and not self.expr(target.index).const:
                 t = target.base.type
                 self.emit(t.length if isinstance(t, ArrayType) else _components(t), 0, e.span)
@@ -996,7 +1011,7 @@ class _Estimator:
         self.emit(n, 0, e.span)
         result = _Val(False, depth, n > 0 or (name == "saturate" and vals[0].fresh))
         for i in e.out_args:
-            self.write(_root(e.args[i]), result._replace(fresh=True), isinstance(e.args[i], ir.VarRef))
+            self.write(_root(e.args[i]), _Val(result.const, result.depth, True), isinstance(e.args[i], ir.VarRef))
         return result
 
     def _intrinsic_slots(self, e: ir.IntrinsicCall, vals: list[_Val]) -> int:
@@ -1097,20 +1112,30 @@ class _Estimator:
         return max(peak, 1 if busy else 0)
 
 
-# node type -> (tag, attributes that distinguish it, child expressions) for CSE keys; the
-# operands' keys carry their types, so only conversions and constructors name theirs.
-_KEY_PARTS: dict[type, tuple[str, tuple[str, ...], tuple[str, ...]]] = {
-    ir.Swizzle: ("s", ("components",), ("base",)),
-    ir.MatrixElements: ("m", ("elements",), ("base",)),
-    ir.Member: ("f", ("field",), ("base",)),
-    ir.Index: ("i", (), ("base", "index")),
-    ir.Unary: ("u", ("op",), ("operand",)),
-    ir.Binary: ("b", ("op",), ("left", "right")),
-    ir.Select: ("?", (), ("condition", "if_true", "if_false")),
-    ir.Convert: ("x", ("mode", "type"), ("operand",)),
-    ir.Construct: ("n", ("type",), ("args",)),
-    ir.IntrinsicCall: ("t", ("name",), ("args",)),
-    ir.Call: ("call", ("function",), ("args",)),
+# node type -> (tag, its attributes that distinguish it, its operands) for CSE keys, as getters
+# of tuples (built once: a key is made for every node the walk meets); the operands' keys carry
+# their types, so only conversions and constructors name theirs.
+def _fields(*names: str) -> Callable[[object], tuple]:
+    if len(names) == 1:
+        (name,) = names
+        return lambda e: (getattr(e, name),)
+    return operator.attrgetter(*names)
+
+
+_NO_FIELDS: Callable[[object], tuple] = lambda e: ()  # noqa: E731
+_ARGS = operator.attrgetter("args")
+_KEY_PARTS: dict[type, tuple[str, Callable[[object], tuple], Callable[[object], Iterable[ir.Expr]]]] = {
+    ir.Swizzle: ("s", _fields("components"), _fields("base")),
+    ir.MatrixElements: ("m", _fields("elements"), _fields("base")),
+    ir.Member: ("f", _fields("field"), _fields("base")),
+    ir.Index: ("i", _NO_FIELDS, _fields("base", "index")),
+    ir.Unary: ("u", _fields("op"), _fields("operand")),
+    ir.Binary: ("b", _fields("op"), _fields("left", "right")),
+    ir.Select: ("?", _NO_FIELDS, _fields("condition", "if_true", "if_false")),
+    ir.Convert: ("x", _fields("mode", "type"), _fields("operand")),
+    ir.Construct: ("n", _fields("type"), _ARGS),
+    ir.IntrinsicCall: ("t", _fields("name"), _ARGS),
+    ir.Call: ("call", _fields("function"), _ARGS),
 }
 
 _CSE_NODES = frozenset((ir.Binary, ir.Unary, ir.IntrinsicCall, ir.Select, ir.Convert, ir.Construct, ir.Index,
@@ -1131,9 +1156,7 @@ _STMTS = {
     ir.DoWhile: _Estimator.s_loop,
 }
 
-_EXPRS = {
-    ir.Const: _Estimator.e_const,
-    ir.VarRef: _Estimator.e_varref,
+_EXPRS = {  # constants and variable reads are answered by `expr` itself
     ir.Swizzle: _Estimator.e_select_part,
     ir.MatrixElements: _Estimator.e_select_part,
     ir.Member: _Estimator.e_select_part,
@@ -1183,20 +1206,13 @@ def _pure(fn: ir.Function) -> bool:
     """A function whose result is all it does: only `in` parameters, no static or global writes."""
     if any(p.direction is not ir.Direction.IN for p in fn.params) or fn.body is None:
         return False
-    stack: list[object] = [fn.body]
-    while stack:
-        node = stack.pop()
+    for node in nodes(fn.body):
         if isinstance(node, ir.Assign):
             root = _root(node.target)
             if root is None or root.kind not in (ir.VarKind.LOCAL, ir.VarKind.PARAM):
                 return False
         if isinstance(node, ir.Call | ir.Discard) or (isinstance(node, ir.IntrinsicCall) and node.name == "clip"):
             return False  # nested calls may write; discard and clip are effects
-        for value in vars(node).values():
-            if isinstance(value, ir.Expr | ir.Stmt | ir.SwitchCase):
-                stack.append(value)
-            elif isinstance(value, list):
-                stack.extend(v for v in value if isinstance(v, ir.Expr | ir.Stmt | ir.SwitchCase))
     return True
 
 
@@ -1217,12 +1233,16 @@ def _is_float_mul(e: ir.Expr) -> bool:
 
 
 def _literal_value(e: ir.Expr) -> tuple | None:
-    while isinstance(e, ir.Convert):
+    t = type(e)  # compared by identity: asked of nearly every operand, most of them variables
+    while t is ir.Convert:
         e = e.operand
-    if isinstance(e, ir.Construct):  # float2(0, 0): literal components
+        t = type(e)
+    if t is ir.Const:
+        return e.value
+    if t is ir.Construct:  # float2(0, 0): literal components
         parts = [_literal_value(a) for a in e.args]
         return None if any(p is None for p in parts) else tuple(x for p in parts for x in p)
-    return e.value if isinstance(e, ir.Const) else None
+    return None
 
 
 def _is_zero(e: ir.Expr) -> bool:
@@ -1321,11 +1341,15 @@ def _heaviest(spans: dict[Span, int]) -> tuple[tuple[Span, int], ...]:
             continue  # dead code given back
         while span.expanded_from is not None:
             span = span.expanded_from
-        text = span.file.text
-        start = text.rfind("\n", 0, span.start) + 1
-        key = (id(span.file), start)
+        file = span.file
+        # the line's start from the file's table of line starts (its column says how far back):
+        # a search back for the newline went through the whole line for every span on it (n**2
+        # on a one-line megabyte)
+        start = span.start - file.line_col(span.start)[1] + 1
+        key = (id(file), start)
         entry = lines.get(key)
         if entry is None:
+            text = file.text
             end = text.find("\n", span.start)
             lines[key] = [Span(span.file, start, len(text) if end < 0 else end), n]
         else:

@@ -22,6 +22,7 @@ from __future__ import annotations
 import bisect
 import itertools
 import math
+import operator
 import struct
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -48,6 +49,11 @@ def loop_bounds(module: ir.Module) -> dict[Loop, int | None]:
     """Every loop of the module -> its static trip count (an upper bound), or None."""
     if not _has_loops(module):
         return {}  # the search below walks every expression of every function: not for nothing
+    return _search(module)
+
+
+def _search(module: ir.Module) -> dict[Loop, int | None]:
+    """`loop_bounds` of a module known to have loops."""
     # what each function writes, walked once for both uses below (a walk of every expression)
     written = {id(fn): written_variables(fn.body) for fn in module.functions if fn.body is not None}
     consts = _constant_globals(module, written)
@@ -68,7 +74,7 @@ def check_loops(module: ir.Module, diags: Diagnostics) -> dict[Loop, int | None]
     if not _has_loops(module):
         return {}  # no loop, no bounds: as loop_bounds finds
     live = _reachable_loops(module)
-    bounds = loop_bounds(module)
+    bounds = _search(module)
     for loop, trips in bounds.items():
         if loop in live and (trips is None or trips > UNROLL_LIMIT):
             diags.error(
@@ -88,9 +94,17 @@ def _has_loops(module: ir.Module) -> bool:
 
 def _reachable_loops(module: ir.Module) -> set[Loop]:
     """Loops of the entry point and the functions it calls: fxc compiles nothing else."""
+    entry = module.entry
+    if entry is None:
+        return set()
+    if not any(isinstance(s, ir.For | ir.While | ir.DoWhile)
+               for fn in module.functions if fn is not entry for s in statements(fn.body)):
+        # only the entry point has loops: no call graph is needed (its walk of every expression
+        # costs as much as the rest of the loop search)
+        return {s for s in statements(entry.body) if isinstance(s, ir.For | ir.While | ir.DoWhile)}
     seen: set[int] = set()
     loops: set[Loop] = set()
-    pending = [module.entry] if module.entry is not None else []
+    pending = [entry]
     while pending:
         fn = pending.pop()
         if id(fn) in seen or fn.body is None:
@@ -128,17 +142,27 @@ class _Known:
     # the loop's own expressions see these; a definition is evaluated without them (its values
     # are those of where it stands, which later statements may have changed).
     before: dict[ir.Variable, ir.Expr] = field(default_factory=dict)
+    # id of an expression -> the variables it reads (`_variables`), shared by every _Known of one
+    # function's search: a loop's bound asks for its condition's variables four times over
+    read_by: dict[int, list[ir.Variable]] = field(default_factory=dict, compare=False)
 
     def with_before(self, before: dict[ir.Variable, ir.Expr]) -> _Known:
-        return _Known(self.values, self.definitions, before) if before else self
+        return _Known(self.values, self.definitions, before, self.read_by) if before else self
 
     def definition(self, var: ir.Variable) -> tuple[ir.Expr, _Known] | None:
         """The expression `var` holds, and what that expression may be evaluated with."""
         if var in self.before:
-            return self.before[var], _Known(self.values, self.definitions)
+            return self.before[var], _Known(self.values, self.definitions, read_by=self.read_by)
         if var in self.definitions:
-            return self.definitions[var], _Known(self.values, self.definitions)
+            return self.definitions[var], _Known(self.values, self.definitions, read_by=self.read_by)
         return None
+
+    def variables(self, e: ir.Expr) -> list[ir.Variable]:
+        """`_variables(e)`, found once per expression."""
+        found = self.read_by.get(id(e))
+        if found is None:
+            found = self.read_by[id(e)] = _variables(e)
+        return found
 
 
 def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> dict[ir.Variable, Value | tuple[Value, ...]]:
@@ -350,10 +374,12 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
         pass
     body = s.body.body if isinstance(s.body, ir.Block) else [s.body]
     read = _reads([s.condition], known)
-    if any(_writes(s.condition, v) for v in read):
+    written = written_variables(s.condition)
+    if any(id(v) in written for v in read):
         return None
+    body_writes = [written_variables(x) for x in body] if read else []  # once, for every counter
     for counter in read:  # the variable the body steps, once, at its top level
-        writes = [i for i, x in enumerate(body) if _writes(x, counter)]
+        writes = [i for i, ids in enumerate(body_writes) if id(counter) in ids]
         if len(writes) != 1:
             continue
         step = body[writes[0]]
@@ -424,7 +450,7 @@ def _reads(exprs: list[ir.Expr], known: _Known) -> dict[ir.Variable, None]:
     """The variables the expressions read, directly or through the single definitions they use
     (an ordered set: source order, so that every run tries the same counter first)."""
     found: dict[ir.Variable, None] = {}
-    pending = [v for e in exprs for v in _variables(e)]
+    pending = [v for e in exprs for v in known.variables(e)]
     pending.reverse()
     while pending:
         v = pending.pop()
@@ -433,21 +459,24 @@ def _reads(exprs: list[ir.Expr], known: _Known) -> dict[ir.Variable, None]:
         found[v] = None
         definition = known.definition(v) if v not in known.values else None
         if definition is not None:
-            pending.extend(reversed(_variables(definition[0])))
+            pending.extend(reversed(known.variables(definition[0])))
     return found
 
 
 def _through_definitions(exprs: list[ir.Expr], known: _Known) -> set[ir.Variable]:
     """The variables read through the single definitions the expressions use."""
-    direct = {v for e in exprs for v in _variables(e)}
+    direct = {v for e in exprs for v in known.variables(e)}
     inner = [found[0] for v in direct if (found := known.definition(v)) is not None]
     return set(_reads(inner, known)) if inner else set()
 
 
 # --------------------------------------------------------------------------- evaluation
+_FLOAT32 = struct.Struct("<f")
+
+
 def _f32(x: float) -> float:
     try:
-        return struct.unpack("<f", struct.pack("<f", x))[0]
+        return _FLOAT32.unpack(_FLOAT32.pack(x))[0]
     except OverflowError:
         return math.copysign(math.inf, x)
 
@@ -487,9 +516,10 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
     kind = _kind(e)
     if depth > 64:  # definitions of definitions: far deeper than any real shader's
         raise _NotConstant
-    if isinstance(e, ir.Const) and len(e.value) == 1:
+    t = type(e)  # compared by identity below: cheaper than a chain of isinstance calls
+    if t is ir.Const and len(e.value) == 1:
         return _cast(e.value[0], kind)
-    if isinstance(e, ir.VarRef):
+    if t is ir.VarRef:
         value = state.get(e.var)
         if value is None and (found := known.definition(e.var)) is not None:
             value = _value(found[0], state, found[1], depth + 1)
@@ -497,15 +527,15 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
             value = value[0]
         if value is not None and not isinstance(value, tuple):
             return _cast(value, kind)
-    elif isinstance(e, ir.Convert) and e.mode is not ir.ConvertMode.SPLAT:
+    elif t is ir.Convert and e.mode is not ir.ConvertMode.SPLAT:
         if e.mode is ir.ConvertMode.KIND or isinstance(e.operand.type, ScalarType):
             return _cast(_eval(e.operand, state, known, depth + 1), kind)
         return _cast(_value(e.operand, state, known, depth + 1)[0], kind)  # float4 -> float: the first
-    elif isinstance(e, ir.Swizzle) and len(e.components) == 1:
+    elif t is ir.Swizzle and len(e.components) == 1:
         vector = _value(e.base, state, known, depth + 1)
         if e.components[0] < len(vector):
             return _cast(vector[e.components[0]], kind)
-    elif isinstance(e, ir.Unary):
+    elif t is ir.Unary:
         v = _eval(e.operand, state, known, depth + 1)
         if e.op == "-":
             return _cast(-v, kind)
@@ -513,13 +543,13 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
             return not v
         if e.op == "+":
             return v
-    elif isinstance(e, ir.Binary):
+    elif t is ir.Binary:
         a, b = _eval(e.left, state, known, depth + 1), _eval(e.right, state, known, depth + 1)
         return _binary(e.op, a, b, _kind(e.left), kind)
-    elif isinstance(e, ir.Select):
+    elif t is ir.Select:
         c = _eval(e.condition, state, known, depth + 1)
         return _eval(e.if_true if _truthy(c) else e.if_false, state, known, depth + 1)
-    elif isinstance(e, ir.IntrinsicCall) and e.name in _INTRINSICS and not e.out_args:
+    elif t is ir.IntrinsicCall and e.name in _INTRINSICS and not e.out_args:
         args = [_eval(a, state, known, depth + 1) for a in e.args]
         return _cast(_INTRINSICS[e.name](*args), kind)
     folded = fold(e)  # `const` locals, constant arrays and what else consteval folds
@@ -558,10 +588,14 @@ _INTRINSICS = {
 }
 
 
+_COMPARISONS = {"<": operator.lt, ">": operator.gt, "<=": operator.le, ">=": operator.ge, "==": operator.eq,
+                "!=": operator.ne}
+
+
 def _binary(op: str, a: Value, b: Value, operand_kind: ScalarKind, kind: ScalarKind) -> Value:
-    compare = {"<": a < b, ">": a > b, "<=": a <= b, ">=": a >= b, "==": a == b, "!=": a != b}
-    if op in compare:
-        return compare[op]
+    compare = _COMPARISONS.get(op)
+    if compare is not None:
+        return compare(a, b)
     if op == "&&":
         return bool(a) and bool(b)
     if op == "||":
