@@ -1,28 +1,60 @@
-"""The lexer: one forward pass over a source file, no regular expressions on the hot path.
+"""The lexer: one forward pass over a source file, driven by one compiled regular expression.
 
 It produces the raw token stream the preprocessor reads: NEWLINE tokens end lines, a HASH token
 starts a directive when '#' is the first token of a line, and comments become whitespace (a
 `///` Shazzam tag is a comment to the compiler; compiler.tags reads those from the text).
 Errors (a stray character, an unterminated comment or string) are reported and skipped.
+
+Shaped for speed (a megabyte is a million tokens): `_TOKEN` matches the whitespace and one-line
+comments before a token together with the token itself, so the Python loop runs once per token,
+and the regex engine (not Python) steps over characters. The alternatives are numbered groups
+dispatched on `lastindex`; every character of the text is matched by exactly one of them.
 """
 
 from __future__ import annotations
+
+import re
 
 from ..diagnostics import Diagnostics
 from ..source import SourceFile, Span
 from .tokens import PUNCTUATORS, Token, TokenKind
 
-_IDENT_START = frozenset("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ_")
-_IDENT_CHARS = _IDENT_START | frozenset("0123456789")
-_DIGITS = frozenset("0123456789")
-_HEX_DIGITS = frozenset("0123456789abcdefABCDEF")
-_PUNCT_BY_FIRST: dict[str, tuple[str, ...]] = {}
-for _p in PUNCTUATORS:
-    _PUNCT_BY_FIRST.setdefault(_p[0], ())
-    _PUNCT_BY_FIRST[_p[0]] += (_p,)
-_FLOAT_SUFFIXES = frozenset("fFhHlL")
-_INT_SUFFIXES = frozenset("uUlL")
-_MASK64 = (1 << 64) - 1
+
+def _punctuator_pattern() -> str:
+    """PUNCTUATORS as a regex that tries them longest first, factored by first character (one
+    alternation of fifty literals would be tried one by one). A '/' that starts a comment is none,
+    nor a '.' that starts a number."""
+    by_first: dict[str, list[str]] = {}
+    for p in PUNCTUATORS:  # longest first already: keep that order within each first character
+        by_first.setdefault(p[0], []).append(p[1:])
+    parts = []
+    for first, rests in by_first.items():
+        longer = "|".join(re.escape(r) for r in rests if r)
+        guard = {"/": "(?![/*])", ".": "(?![0-9])"}.get(first, "")
+        parts.append(re.escape(first) + guard + (f"(?:{longer})?" if longer else ""))
+    return "|".join(parts)
+
+
+_EXPONENT = r"(?:[eE][+-]?[0-9]+)?"
+_TOKEN = re.compile(
+    r"[ \t]*"  # blanks before a token: `space_before` (comments and the rest are tokens of their own)
+    r"(?:"
+    r"([A-Za-z_][A-Za-z0-9_]*)"  # 1: IDENT
+    rf"|({_punctuator_pattern()})"  # 2: punctuator
+    r"|(\n)"  # 3: NEWLINE
+    # 4: a number with what follows it (hex digits, suffix, a bad suffix): `_number` reads it
+    rf"|([0-9]+(?:\.[0-9]*)?{_EXPONENT}[A-Za-z0-9_]*|\.[0-9]+{_EXPONENT}[A-Za-z0-9_]*)"
+    r"|(\\\n|//[^\n]*|/\*[^\n]*?\*/|[\f\v]+)"  # 5: more whitespace: a line continuation, a comment
+    r"|(/\*(?:[\s\S]*?\*/|[\s\S]*))"  # 6: a block comment over several lines, or to the end
+    r'|("(?:[^"\\\n]|\\[\s\S])*(?:"|\\\Z)?)'  # 7: string, perhaps unterminated
+    r"|('(?:[^'\n]*')?)"  # 8: a character literal (an error)
+    r"|(\Z)"  # 9: the end of the text
+    r"|([\s\S])"  # 10: any other character (an error)
+    r")"
+)
+_ID, _PUN, _NL, _NUM, _SPACE, _BLOCK, _STR, _CHAR, _END = range(1, 10)
+_NUMBER = re.compile(rf"(0[xX][0-9a-fA-F]+)|([0-9]+(?:\.[0-9]*)?{_EXPONENT}|\.[0-9]+{_EXPONENT})")
+NumberValue = tuple[TokenKind, "int | float", str, int]  # kind, value, suffix, length of a bad suffix
 
 
 def tokenize(file: SourceFile, diags: Diagnostics) -> list[Token]:
@@ -30,80 +62,85 @@ def tokenize(file: SourceFile, diags: Diagnostics) -> list[Token]:
     text = file.text
     n = len(text)
     out: list[Token] = []
-    i = 0
+    append = out.append
+    ident, punct, newline, hash_ = TokenKind.IDENT, TokenKind.PUNCT, TokenKind.NEWLINE, TokenKind.HASH
+    numbers: dict[str, NumberValue] = {}  # literal text -> its reading: shaders repeat their constants
+    at = 0  # where the previous token (or comment) ended
     line_start = True  # no token yet on this line: '#' here starts a directive
-    space = False
-    while i < n:
-        ch = text[i]
-        if ch == "\n":
-            out.append(Token(TokenKind.NEWLINE, "\n", Span(file, i, i + 1)))
-            i += 1
-            line_start, space = True, False
+    space = False  # whitespace or a comment since the previous token
+    for m in _TOKEN.finditer(text):
+        g = m.lastindex
+        start, end = m.span(g)
+        space_before = space or start != at
+        at = end
+        space = False
+        if g == _ID:
+            append(Token(ident, text[start:end], Span(file, start, end), None, "", space_before))
+        elif g == _PUN:
+            p = text[start:end]
+            kind = hash_ if line_start and p == "#" else punct
+            append(Token(kind, p, Span(file, start, end), None, "", space_before))
+        elif g == _NL:
+            append(Token(newline, "\n", Span(file, start, end)))
+            line_start = True
             continue
-        if ch in " \t\f\v":
-            i += 1
+        elif g == _NUM:
+            literal = text[start:end]
+            reading = numbers.get(literal)
+            if reading is None:
+                reading = numbers[literal] = _number(literal)
+            kind, value, suffix, bad = reading
+            if bad:
+                message = f"invalid suffix '{literal[-bad:]}' on numeric literal"
+                diags.error("X3000", message, Span(file, end - bad, end))
+            append(Token(kind, literal, Span(file, start, end), value, suffix, space_before))
+        elif g == _SPACE:
             space = True
             continue
-        if ch == "\\" and i + 1 < n and text[i + 1] == "\n":  # line continuation
-            i += 2
-            space = True
-            continue
-        if ch == "/" and i + 1 < n and text[i + 1] == "/":
-            end = text.find("\n", i)
-            i = n if end < 0 else end
-            space = True
-            continue
-        if ch == "/" and i + 1 < n and text[i + 1] == "*":
-            end = text.find("*/", i + 2)
-            if end < 0:
-                diags.error("X1004", "unterminated comment", Span(file, i, i + 2))
-                i = n
+        elif g == _BLOCK:
+            if end - start < 4 or not text.endswith("*/", 0, end):
+                diags.error("X1004", "unterminated comment", Span(file, start, start + 2))
             else:
                 # A block comment spanning lines still ends those lines for the preprocessor.
-                for j in range(i, end):
-                    if text[j] == "\n":
-                        out.append(Token(TokenKind.NEWLINE, "\n", Span(file, j, j + 1)))
-                        line_start = True
-                i = end + 2
+                j = text.find("\n", start, end)
+                while j >= 0:
+                    append(Token(newline, "\n", Span(file, j, j + 1)))
+                    line_start = True
+                    j = text.find("\n", j + 1, end)
             space = True
             continue
-        start = i
-        if ch in _IDENT_START:
-            i += 1
-            while i < n and text[i] in _IDENT_CHARS:
-                i += 1
-            out.append(Token(TokenKind.IDENT, text[start:i], Span(file, start, i), space_before=space))
-        elif ch in _DIGITS or (ch == "." and i + 1 < n and text[i + 1] in _DIGITS):
-            i = _number(file, start, out, diags, space)
-        elif ch == '"':
-            i += 1
-            while i < n and text[i] not in '"\n':
-                i += 2 if text[i] == "\\" else 1
-            if i >= n or text[i] != '"':
-                diags.error("X1003", "unterminated string literal", Span(file, start, min(i, n)))
-                out.append(Token(TokenKind.STRING, text[start:i], Span(file, start, i), text[start + 1 : i], space_before=space))
+        elif g == _STR:
+            body = text[start:end]
+            if end - start >= 2 and body[-1] == '"' and not _escaped_quote(body):
+                append(Token(TokenKind.STRING, body, Span(file, start, end), body[1:-1], "", space_before))
             else:
-                i += 1
-                out.append(Token(TokenKind.STRING, text[start:i], Span(file, start, i), text[start + 1 : i - 1], space_before=space))
-        elif ch == "'":  # character literals: not HLSL, but a clear error beats a cascade
-            end = text.find("'", i + 1)
-            end = i + 1 if end < 0 or "\n" in text[i:end] else end + 1
+                if body.endswith("\\") and end == n and _escaped_quote(body + '"'):
+                    end += 1  # a backslash at the very end escapes the end of the text
+                diags.error("X1003", "unterminated string literal", Span(file, start, min(end, n)))
+                append(Token(TokenKind.STRING, body, Span(file, start, end), body[1:], "", space_before))
+        elif g == _CHAR:  # character literals: not HLSL, but a clear error beats a cascade
             diags.error("X3000", "character literals are not supported in HLSL", Span(file, start, end))
-            i = end
-        elif ch in _PUNCT_BY_FIRST:
-            for p in _PUNCT_BY_FIRST[ch]:
-                if text.startswith(p, i):
-                    i += len(p)
-                    kind = TokenKind.HASH if p == "#" and line_start else TokenKind.PUNCT
-                    out.append(Token(kind, p, Span(file, start, i), space_before=space))
-                    break
+        elif g == _END:
+            break
         else:
-            i += 1
+            ch = text[start]
             shown = repr(ch) if ch.isprintable() else f"U+{ord(ch):04X}"
-            diags.error("X3000", f"unexpected character {shown}", Span(file, start, i))
-        line_start, space = False, False
-    out.append(Token(TokenKind.EOF, "", Span(file, n, n)))
+            diags.error("X3000", f"unexpected character {shown}", Span(file, start, end))
+        line_start = False
+    append(Token(TokenKind.EOF, "", Span(file, n, n)))
     return out
+
+
+def _escaped_quote(body: str) -> bool:
+    """Whether a string match's closing quote is escaped: `"a\\"` read to the end of the text.
+    Only the unterminated case can end so; an odd run of backslashes before the quote says it."""
+    k = len(body) - 1
+    while k > 0 and body[k - 1] == "\\":
+        k -= 1
+    return (len(body) - 1 - k) % 2 == 1
+
+
+_MASK64 = (1 << 64) - 1
 
 
 def _decimal(digits: str) -> int:
@@ -124,55 +161,31 @@ def _capped(value: int) -> int:
     return value if value < 1 << 64 else (value & _MASK64) | 1 << 64
 
 
-def _number(file: SourceFile, start: int, out: list[Token], diags: Diagnostics, space: bool) -> int:
-    text = file.text
-    n = len(text)
-    i = start
-    is_float = False
-    if text.startswith(("0x", "0X"), i) and i + 2 < n and text[i + 2] in _HEX_DIGITS:
-        i += 2
-        while i < n and text[i] in _HEX_DIGITS:
-            i += 1
-        digits_end = i
-        value: int | float = _capped(int(text[start + 2 : digits_end], 16))
+def _number(literal: str) -> NumberValue:
+    """A numeric literal's kind, value and suffix (lower-cased), and how many of its last
+    characters are no suffix (`1.0q`: the 'q' is an error; hex digits, as `0x1f`, are digits)."""
+    m = _NUMBER.match(literal)
+    assert m is not None  # _TOKEN matched a number here
+    hex_digits, body = m.group(1, 2)
+    value: int | float
+    if hex_digits is not None:
+        is_float = False
+        value = _capped(int(hex_digits[2:], 16))
+        allowed = "fhlu"
     else:
-        while i < n and text[i] in _DIGITS:
-            i += 1
-        if i < n and text[i] == ".":
-            is_float = True
-            i += 1
-            while i < n and text[i] in _DIGITS:
-                i += 1
-        if i < n and text[i] in "eE":
-            j = i + 1
-            if j < n and text[j] in "+-":
-                j += 1
-            if j < n and text[j] in _DIGITS:
-                is_float = True
-                i = j
-                while i < n and text[i] in _DIGITS:
-                    i += 1
-        digits_end = i
-        body = text[start:digits_end]
+        is_float = "." in body or "e" in body or "E" in body
         if is_float:
             value = float(body)
-        elif len(body) > 1 and body[0] == "0" and all(c in "01234567" for c in body):
+        elif len(body) > 1 and body[0] == "0" and "8" not in body and "9" not in body:
             value = _capped(int(body, 8))  # C-style octal, as fxc reads it
         else:
             value = _decimal(body)
-    allowed = _FLOAT_SUFFIXES | (_INT_SUFFIXES if not is_float else frozenset())
-    while i < n and text[i] in allowed:
-        i += 1
-    suffix = text[digits_end:i].lower()
-    if not is_float and suffix in ("f", "h") and not text.startswith(("0x", "0X"), start):
+        allowed = "fhl" if is_float else "fhlu"
+    k = m.end()
+    while k < len(literal) and literal[k].lower() in allowed:
+        k += 1
+    suffix = literal[m.end() : k].lower()
+    if not is_float and (suffix == "f" or suffix == "h") and hex_digits is None:
         is_float = True  # `2h`, `1f`: an integer with a float suffix is a float literal
         value = float(value)
-    if i < n and text[i] in _IDENT_CHARS:
-        j = i
-        while j < n and text[j] in _IDENT_CHARS:
-            j += 1
-        diags.error("X3000", f"invalid suffix '{text[i:j]}' on numeric literal", Span(file, i, j))
-        i = j
-    kind = TokenKind.FLOAT if is_float else TokenKind.INT
-    out.append(Token(kind, text[start:i], Span(file, start, i), value, suffix, space))
-    return i
+    return (TokenKind.FLOAT if is_float else TokenKind.INT), value, suffix, len(literal) - k
