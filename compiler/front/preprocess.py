@@ -191,6 +191,7 @@ class _Preprocessor:
         guard_state = 0  # 0: nothing seen yet, 1: inside the guard, 2: guard closed, -1: no guard
         macros = self.macros
         out = self.out
+        append = out.append
         while True:
             tok = toks[cur.i]
             kind = tok.kind
@@ -251,13 +252,32 @@ class _Preprocessor:
                 if lex_k < len(lexed):
                     lex_k = self._pass_lexer_diags(lexed, lex_k, toks[i].span.start, False, view)
                 continue
-            cur.i += 1
-            if kind is _IDENT and tok.text in macros:
-                items: list[Item] = []
-                self._expand([(tok, _NO_NAMES)], cur, items)
-                out.extend(t for t, _ in items)
-            else:
-                out.append(tok)
+            # Live text through the next directive: the hot loop (a megabyte is a million tokens),
+            # with the index in a local, and the cursor brought up to date only for an expansion.
+            i = cur.i
+            while True:
+                if kind is _IDENT:
+                    if tok.text in macros:
+                        cur.i = i + 1
+                        items: list[Item] = []
+                        self._expand([(tok, _NO_NAMES)], cur, items)
+                        out.extend([t for t, _ in items])
+                        i = cur.i
+                    else:
+                        append(tok)
+                        i += 1
+                elif kind is _NEWLINE:
+                    if lex_k < len(lexed):
+                        lex_k = self._pass_lexer_diags(lexed, lex_k, tok.span.start, True, view)
+                    i += 1
+                elif kind is _HASH or kind is _EOF:
+                    break
+                else:
+                    append(tok)
+                    i += 1
+                tok = toks[i]
+                kind = tok.kind
+            cur.i = i
         eof = toks[cur.i]
         if lex_k < len(lexed):
             self._pass_lexer_diags(lexed, lex_k, len(file.text) + 1, active, view)
