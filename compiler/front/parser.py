@@ -18,6 +18,8 @@ statement at file level (a `{` is missing), a function header followed by a stat
 
 from __future__ import annotations
 
+import operator
+
 from ..diagnostics import Diagnostics
 from ..source import Span
 from . import ast
@@ -26,6 +28,7 @@ from .tokens import Token, TokenKind
 _IDENT = TokenKind.IDENT
 _PUNCT = TokenKind.PUNCT
 _EOF = TokenKind.EOF
+_KIND = operator.attrgetter("kind")
 
 _SCALARS = (
     "bool", "int", "uint", "dword", "half", "float", "double",
@@ -94,6 +97,7 @@ _BINARY_PRECEDENCE = {
 _SHIFT_PRECEDENCE = 8  # template sizes: `vector<float, 3>` must not read `>` as greater-than
 _ASSIGN_OPS = frozenset({"=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="})
 _PREFIX_OPS = frozenset({"-", "+", "!", "~", "++", "--"})
+_POSTFIX_OPS = frozenset({".", "[", "++", "--"})
 _CLOSERS = {")": "(", "]": "["}
 
 MAX_NESTING = 64
@@ -123,6 +127,11 @@ class _Parser:
     # ------------------------------------------------------------------ cursor and errors
     def _clean(self, tokens: list[Token]) -> list[Token]:
         """Drop NEWLINE tokens; a directive line left in (no preprocessor ran) is one error."""
+        # The preprocessor's output has nothing to drop: seen by scans in C, not a loop in Python.
+        kinds = list(map(_KIND, tokens))
+        one_eof_last = _EOF in kinds and kinds.index(_EOF) == len(kinds) - 1
+        if one_eof_last and TokenKind.NEWLINE not in kinds and TokenKind.HASH not in kinds:
+            return list(tokens)  # a copy: _annotations splits tokens in place
         out: list[Token] = []
         directive: Span | None = None  # the latest token of a directive line being dropped
         for t in tokens:
@@ -836,7 +845,9 @@ class _Parser:
         self._fail("X3000", f"syntax error: unexpected token '{t.text}'", ("this '{' is never closed", open_.span))
 
     def _statement(self) -> ast.Stmt:
-        self._enter()
+        self.depth += 1  # `_enter`, inlined: once per statement
+        if self.depth > MAX_NESTING:
+            raise self._too_deep()
         try:
             return self._statement_inner()
         finally:
@@ -856,26 +867,27 @@ class _Parser:
                 return ast.Empty(t.span)
         elif t.kind is _IDENT:
             x = t.text
-            if x == "if":
-                return self._if(attrs)
-            if x == "for":
-                return self._for(attrs)
-            if x == "while":
-                return self._while(attrs)
-            if x == "do":
-                return self._do(attrs)
-            if x == "switch":
-                return self._switch(attrs)
-            if x in ("break", "continue", "discard"):
-                self.pos += 1
-                end = self._expect(";")
-                cls = ast.Break if x == "break" else ast.Continue if x == "continue" else ast.Discard
-                return cls(_cover(t.span, end.span))
-            if x == "return":
-                self.pos += 1
-                value = None if self._at(";") else self._expr()
-                end = self._expect(";")
-                return ast.Return(_cover(t.span, end.span), value)
+            if x in _STATEMENT_KEYWORDS:  # (one test for the usual statement, which starts with none)
+                if x == "if":
+                    return self._if(attrs)
+                if x == "for":
+                    return self._for(attrs)
+                if x == "while":
+                    return self._while(attrs)
+                if x == "do":
+                    return self._do(attrs)
+                if x == "switch":
+                    return self._switch(attrs)
+                if x in ("break", "continue", "discard"):
+                    self.pos += 1
+                    end = self._expect(";")
+                    cls = ast.Break if x == "break" else ast.Continue if x == "continue" else ast.Discard
+                    return cls(_cover(t.span, end.span))
+                if x == "return":
+                    self.pos += 1
+                    value = None if self._at(";") else self._expr()
+                    end = self._expect(";")
+                    return ast.Return(_cover(t.span, end.span), value)
             if self._starts_decl():
                 decl = self._local_decl()
                 return ast.DeclStmt(decl.span, decl)
@@ -1021,7 +1033,7 @@ class _Parser:
     # ------------------------------------------------------------------ expressions
     def _expr(self) -> ast.Expr:
         first = self._assign()
-        if not self._at(","):
+        if self.toks[self.pos].text != ",":
             return first
         exprs = [first]
         while self._accept(","):
@@ -1032,8 +1044,11 @@ class _Parser:
         self.depth += 1
         if self.depth > MAX_NESTING:
             raise self._too_deep()
-        target = self._cond()
+        target = self._binary(1)
         t = self.toks[self.pos]
+        if t.text == "?":  # `_cond`, with one call less on the usual path
+            target = self._cond_rest(target)
+            t = self.toks[self.pos]
         if t.kind is _PUNCT and t.text in _ASSIGN_OPS:
             self.pos += 1
             value = self._assign()  # right-associative
@@ -1043,8 +1058,11 @@ class _Parser:
 
     def _cond(self) -> ast.Expr:
         cond = self._binary(1)
-        if not self._accept("?"):
-            return cond
+        return self._cond_rest(cond) if self.toks[self.pos].text == "?" else cond
+
+    def _cond_rest(self, cond: ast.Expr) -> ast.Expr:
+        """`? a : b` after the condition `cond`."""
+        self.pos += 1
         if_true = self._assign()
         self._expect(":")
         if_false = self._assign()
@@ -1077,8 +1095,10 @@ class _Parser:
         # Prefix operators and casts are gathered in a loop (not by recursion) so that `- - - x`
         # or a chain of casts costs no stack.
         toks = self.toks
-        if toks[self.pos].kind is not _PUNCT:
-            return self._postfix()
+        if toks[self.pos].kind is not _PUNCT:  # the usual operand, with one call less
+            expr = self._primary()
+            t = toks[self.pos]
+            return self._postfix_ops(expr) if t.kind is _PUNCT and t.text in _POSTFIX_OPS else expr
         prefixes: list[tuple[Token, ast.TypeName | None, list[ast.Expr | None]]] = []
         while True:
             t = toks[self.pos]
@@ -1126,11 +1146,14 @@ class _Parser:
         return min(i, last)
 
     def _postfix(self) -> ast.Expr:
-        expr = self._primary()
+        return self._postfix_ops(self._primary())
+
+    def _postfix_ops(self, expr: ast.Expr) -> ast.Expr:
+        """`expr` with the member accesses, indexes, calls and `++`/`--` that follow it."""
         toks = self.toks
         while True:
             t = toks[self.pos]
-            if t.kind is not _PUNCT:
+            if t.kind is not _PUNCT or t.text not in _POSTFIX_OPS:
                 return expr
             x = t.text
             if x == ".":
@@ -1174,7 +1197,7 @@ class _Parser:
             if x in _RESERVED:
                 raise self._unexpected()
             self.pos += 1
-            if self._at("("):
+            if self.toks[self.pos].text == "(":
                 args = self._call_args()
                 return ast.Call(_cover(t.span, self._prev().span), x, t.span, args)
             return ast.Name(t.span, x)
