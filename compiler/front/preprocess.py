@@ -78,6 +78,18 @@ class Macro:
     variadic: bool  # the last parameter is `...` (named __VA_ARGS__ in `params`)
     body: tuple[Token, ...]
     span: Span | None  # the name in its #define (None for __FILE__/__LINE__)
+    # Without `#` and `##`, the body's parameter index per token (-1: no parameter), read once
+    # here rather than at every use; None when `#` or `##` appear (the general substitution).
+    plain: tuple[int, ...] | None = field(init=False, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        texts = [t.text for t in self.body]  # only an identifier's text can be a parameter's name
+        if "#" in texts or "##" in texts:
+            plain = None
+        else:
+            params = self.params or ()
+            plain = tuple(params.index(x) if x in params else -1 for x in texts) if params else (-1,) * len(texts)
+        object.__setattr__(self, "plain", plain)  # frozen: set once, here
 
     def same_definition(self, other: Macro) -> bool:
         """C's rule for a harmless redefinition: same parameters, same tokens, same spacing."""
@@ -596,6 +608,9 @@ class _Preprocessor:
             self._stop(f"macros expand inside each other more than {MAX_EXPANSION_DEPTH} levels deep", tok)
             return False
         if m.params is None:
+            if m.plain is not None and self.expanded_tokens + len(m.body) > MAX_EXPANDED_TOKENS:
+                self._spend(len(m.body), tok)  # refused before the copy is made: it is the body, token for token
+                return True
             result = self._substitute(m, tok, [], hide | {m.name})
         else:
             if not self._next_is_lparen(pending, cursor):
@@ -715,6 +730,8 @@ class _Preprocessor:
         body = m.body
         params = m.params or ()
         expanded: dict[int, list[Item]] = {}
+        if m.plain is not None:
+            return self._substitute_plain(m, name, args, hide)
         res: list[Item | None] = []  # None: a placemarker (an empty argument next to '##')
         k = 0
         n = len(body)
@@ -766,6 +783,31 @@ class _Preprocessor:
             first, h = result[0]
             result[0] = (_with_space(first, name.space_before), h)
         return result
+
+    def _substitute_plain(self, m: Macro, name: Token, args: list[list[Item]], hide: frozenset[str]) -> list[Item]:
+        """`_substitute` for a body without `#` and `##` (the usual macro): the same result, with
+        each token's parameter looked up once per definition instead of once per use."""
+        assert m.plain is not None
+        use = name.span
+        expanded: dict[int, list[Item]] = {}
+        res: list[Item] = []
+        append = res.append
+        for t, p in zip(m.body, m.plain, strict=True):
+            if p < 0:
+                s = t.span  # `_respan`, inlined: once per token of every expansion
+                append((Token(t.kind, t.text, Span(s.file, s.start, s.end, use), t.value, t.suffix, t.space_before), hide))
+                continue
+            items = expanded.get(p)
+            if items is None:
+                items = expanded[p] = []
+                self._expand(list(reversed(args[p])), None, items)
+            if len(res) + self.expanded_tokens > MAX_EXPANDED_TOKENS:
+                break  # `F(x) x x x ...` of a huge argument: _invoke reports it
+            res.extend([(a, h | hide if h else hide) for a, h in items])
+        if res:  # the expansion stands where the name stood, spacing included
+            first, h = res[0]
+            res[0] = (_with_space(first, name.space_before), h)
+        return res
 
     def _paste(self, left: Token, right: Token, span: Span) -> Token:
         text = left.text + right.text
