@@ -65,25 +65,23 @@ def tokenize(file: SourceFile, diags: Diagnostics) -> list[Token]:
     append = out.append
     ident, punct, newline, hash_ = TokenKind.IDENT, TokenKind.PUNCT, TokenKind.NEWLINE, TokenKind.HASH
     numbers: dict[str, NumberValue] = {}  # literal text -> its reading: shaders repeat their constants
-    at = 0  # where the previous token (or comment) ended
-    line_start = True  # no token yet on this line: '#' here starts a directive
-    space = False  # whitespace or a comment since the previous token
+    # Two facts per token, kept so that the usual token costs no bookkeeping statement:
+    at = 0  # where the previous token ended; -1 after a comment (the next token has space before it)
+    line_begin = 0  # len(out) when the line began ('#' there starts a directive); -1 after an error
     for m in _TOKEN.finditer(text):
         g = m.lastindex
         start, end = m.span(g)
-        space_before = space or start != at
+        space_before = start != at
         at = end
-        space = False
         if g == _ID:
             append(Token(ident, text[start:end], Span(file, start, end), None, "", space_before))
         elif g == _PUN:
             p = text[start:end]
-            kind = hash_ if line_start and p == "#" else punct
+            kind = hash_ if p == "#" and len(out) == line_begin else punct
             append(Token(kind, p, Span(file, start, end), None, "", space_before))
         elif g == _NL:
             append(Token(newline, "\n", Span(file, start, end)))
-            line_start = True
-            continue
+            line_begin = len(out)
         elif g == _NUM:
             literal = text[start:end]
             reading = numbers.get(literal)
@@ -95,8 +93,7 @@ def tokenize(file: SourceFile, diags: Diagnostics) -> list[Token]:
                 diags.error("X3000", message, Span(file, end - bad, end))
             append(Token(kind, literal, Span(file, start, end), value, suffix, space_before))
         elif g == _SPACE:
-            space = True
-            continue
+            at = -1
         elif g == _BLOCK:
             if end - start < 4 or not text.endswith("*/", 0, end):
                 diags.error("X1004", "unterminated comment", Span(file, start, start + 2))
@@ -105,10 +102,9 @@ def tokenize(file: SourceFile, diags: Diagnostics) -> list[Token]:
                 j = text.find("\n", start, end)
                 while j >= 0:
                     append(Token(newline, "\n", Span(file, j, j + 1)))
-                    line_start = True
+                    line_begin = len(out)
                     j = text.find("\n", j + 1, end)
-            space = True
-            continue
+            at = -1
         elif g == _STR:
             body = text[start:end]
             if end - start >= 2 and body[-1] == '"' and not _escaped_quote(body):
@@ -120,13 +116,14 @@ def tokenize(file: SourceFile, diags: Diagnostics) -> list[Token]:
                 append(Token(TokenKind.STRING, body, Span(file, start, end), body[1:], "", space_before))
         elif g == _CHAR:  # character literals: not HLSL, but a clear error beats a cascade
             diags.error("X3000", "character literals are not supported in HLSL", Span(file, start, end))
+            line_begin = -1
         elif g == _END:
             break
         else:
             ch = text[start]
             shown = repr(ch) if ch.isprintable() else f"U+{ord(ch):04X}"
             diags.error("X3000", f"unexpected character {shown}", Span(file, start, end))
-        line_start = False
+            line_begin = -1
     append(Token(TokenKind.EOF, "", Span(file, n, n)))
     return out
 
