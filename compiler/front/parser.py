@@ -444,7 +444,7 @@ class _Parser:
                     break
             self._expect(">")
             self.depth -= 1
-        return ast.TypeName(t.text, _cover(t.span, self._prev().span), args)
+        return ast.TypeName(t.text, _cover(t.span, self.toks[self.pos - 1].span), args)
 
     def _name(self) -> Token:
         t = self.toks[self.pos]
@@ -471,7 +471,8 @@ class _Parser:
         return ast.VarDecl(quals, type_, declarators, _cover(start.span, self._prev().span))
 
     def _declarator(self, type_: ast.TypeName, name: Token) -> ast.Declarator:
-        dims = self._array_dims()
+        toks = self.toks
+        dims = self._array_dims() if toks[self.pos].text == "[" else []
         semantic: str | None = None
         semantic_span: Span | None = None
         register: ast.RegisterBinding | None = None
@@ -814,7 +815,7 @@ class _Parser:
         t = toks[self.pos]
         if t.kind is not _IDENT:
             return False
-        if t.text in _TECHNIQUE or t.text.lower() == "technique":
+        if t.text in _TECHNIQUE or (len(t.text) == 9 and t.text.lower() == "technique"):  # no lower() per statement
             return True
         i = self.pos
         last = len(toks) - 1
