@@ -726,12 +726,12 @@ class _Preprocessor:
 
     def _substitute(self, m: Macro, name: Token, args: list[list[Item]], hide: frozenset[str]) -> list[Item]:
         """The macro body with arguments put in, `#` and `##` applied, every token hidden `hide`."""
+        if m.plain is not None:
+            return self._substitute_plain(m, name, args, hide)
         use = name.span
         body = m.body
         params = m.params or ()
         expanded: dict[int, list[Item]] = {}
-        if m.plain is not None:
-            return self._substitute_plain(m, name, args, hide)
         res: list[Item | None] = []  # None: a placemarker (an empty argument next to '##')
         k = 0
         n = len(body)
@@ -778,11 +778,7 @@ class _Preprocessor:
                 continue
             res.append((_respan(t, use), hide))
             k += 1
-        result = [r for r in res if r is not None]
-        if result:  # the expansion stands where the name stood, spacing included
-            first, h = result[0]
-            result[0] = (_with_space(first, name.space_before), h)
-        return result
+        return _placed([r for r in res if r is not None], name)
 
     def _substitute_plain(self, m: Macro, name: Token, args: list[list[Item]], hide: frozenset[str]) -> list[Item]:
         """`_substitute` for a body without `#` and `##` (the usual macro): the same result, with
@@ -794,8 +790,7 @@ class _Preprocessor:
         append = res.append
         for t, p in zip(m.body, m.plain, strict=True):
             if p < 0:
-                s = t.span  # `_respan`, inlined: once per token of every expansion
-                append((Token(t.kind, t.text, Span(s.file, s.start, s.end, use), t.value, t.suffix, t.space_before), hide))
+                append((_respan(t, use), hide))
                 continue
             items = expanded.get(p)
             if items is None:
@@ -804,10 +799,7 @@ class _Preprocessor:
             if len(res) + self.expanded_tokens > MAX_EXPANDED_TOKENS:
                 break  # `F(x) x x x ...` of a huge argument: _invoke reports it
             res.extend([(a, h | hide if h else hide) for a, h in items])
-        if res:  # the expansion stands where the name stood, spacing included
-            first, h = res[0]
-            res[0] = (_with_space(first, name.space_before), h)
-        return res
+        return _placed(res, name)
 
     def _paste(self, left: Token, right: Token, span: Span) -> Token:
         text = left.text + right.text
@@ -941,6 +933,14 @@ def _respan(tok: Token, use: Span) -> Token:
     """A macro-body token as it comes out of one expansion: body position, use site attached."""
     s = tok.span
     return Token(tok.kind, tok.text, Span(s.file, s.start, s.end, use), tok.value, tok.suffix, tok.space_before)
+
+
+def _placed(result: list[Item], name: Token) -> list[Item]:
+    """A macro's expansion as it stands where its name stood: spacing included."""
+    if result:
+        first, h = result[0]
+        result[0] = (_with_space(first, name.space_before), h)
+    return result
 
 
 def _span_in(first: Token, last: Token, use: Span) -> Span:
