@@ -5,10 +5,11 @@ starts a directive when '#' is the first token of a line, and comments become wh
 `///` Shazzam tag is a comment to the compiler; compiler.tags reads those from the text).
 Errors (a stray character, an unterminated comment or string) are reported and skipped.
 
-Shaped for speed (a megabyte is a million tokens): `_TOKEN` matches the whitespace and one-line
-comments before a token together with the token itself, so the Python loop runs once per token,
-and the regex engine (not Python) steps over characters. The alternatives are numbered groups
-dispatched on `lastindex`; every character of the text is matched by exactly one of them.
+Shaped for speed (a megabyte is a million tokens): `_TOKEN` matches the blanks before a token
+together with the token itself, so the Python loop runs once per token (comments and line
+continuations are matches of their own), and the regex engine, not Python, steps over characters.
+The alternatives are numbered groups dispatched on `lastindex`; every character of the text is
+matched by exactly one of them. A numeric literal's value is worked out once per distinct text.
 """
 
 from __future__ import annotations
