@@ -78,6 +78,18 @@ class Macro:
     variadic: bool  # the last parameter is `...` (named __VA_ARGS__ in `params`)
     body: tuple[Token, ...]
     span: Span | None  # the name in its #define (None for __FILE__/__LINE__)
+    # Without `#` and `##`, the body's parameter index per token (-1: no parameter), read once
+    # here rather than at every use; None when `#` or `##` appear (the general substitution).
+    plain: tuple[int, ...] | None = field(init=False, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        texts = [t.text for t in self.body]  # only an identifier's text can be a parameter's name
+        if "#" in texts or "##" in texts:
+            plain = None
+        else:
+            params = self.params or ()
+            plain = tuple(params.index(x) if x in params else -1 for x in texts) if params else (-1,) * len(texts)
+        object.__setattr__(self, "plain", plain)  # frozen: set once, here
 
     def same_definition(self, other: Macro) -> bool:
         """C's rule for a harmless redefinition: same parameters, same tokens, same spacing."""
@@ -191,6 +203,7 @@ class _Preprocessor:
         guard_state = 0  # 0: nothing seen yet, 1: inside the guard, 2: guard closed, -1: no guard
         macros = self.macros
         out = self.out
+        append = out.append
         while True:
             tok = toks[cur.i]
             kind = tok.kind
@@ -251,13 +264,32 @@ class _Preprocessor:
                 if lex_k < len(lexed):
                     lex_k = self._pass_lexer_diags(lexed, lex_k, toks[i].span.start, False, view)
                 continue
-            cur.i += 1
-            if kind is _IDENT and tok.text in macros:
-                items: list[Item] = []
-                self._expand([(tok, _NO_NAMES)], cur, items)
-                out.extend(t for t, _ in items)
-            else:
-                out.append(tok)
+            # Live text through the next directive: the hot loop (a megabyte is a million tokens),
+            # with the index in a local, and the cursor brought up to date only for an expansion.
+            i = cur.i
+            while True:
+                if kind is _IDENT:
+                    if tok.text in macros:
+                        cur.i = i + 1
+                        items: list[Item] = []
+                        self._expand([(tok, _NO_NAMES)], cur, items)
+                        out.extend([t for t, _ in items])
+                        i = cur.i
+                    else:
+                        append(tok)
+                        i += 1
+                elif kind is _NEWLINE:
+                    if lex_k < len(lexed):
+                        lex_k = self._pass_lexer_diags(lexed, lex_k, tok.span.start, True, view)
+                    i += 1
+                elif kind is _HASH or kind is _EOF:
+                    break
+                else:
+                    append(tok)
+                    i += 1
+                tok = toks[i]
+                kind = tok.kind
+            cur.i = i
         eof = toks[cur.i]
         if lex_k < len(lexed):
             self._pass_lexer_diags(lexed, lex_k, len(file.text) + 1, active, view)
@@ -576,6 +608,9 @@ class _Preprocessor:
             self._stop(f"macros expand inside each other more than {MAX_EXPANSION_DEPTH} levels deep", tok)
             return False
         if m.params is None:
+            if m.plain is not None and self.expanded_tokens + len(m.body) > MAX_EXPANDED_TOKENS:
+                self._spend(len(m.body), tok)  # refused before the copy is made: it is the body, token for token
+                return True
             result = self._substitute(m, tok, [], hide | {m.name})
         else:
             if not self._next_is_lparen(pending, cursor):
@@ -691,6 +726,8 @@ class _Preprocessor:
 
     def _substitute(self, m: Macro, name: Token, args: list[list[Item]], hide: frozenset[str]) -> list[Item]:
         """The macro body with arguments put in, `#` and `##` applied, every token hidden `hide`."""
+        if m.plain is not None:
+            return self._substitute_plain(m, name, args, hide)
         use = name.span
         body = m.body
         params = m.params or ()
@@ -741,11 +778,28 @@ class _Preprocessor:
                 continue
             res.append((_respan(t, use), hide))
             k += 1
-        result = [r for r in res if r is not None]
-        if result:  # the expansion stands where the name stood, spacing included
-            first, h = result[0]
-            result[0] = (_with_space(first, name.space_before), h)
-        return result
+        return _placed([r for r in res if r is not None], name)
+
+    def _substitute_plain(self, m: Macro, name: Token, args: list[list[Item]], hide: frozenset[str]) -> list[Item]:
+        """`_substitute` for a body without `#` and `##` (the usual macro): the same result, with
+        each token's parameter looked up once per definition instead of once per use."""
+        assert m.plain is not None
+        use = name.span
+        expanded: dict[int, list[Item]] = {}
+        res: list[Item] = []
+        append = res.append
+        for t, p in zip(m.body, m.plain, strict=True):
+            if p < 0:
+                append((_respan(t, use), hide))
+                continue
+            items = expanded.get(p)
+            if items is None:
+                items = expanded[p] = []
+                self._expand(list(reversed(args[p])), None, items)
+            if len(res) + self.expanded_tokens > MAX_EXPANDED_TOKENS:
+                break  # `F(x) x x x ...` of a huge argument: _invoke reports it
+            res.extend([(a, h | hide if h else hide) for a, h in items])
+        return _placed(res, name)
 
     def _paste(self, left: Token, right: Token, span: Span) -> Token:
         text = left.text + right.text
@@ -879,6 +933,14 @@ def _respan(tok: Token, use: Span) -> Token:
     """A macro-body token as it comes out of one expansion: body position, use site attached."""
     s = tok.span
     return Token(tok.kind, tok.text, Span(s.file, s.start, s.end, use), tok.value, tok.suffix, tok.space_before)
+
+
+def _placed(result: list[Item], name: Token) -> list[Item]:
+    """A macro's expansion as it stands where its name stood: spacing included."""
+    if result:
+        first, h = result[0]
+        result[0] = (_with_space(first, name.space_before), h)
+    return result
 
 
 def _span_in(first: Token, last: Token, use: Span) -> Span:
