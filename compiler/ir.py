@@ -49,7 +49,7 @@ class Register:
         return f"{self.kind}{self.index}"
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Variable:
     """One declared variable. Identity matters; two locals may share a name in nested scopes."""
 
@@ -69,25 +69,25 @@ class Variable:
 
 
 # --------------------------------------------------------------------------- expressions
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Expr:
     type: Type
     span: Span | None
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Const(Expr):
     """A literal or folded constant: components in row-major order, as Python bool/int/float."""
 
     value: tuple[bool | int | float, ...]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class VarRef(Expr):
     var: Variable
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Swizzle(Expr):
     """Vector (or scalar) components, e.g. `.zyx` is (2, 1, 0). The type is scalar for one component."""
 
@@ -95,7 +95,7 @@ class Swizzle(Expr):
     components: tuple[int, ...]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class MatrixElements(Expr):
     """Matrix element selection, `m._m01_m10` or `m._12_21`: zero-based (row, col) pairs."""
 
@@ -103,7 +103,7 @@ class MatrixElements(Expr):
     elements: tuple[tuple[int, int], ...]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Index(Expr):
     """`a[i]`: array element, vector component or matrix row (a vector of `cols` components)."""
 
@@ -111,19 +111,19 @@ class Index(Expr):
     index: Expr  # int or uint scalar
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Member(Expr):
     base: Expr
     field: str
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Unary(Expr):
     op: str  # '-', '+', '!', '~'
     operand: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Binary(Expr):
     """Component-wise. Both operands have the same shape; for arithmetic also the same type.
 
@@ -137,7 +137,7 @@ class Binary(Expr):
     right: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Select(Expr):
     """`c ? a : b`. HLSL evaluates all three; a vector condition selects per component."""
 
@@ -153,7 +153,7 @@ class ConvertMode(enum.Enum):
     RESHAPE = "reshape"  # same component count, other shape: float4 <-> float2x2, float1 <-> float
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Convert(Expr):
     """An implicit or explicit conversion. Component kind and shape may both change."""
 
@@ -162,7 +162,7 @@ class Convert(Expr):
     explicit: bool = False
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Construct(Expr):
     """`float4(rgb, a)`, initializer lists `{...}` and struct/array initialisation.
 
@@ -174,7 +174,7 @@ class Construct(Expr):
     args: list[Expr]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Call(Expr):
     """A call to a user function. OUT/INOUT arguments are l-values (copy-in/copy-out)."""
 
@@ -182,7 +182,7 @@ class Call(Expr):
     args: list[Expr]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class IntrinsicCall(Expr):
     """A call to an HLSL intrinsic; `name` is HLSL's (e.g. 'mul', 'tex2D', 'sincos').
 
@@ -195,7 +195,7 @@ class IntrinsicCall(Expr):
     out_args: tuple[int, ...] = ()
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Assign(Expr):
     """`target = value` as an expression: its value is the new value (or the old one for `i++`)."""
 
@@ -204,7 +204,7 @@ class Assign(Expr):
     yields_old: bool = False
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Sequence(Expr):
     """The comma operator: evaluate all, value of the last."""
 
@@ -212,28 +212,28 @@ class Sequence(Expr):
 
 
 # --------------------------------------------------------------------------- statements
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Stmt:
     span: Span | None
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Block(Stmt):
     body: list[Stmt]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Declare(Stmt):
     var: Variable
     init: Expr | None
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class ExprStmt(Stmt):
     expr: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class If(Stmt):
     condition: Expr  # bool scalar
     then: Stmt
@@ -241,7 +241,7 @@ class If(Stmt):
     attributes: tuple[str, ...] = ()  # 'branch', 'flatten'
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class For(Stmt):
     init: list[Stmt]
     condition: Expr | None
@@ -251,56 +251,56 @@ class For(Stmt):
     unroll_count: int | None = None  # `[unroll(n)]`
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class While(Stmt):
     condition: Expr
     body: Stmt
     attributes: tuple[str, ...] = ()
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class DoWhile(Stmt):
     body: Stmt
     condition: Expr
     attributes: tuple[str, ...] = ()
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class SwitchCase:
     labels: list[int | None]  # None is `default`
     body: list[Stmt]  # falls through into the next case unless it breaks
     span: Span | None = None
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Switch(Stmt):
     selector: Expr  # int scalar
     cases: list[SwitchCase]
     attributes: tuple[str, ...] = ()
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Break(Stmt):
     pass
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Continue(Stmt):
     pass
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Return(Stmt):
     value: Expr | None  # already of the function's return type
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Discard(Stmt):
     pass
 
 
 # --------------------------------------------------------------------------- module
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Function:
     name: str
     params: list[Variable]  # kind PARAM, with direction and semantic
@@ -314,7 +314,7 @@ class Function:
         return f"<function {self.return_type} {self.name}({', '.join(str(p.type) for p in self.params)})>"
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Module:
     """One checked shader: its globals in declaration order, functions in definition order
     (callees before callers, as HLSL requires declaration before use), and the entry point."""

@@ -14,7 +14,7 @@ from ..source import Span
 
 
 # --------------------------------------------------------------------------- types
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class TypeName:
     """A written type: `float4`, `vector<float, 3>`, `matrix<half,2,2>`, `MyStruct`, `sampler2D`.
 
@@ -27,67 +27,67 @@ class TypeName:
 
 
 # --------------------------------------------------------------------------- expressions
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Expr:
     span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class IntLiteral(Expr):
     value: int
     suffix: str  # '', 'u', 'l', ...
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class FloatLiteral(Expr):
     value: float
     suffix: str  # '', 'f', 'h', 'l'
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class BoolLiteral(Expr):
     value: bool
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Name(Expr):
     name: str
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Unary(Expr):
     op: str  # '-', '+', '!', '~', '++', '--'
     operand: Expr
     postfix: bool = False  # `i++` rather than `++i`
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Binary(Expr):
     op: str  # '+', '-', '*', '/', '%', '<', '>', '<=', '>=', '==', '!=', '&&', '||', '&', '|', '^', '<<', '>>'
     left: Expr
     right: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Assign(Expr):
     op: str  # '=', '+=', '-=', '*=', '/=', '%=', '&=', '|=', '^=', '<<=', '>>='
     target: Expr
     value: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Conditional(Expr):
     condition: Expr
     if_true: Expr
     if_false: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Comma(Expr):
     exprs: list[Expr]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Call(Expr):
     """`f(a, b)`: a user function or an intrinsic; the checker resolves which."""
 
@@ -96,7 +96,7 @@ class Call(Expr):
     args: list[Expr]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Construct(Expr):
     """`float4(a, b)` or `MyStruct(...)` (the latter is an error HLSL reports)."""
 
@@ -104,7 +104,7 @@ class Construct(Expr):
     args: list[Expr]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Cast(Expr):
     """`(float3)x`, `(MyStruct)0`."""
 
@@ -113,7 +113,7 @@ class Cast(Expr):
     operand: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Member(Expr):
     """`a.b`: struct field or swizzle (`.xyz`, `.rgba`, `._m00_m11`, `._11_22`)."""
 
@@ -122,7 +122,7 @@ class Member(Expr):
     name_span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class MethodCall(Expr):
     """`tex.Sample(s, uv)`: a texture object's method (fxc maps Sample onto tex2D in ps_2_0/ps_3_0)."""
 
@@ -132,20 +132,20 @@ class MethodCall(Expr):
     args: list[Expr]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Index(Expr):
     base: Expr
     index: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class InitList(Expr):
     """`{ a, b, { c, d } }`: only as an initializer; the checker flattens it against the type."""
 
     items: list[Expr]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class StateBlock(Expr):
     """`sampler_state { Texture = <tex>; AddressU = Clamp; }`: kept as name/value text pairs."""
 
@@ -153,7 +153,7 @@ class StateBlock(Expr):
 
 
 # --------------------------------------------------------------------------- declarations
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Attribute:
     """`[unroll]`, `[unroll(4)]`, `[loop]`, `[branch]`, `[flatten]`, `[fastopt]`..."""
 
@@ -162,7 +162,7 @@ class Attribute:
     span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class RegisterBinding:
     """`: register(c0)`, `: register(ps_2_0, s1)`; the text is validated by the checker."""
 
@@ -171,7 +171,7 @@ class RegisterBinding:
     span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Declarator:
     """One name in a declaration: `float a[3] : register(c0) <string x = "";> = {1, 2, 3}`."""
 
@@ -185,7 +185,7 @@ class Declarator:
     span: Span  # the whole declarator
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class VarDecl:
     """A declaration statement or global: qualifiers, one type, several declarators."""
 
@@ -195,7 +195,7 @@ class VarDecl:
     span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class StructField:
     qualifiers: list[str]
     type: TypeName
@@ -205,7 +205,7 @@ class StructField:
     span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class StructDecl:
     """`struct S { ... };`, possibly followed by variables: `struct S {...} s;`"""
 
@@ -215,7 +215,7 @@ class StructDecl:
     variables: VarDecl | None = None  # the declarators after the closing brace, if any
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class TypedefDecl:
     qualifiers: list[str]  # 'const'
     type: TypeName | StructDecl
@@ -223,7 +223,7 @@ class TypedefDecl:
     span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Param:
     modifiers: list[str]  # 'in', 'out', 'inout', 'uniform', 'const', interpolation modifiers
     type: TypeName
@@ -237,7 +237,7 @@ class Param:
     register: RegisterBinding | None = None  # `uniform sampler2D s : register(s0)` (entry points)
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class FunctionDecl:
     attributes: list[Attribute]
     modifiers: list[str]  # 'inline', 'static', 'precise'
@@ -252,32 +252,32 @@ class FunctionDecl:
 
 
 # --------------------------------------------------------------------------- statements
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Stmt:
     span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Block(Stmt):
     body: list[Stmt]
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class DeclStmt(Stmt):
     decl: VarDecl | StructDecl | TypedefDecl
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class ExprStmt(Stmt):
     expr: Expr
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Empty(Stmt):
     pass
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class If(Stmt):
     condition: Expr
     then: Stmt
@@ -285,7 +285,7 @@ class If(Stmt):
     attributes: list[Attribute] = field(default_factory=list)
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class For(Stmt):
     init: Stmt | None  # DeclStmt or ExprStmt
     condition: Expr | None
@@ -294,50 +294,50 @@ class For(Stmt):
     attributes: list[Attribute] = field(default_factory=list)
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class While(Stmt):
     condition: Expr
     body: Stmt
     attributes: list[Attribute] = field(default_factory=list)
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class DoWhile(Stmt):
     body: Stmt
     condition: Expr
     attributes: list[Attribute] = field(default_factory=list)
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Case:
     labels: list[Expr | None]  # None: `default:`
     body: list[Stmt]
     span: Span
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Switch(Stmt):
     selector: Expr
     cases: list[Case]
     attributes: list[Attribute] = field(default_factory=list)
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Break(Stmt):
     pass
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Continue(Stmt):
     pass
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Return(Stmt):
     value: Expr | None
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Discard(Stmt):
     pass
 
@@ -346,7 +346,7 @@ class Discard(Stmt):
 TopLevel = VarDecl | StructDecl | TypedefDecl | FunctionDecl
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class TranslationUnit:
     items: list[TopLevel]
     end: Span | None = None  # the end of the main file: where a missing entry point is reported
