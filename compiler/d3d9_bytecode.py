@@ -19,6 +19,7 @@ write mask (16-19) and result modifiers (20-23); a source a swizzle (16-23) and 
 from __future__ import annotations
 
 import enum
+import functools
 import struct
 from dataclasses import dataclass
 
@@ -250,7 +251,7 @@ def instruction_token(op: Op | int, length: int, controls: int = 0, predicated: 
     return int(op) | (controls & 0xFF) << 16 | length << 24 | (INSTRUCTION_PREDICATED if predicated else 0)
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True, unsafe_hash=True)  # immutable; not frozen: see Parameter
 class InstructionToken:
     op: int
     controls: int
@@ -305,6 +306,7 @@ REGISTER_PREFIX = {
 }
 
 
+@functools.cache  # the validator names the operand of every check it makes
 def register_name(kind: RegType | int, number: int) -> str:
     """fxc's name of a pixel-shader register: r0, c12, oC0, oDepth, vPos, vFace, aL, p0, ..."""
     if kind == RegType.DEPTHOUT:
@@ -396,9 +398,11 @@ def source_token(kind: RegType | int, number: int, swizzle: tuple[int, int, int,
             | (RELATIVE_ADDRESSING if relative else 0))
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True, unsafe_hash=True)
 class Parameter:
-    """A decoded parameter token (destination or source: the fields of the other stay default)."""
+    """A decoded parameter token (destination or source: the fields of the other stay default).
+    Immutable, but not a frozen dataclass: the validator decodes every parameter of every shader
+    the back end writes, and a frozen dataclass's __init__ is several times slower."""
 
     kind: int
     number: int
@@ -419,10 +423,13 @@ def decode_destination(token: int) -> Parameter:
                      mask=(token >> 16) & 0xF, modifiers=(token >> 20) & 0xF, shift=(token >> 24) & 0xF)
 
 
+# the swizzle of each value of a source token's 8 swizzle bits (decoded once, not per operand)
+_SWIZZLES = tuple(tuple((bits >> (2 * i)) & 3 for i in range(4)) for bits in range(256))
+
+
 def decode_source(token: int) -> Parameter:
-    swizzle = tuple((token >> (16 + 2 * i)) & 3 for i in range(4))
     return Parameter(register_kind(token), token & 0x7FF, bool(token & RELATIVE_ADDRESSING),
-                     swizzle=swizzle, modifier=(token >> 24) & 0xF)  # type: ignore[arg-type]
+                     swizzle=_SWIZZLES[(token >> 16) & 0xFF], modifier=(token >> 24) & 0xF)  # type: ignore[arg-type]
 
 
 # --------------------------------------------------------------------------- declarations

@@ -76,7 +76,7 @@ class VReg:
         return f"v{self.id}"
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True, unsafe_hash=True)  # immutable: see VALUE_CLASSES
 class Fixed:
     """A register with a number of its own: c3, t0, v1, s0, oC0, vPos, i0, b2, aL."""
 
@@ -87,7 +87,7 @@ class Fixed:
         return bc.register_name(REGTYPE[self.file], self.number)
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True, unsafe_hash=True)  # immutable: see VALUE_CLASSES
 class Lit:
     """Literal values, one per lane (lanes an instruction does not read hold whatever)."""
 
@@ -102,7 +102,7 @@ Operand = VReg | Fixed | Lit
 IDENTITY = (0, 1, 2, 3)
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True, unsafe_hash=True)  # immutable: see VALUE_CLASSES
 class Src:
     reg: Operand
     swz: tuple[int, int, int, int] = IDENTITY

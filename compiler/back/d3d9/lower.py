@@ -70,7 +70,7 @@ class BackendError(Exception):
         self.span = span
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True, unsafe_hash=True)  # immutable: see values.VALUE_CLASSES
 class Agg:
     """A struct or array value: one value per field or element."""
 

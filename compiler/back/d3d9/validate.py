@@ -47,6 +47,7 @@ TEXTURE_OPS = {bc.Op.TEX, bc.Op.TEXLDL, bc.Op.TEXLDD}
 GRADIENT_OPS = {bc.Op.TEX, bc.Op.DSX, bc.Op.DSY}
 SETUP_OPS = {bc.Op.DEF, bc.Op.DEFI, bc.Op.DEFB, bc.Op.DCL}
 NO_SAT_OPS = TEXTURE_OPS | {bc.Op.TEXKILL} | SETUP_OPS
+FLOW_OPS = {op for op, info in bc.OPS.items() if info.flow}
 
 
 @dataclass
@@ -107,9 +108,8 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
         if len(params) != head.length:
             report.problems.append(f"instruction at token {at} runs past the end")
             return None
-        try:
-            code = bc.Op(head.op)
-        except ValueError:
+        code = _OPCODES.get(head.op)
+        if code is None:
             report.problems.append(f"#{len(out)}: unknown opcode {head.op}")
             return None
         info = bc.OPS.get(code)
@@ -136,8 +136,33 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
     return out
 
 
-def _mask_comps(mask: int) -> list[int]:
-    return [k for k in range(4) if mask >> k & 1]
+_OPCODES = {int(op): op for op in bc.Op}  # an enum call per instruction is slow
+_MASK_COMPS = tuple(tuple(k for k in range(4) if mask >> k & 1) for mask in range(16))
+
+
+def _mask_comps(mask: int) -> tuple[int, ...]:
+    return _MASK_COMPS[mask & 0xF]
+
+
+def _register_limits(sm3: bool) -> dict[int, int]:
+    return {RT.TEMP: 32 if sm3 else 12, RT.CONST: 224 if sm3 else 32, RT.TEXTURE: 0 if sm3 else 8,
+            RT.INPUT: 10 if sm3 else 2, RT.SAMPLER: 16, RT.COLOROUT: 4, RT.CONSTINT: 16 if sm3 else 0,
+            RT.CONSTBOOL: 16 if sm3 else 0, RT.MISCTYPE: 2 if sm3 else 0, RT.DEPTHOUT: 1,
+            RT.LOOP: 1 if sm3 else 0}
+
+
+_LIMITS = {sm3: _register_limits(sm3) for sm3 in (False, True)}
+_MODIFIERS = {False: frozenset({0, bc.SourceModifier.NEG}),
+              True: frozenset({0, bc.SourceModifier.NEG, bc.SourceModifier.ABS, bc.SourceModifier.ABSNEG})}
+# The lanes each source of an instruction reads, where they depend on the opcode alone (texture
+# reads depend on the sampler; component-wise instructions on the write mask): opcode -> per source.
+_FIXED_LANES: dict[bc.Op, tuple[tuple[int, ...], ...]] = {
+    **{op: ((0,), (0,)) for op in SCALAR_SOURCE_OPS},
+    bc.Op.DP3: ((0, 1, 2),) * 2, bc.Op.CRS: ((0, 1, 2),) * 2, bc.Op.DP4: ((0, 1, 2, 3),) * 2,
+    bc.Op.DP2ADD: ((0, 1), (0, 1), (0,)), bc.Op.SINCOS: ((0,), (0, 1, 2, 3), (0, 1, 2, 3)),
+    bc.Op.NRM: ((0, 1, 2),), bc.Op.TEXKILL: ((0, 1, 2),),
+    **{op: ((0,), (0,)) for op in (bc.Op.IFC, bc.Op.BREAKC, bc.Op.IF, bc.Op.REP, bc.Op.LOOP, bc.Op.BREAKP)},
+}
 
 
 class _Checker:
@@ -150,27 +175,24 @@ class _Checker:
         self.const_values: dict[int, tuple[int, ...]] = {}
         self.written: dict[int, int] = {}  # temp -> components written so far (mask)
         self.max_temp = -1
+        self.limits = _LIMITS[self.sm3]
 
     def problem(self, inst: _Inst, text: str) -> None:
         self.r.problems.append(f"#{inst.at} {bc.OPS[inst.op].mnemonic}: {text}")
 
     # ------------------------------------------------------------------ limits per profile
     def limit(self, kind: int) -> int:
-        sm3 = self.sm3
-        return {RT.TEMP: 32 if sm3 else 12, RT.CONST: 224 if sm3 else 32, RT.TEXTURE: 0 if sm3 else 8,
-                RT.INPUT: 10 if sm3 else 2, RT.SAMPLER: 16, RT.COLOROUT: 4, RT.CONSTINT: 16 if sm3 else 0,
-                RT.CONSTBOOL: 16 if sm3 else 0, RT.MISCTYPE: 2 if sm3 else 0, RT.DEPTHOUT: 1,
-                RT.LOOP: 1 if sm3 else 0}.get(kind, 0)
+        return self.limits.get(kind, 0)
 
     def run(self) -> None:
         setup_done = False
         flow: list[tuple[bc.Op, bool]] = []  # open blocks: (opcode, dynamic)
         outputs: dict[int, int] = {}
         deps: dict[tuple[int, int], int] = {}  # (temp, component) -> order of the texture reads it depends on
+        profile = "ps_3_0" if self.sm3 else "ps_2_0"
         for inst in self.insts:
             op = inst.op
             info = bc.OPS[op]
-            profile = "ps_3_0" if self.sm3 else "ps_2_0"
             if profile not in info.profiles:
                 self.problem(inst, f"not available in {profile}")
                 continue
@@ -181,18 +203,20 @@ class _Checker:
                 continue
             setup_done = True
             self.count(inst)
-            dynamic = any(d for _, d in flow)
-            self.flow(inst, flow, dynamic)
+            dynamic = bool(flow) and any(d for _, d in flow)
+            if op in FLOW_OPS:
+                self.flow(inst, flow, dynamic)
             if op in GRADIENT_OPS and dynamic:
                 self.problem(inst, "a gradient instruction inside dynamic flow control")
             for i, src in enumerate(inst.srcs):
                 self.source(inst, i, src)
             self.ports(inst)
             self.special(inst)
-            written_before = set(self.written)
-            if inst.dst is not None:
+            dst = inst.dst
+            rewrites = dst is not None and dst.kind == RT.TEMP and dst.number in self.written
+            if dst is not None:
                 self.destination(inst, outputs, dynamic)
-            self.dependency(inst, deps, written_before)
+            self.dependency(inst, deps, rewrites)
         if flow:
             self.r.problems.append("flow control left open at the end")
         if not self.sm3:
@@ -298,7 +322,7 @@ class _Checker:
         if src.relative:
             self.problem(inst, f"{name}: relative addressing is not used by pixel shaders here")
         mod = src.modifier
-        allowed = {0, bc.SourceModifier.NEG} | ({bc.SourceModifier.ABS, bc.SourceModifier.ABSNEG} if self.sm3 else set())
+        allowed = _MODIFIERS[self.sm3]
         if op is bc.Op.TEXKILL:
             if kind not in (RT.TEMP, RT.TEXTURE):
                 self.problem(inst, "texkill takes r# or t#")
@@ -348,36 +372,23 @@ class _Checker:
         if op in TEXTURE_OPS and index == 0 and kind not in ((RT.TEMP, RT.INPUT) if self.sm3 else (RT.TEMP, RT.TEXTURE)):
             self.problem(inst, f"{name}: texture coordinates come from r# or {'v#' if self.sm3 else 't#'}")
 
-    def read_lanes(self, inst: _Inst, index: int) -> list[int]:
+    def read_lanes(self, inst: _Inst, index: int) -> tuple[int, ...]:
         op = inst.op
-        if op in SCALAR_SOURCE_OPS:
-            return [0]
-        if op is bc.Op.DP3 or op is bc.Op.CRS:
-            return [0, 1, 2]
-        if op is bc.Op.DP4:
-            return [0, 1, 2, 3]
-        if op is bc.Op.DP2ADD:
-            return [0, 1] if index < 2 else [0]
-        if op is bc.Op.SINCOS:
-            return [0] if index == 0 else [0, 1, 2, 3]
-        if op is bc.Op.NRM:
-            return [0, 1, 2]
-        if op is bc.Op.TEXKILL:
-            return [0, 1, 2]
+        fixed = _FIXED_LANES.get(op)
+        if fixed is not None:
+            return fixed[index] if index < len(fixed) else fixed[-1]
         if op in TEXTURE_OPS:
             if index == 1:
-                return [0, 1, 2, 3]
+                return (0, 1, 2, 3)
             sampler = inst.srcs[1] if len(inst.srcs) > 1 else None
             texture = self.declared.get((RT.SAMPLER, sampler.number), 2) if sampler is not None else 2
-            lanes = [0, 1] if texture == 2 else [0, 1, 2]
+            lanes = (0, 1) if texture == 2 else (0, 1, 2)
             if op is bc.Op.TEXLDL or (op is bc.Op.TEX and inst.controls in (bc.TEXLD_PROJECT, bc.TEXLD_BIAS)):
-                lanes = lanes + [3]
+                lanes = lanes + (3,)
             return lanes
-        if op in (bc.Op.IFC, bc.Op.BREAKC, bc.Op.IF, bc.Op.REP, bc.Op.LOOP, bc.Op.BREAKP):
-            return [0]
         if inst.dst is not None:
             return _mask_comps(inst.dst.mask)
-        return [0, 1, 2, 3]
+        return (0, 1, 2, 3)
 
     def ports(self, inst: _Inst) -> None:
         srcs = inst.srcs if not (inst.op is bc.Op.SINCOS and not self.sm3) else inst.srcs[:1]
@@ -454,7 +465,7 @@ class _Checker:
         if dst.kind == RT.COLOROUT:
             outputs[dst.number] = outputs.get(dst.number, 0) | dst.mask
 
-    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], written_before: set[int]) -> None:
+    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], rewrites: bool) -> None:
         """Dependent texture read orders, by texld's definition in the D3D9 reference, tracked per
         component of each temporary: a read's order comes from the components its coordinate
         lanes read, and a destination register written before counts whole."""
@@ -474,7 +485,7 @@ class _Checker:
             order = 0
             if inst.srcs[0].kind == RT.TEMP:
                 order = max(1, level(0) + 1)
-            if dst is not None and dst.kind == RT.TEMP and dst.number in written_before:
+            if rewrites:  # the texld writes a temporary written before
                 order = max(order, 1, max(deps.get((dst.number, k), -1) for k in range(4)) + 1)
             self.r.dependent_order = max(self.r.dependent_order, order)
             if dst is not None and dst.kind == RT.TEMP:

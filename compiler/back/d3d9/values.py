@@ -20,8 +20,13 @@ from dataclasses import dataclass
 
 from .asm import Fixed, VReg
 
+# VALUE_CLASSES: the value classes here and in asm.py (RegComp, Cond, Src, Lit, Fixed, ...) are
+# hashable dataclasses that nothing assigns to after construction. They are not `frozen`: a frozen
+# dataclass's __init__ goes through object.__setattr__ per field, four times slower, and lowering
+# builds hundreds of thousands of them over the sample library.
 
-@dataclass(frozen=True, slots=True)
+
+@dataclass(slots=True, unsafe_hash=True)  # immutable: see VALUE_CLASSES
 class RegComp:
     reg: VReg | Fixed
     comp: int
@@ -42,7 +47,7 @@ TESTS = ("ge", "lt", "eq", "ne")  # value >= 0, value < 0, value == 0, value != 
 NOT_TEST = {"ge": "lt", "lt": "ge", "eq": "ne", "ne": "eq"}
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True, unsafe_hash=True)  # immutable: see VALUE_CLASSES
 class CondComp:
     value: Comp
     test: str
@@ -51,7 +56,7 @@ class CondComp:
         return CondComp(self.value, NOT_TEST[self.test])
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True, unsafe_hash=True)  # immutable: see VALUE_CLASSES
 class Cond:
     """A bool value kept as comparisons against zero, one per component."""
 
