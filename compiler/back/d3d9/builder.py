@@ -13,6 +13,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Sequence
 
@@ -25,9 +26,16 @@ PS2_SWIZZLES = ((0, 1, 2, 3), (0, 0, 0, 0), (1, 1, 1, 1), (2, 2, 2, 2), (3, 3, 3
 
 def legal_swizzle(swz: Sequence[int], lanes: Sequence[int], sm3: bool) -> bool:
     """Whether the lanes can read these components in one source (ps_2_0's short list of swizzles)."""
-    if sm3 or len({swz[lane] for lane in lanes}) <= 1:
+    if sm3:
         return True
-    return any(all(p[lane] == swz[lane] for lane in lanes) for p in PS2_SWIZZLES)
+    return _ps2_legal(tuple(swz[lane] for lane in lanes), tuple(lanes))
+
+
+@functools.cache  # a few hundred distinct questions over the library, asked for every operand
+def _ps2_legal(components: tuple[int, ...], lanes: tuple[int, ...]) -> bool:
+    if len(set(components)) <= 1:
+        return True
+    return any(all(p[lane] == c for lane, c in zip(lanes, components, strict=True)) for p in PS2_SWIZZLES)
 
 
 def _nan_min(a: float, b: float) -> float:
@@ -120,11 +128,13 @@ class Builder:
         self._cse: dict = {}
         self._scopes: list[dict] = []
         self._generation: dict[int, int] = {}  # home VReg id -> writes so far
+        self._homes = False  # whether any home VReg exists (until one does, a key is its components)
 
     # ------------------------------------------------------------------ registers and scopes
     def vreg(self, size: int, aligned: bool = False, home: bool = False) -> VReg:
         v = VReg(self._next_id, size, aligned or (not self.sm3 and size >= 2), home)
         self._next_id += 1
+        self._homes = self._homes or home
         return v
 
     def emit(self, inst: Inst) -> Inst:
@@ -154,6 +164,8 @@ class Builder:
         return c
 
     def _keys(self, comps: Sequence[Comp]) -> tuple:
+        if not self._homes:  # no component can read a home register: each is its own key
+            return tuple(comps)
         return tuple(self._key(c) for c in comps)
 
     # ------------------------------------------------------------------ operands
@@ -162,25 +174,32 @@ class Builder:
         """One operand whose lane k reads comps[k] (k in `lanes`, default all): a literal vector, a
         swizzled register, or (when the components live apart) a gathered temporary.
         `identity`: the operand must read its register unswizzled (ps_2_0 texld coordinates)."""
-        lanes = list(range(len(comps))) if lanes is None else list(lanes)
-        if all(is_literal(comps[k]) for k in lanes):
+        lanes = range(len(comps)) if lanes is None else lanes
+        # one pass over the lanes: all literals, or all of one register with the same modifiers?
+        literals = 0
+        regs = set()
+        for k in lanes:
+            c = comps[k]
+            if isinstance(c, float):
+                literals += 1
+            else:
+                regs.add((c.reg, c.neg, c.abs))
+        if not regs:
             values = [0.0, 0.0, 0.0, 0.0]
             for k in lanes:
                 values[k] = comps[k]  # type: ignore[assignment]
             return Src(Lit(tuple(values)))  # type: ignore[arg-type]
         first = comps[lanes[0]]
-        if all(isinstance(comps[k], RegComp) for k in lanes):
-            regs = {(comps[k].reg, comps[k].neg, comps[k].abs) for k in lanes}  # type: ignore[union-attr]
-            if len(regs) == 1:
-                swz = list(IDENTITY) if identity else [first.comp] * 4  # type: ignore[union-attr]
-                for k in lanes:
-                    swz[k] = comps[k].comp  # type: ignore[union-attr]
-                if identity:
-                    ok = all(swz[k] == k for k in lanes) and not first.neg and not first.abs  # type: ignore[union-attr]
-                else:
-                    ok = legal_swizzle(swz, lanes, self.sm3)
-                if ok:
-                    return Src(first.reg, tuple(swz), first.neg, first.abs)  # type: ignore[union-attr, arg-type]
+        if len(regs) == 1 and not literals:
+            swz = list(IDENTITY) if identity else [first.comp] * 4  # type: ignore[union-attr]
+            for k in lanes:
+                swz[k] = comps[k].comp  # type: ignore[union-attr]
+            if identity:
+                ok = all(swz[k] == k for k in lanes) and not first.neg and not first.abs  # type: ignore[union-attr]
+            else:
+                ok = legal_swizzle(swz, lanes, self.sm3)
+            if ok:
+                return Src(first.reg, tuple(swz), first.neg, first.abs)  # type: ignore[union-attr, arg-type]
         full = [comps[k] if k in lanes else comps[lanes[0]] for k in range(max(lanes) + 1)]
         reg = self.gather(full, aligned=True)
         return Src(reg)
@@ -229,18 +248,23 @@ class Builder:
         if op is Op.MAD and not sat and all(a == 0.0 and is_literal(a) for a in args[2]):
                 return self.componentwise(Op.MUL, args[:2])
         results: list[Comp | None] = [None] * n
-        pending: dict[tuple, list[int]] = {}
-        for k in range(n):
-            lane = tuple(a[k] for a in args)
+        pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
+        keys = self._keys
+        for k, lane in enumerate(zip(*args)):
             r = _simplify(op, lane, sat)
             if r is not None:
                 results[k] = r
             else:
-                pending.setdefault(self._keys(lane), []).append(k)
+                key = keys(lane)
+                found = pending.get(key)
+                if found is None:
+                    pending[key] = (lane, [k])
+                else:
+                    found[1].append(k)
         if pending:
-            lanes = [tuple(args[i][ks[0]] for i in range(len(args))) for ks in pending.values()]
-            out = self._instruction(op, [[lane[i] for lane in lanes] for i in range(len(args))], sat)
-            for comp, ks in zip(out, pending.values(), strict=True):
+            groups = list(pending.values())
+            out = self._instruction(op, list(zip(*(lane for lane, _ in groups))), sat)
+            for comp, (_, ks) in zip(out, groups, strict=True):
                 for k in ks:
                     results[k] = comp
         return tuple(results)  # type: ignore[arg-type]
@@ -326,9 +350,14 @@ def _zero(c: Comp) -> bool:
 
 def _simplify(op: Op, lane: tuple, sat: bool) -> Comp | None:
     """The result of one lane when it needs no instruction, else None."""
-    if all(is_literal(c) for c in lane) and op in FOLD:
-        value = f32(FOLD[op](*lane))
-        return min(max(value, 0.0), 1.0) if sat and not math.isnan(value) else (0.0 if sat else value)
+    for c in lane:
+        if not isinstance(c, float):
+            break
+    else:  # all literals
+        fold = FOLD.get(op)
+        if fold is not None:
+            value = f32(fold(*lane))
+            return min(max(value, 0.0), 1.0) if sat and not math.isnan(value) else (0.0 if sat else value)
     if sat:
         return None
     if op is Op.MOV:

@@ -70,12 +70,15 @@ def is_literal(c: Comp) -> bool:
     return isinstance(c, float)
 
 
+_FLOAT32 = struct.Struct("<f")
+
+
 def f32(x: float) -> float:
     """`x` rounded to float32, as the GPU holds it (overflow to infinity, NaN kept)."""
     if math.isnan(x) or math.isinf(x):
         return x
     try:
-        return struct.unpack("<f", struct.pack("<f", x))[0]
+        return _FLOAT32.unpack(_FLOAT32.pack(x))[0]
     except OverflowError:
         return math.copysign(math.inf, x)
 
