@@ -250,7 +250,7 @@ class Builder:
         results: list[Comp | None] = [None] * n
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
         keys = self._keys
-        for k, lane in enumerate(zip(*args)):
+        for k, lane in enumerate(zip(*args, strict=False)):  # as args[i][k] for k < len(args[0])
             r = _simplify(op, lane, sat)
             if r is not None:
                 results[k] = r
@@ -263,7 +263,7 @@ class Builder:
                     found[1].append(k)
         if pending:
             groups = list(pending.values())
-            out = self._instruction(op, list(zip(*(lane for lane, _ in groups))), sat)
+            out = self._instruction(op, list(zip(*(lane for lane, _ in groups), strict=True)), sat)
             for comp, (_, ks) in zip(out, groups, strict=True):
                 for k in ks:
                     results[k] = comp
