@@ -156,11 +156,11 @@ def components_text(mask: int) -> str:
 _MASK_COMPONENTS = tuple(tuple(k for k in range(4) if mask >> k & 1) for mask in range(16))
 
 
-def mask_components(mask: int) -> list[int]:
+def mask_components(mask: int) -> tuple[int, ...]:
     # From a table: this runs for every operand of every instruction in several passes.
     if 0 <= mask < 16:
-        return list(_MASK_COMPONENTS[mask])
-    return [k for k in range(4) if mask >> k & 1]
+        return _MASK_COMPONENTS[mask]
+    return tuple(k for k in range(4) if mask >> k & 1)
 
 
 def _num(v: float) -> str:
@@ -207,32 +207,29 @@ def lanes_of(op: Op) -> Lanes:
     return Lanes.FIXED
 
 
-def src_lanes(inst: Inst, index: int) -> list[int]:
+ALL_LANES = (0, 1, 2, 3)
+# The lanes each source of a fixed-lane instruction reads, by source index (the last entry serves
+# any later source): a table, since every pass asks this for every operand.
+_FIXED_SRC_LANES: dict[Op, tuple[tuple[int, ...], ...]] = {
+    **{op: ((0,),) for op in SCALAR_OPS},
+    Op.DP3: ((0, 1, 2),), Op.DP4: (ALL_LANES,), Op.DP2ADD: ((0, 1), (0, 1), (0,)), Op.NRM: ((0, 1, 2),),
+    Op.CRS: ((0, 1, 2),), Op.SINCOS: ((0,), ALL_LANES), Op.TEXKILL: (ALL_LANES,),
+    **{op: ((0,),) for op in (Op.IFC, Op.BREAKC, Op.IF, Op.BREAKP, Op.REP, Op.LOOP)},
+}
+TEXTURE_READ_OPS = frozenset({Op.TEX, Op.TEXLDD, Op.TEXLDL})
+
+
+def src_lanes(inst: Inst, index: int) -> tuple[int, ...]:
     """The lanes source `index` of `inst` is read in (before register allocation)."""
     op = inst.op
     if op in COMPONENTWISE_OPS:
-        return mask_components(inst.dst.mask) if inst.dst is not None else [0, 1, 2, 3]
-    if op in SCALAR_OPS:
-        return [0]
-    if op is Op.DP3:
-        return [0, 1, 2]
-    if op is Op.DP4:
-        return [0, 1, 2, 3]
-    if op is Op.DP2ADD:
-        return [0, 1] if index < 2 else [0]
-    if op is Op.NRM:
-        return [0, 1, 2]
-    if op is Op.CRS:
-        return [0, 1, 2]
-    if op is Op.SINCOS:
-        return [0] if index == 0 else [0, 1, 2, 3]
-    if op in (Op.TEX, Op.TEXLDD, Op.TEXLDL):
-        return [0, 1, 2, 3] if index == 1 else list(inst.read or (0, 1))
-    if op is Op.TEXKILL:
-        return [0, 1, 2, 3]
-    if op in (Op.IFC, Op.BREAKC, Op.IF, Op.BREAKP, Op.REP, Op.LOOP):
-        return [0]
-    return [0, 1, 2, 3]
+        return _MASK_COMPONENTS[inst.dst.mask] if inst.dst is not None else ALL_LANES
+    fixed = _FIXED_SRC_LANES.get(op)
+    if fixed is not None:
+        return fixed[index] if index < len(fixed) else fixed[-1]
+    if op in TEXTURE_READ_OPS:
+        return ALL_LANES if index == 1 else tuple(inst.read or (0, 1))
+    return ALL_LANES
 
 
 def read_components(inst: Inst, index: int) -> set[int]:
@@ -241,8 +238,8 @@ def read_components(inst: Inst, index: int) -> set[int]:
     return {src.swz[lane] for lane in src_lanes(inst, index)}
 
 
-def written(inst: Inst) -> list[int]:
-    return mask_components(inst.dst.mask) if inst.dst is not None else []
+def written(inst: Inst) -> tuple[int, ...]:
+    return mask_components(inst.dst.mask) if inst.dst is not None else ()
 
 
 def has_side_effect(inst: Inst) -> bool:

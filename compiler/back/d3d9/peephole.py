@@ -105,8 +105,20 @@ def _readers(code: list[Inst]) -> dict[int, list[int]]:
     return readers
 
 
-def _between_flow(code: list[Inst], a: int, b: int) -> bool:
-    return any(code[i].op in FLOW_OPS for i in range(a + 1, b))
+def _flow_counts(code: list[Inst]) -> list[int]:
+    """counts[i]: the flow-control instructions before index i, so that whether there is one
+    between two instructions is a subtraction, not a scan (the passes below replace instructions
+    in place but never add or remove flow control, so the counts hold through a pass)."""
+    counts = [0]
+    n = 0
+    for inst in code:
+        n += inst.op in FLOW_OPS
+        counts.append(n)
+    return counts
+
+
+def _between_flow(counts: list[int], a: int, b: int) -> bool:
+    return b > a + 1 and counts[b] - counts[a + 1] > 0
 
 
 def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
@@ -114,6 +126,7 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
     a `mov_sat` puts _sat on the op (saturate() after the instruction that computes its argument)."""
     defs = _definitions(code)
     readers = _readers(code)
+    flow = _flow_counts(code)
     removed: set[int] = set()
     for at, mov in enumerate(code):
         if mov.op is not Op.MOV or mov.dst is None:
@@ -126,7 +139,7 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
             continue
         d_at = defs[t.id][0]
         op_inst = code[d_at]
-        if d_at in removed or d_at > at or _between_flow(code, d_at, at):
+        if d_at in removed or d_at > at or _between_flow(flow, d_at, at):
             continue
         if mov.sat and op_inst.op not in SATURABLE_OPS:  # _sat folds only into what may carry it
             continue
@@ -223,6 +236,7 @@ def fuse_mad(code: list[Inst], sm3: bool) -> list[Inst]:
     """mul t, a, b + add d, t, c (t read only by the add) -> mad d, a, b, c."""
     defs = _definitions(code)
     readers = _readers(code)
+    flow = _flow_counts(code)
     removed: set[int] = set()
     for at, add in enumerate(code):
         if add.op is not Op.ADD or add.dst is None:
@@ -236,7 +250,7 @@ def fuse_mad(code: list[Inst], sm3: bool) -> list[Inst]:
                 continue
             d_at = defs[t.id][0]
             mul = code[d_at]
-            if mul.op is not Op.MUL or mul.sat or d_at in removed or _between_flow(code, d_at, at):
+            if mul.op is not Op.MUL or mul.sat or d_at in removed or _between_flow(flow, d_at, at):
                 continue
             lanes = mask_components(add.dst.mask)
             if any(not mul.dst.mask >> s.swz[k] & 1 for k in lanes):

@@ -12,7 +12,7 @@ temporaries this is fxc's X4505.
 
 from __future__ import annotations
 
-from .asm import Inst, Op, VReg, src_lanes
+from .asm import ALL_LANES, Inst, Op, VReg, mask_components, src_lanes
 
 DISTINCT_DST_OPS = frozenset({Op.NRM, Op.CRS, Op.SINCOS})  # dst may not be a source's register
 TEXTURE_OPS = frozenset({Op.TEX, Op.TEXLDD, Op.TEXLDL})
@@ -28,13 +28,14 @@ def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int
     """(components read, components written) of the virtual registers `inst` touches."""
     reads: list[tuple[VReg, int]] = []
     for i, src in enumerate(inst.srcs):
-        if isinstance(src.reg, VReg):
-            lanes = [0, 1, 2, 3] if inst.op is Op.TEXKILL else src_lanes(inst, i)
-            reads.extend((src.reg, src.swz[k]) for k in lanes)
-    writes: list[tuple[VReg, int]] = []
-    if inst.dst is not None and isinstance(inst.dst.reg, VReg):
-        writes = [(inst.dst.reg, k) for k in range(4) if inst.dst.mask >> k & 1]
-    return reads, writes
+        reg = src.reg
+        if isinstance(reg, VReg):
+            swz = src.swz
+            reads += [(reg, swz[k]) for k in (ALL_LANES if inst.op is Op.TEXKILL else src_lanes(inst, i))]
+    dst = inst.dst
+    if dst is not None and isinstance(dst.reg, VReg):
+        return reads, [(dst.reg, k) for k in mask_components(dst.mask)]
+    return reads, []
 
 
 def intervals(code: list[Inst]) -> dict[tuple[VReg, int], list[int]]:
