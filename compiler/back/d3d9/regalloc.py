@@ -41,19 +41,20 @@ def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int
 def intervals(code: list[Inst]) -> dict[tuple[VReg, int], list[int]]:
     """(register, component) -> [first reference, last reference], loops accounted for."""
     spans: dict[tuple[VReg, int], list[int]] = {}
-    first_is_read: dict[tuple[VReg, int], bool] = {}
-    refs: dict[tuple[VReg, int], list[tuple[int, bool]]] = {}
+    loops = _loops(code)
+    refs: dict[tuple[VReg, int], list[tuple[int, bool]]] = {}  # every reference: only loops need them
     for at, inst in enumerate(code):
         reads, writes = references(inst)
-        for key in reads:
-            refs.setdefault(key, []).append((at, True))
-        for key in writes:
-            refs.setdefault(key, []).append((at, False))
-    for key, rs in refs.items():
-        positions = [p for p, _ in rs]
-        spans[key] = [min(positions), max(positions)]
-        first_is_read[key] = rs[0][1]
-    for start, end in _loops(code):
+        for keys, is_read in ((reads, True), (writes, False)):
+            for key in keys:
+                span = spans.get(key)
+                if span is None:
+                    spans[key] = [at, at]
+                else:  # references come in program order: the last one ends the span
+                    span[1] = at
+                if loops:
+                    refs.setdefault(key, []).append((at, is_read))
+    for start, end in loops:
         for key, rs in refs.items():
             inside = [(p, r) for p, r in rs if start < p < end]
             if not inside:
@@ -126,15 +127,17 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
         size = max(max(comps) + 1, reg.size)
         offsets = [0] if reg.aligned else list(range(0, 4 - size + 1))
         avoid = {vregs[o].phys for o in distinct.get(vid, ()) if o in vregs}
+        wanted = [(k, spans[(reg, k)]) for k in comps]
 
-        def fits(phys: int, reg: VReg = reg, comps: list[int] = comps, offsets: list[int] = offsets,
-                 avoid: set[int] = avoid, start: int = start_of[vid]) -> int | None:
+        def fits(phys: int, wanted: list = wanted, offsets: list[int] = offsets, avoid: set[int] = avoid,
+                 start: int = start_of[vid]) -> int | None:
             if phys in avoid:
                 return None
             if phys == len(busy):
                 return offsets[0]
+            slots = busy[phys]
             for off in offsets:
-                if all(_free(busy[phys][off + k], spans[(reg, k)], start) for k in comps):
+                if all(_free(slots[off + k], span, start) for k, span in wanted):
                     return off
             return None
 
@@ -143,10 +146,8 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
             candidates = [p for p in range(min(len(busy) + 1, limit)) if fits(p) is not None]
             if candidates:
                 phys = min(candidates, key=lambda p: (tainted[p] if p < len(tainted) else -1, p))
-        while fits(phys) is None:
+        while (offset := fits(phys)) is None:
             phys += 1
-        offset = fits(phys)
-        assert offset is not None
         if phys == len(busy):
             busy.append([_Slot(), _Slot(), _Slot(), _Slot()])
             tainted.append(-1)
