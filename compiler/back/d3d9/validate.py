@@ -48,6 +48,16 @@ GRADIENT_OPS = {bc.Op.TEX, bc.Op.DSX, bc.Op.DSY}
 SETUP_OPS = {bc.Op.DEF, bc.Op.DEFI, bc.Op.DEFB, bc.Op.DCL}
 NO_SAT_OPS = TEXTURE_OPS | {bc.Op.TEXKILL} | SETUP_OPS
 FLOW_OPS = {op for op, info in bc.OPS.items() if info.flow}
+# Register-type sets, built once: every operand of every shader is checked against them.
+READABLE = frozenset({RT.TEMP, RT.CONST, RT.TEXTURE, RT.INPUT, RT.SAMPLER, RT.CONSTINT, RT.CONSTBOOL, RT.MISCTYPE,
+                      RT.LOOP})
+WRITABLE = frozenset({RT.TEMP, RT.COLOROUT, RT.DEPTHOUT})
+DECLARED_INPUTS = frozenset({RT.TEXTURE, RT.INPUT, RT.MISCTYPE})
+KILLABLE = frozenset({RT.TEMP, RT.TEXTURE})
+COORDINATES = {True: frozenset({RT.TEMP, RT.INPUT}), False: frozenset({RT.TEMP, RT.TEXTURE})}  # by sm3
+REPLICATE_SOURCES = frozenset({(bc.Op.DP2ADD, 2), (bc.Op.SINCOS, 0)})  # besides every source of SCALAR_SOURCE_OPS
+SATURATE = int(bc.ResultModifier.SATURATE)
+CENTROID = int(bc.ResultModifier.CENTROID)
 
 
 @dataclass
@@ -313,8 +323,7 @@ class _Checker:
         op = inst.op
         kind = src.kind
         name = bc.register_name(kind, src.number)
-        if kind not in (RT.TEMP, RT.CONST, RT.TEXTURE, RT.INPUT, RT.SAMPLER, RT.CONSTINT, RT.CONSTBOOL,
-                        RT.MISCTYPE, RT.LOOP):
+        if kind not in READABLE:
             self.problem(inst, f"{name} cannot be read")
             return
         if src.number >= self.limit(kind):
@@ -323,25 +332,27 @@ class _Checker:
             self.problem(inst, f"{name}: relative addressing is not used by pixel shaders here")
         mod = src.modifier
         allowed = _MODIFIERS[self.sm3]
-        if op is bc.Op.TEXKILL:
-            if kind not in (RT.TEMP, RT.TEXTURE):
+        texkill = op is bc.Op.TEXKILL
+        texture = op in TEXTURE_OPS
+        if texkill:
+            if kind not in KILLABLE:
                 self.problem(inst, "texkill takes r# or t#")
         elif mod not in allowed:
             self.problem(inst, f"{name}: source modifier {mod} is not allowed in this profile")
-        if op in TEXTURE_OPS and mod != 0:
+        if texture and mod != 0:
             self.problem(inst, f"{name}: texture reads take no source modifier")
         reads = self.read_lanes(inst, index)
-        swz = src.swizzle if op is not bc.Op.TEXKILL else (0, 1, 2, 3)
+        swz = src.swizzle if not texkill else (0, 1, 2, 3)
         comps = {swz[lane] for lane in reads}
         if kind == RT.SAMPLER:
-            if not (op in TEXTURE_OPS and index == 1):
+            if not (texture and index == 1):
                 self.problem(inst, "a sampler read outside a texture instruction")
             if (kind, src.number) not in self.declared:
                 self.problem(inst, f"{name} is not declared")
             if not self.sm3 and swz != (0, 1, 2, 3):
                 self.problem(inst, f"{name}: ps_2_0 texture reads take no swizzle")
             return
-        if kind in (RT.TEXTURE, RT.INPUT, RT.MISCTYPE):
+        if kind in DECLARED_INPUTS:
             mask = self.declared.get((kind, src.number))
             if mask is None:
                 self.problem(inst, f"{name} is not declared")
@@ -352,24 +363,24 @@ class _Checker:
             have = self.written.get(src.number, 0)
             if any(not have >> c & 1 for c in comps):
                 self.problem(inst, f"{name}: reads a component never written before")
-        if kind == RT.CONST and not self.sm3 and op is bc.Op.SINCOS and index > 0:
+        if index > 0 and op is bc.Op.SINCOS and kind == RT.CONST and not self.sm3:
             want = bc.SINCOS_CONST1 if index == 1 else bc.SINCOS_CONST2
             have_values = self.const_values.get(src.number)
             if have_values is None or tuple(bc.token_float(t) for t in have_values) != tuple(
                     bc.token_float(bc.float_token(v)) for v in want) or swz != (0, 1, 2, 3):
                 self.problem(inst, f"{name} does not hold D3DSINCOSCONST{index}")
         # swizzles
-        if op in SCALAR_SOURCE_OPS or (op is bc.Op.DP2ADD and index == 2) or (op is bc.Op.SINCOS and index == 0):
+        if op in SCALAR_SOURCE_OPS or (op, index) in REPLICATE_SOURCES:
             if len(set(swz)) != 1:
                 self.problem(inst, f"{name}: needs a replicate swizzle")
         elif not self.sm3:
-            if op in TEXTURE_OPS and index == 0 and swz != (0, 1, 2, 3):
+            if texture and index == 0 and swz != (0, 1, 2, 3):
                 self.problem(inst, f"{name}: ps_2_0 texture reads take no swizzle")
             elif swz not in PS2_SWIZZLES:
                 self.problem(inst, f"{name}: swizzle .{''.join('xyzw'[c] for c in swz)} is not a ps_2_0 swizzle")
         if op is bc.Op.CRS and swz != (0, 1, 2, 3):
             self.problem(inst, "crs takes unswizzled sources")
-        if op in TEXTURE_OPS and index == 0 and kind not in ((RT.TEMP, RT.INPUT) if self.sm3 else (RT.TEMP, RT.TEXTURE)):
+        if texture and index == 0 and kind not in COORDINATES[self.sm3]:
             self.problem(inst, f"{name}: texture coordinates come from r# or {'v#' if self.sm3 else 't#'}")
 
     def read_lanes(self, inst: _Inst, index: int) -> tuple[int, ...]:
@@ -392,17 +403,18 @@ class _Checker:
 
     def ports(self, inst: _Inst) -> None:
         srcs = inst.srcs if not (inst.op is bc.Op.SINCOS and not self.sm3) else inst.srcs[:1]
-        consts = [(s.kind, s.number) for s in srcs if s.kind == RT.CONST]
+        const, temp, texture, v = RT.CONST, RT.TEMP, RT.TEXTURE, RT.INPUT
+        consts = [s.number for s in srcs if s.kind == const]
         if len(set(consts)) > 1:
             self.problem(inst, "reads more than one constant register")
         if not self.sm3 and len(consts) > 2:
             self.problem(inst, "reads a constant register more than twice")
-        inputs = [(s.kind, s.number) for s in srcs if s.kind in (RT.TEXTURE, RT.INPUT)]
+        inputs = [(s.kind, s.number) for s in srcs if s.kind == texture or s.kind == v]
         if not self.sm3 and len(inputs) > 1:
             self.problem(inst, "reads more than one input register")
-        if self.sm3 and len(set(i for i in inputs if i[0] == RT.INPUT)) > 1:
+        if self.sm3 and len(set(i for i in inputs if i[0] == v)) > 1:
             self.problem(inst, "reads more than one v# register")
-        temps = {s.number for s in srcs if s.kind == RT.TEMP}
+        temps = {s.number for s in srcs if s.kind == temp}
         if len(temps) > 3:
             self.problem(inst, "reads more than three temporaries")
 
@@ -434,16 +446,16 @@ class _Checker:
         dst = inst.dst
         assert dst is not None
         name = bc.register_name(dst.kind, dst.number)
-        if dst.kind not in (RT.TEMP, RT.COLOROUT, RT.DEPTHOUT):
+        if dst.kind not in WRITABLE:
             self.problem(inst, f"{name} cannot be written")
             return
         if dst.number >= self.limit(dst.kind):
             self.problem(inst, f"{name} does not exist in this profile")
         if dst.shift:
             self.problem(inst, "shift modifiers do not exist in ps_2_0 and up")
-        if dst.modifiers & bc.ResultModifier.SATURATE and inst.op in NO_SAT_OPS:
+        if dst.modifiers & SATURATE and inst.op in NO_SAT_OPS:
             self.problem(inst, "_sat on a texture instruction")
-        if dst.modifiers & bc.ResultModifier.CENTROID:
+        if dst.modifiers & CENTROID:
             self.problem(inst, "centroid on an instruction result")
         if dst.mask == 0:
             self.problem(inst, "an empty write mask")
@@ -493,6 +505,7 @@ class _Checker:
                     deps[(dst.number, k)] = order
             return
         if dst is not None and dst.kind == RT.TEMP:
-            value = max((level(i) for i in range(len(inst.srcs))), default=-1)
+            # before the first texture read every value is of order -1: no need to look
+            value = -1 if self.r.dependent_order < 0 else max((level(i) for i in range(len(inst.srcs))), default=-1)
             for k in _mask_comps(dst.mask):
                 deps[(dst.number, k)] = value
