@@ -52,37 +52,40 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
 
 
 def _uses(code: list[Inst]) -> Counter:
-    uses: Counter = Counter()
+    reads: list = []
     for inst in code:
-        reads, _ = references(inst)
-        uses.update(reads)
-    return uses
+        reads += references(inst)[0]
+    return Counter(reads)  # counted in one C loop, not an update per instruction
 
 
 def dead_code(code: list[Inst]) -> list[Inst]:
     """Drop instructions nothing reads; trim write masks to what is read."""
     uses = _uses(code)
     keep = [True] * len(code)
+    # What may go: results in virtual registers that are not homes (a home is a variable's register
+    # across flow control, read in later iterations: it stays whole). Trimming never changes this.
+    candidates = [at for at, inst in enumerate(code)
+                  if inst.dst is not None and not has_side_effect(inst) and not inst.dst.reg.home][::-1]  # type: ignore[union-attr]
     changed = True
     while changed:
         changed = False
-        for at in range(len(code) - 1, -1, -1):
-            inst = code[at]
-            if not keep[at] or has_side_effect(inst) or inst.dst is None:
+        for at in candidates:
+            if not keep[at]:
                 continue
-            reg = inst.dst.reg
-            assert isinstance(reg, VReg)
-            live = [k for k in mask_components(inst.dst.mask) if uses[(reg, k)] > 0 or reg.home]
+            inst = code[at]
+            dst = inst.dst
+            reg = dst.reg  # type: ignore[union-attr]
+            comps = mask_components(dst.mask)  # type: ignore[union-attr]
+            live = [k for k in comps if uses.get((reg, k), 0) > 0]
             if live:
-                if inst.op in _SHRINKABLE and len(live) < len(mask_components(inst.dst.mask)):
+                if len(live) < len(comps) and inst.op in _SHRINKABLE:
                     mask = sum(1 << k for k in live)
                     if inst.op is not Op.SINCOS or mask in (1, 2, 3):
-                        inst.dst.mask = mask
+                        dst.mask = mask  # type: ignore[union-attr]
                 continue
             keep[at] = False
             changed = True
-            reads, _ = references(inst)
-            for key in reads:
+            for key in references(inst)[0]:
                 uses[key] -= 1
     return [inst for inst, k in zip(code, keep, strict=True) if k]
 

@@ -113,7 +113,7 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
     for inst in code:
         if inst.op in DISTINCT_DST_OPS and inst.dst is not None and isinstance(inst.dst.reg, VReg):
             distinct.setdefault(inst.dst.reg.id, set()).update(s.reg.id for s in inst.srcs if isinstance(s.reg, VReg))
-        if inst.dst is not None and isinstance(inst.dst.reg, VReg):
+        if texture_aware and inst.dst is not None and isinstance(inst.dst.reg, VReg):
             writers.setdefault(inst.dst.reg.id, []).append(inst)
         if texture_aware and inst.op in TEXTURE_OPS:
             sensitive.update(r.id for r in [inst.srcs[0].reg, inst.dst.reg if inst.dst else None] if isinstance(r, VReg))
@@ -154,8 +154,9 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
         for k in comps:
             busy[phys][offset + k].add(spans[(reg, k)])
         reg.phys, reg.offset = phys, offset
-        level[vid] = _level(writers.get(vid, []), level, tainted[phys], len(comps) < 4)
-        tainted[phys] = max(tainted[phys], level[vid])
+        if texture_aware:  # the levels only steer where texture reads go
+            level[vid] = _level(writers.get(vid, []), level, tainted[phys], len(comps) < 4)
+            tainted[phys] = max(tainted[phys], level[vid])
         used = max(used, reg.phys + 1)
     if used > limit:
         raise AllocationError(used)
