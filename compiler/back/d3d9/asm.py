@@ -41,6 +41,11 @@ class File(enum.Enum):
     CONSTBOOL = "b"
     LOOP = "aL"
 
+    # Members are singletons compared by identity, so identity hashing agrees with equality; Enum's
+    # own __hash__ (of the name, in Python) is slow, and every Fixed register in every CSE key and
+    # operand set hashes its file.
+    __hash__ = object.__hash__
+
 
 REGTYPE = {
     File.TEMP: bc.RegType.TEMP,
