@@ -18,6 +18,11 @@ but a condition (then at most 255 iterations, as fxc's dynamic loops), becomes a
 and back at the end of each iteration, its condition and its `break` flag become `breakc`.
 `if` inside stays flattened. A loop marked `[unroll]`, or one that changes anything else (a
 struct or array, a bool, a `return` flag), unrolls as before.
+
+A ps_3_0 `bool` uniform lives in a b register, which only flow control can read: where the code
+uses it as a value (`flag ? a : b` is a `cmp` on it), it is copied into a temporary first, at the
+top, with `if b# / mov 1 / else / mov 0 / endif` (static flow control: every pixel takes the same
+branch, so texture reads and outputs may follow anywhere).
 """
 
 from __future__ import annotations
@@ -133,6 +138,7 @@ class Lowering(Ops, Exprs, Intrinsics):
             if p.direction is not ir.Direction.IN:
                 self.collect_outputs(p.semantic, p.type, self.env.get(id(p), self.zero(p.type)))
         self.write_outputs()
+        self.b.code = _bools_as_numbers(self.b.code, self.b.vreg)
 
     # ------------------------------------------------------------------ values of variables
     def zero(self, t: Type) -> Value:
@@ -710,6 +716,31 @@ def _as_cond(v: object) -> Cond:
     if isinstance(v, bool):
         return Cond((v,))
     raise TypeError(v)
+
+
+def _bools_as_numbers(code: list[Inst], vreg: Callable[..., VReg]) -> list[Inst]:
+    """The code with every read of a b register outside `if` reading a temporary that holds it as
+    1.0 / 0.0, set at the top by static flow control (the module docstring says why)."""
+    temps: dict[Fixed, VReg] = {}
+    for inst in code:
+        if inst.op is Op.IF:
+            continue
+        for i, s in enumerate(inst.srcs):
+            reg = s.reg
+            if isinstance(reg, Fixed) and reg.file is File.CONSTBOOL:
+                if reg not in temps:
+                    temps[reg] = vreg(1, home=True)  # a home: written on two paths, never moved or dropped
+                inst.srcs[i] = Src(temps[reg], s.swz, s.neg, s.abs)
+    if not temps:
+        return code
+    top: list[Inst] = []
+    for reg, temp in temps.items():
+        top += [Inst(Op.IF, None, [Src(reg)]), Inst(Op.MOV, Dst(temp, 1), [Src(Lit((1.0, 1.0, 1.0, 1.0)))]),
+                Inst(Op.ELSE), Inst(Op.MOV, Dst(temp, 1), [Src(Lit((0.0, 0.0, 0.0, 0.0)))]), Inst(Op.ENDIF)]
+    span = code[0].span if code else None
+    for inst in top:
+        inst.span = span
+    return top + code
 
 
 def _array_length(t: Type) -> int:

@@ -9,7 +9,8 @@ instruction, counted from 0, and the rule):
   (t#, v#, vPos, vFace) and samplers declared before use, input components read inside the
   declared mask;
 - registers: types per operand (texld writes r#, reads its coordinate from r#/t# (ps_2_0) or
-  r#/v# (ps_3_0), texkill takes r# or t#, outputs only as destinations), numbers within the
+  r#/v# (ps_3_0), texkill takes r# or t#, outputs only as destinations, b# only as the condition
+  of `if`/`callnz`, i# only as the count of `rep`/`loop`: no arithmetic reads them), numbers within the
   profile (r: 12 / 32, c: 32 / 224, t: 8, v: 2 / 10, s: 16, oC: 4, i and b: 16 in ps_3_0);
   temporaries read only where written before;
 - modifiers: ps_2_0 sources take only negation, ps_3_0 also abs; no modifiers on texture-read
@@ -56,6 +57,9 @@ DECLARED_INPUTS = frozenset({RT.TEXTURE, RT.INPUT, RT.MISCTYPE})
 KILLABLE = frozenset({RT.TEMP, RT.TEXTURE})
 COORDINATES = {True: frozenset({RT.TEMP, RT.INPUT}), False: frozenset({RT.TEMP, RT.TEXTURE})}  # by sm3
 REPLICATE_SOURCES = frozenset({(bc.Op.DP2ADD, 2), (bc.Op.SINCOS, 0)})  # besides every source of SCALAR_SOURCE_OPS
+# The only readers of the bool and integer constants: flow control (the D3D9 reference's source
+# register tables; an arithmetic instruction reading b0 is refused by the runtime and our reader).
+FLOW_READERS = {RT.CONSTBOOL: (bc.Op.IF, bc.Op.CALLNZ), RT.CONSTINT: (bc.Op.REP, bc.Op.LOOP)}
 SATURATE = int(bc.ResultModifier.SATURATE)
 CENTROID = int(bc.ResultModifier.CENTROID)
 
@@ -328,6 +332,10 @@ class _Checker:
             return
         if src.number >= self.limit(kind):
             self.problem(inst, f"{name} does not exist in this profile")
+        readers = FLOW_READERS.get(kind)
+        if readers is not None and op not in readers:
+            self.problem(inst, f"{name} is read only by flow control ({', '.join(bc.OPS[o].mnemonic for o in readers)})")
+            return
         if src.relative:
             self.problem(inst, f"{name}: relative addressing is not used by pixel shaders here")
         mod = src.modifier

@@ -1,0 +1,87 @@
+"""Shaders on which this back end once wrote bytecode that Direct3D 9 and our own reader refuse,
+found by comparing with fxc's listings of real shaders: each now emits a `.ps` the validator
+passes, our reader reads back without an error, and (where it computes something) that renders
+as the HLSL's own preview does."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from d3d9_helpers import build, job, picture, preview
+from shazzam.compiler import d3d9_bytecode as bc
+from shazzam.compiler.back.d3d9.validate import validate
+from shazzam.compiler.diagnostics import Diagnostics
+from shazzam.compiler.front.d3dbc import read_shader
+from shazzam.compiler.pipeline import BuildOptions, build_bytecode
+
+SIZE = (16, 8)
+BOOL_SELECT = """sampler2D input : register(s0);
+bool flag : register(b0);
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    float4 c = tex2D(input, uv);
+    return flag ? c : c.bgra * 0.5;
+}
+"""
+
+
+def _read_back(data: bytes) -> None:
+    diags = Diagnostics()
+    assert read_shader(data, "Effect.ps", diags) is not None, [d.format() for d in diags]
+
+
+def _lifted_render(renderer, data: bytes, values: dict, inputs: dict) -> np.ndarray:
+    lifted = build_bytecode(data, "Effect.ps", BuildOptions(languages=()))
+    assert lifted.ok, [d.format() for d in lifted.diagnostics]
+    effect = renderer.effect(lifted.glsl, lifted.metadata)
+    for name, value in values.items():
+        effect.set(name, value)
+    for reg, image in inputs.items():
+        effect.set_input(reg, image)
+    return effect.render(SIZE)
+
+
+def _arithmetic_reads(data: bytes, kind: int) -> list[str]:
+    """The mnemonics of the instructions other than flow control that read a register of `kind`."""
+    diags = Diagnostics()
+    shader = read_shader(data, "Effect.ps", diags)
+    assert shader is not None
+    return [bc.OPS[i.op].mnemonic for i in shader.instructions
+            if not bc.OPS[i.op].flow and any(s.kind == kind for s in i.srcs)]
+
+
+def test_the_validator_refuses_an_arithmetic_instruction_reading_a_bool_register():
+    # cmp oC0, -b0_abs, c0, c1: what this back end once wrote for `flag ? a : b`
+    tokens = [bc.version_token("ps_3_0"),
+              bc.instruction_token(bc.Op.CMP, 4), bc.destination_token(bc.RegType.COLOROUT, 0, 0xF, 0),
+              bc.source_token(bc.RegType.CONSTBOOL, 0, (0, 0, 0, 0), bc.SourceModifier.ABSNEG),
+              bc.source_token(bc.RegType.CONST, 0, (0, 1, 2, 3), 0),
+              bc.source_token(bc.RegType.CONST, 1, (0, 1, 2, 3), 0), bc.END_TOKEN]
+    report = validate(bc.pack_tokens(tokens))
+    assert any("b0 is read only by flow control" in p for p in report.problems), report.problems
+
+
+def test_a_bool_uniform_read_as_a_value_in_ps_3_0_is_copied_out_of_its_b_register_by_an_if():
+    b, shader = build(BOOL_SELECT, "ps_3_0")
+    _read_back(shader.bytecode)
+    assert _arithmetic_reads(shader.bytecode, bc.RegType.CONSTBOOL) == []
+    assert "if b0" in shader.listing and "else" in shader.listing
+
+
+@pytest.mark.parametrize("flag", [True, False])
+def test_a_bool_uniform_selection_renders_through_its_bytecode_as_the_preview(renderer, flag):
+    b, shader = build(BOOL_SELECT, "ps_3_0")
+    inputs = {0: picture(*SIZE)}
+    want = preview(renderer, b, SIZE, inputs, {"flag": flag}).astype(int)
+    got = _lifted_render(renderer, shader.bytecode, {"flag": flag}, inputs).astype(int)
+    assert np.abs(got - want).max() <= 1
+
+
+@pytest.mark.parametrize("flag", [True, False])
+def test_a_bool_uniform_selection_renders_in_wined3d_as_the_preview(psrender, renderer, flag):
+    b, shader = build(BOOL_SELECT, "ps_3_0")
+    inputs = {0: picture(*SIZE)}
+    out = psrender.render([job(b, shader, SIZE, inputs, {"flag": flag})])[0]
+    assert not isinstance(out, str), out
+    want = preview(renderer, b, SIZE, inputs, {"flag": flag})
+    assert np.abs(out.astype(int) - want.astype(int)).max() <= 1
