@@ -85,3 +85,28 @@ def test_a_bool_uniform_selection_renders_in_wined3d_as_the_preview(psrender, re
     assert not isinstance(out, str), out
     want = preview(renderer, b, SIZE, inputs, {"flag": flag})
     assert np.abs(out.astype(int) - want.astype(int)).max() <= 1
+
+
+UNREAD_POSITION = """sampler2D image : register(s0);
+struct Interp { float4 hPos : POSITION; float2 uv : TEXCOORD0; float4 tint : TEXCOORD1; };
+float4 main(Interp interp) : COLOR
+{
+    return tex2D(image, interp.uv);
+}
+"""
+
+
+def _declared(data: bytes) -> list[str]:
+    diags = Diagnostics()
+    shader = read_shader(data, "Effect.ps", diags)
+    assert shader is not None, [d.format() for d in diags]
+    return [bc.register_name(d.dst.kind, d.dst.number) for d in shader.instructions
+            if d.op is bc.Op.DCL and d.dst.kind != bc.RegType.SAMPLER]
+
+
+@pytest.mark.parametrize(("profile", "inputs"), [("ps_2_0", ["t0"]), ("ps_3_0", ["v0"])])
+def test_only_the_inputs_the_code_reads_are_declared_and_ps_2_0_never_declares_vpos(profile, inputs):
+    # tigr_upscale.hlsl's pixel shader: the vertex shader's POSITION in its input struct, unread
+    # (the front end leaves it out with SZ0503); ps_2_0 has no vPos, so its dcl made the file invalid
+    b, shader = build(UNREAD_POSITION, profile)
+    assert _declared(shader.bytecode) == inputs

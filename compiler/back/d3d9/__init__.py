@@ -22,7 +22,7 @@ from ... import ir
 from ...diagnostics import Diagnostics
 from ...front.check import register_count
 from ...loops import UNROLL_LIMIT, loop_bounds
-from .asm import Fixed, Inst, Op, VReg
+from .asm import File, Fixed, Inst, Op, VReg
 from .builder import MAX_CODE, CodeTooLong
 from .ctab import constant_table
 from .encode import Declarations, encode, is_noop, physical_listing
@@ -130,10 +130,11 @@ def _emit(module: ir.Module, diags: Diagnostics, creator: str, profile: str, spa
         except AllocationError:
             raise BackendError("X4505", "maximum temp register index exceeded", span) from None
         code = [inst for inst in code if not is_noop(inst, sm3)]
+        inputs = _read_inputs(code, list(lowering.inputs.values()), sm3, span)
     except BackendError as e:
         diags.error(e.code, e.message, e.span if e.span is not None else span)  # type: ignore[arg-type]
         return None
-    decls = Declarations(defs=defs, defis=lowering.defis, inputs=list(lowering.inputs.values()), samplers=dict(lowering.samplers))
+    decls = Declarations(defs=defs, defis=lowering.defis, inputs=inputs, samplers=dict(lowering.samplers))
     ctab = constant_table(module, profile, code, creator)
     tokens = encode(profile, code, decls, ctab)
     data = bc.pack_tokens(tokens)
@@ -147,6 +148,18 @@ def _emit(module: ir.Module, diags: Diagnostics, creator: str, profile: str, spa
                      if isinstance(s.reg, Fixed) and s.reg.file.value == "c"} | {n for n, _ in defs})
     spans = tuple((inst.span, bc.OPS[inst.op].slots) for inst in code)
     return D3D9Shader(profile, data, report, constants, spans, tuple(code), tuple(defs))
+
+
+def _read_inputs(code: list[Inst], inputs: list, sm3: bool, span: object) -> list:
+    """The inputs the finished code reads, the ones to declare: an entry's input it never reads (a
+    vertex shader's POSITION beside the texture coordinate, which the front end leaves out with
+    SZ0503) gets no `dcl`, as in fxc's listings; ps_2_0 has no vPos or vFace to declare at all."""
+    read = {s.reg for inst in code for s in inst.srcs if isinstance(s.reg, Fixed)}
+    kept = [i for i in inputs if i.reg in read]
+    misc = next((i for i in kept if i.reg.file is File.MISC), None)
+    if misc is not None and not sm3:  # the front end refuses such a read first (fxc's X4502)
+        raise BackendError("X4502", f"invalid ps_2_0 input semantic '{misc.usage.upper()}'", span)
+    return kept
 
 
 def _least_slots(code: list[Inst]) -> int:
