@@ -52,7 +52,8 @@ def test_ps_3_0_declares_its_texture_coordinate_as_v0_with_dcl_texcoord():
     shader, errors = emitted(BOOK_PASS_THROUGH, "ps_3_0")
     assert shader is not None, errors
     text = listing_of(shader.bytecode)
-    assert "    ps_3_0\n    dcl_texcoord v0.xy\n    dcl_2d s0\n    texld r0, v0, s0\n    mov oC0, r0\n" in text
+    # the texld writes oC0 itself, as in fxc's listing of the same shader (DXDecompiler's tex2d test)
+    assert "    ps_3_0\n    dcl_texcoord v0.xy\n    dcl_2d s0\n    texld oC0, v0, s0\n\n" in text
 
 
 def test_literals_become_defs_and_the_ctab_names_the_parameters_fxc_sorts_them():
@@ -85,8 +86,28 @@ float4 main(float2 uv : TEXCOORD) : COLOR
     shader, errors = emitted(source, "ps_3_0")
     assert shader is not None, errors
     text = listing_of(shader.bytecode)
-    assert "add r0.xyz, -r0.w, r0.zyxw" in text or "add r1.xyz, -r0.w, r0.zyxw" in text or \
-           "add r0.xyz, r0.zyxw, -r0.w" in text or "add r1.xyz, r0.zyxw, -r0.w" in text, text
+    assert "add oC0.xyz, -r0.w, r0.zyxw" in text or "add oC0.xyz, r0.zyxw, -r0.w" in text, text
+    assert "mov oC0.w, r0.w" in text
+
+
+@pytest.mark.parametrize(("profile", "tail"), [
+    ("ps_3_0", ["texld r0, v0, s0", "mul oC0.xyz, r0, c0.x", "mov oC0.w, r0.w"]),
+    ("ps_2_0", ["texld r0, t0, s0", "mul r0.xyz, r0, c0.x", "mov oC0, r0"]),
+])
+def test_ps_3_0_computes_the_colour_into_oc0_piece_by_piece_and_ps_2_0_copies_it_whole(profile, tail):
+    # fxc's ps_3_0 listings write oC0 from the instructions that compute it, with partial masks;
+    # ps_2_0 writes oC# only with a mov of a whole register
+    source = """sampler2D input : register(s0);
+float Amount : register(c0);
+float4 main(float2 uv : TEXCOORD) : COLOR
+{
+    float4 c = tex2D(input, uv);
+    return float4(c.rgb * Amount, c.a);
+}
+"""
+    shader, errors = emitted(source, profile)
+    assert shader is not None, errors
+    assert shader.listing.splitlines()[-3:] == tail, shader.listing
 
 
 LONG = """sampler2D input : register(s0);

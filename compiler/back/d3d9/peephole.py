@@ -4,7 +4,9 @@
   readers stay); a write mask keeps only the components read later;
 - retargeting: `op t; mov d.m, t` with t read nowhere else writes d.m directly (results land in
   the register that gathers them, `float4(rgb * 2, a)` needs no extra mov; in ps_3_0 the last
-  instruction writes oC0 itself);
+  instruction writes oC0 itself); in ps_3_0 an output copied from a temporary gathered piece by
+  piece takes every piece directly (`mul oC0.xyz, ...; mov oC0.w, ...`, even `texld oC0`), as
+  fxc writes it (ps_2_0 writes oC# only with a mov of a whole register);
 - mad fusion: `mul t, a, b; add d, t, c` with t read only there is `mad d, a, b, c`;
 - saturation: `mov_sat d, t` after t's only computation puts _sat on it.
 Folding, simplification and common subexpressions happen as code is written (builder.py).
@@ -20,6 +22,7 @@ from .asm import (
     POSITIONAL_RESULT_OPS,
     SATURABLE_OPS,
     SCALAR_OPS,
+    TEXTURE_READ_OPS,
     Dst,
     File,
     Fixed,
@@ -45,6 +48,8 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
         before = len(code)
         code = fuse_mad(code, sm3)
         code = retarget(code, sm3)
+        if sm3:
+            code = retarget_outputs(code)
         code = dead_code(code)
         if len(code) == before:
             break
@@ -164,6 +169,46 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
     return [inst for at, inst in enumerate(code) if at not in removed]
 
 
+def retarget_outputs(code: list[Inst]) -> list[Inst]:
+    """ps_3_0: `op t.a; op t.b; ...; mov oC#, t` (t read only by the mov, no flow control from its
+    first write on) becomes `op oC#.a; op oC#.b; ...`: every write of t lands in the output, in
+    order, so a component written twice ends as the last write left it."""
+    defs = _definitions(code)
+    readers = _readers(code)
+    flow = _flow_counts(code)
+    removed: set[int] = set()
+    for at, mov in enumerate(code):
+        if mov.op is not Op.MOV or mov.dst is None:
+            continue
+        target, src = mov.dst.reg, mov.srcs[0]
+        t = src.reg
+        if not isinstance(target, Fixed) or target.file not in (File.COLOROUT, File.DEPTHOUT):
+            continue
+        if not isinstance(t, VReg) or t.home or src.neg or src.abs or len(readers.get(t.id, [])) != 1:
+            continue
+        writes = defs.get(t.id, [])
+        if not writes or writes[-1] > at or _between_flow(flow, writes[0], at):
+            continue
+        if any(_writes_fixed(code[i], target) for i in range(writes[0] + 1, at)):
+            continue
+        if mov.sat and any(code[d].op not in SATURABLE_OPS for d in writes):
+            continue
+        news = []
+        for d in writes:
+            op_inst = code[d]
+            mask = sum(1 << k for k in mask_components(mov.dst.mask) if op_inst.dst.mask >> src.swz[k] & 1)  # type: ignore[union-attr]
+            new = _retargeted(op_inst, Inst(Op.MOV, Dst(target, mask), [src]), True) if mask else None
+            if new is None:
+                break
+            new.sat = new.sat or mov.sat
+            news.append(new)
+        else:
+            for d, new in zip(writes, news, strict=True):
+                code[d] = new
+            removed.add(at)
+    return [inst for at, inst in enumerate(code) if at not in removed]
+
+
 def _written_between(code: list[Inst], reg: VReg, a: int, b: int, mask: int) -> bool:
     """Whether an instruction after a and before b writes any of `reg`'s components in `mask`
     (other components of a register gathered piece by piece may be written meanwhile)."""
@@ -197,7 +242,9 @@ def _retargeted(op_inst: Inst, mov: Inst, sm3: bool) -> Inst | None:
     target = mov.dst.reg
     policy = lanes_of(op_inst.op)
     if op_inst.op in POSITIONAL_RESULT_OPS:
-        if any(k != c for k, c in mapping.items()) or not isinstance(target, VReg) or not target.aligned:
+        # fxc's ps_3_0 listings write a texture read straight into oC# (`texld oC0, v0, s0`)
+        into_output = isinstance(target, Fixed) and target.file is File.COLOROUT and op_inst.op in TEXTURE_READ_OPS
+        if any(k != c for k, c in mapping.items()) or not (into_output or isinstance(target, VReg) and target.aligned):
             return None
         return Inst(op_inst.op, Dst(target, mov.dst.mask), list(op_inst.srcs), op_inst.sat, op_inst.pp,
                     op_inst.controls, op_inst.span, op_inst.read)

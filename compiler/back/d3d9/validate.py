@@ -8,8 +8,8 @@ instruction, counted from 0, and the rule):
 - setup: `def`/`defi`/`dcl` before the other instructions, each register declared once; inputs
   (t#, v#, vPos, vFace) and samplers declared before use, input components read inside the
   declared mask;
-- registers: types per operand (texld writes r#, reads its coordinate from r#/t# (ps_2_0) or
-  r#/v# (ps_3_0), texkill takes r# or t#, outputs only as destinations, b# only as the condition
+- registers: types per operand (texld writes r#, in ps_3_0 also oC# as fxc's listings do, reads
+  its coordinate from r#/t# (ps_2_0) or r#/v# (ps_3_0), texkill takes r# or t#, outputs only as destinations, b# only as the condition
   of `if`/`callnz`, i# only as the count of `rep`/`loop`: no arithmetic reads them), numbers within the
   profile (r: 12 / 32, c: 32 / 224, t: 8, v: 2 / 10, s: 16, oC: 4, i and b: 16 in ps_3_0);
   temporaries read only where written before;
@@ -443,8 +443,9 @@ class _Checker:
             if op is bc.Op.CRS and dst.mask not in (1, 2, 4, 3, 5, 6, 7):
                 self.problem(inst, "crs writes a subset of .xyz")
         if op in TEXTURE_OPS and dst is not None:
-            if dst.kind != RT.TEMP:
-                self.problem(inst, "texture reads write a temporary")
+            # ps_3_0 texld may write an output: fxc's own listings do (`texld oC0, v0, s0`)
+            if dst.kind != RT.TEMP and not (self.sm3 and dst.kind == RT.COLOROUT):
+                self.problem(inst, "texture reads write a temporary" + (" or oC#" if self.sm3 else ""))
             if not self.sm3 and dst.mask != 0xF:
                 self.problem(inst, "ps_2_0 texture reads write .xyzw")
         if op is bc.Op.SINCOS and self.sm3 and len(inst.srcs) != 1:
