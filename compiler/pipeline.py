@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .back.csharp import generate_csharp
-from .back.d3d9 import D3D9Shader, emit_d3d9
+from .back.d3d9 import E_INVALID_CODE, D3D9Shader, emit_d3d9
 from .back.dotnet import DotNetOptions, UnsafeNameError
 from .back.glsl import GlslShader, emit_glsl
 from .back.vb import generate_vb
@@ -196,7 +196,9 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
                 # Past the profile's limits by our count: fxc's count may differ a little, so (fxc
                 # accepts it is the rule) a warning, and no .ps; fxc's other refusals stay errors.
                 code = LIMIT_WARNINGS.get(d.code) if d.is_error else None
-                if code is None:
+                if d.code == E_INVALID_CODE:  # our bug, not the shader's: no .ps, and a warning
+                    diags.warning(d.code, d.message, d.span)
+                elif code is None:
                     diags.add(d)
                 else:
                     hint = "target ps_3_0 (WPF 4+) or use fxc" if compilation.module.profile == "ps_2_0" else "use fxc"

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from d3d9_helpers import build, job, picture, preview
 from shazzam.compiler import d3d9_bytecode as bc
+from shazzam.compiler.back.d3d9 import E_INVALID_CODE, refusals
 from shazzam.compiler.back.d3d9.validate import validate
 from shazzam.compiler.diagnostics import Diagnostics
 from shazzam.compiler.front.d3dbc import read_shader
@@ -50,15 +51,24 @@ def _arithmetic_reads(data: bytes, kind: int) -> list[str]:
             if not bc.OPS[i.op].flow and any(s.kind == kind for s in i.srcs)]
 
 
+# cmp oC0, -b0_abs, c0, c1: what this back end once wrote for `flag ? a : b`
+CMP_OF_B0 = bc.pack_tokens([
+    bc.version_token("ps_3_0"),
+    bc.instruction_token(bc.Op.CMP, 4), bc.destination_token(bc.RegType.COLOROUT, 0, 0xF, 0),
+    bc.source_token(bc.RegType.CONSTBOOL, 0, (0, 0, 0, 0), bc.SourceModifier.ABSNEG),
+    bc.source_token(bc.RegType.CONST, 0, (0, 1, 2, 3), 0),
+    bc.source_token(bc.RegType.CONST, 1, (0, 1, 2, 3), 0), bc.END_TOKEN])
+
+
 def test_the_validator_refuses_an_arithmetic_instruction_reading_a_bool_register():
-    # cmp oC0, -b0_abs, c0, c1: what this back end once wrote for `flag ? a : b`
-    tokens = [bc.version_token("ps_3_0"),
-              bc.instruction_token(bc.Op.CMP, 4), bc.destination_token(bc.RegType.COLOROUT, 0, 0xF, 0),
-              bc.source_token(bc.RegType.CONSTBOOL, 0, (0, 0, 0, 0), bc.SourceModifier.ABSNEG),
-              bc.source_token(bc.RegType.CONST, 0, (0, 1, 2, 3), 0),
-              bc.source_token(bc.RegType.CONST, 1, (0, 1, 2, 3), 0), bc.END_TOKEN]
-    report = validate(bc.pack_tokens(tokens))
+    report = validate(CMP_OF_B0)
     assert any("b0 is read only by flow control" in p for p in report.problems), report.problems
+
+
+def test_bytes_the_validator_refuses_are_not_shipped_but_refused_with_the_problem():
+    refused = refusals(validate(CMP_OF_B0), "ps_3_0")
+    assert [code for code, _ in refused] == [E_INVALID_CODE]
+    assert "b0 is read only by flow control" in refused[0][1] and "no .ps written" in refused[0][1]
 
 
 def test_a_bool_uniform_read_as_a_value_in_ps_3_0_is_copied_out_of_its_b_register_by_an_if():

@@ -37,6 +37,7 @@ CREATOR = "Shazzam HLSL compiler (D3D9 back end)"
 TEMPORARIES = {"ps_2_0": 12, "ps_3_0": 32}
 CONSTANTS = {"ps_2_0": 32, "ps_3_0": 224}
 LIMITS = {"ps_2_0": (64, 32), "ps_3_0": (512, None)}  # (arithmetic or all slots, texture slots)
+E_INVALID_CODE = "SZ5614"  # the validator refuses what this back end wrote (a bug here, not the shader's)
 UNROLLED_CODE = 4 * 512  # instructions before optimization past which unrolling cannot fit ps_3_0
 
 
@@ -139,7 +140,7 @@ def _emit(module: ir.Module, diags: Diagnostics, creator: str, profile: str, spa
     tokens = encode(profile, code, decls, ctab)
     data = bc.pack_tokens(tokens)
     report = validate(data)
-    refused = _over_limits(report, profile)
+    refused = refusals(report, profile)
     if refused:
         for code, message in refused:
             diags.error(code, message, span)  # type: ignore[arg-type]
@@ -166,6 +167,18 @@ def _least_slots(code: list[Inst]) -> int:
     """Slots the finished code will take at least: every instruction but a plain mov, which
     allocation may find to be a no-op (encode.is_noop)."""
     return sum(bc.OPS[inst.op].slots for inst in code if inst.op is not Op.MOV or inst.sat)
+
+
+def refusals(report: Report, profile: str) -> list[tuple[str, str]]:
+    """(code, message) for each reason not to ship the validated bytes: fxc's errors past the
+    profile's limits, else the validator's first problem (E_INVALID_CODE), a bug of this back end:
+    no .ps rather than one that Direct3D 9 and our reader refuse (a build warns: fxc may well compile
+    the shader)."""
+    refused = _over_limits(report, profile)
+    if refused or report.ok:
+        return refused
+    return [(E_INVALID_CODE, f"the D3D9 back end wrote {profile} code that breaks the profile's rules "
+                             f"({report.problems[0]}); no .ps written, use fxc")]
 
 
 def _over_limits(report: Report, profile: str) -> list[tuple[str, str]]:
@@ -200,4 +213,4 @@ def _uniform_registers(module: ir.Module) -> set[int]:
     return taken
 
 
-__all__ = ["D3D9Shader", "emit_d3d9", "CREATOR", "Inst", "VReg"]
+__all__ = ["D3D9Shader", "emit_d3d9", "refusals", "CREATOR", "E_INVALID_CODE", "Inst", "VReg"]
