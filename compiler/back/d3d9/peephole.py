@@ -6,7 +6,7 @@
   the register that gathers them, `float4(rgb * 2, a)` needs no extra mov; in ps_3_0 the last
   instruction writes oC0 itself); in ps_3_0 an output copied from a temporary gathered piece by
   piece takes every piece directly (`mul oC0.xyz, ...; mov oC0.w, ...`, even `texld oC0`), as
-  fxc writes it (ps_2_0 writes oC# only with a mov of a whole register);
+  fxc writes it (ps_2_0 writes oC# only with a mov of a whole register: _output_pieces);
 - mad fusion: `mul t, a, b; add d, t, c` with t read only there is `mad d, a, b, c`;
 - saturation: `mov_sat d, t` after t's only computation puts _sat on it.
 Folding, simplification and common subexpressions happen as code is written (builder.py).
@@ -48,8 +48,6 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
         before = len(code)
         code = fuse_mad(code, sm3)
         code = retarget(code, sm3)
-        if sm3:
-            code = retarget_outputs(code)
         code = dead_code(code)
         if len(code) == before:
             break
@@ -144,6 +142,11 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
         if not isinstance(t, VReg) or t.home or src.neg or src.abs:
             continue
         if len(defs.get(t.id, [])) != 1 or len(readers.get(t.id, [])) != 1:
+            pieces = _output_pieces(code, at, defs.get(t.id, []), readers, flow) if sm3 else None
+            if pieces is not None:
+                for d, new in pieces:
+                    code[d] = new
+                removed.add(at)
             continue
         d_at = defs[t.id][0]
         op_inst = code[d_at]
@@ -169,44 +172,35 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
     return [inst for at, inst in enumerate(code) if at not in removed]
 
 
-def retarget_outputs(code: list[Inst]) -> list[Inst]:
-    """ps_3_0: `op t.a; op t.b; ...; mov oC#, t` (t read only by the mov, no flow control from its
-    first write on) becomes `op oC#.a; op oC#.b; ...`: every write of t lands in the output, in
-    order, so a component written twice ends as the last write left it."""
-    defs = _definitions(code)
-    readers = _readers(code)
-    flow = _flow_counts(code)
-    removed: set[int] = set()
-    for at, mov in enumerate(code):
-        if mov.op is not Op.MOV or mov.dst is None:
-            continue
-        target, src = mov.dst.reg, mov.srcs[0]
-        t = src.reg
-        if not isinstance(target, Fixed) or target.file not in (File.COLOROUT, File.DEPTHOUT):
-            continue
-        if not isinstance(t, VReg) or t.home or src.neg or src.abs or len(readers.get(t.id, [])) != 1:
-            continue
-        writes = defs.get(t.id, [])
-        if not writes or writes[-1] > at or _between_flow(flow, writes[0], at):
-            continue
-        if any(_writes_fixed(code[i], target) for i in range(writes[0] + 1, at)):
-            continue
-        if mov.sat and any(code[d].op not in SATURABLE_OPS for d in writes):
-            continue
-        news = []
-        for d in writes:
-            op_inst = code[d]
-            mask = sum(1 << k for k in mask_components(mov.dst.mask) if op_inst.dst.mask >> src.swz[k] & 1)  # type: ignore[union-attr]
-            new = _retargeted(op_inst, Inst(Op.MOV, Dst(target, mask), [src]), True) if mask else None
-            if new is None:
-                break
-            new.sat = new.sat or mov.sat
-            news.append(new)
-        else:
-            for d, new in zip(writes, news, strict=True):
-                code[d] = new
-            removed.add(at)
-    return [inst for at, inst in enumerate(code) if at not in removed]
+def _output_pieces(code: list[Inst], at: int, writes: list[int], readers: dict[int, list[int]],
+                   flow: list[int]) -> list[tuple[int, Inst]] | None:
+    """ps_3_0: for `op t.a; op t.b; ...; mov oC#, t` (t read only by the mov at `at`, no flow
+    control from its first write on), the writes of t rewritten to land in the output, in order,
+    so that a component written twice ends as the last write left it; None where it cannot be."""
+    mov = code[at]
+    target, src = mov.dst.reg, mov.srcs[0]  # type: ignore[union-attr]
+    if not isinstance(target, Fixed) or target.file not in (File.COLOROUT, File.DEPTHOUT):
+        return None
+    if not writes or writes[-1] > at or _between_flow(flow, writes[0], at):
+        return None
+    if len(readers.get(src.reg.id, [])) != 1:  # type: ignore[union-attr]
+        return None
+    if any(_writes_fixed(code[i], target) for i in range(writes[0] + 1, at)):
+        return None
+    if mov.sat and any(code[d].op not in SATURABLE_OPS for d in writes):
+        return None
+    pieces = []
+    for d in writes:
+        op_inst = code[d]
+        # the output components this write feeds: those the mov copies from what it writes
+        t_mask = op_inst.dst.mask  # type: ignore[union-attr]
+        mask = sum(1 << k for k in mask_components(mov.dst.mask) if t_mask >> src.swz[k] & 1)  # type: ignore[union-attr]
+        new = _retargeted(op_inst, Inst(Op.MOV, Dst(target, mask), [src]), True) if mask else None
+        if new is None:
+            return None
+        new.sat = new.sat or mov.sat
+        pieces.append((d, new))
+    return pieces
 
 
 def _written_between(code: list[Inst], reg: VReg, a: int, b: int, mask: int) -> bool:

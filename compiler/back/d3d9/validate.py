@@ -9,10 +9,10 @@ instruction, counted from 0, and the rule):
   (t#, v#, vPos, vFace) and samplers declared before use, input components read inside the
   declared mask;
 - registers: types per operand (texld writes r#, in ps_3_0 also oC# as fxc's listings do, reads
-  its coordinate from r#/t# (ps_2_0) or r#/v# (ps_3_0), texkill takes r# or t#, outputs only as destinations, b# only as the condition
-  of `if`/`callnz`, i# only as the count of `rep`/`loop`: no arithmetic reads them), numbers within the
-  profile (r: 12 / 32, c: 32 / 224, t: 8, v: 2 / 10, s: 16, oC: 4, i and b: 16 in ps_3_0);
-  temporaries read only where written before;
+  its coordinate from r#/t# (ps_2_0) or r#/v# (ps_3_0), texkill takes r# or t#, outputs only as
+  destinations, b# only as the condition of `if`/`callnz`, i# only as the count of `rep`/`loop`:
+  no arithmetic reads them), numbers within the profile (r: 12 / 32, c: 32 / 224, t: 8, v: 2 / 10,
+  s: 16, oC: 4, i and b: 16 in ps_3_0); temporaries read only where written before;
 - modifiers: ps_2_0 sources take only negation, ps_3_0 also abs; no modifiers on texture-read
   and texkill operands; no shift modifiers; `_sat` only on arithmetic;
 - swizzles: ps_2_0 allows .xyzw, .xxxx-.wwww, .yzxw, .zxyw, .wzyx only; rcp, rsq, exp, log, pow,
@@ -334,7 +334,8 @@ class _Checker:
             self.problem(inst, f"{name} does not exist in this profile")
         readers = FLOW_READERS.get(kind)
         if readers is not None and op not in readers:
-            self.problem(inst, f"{name} is read only by flow control ({', '.join(bc.OPS[o].mnemonic for o in readers)})")
+            names = ", ".join(bc.OPS[o].mnemonic for o in readers)
+            self.problem(inst, f"{name} is read only by flow control ({names})")
             return
         if src.relative:
             self.problem(inst, f"{name}: relative addressing is not used by pixel shaders here")
