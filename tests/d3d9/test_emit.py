@@ -192,7 +192,7 @@ def test_a_ps_3_0_loop_past_512_slots_unrolled_is_a_rep_with_its_count_in_a_defi
     assert shader is not None, errors
     text = listing_of(shader.bytecode)
     assert "defi i0, 200, 0, 0, 0" in text
-    assert text.count("rep i0") == 1 and text.count("endrep") == 1
+    assert text.count("rep i0\n") == 1 and text.count("endrep") == 1  # i0 unswizzled, as fxc writes it
     assert "break_" in text  # the data-dependent exit
     assert shader.arithmetic + shader.texture < 64
 

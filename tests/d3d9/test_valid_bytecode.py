@@ -12,7 +12,7 @@ from shazzam.compiler import d3d9_bytecode as bc
 from shazzam.compiler.back.d3d9 import E_INVALID_CODE, refusals
 from shazzam.compiler.back.d3d9.validate import validate
 from shazzam.compiler.diagnostics import Diagnostics
-from shazzam.compiler.front.d3dbc import read_shader
+from shazzam.compiler.front.d3dbc import disassemble, read_shader
 from shazzam.compiler.pipeline import BuildOptions, build_bytecode
 
 SIZE = (16, 8)
@@ -75,7 +75,9 @@ def test_a_bool_uniform_read_as_a_value_in_ps_3_0_is_copied_out_of_its_b_registe
     b, shader = build(BOOL_SELECT, "ps_3_0")
     _read_back(shader.bytecode)
     assert _arithmetic_reads(shader.bytecode, bc.RegType.CONSTBOOL) == []
-    assert "if b0" in shader.listing and "else" in shader.listing
+    diags = Diagnostics()
+    text = disassemble(read_shader(shader.bytecode, "Effect.ps", diags))
+    assert "    if b0\n" in text and "    else\n" in text  # b0 unswizzled, as in fxc's listings
 
 
 @pytest.mark.parametrize("flag", [True, False])

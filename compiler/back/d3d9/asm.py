@@ -219,7 +219,10 @@ _FIXED_SRC_LANES: dict[Op, tuple[tuple[int, ...], ...]] = {
     **{op: ((0,),) for op in SCALAR_OPS},
     Op.DP3: ((0, 1, 2),), Op.DP4: (ALL_LANES,), Op.DP2ADD: ((0, 1), (0, 1), (0,)), Op.NRM: ((0, 1, 2),),
     Op.CRS: ((0, 1, 2),), Op.SINCOS: ((0,), ALL_LANES), Op.TEXKILL: (ALL_LANES,),
-    **{op: ((0,),) for op in (Op.IFC, Op.BREAKC, Op.IF, Op.BREAKP, Op.REP, Op.LOOP)},
+    **{op: ((0,),) for op in (Op.IFC, Op.BREAKC, Op.BREAKP)},
+    # b#, i# and aL take no swizzle: all lanes, so that the token's is .xyzw, as fxc writes them
+    # (its listings show `if b0`, `rep i0`; .xxxx would list as `if b0.x`)
+    **{op: (ALL_LANES,) for op in (Op.IF, Op.REP, Op.LOOP)},
 }
 TEXTURE_READ_OPS = frozenset({Op.TEX, Op.TEXLDD, Op.TEXLDL})
 
