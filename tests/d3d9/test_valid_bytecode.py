@@ -122,3 +122,20 @@ def test_only_the_inputs_the_code_reads_are_declared_and_ps_2_0_never_declares_v
     # (the front end leaves it out with SZ0503); ps_2_0 has no vPos, so its dcl made the file invalid
     b, shader = build(UNREAD_POSITION, profile)
     assert _declared(shader.bytecode) == inputs
+
+
+def test_ps_2_0_texture_reads_write_the_whole_register_even_where_only_xy_is_used():
+    # HDRCubeMap.fx's HDRPixEnvMap2Tex: the peephole once retargeted the first texld into the
+    # gathering register's .xy, and ps_2_0 texld writes .xyzw only
+    source = """samplerCUBE a : register(s0);
+samplerCUBE b : register(s1);
+float k : register(c0);
+float4 main(float3 t : TEXCOORD0) : COLOR
+{
+    return k * float4(texCUBE(a, t).xy, texCUBE(b, t).xy);
+}
+"""
+    b, shader = build(source, "ps_2_0")
+    _read_back(shader.bytecode)
+    texlds = [line for line in shader.listing.splitlines() if line.startswith("texld")]
+    assert len(texlds) == 2 and all(line.split()[1].endswith(",") and "." not in line.split()[1] for line in texlds)

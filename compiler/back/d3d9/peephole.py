@@ -240,6 +240,8 @@ def _retargeted(op_inst: Inst, mov: Inst, sm3: bool) -> Inst | None:
         into_output = isinstance(target, Fixed) and target.file is File.COLOROUT and op_inst.op in TEXTURE_READ_OPS
         if any(k != c for k, c in mapping.items()) or not (into_output or isinstance(target, VReg) and target.aligned):
             return None
+        if not sm3 and op_inst.op in TEXTURE_READ_OPS and mov.dst.mask != 0xF:
+            return None  # ps_2_0 texld writes .xyzw (HDRCubeMap.fx's `float4(texCUBE(a, t).xy, ...)`)
         return Inst(op_inst.op, Dst(target, mov.dst.mask), list(op_inst.srcs), op_inst.sat, op_inst.pp,
                     op_inst.controls, op_inst.span, op_inst.read)
     if policy is Lanes.COMPONENTWISE:
