@@ -142,7 +142,8 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
         if not isinstance(t, VReg) or t.home or src.neg or src.abs:
             continue
         if len(defs.get(t.id, [])) != 1 or len(readers.get(t.id, [])) != 1:
-            pieces = _output_pieces(code, at, flow, removed) if sm3 else None
+            only_reader = len(readers.get(t.id, [])) == 1
+            pieces = _output_pieces(code, at, flow, removed) if sm3 and only_reader else None
             if pieces is not None:
                 for d, new in pieces:
                     code[d] = new
@@ -176,22 +177,15 @@ def _output_pieces(code: list[Inst], at: int, flow: list[int], removed: set[int]
     """ps_3_0: for `op t.a; op t.b; ...; mov oC#, t` (t read only by the mov at `at`, no flow
     control from its first write on), the writes of t rewritten to land in the output, in order,
     so that a component written twice ends as the last write left it; None where it cannot be.
-    It looks for t's writes and readers itself (skipping the places retarget emptied, `removed`): it
-    runs for the few movs into outputs only."""
+    The caller knows t has no other reader; t's writes are looked up here (skipping the places
+    retarget emptied, `removed`): this runs for the few movs into outputs only."""
     mov = code[at]
     target, src = mov.dst.reg, mov.srcs[0]  # type: ignore[union-attr]
     if not isinstance(target, Fixed) or target.file not in (File.COLOROUT, File.DEPTHOUT):
         return None
     t = src.reg
-    writes = []
-    for i, inst in enumerate(code):
-        if i in removed:
-            continue
-        if i != at and any(s.reg is t for s in inst.srcs):
-            return None
-        if inst.dst is not None and inst.dst.reg is t:
-            writes.append(i)
-    if not writes or writes[-1] > at or _between_flow(flow, writes[0], at):
+    writes = [i for i in range(at) if (d := code[i].dst) is not None and d.reg is t and i not in removed]
+    if not writes or _between_flow(flow, writes[0], at):
         return None
     if any(_writes_fixed(code[i], target) for i in range(writes[0] + 1, at)):
         return None
