@@ -4,7 +4,9 @@
   readers stay); a write mask keeps only the components read later;
 - retargeting: `op t; mov d.m, t` with t read nowhere else writes d.m directly (results land in
   the register that gathers them, `float4(rgb * 2, a)` needs no extra mov; in ps_3_0 the last
-  instruction writes oC0 itself);
+  instruction writes oC0 itself); in ps_3_0 an output copied from a temporary gathered piece by
+  piece takes every piece directly (`mul oC0.xyz, ...; mov oC0.w, ...`, even `texld oC0`), as
+  fxc writes it (ps_2_0 writes oC# only with a mov of a whole register: _output_pieces);
 - mad fusion: `mul t, a, b; add d, t, c` with t read only there is `mad d, a, b, c`;
 - saturation: `mov_sat d, t` after t's only computation puts _sat on it.
 Folding, simplification and common subexpressions happen as code is written (builder.py).
@@ -20,6 +22,7 @@ from .asm import (
     POSITIONAL_RESULT_OPS,
     SATURABLE_OPS,
     SCALAR_OPS,
+    TEXTURE_READ_OPS,
     Dst,
     File,
     Fixed,
@@ -52,37 +55,40 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
 
 
 def _uses(code: list[Inst]) -> Counter:
-    uses: Counter = Counter()
+    reads: list = []
     for inst in code:
-        reads, _ = references(inst)
-        uses.update(reads)
-    return uses
+        reads += references(inst)[0]
+    return Counter(reads)  # counted in one C loop, not an update per instruction
 
 
 def dead_code(code: list[Inst]) -> list[Inst]:
     """Drop instructions nothing reads; trim write masks to what is read."""
     uses = _uses(code)
     keep = [True] * len(code)
+    # What may go: results in virtual registers that are not homes (a home is a variable's register
+    # across flow control, read in later iterations: it stays whole). Trimming never changes this.
+    candidates = [at for at, inst in enumerate(code)
+                  if inst.dst is not None and not has_side_effect(inst) and not inst.dst.reg.home][::-1]  # type: ignore[union-attr]
     changed = True
     while changed:
         changed = False
-        for at in range(len(code) - 1, -1, -1):
-            inst = code[at]
-            if not keep[at] or has_side_effect(inst) or inst.dst is None:
+        for at in candidates:
+            if not keep[at]:
                 continue
-            reg = inst.dst.reg
-            assert isinstance(reg, VReg)
-            live = [k for k in mask_components(inst.dst.mask) if uses[(reg, k)] > 0 or reg.home]
+            inst = code[at]
+            dst = inst.dst
+            reg = dst.reg  # type: ignore[union-attr]
+            comps = mask_components(dst.mask)  # type: ignore[union-attr]
+            live = [k for k in comps if uses.get((reg, k), 0) > 0]
             if live:
-                if inst.op in _SHRINKABLE and len(live) < len(mask_components(inst.dst.mask)):
+                if len(live) < len(comps) and inst.op in _SHRINKABLE:
                     mask = sum(1 << k for k in live)
                     if inst.op is not Op.SINCOS or mask in (1, 2, 3):
-                        inst.dst.mask = mask
+                        dst.mask = mask  # type: ignore[union-attr]
                 continue
             keep[at] = False
             changed = True
-            reads, _ = references(inst)
-            for key in reads:
+            for key in references(inst)[0]:
                 uses[key] -= 1
     return [inst for inst, k in zip(code, keep, strict=True) if k]
 
@@ -105,8 +111,20 @@ def _readers(code: list[Inst]) -> dict[int, list[int]]:
     return readers
 
 
-def _between_flow(code: list[Inst], a: int, b: int) -> bool:
-    return any(code[i].op in FLOW_OPS for i in range(a + 1, b))
+def _flow_counts(code: list[Inst]) -> list[int]:
+    """counts[i]: the flow-control instructions before index i, so that whether there is one
+    between two instructions is a subtraction, not a scan (the passes below replace instructions
+    in place but never add or remove flow control, so the counts hold through a pass)."""
+    counts = [0]
+    n = 0
+    for inst in code:
+        n += inst.op in FLOW_OPS
+        counts.append(n)
+    return counts
+
+
+def _between_flow(counts: list[int], a: int, b: int) -> bool:
+    return b > a + 1 and counts[b] - counts[a + 1] > 0
 
 
 def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
@@ -114,6 +132,7 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
     a `mov_sat` puts _sat on the op (saturate() after the instruction that computes its argument)."""
     defs = _definitions(code)
     readers = _readers(code)
+    flow = _flow_counts(code)
     removed: set[int] = set()
     for at, mov in enumerate(code):
         if mov.op is not Op.MOV or mov.dst is None:
@@ -123,10 +142,16 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
         if not isinstance(t, VReg) or t.home or src.neg or src.abs:
             continue
         if len(defs.get(t.id, [])) != 1 or len(readers.get(t.id, [])) != 1:
+            only_reader = len(readers.get(t.id, [])) == 1
+            pieces = _output_pieces(code, at, flow, removed) if sm3 and only_reader else None
+            if pieces is not None:
+                for d, new in pieces:
+                    code[d] = new
+                removed.add(at)
             continue
         d_at = defs[t.id][0]
         op_inst = code[d_at]
-        if d_at in removed or d_at > at or _between_flow(code, d_at, at):
+        if d_at in removed or d_at > at or _between_flow(flow, d_at, at):
             continue
         if mov.sat and op_inst.op not in SATURABLE_OPS:  # _sat folds only into what may carry it
             continue
@@ -146,6 +171,38 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
         code[at] = new
         removed.add(d_at)
     return [inst for at, inst in enumerate(code) if at not in removed]
+
+
+def _output_pieces(code: list[Inst], at: int, flow: list[int], removed: set[int]) -> list[tuple[int, Inst]] | None:
+    """ps_3_0: for `op t.a; op t.b; ...; mov oC#, t` (t read only by the mov at `at`, no flow
+    control from its first write on), the writes of t rewritten to land in the output, in order,
+    so that a component written twice ends as the last write left it; None where it cannot be.
+    The caller knows t has no other reader; t's writes are looked up here (skipping the places
+    retarget emptied, `removed`): this runs for the few movs into outputs only."""
+    mov = code[at]
+    target, src = mov.dst.reg, mov.srcs[0]  # type: ignore[union-attr]
+    if not isinstance(target, Fixed) or target.file not in (File.COLOROUT, File.DEPTHOUT):
+        return None
+    t = src.reg
+    writes = [i for i in range(at) if (d := code[i].dst) is not None and d.reg is t and i not in removed]
+    if not writes or _between_flow(flow, writes[0], at):
+        return None
+    if any(_writes_fixed(code[i], target) for i in range(writes[0] + 1, at)):
+        return None
+    if mov.sat and any(code[d].op not in SATURABLE_OPS for d in writes):
+        return None
+    pieces = []
+    for d in writes:
+        op_inst = code[d]
+        # the output components this write feeds: those the mov copies from what it writes
+        t_mask = op_inst.dst.mask  # type: ignore[union-attr]
+        mask = sum(1 << k for k in mask_components(mov.dst.mask) if t_mask >> src.swz[k] & 1)  # type: ignore[union-attr]
+        new = _retargeted(op_inst, Inst(Op.MOV, Dst(target, mask), [src]), True) if mask else None
+        if new is None:
+            return None
+        new.sat = new.sat or mov.sat
+        pieces.append((d, new))
+    return pieces
 
 
 def _written_between(code: list[Inst], reg: VReg, a: int, b: int, mask: int) -> bool:
@@ -181,8 +238,12 @@ def _retargeted(op_inst: Inst, mov: Inst, sm3: bool) -> Inst | None:
     target = mov.dst.reg
     policy = lanes_of(op_inst.op)
     if op_inst.op in POSITIONAL_RESULT_OPS:
-        if any(k != c for k, c in mapping.items()) or not isinstance(target, VReg) or not target.aligned:
+        # fxc's ps_3_0 listings write a texture read straight into oC# (`texld oC0, v0, s0`)
+        into_output = isinstance(target, Fixed) and target.file is File.COLOROUT and op_inst.op in TEXTURE_READ_OPS
+        if any(k != c for k, c in mapping.items()) or not (into_output or isinstance(target, VReg) and target.aligned):
             return None
+        if not sm3 and op_inst.op in TEXTURE_READ_OPS and mov.dst.mask != 0xF:
+            return None  # ps_2_0 texld writes .xyzw (HDRCubeMap.fx's `float4(texCUBE(a, t).xy, ...)`)
         return Inst(op_inst.op, Dst(target, mov.dst.mask), list(op_inst.srcs), op_inst.sat, op_inst.pp,
                     op_inst.controls, op_inst.span, op_inst.read)
     if policy is Lanes.COMPONENTWISE:
@@ -223,6 +284,7 @@ def fuse_mad(code: list[Inst], sm3: bool) -> list[Inst]:
     """mul t, a, b + add d, t, c (t read only by the add) -> mad d, a, b, c."""
     defs = _definitions(code)
     readers = _readers(code)
+    flow = _flow_counts(code)
     removed: set[int] = set()
     for at, add in enumerate(code):
         if add.op is not Op.ADD or add.dst is None:
@@ -236,7 +298,7 @@ def fuse_mad(code: list[Inst], sm3: bool) -> list[Inst]:
                 continue
             d_at = defs[t.id][0]
             mul = code[d_at]
-            if mul.op is not Op.MUL or mul.sat or d_at in removed or _between_flow(code, d_at, at):
+            if mul.op is not Op.MUL or mul.sat or d_at in removed or _between_flow(flow, d_at, at):
                 continue
             lanes = mask_components(add.dst.mask)
             if any(not mul.dst.mask >> s.swz[k] & 1 for k in lanes):

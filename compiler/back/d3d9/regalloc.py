@@ -12,7 +12,7 @@ temporaries this is fxc's X4505.
 
 from __future__ import annotations
 
-from .asm import Inst, Op, VReg, src_lanes
+from .asm import ALL_LANES, Inst, Op, VReg, mask_components, src_lanes
 
 DISTINCT_DST_OPS = frozenset({Op.NRM, Op.CRS, Op.SINCOS})  # dst may not be a source's register
 TEXTURE_OPS = frozenset({Op.TEX, Op.TEXLDD, Op.TEXLDL})
@@ -28,31 +28,33 @@ def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int
     """(components read, components written) of the virtual registers `inst` touches."""
     reads: list[tuple[VReg, int]] = []
     for i, src in enumerate(inst.srcs):
-        if isinstance(src.reg, VReg):
-            lanes = [0, 1, 2, 3] if inst.op is Op.TEXKILL else src_lanes(inst, i)
-            reads.extend((src.reg, src.swz[k]) for k in lanes)
-    writes: list[tuple[VReg, int]] = []
-    if inst.dst is not None and isinstance(inst.dst.reg, VReg):
-        writes = [(inst.dst.reg, k) for k in range(4) if inst.dst.mask >> k & 1]
-    return reads, writes
+        reg = src.reg
+        if isinstance(reg, VReg):
+            swz = src.swz
+            reads += [(reg, swz[k]) for k in (ALL_LANES if inst.op is Op.TEXKILL else src_lanes(inst, i))]
+    dst = inst.dst
+    if dst is not None and isinstance(dst.reg, VReg):
+        return reads, [(dst.reg, k) for k in mask_components(dst.mask)]
+    return reads, []
 
 
 def intervals(code: list[Inst]) -> dict[tuple[VReg, int], list[int]]:
     """(register, component) -> [first reference, last reference], loops accounted for."""
     spans: dict[tuple[VReg, int], list[int]] = {}
-    first_is_read: dict[tuple[VReg, int], bool] = {}
-    refs: dict[tuple[VReg, int], list[tuple[int, bool]]] = {}
+    loops = _loops(code)
+    refs: dict[tuple[VReg, int], list[tuple[int, bool]]] = {}  # every reference: only loops need them
     for at, inst in enumerate(code):
         reads, writes = references(inst)
-        for key in reads:
-            refs.setdefault(key, []).append((at, True))
-        for key in writes:
-            refs.setdefault(key, []).append((at, False))
-    for key, rs in refs.items():
-        positions = [p for p, _ in rs]
-        spans[key] = [min(positions), max(positions)]
-        first_is_read[key] = rs[0][1]
-    for start, end in _loops(code):
+        for keys, is_read in ((reads, True), (writes, False)):
+            for key in keys:
+                span = spans.get(key)
+                if span is None:
+                    spans[key] = [at, at]
+                else:  # references come in program order: the last one ends the span
+                    span[1] = at
+                if loops:
+                    refs.setdefault(key, []).append((at, is_read))
+    for start, end in loops:
         for key, rs in refs.items():
             inside = [(p, r) for p, r in rs if start < p < end]
             if not inside:
@@ -111,7 +113,7 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
     for inst in code:
         if inst.op in DISTINCT_DST_OPS and inst.dst is not None and isinstance(inst.dst.reg, VReg):
             distinct.setdefault(inst.dst.reg.id, set()).update(s.reg.id for s in inst.srcs if isinstance(s.reg, VReg))
-        if inst.dst is not None and isinstance(inst.dst.reg, VReg):
+        if texture_aware and inst.dst is not None and isinstance(inst.dst.reg, VReg):
             writers.setdefault(inst.dst.reg.id, []).append(inst)
         if texture_aware and inst.op in TEXTURE_OPS:
             sensitive.update(r.id for r in [inst.srcs[0].reg, inst.dst.reg if inst.dst else None] if isinstance(r, VReg))
@@ -125,15 +127,17 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
         size = max(max(comps) + 1, reg.size)
         offsets = [0] if reg.aligned else list(range(0, 4 - size + 1))
         avoid = {vregs[o].phys for o in distinct.get(vid, ()) if o in vregs}
+        wanted = [(k, spans[(reg, k)]) for k in comps]
 
-        def fits(phys: int, reg: VReg = reg, comps: list[int] = comps, offsets: list[int] = offsets,
-                 avoid: set[int] = avoid, start: int = start_of[vid]) -> int | None:
+        def fits(phys: int, wanted: list = wanted, offsets: list[int] = offsets, avoid: set[int] = avoid,
+                 start: int = start_of[vid]) -> int | None:
             if phys in avoid:
                 return None
             if phys == len(busy):
                 return offsets[0]
+            slots = busy[phys]
             for off in offsets:
-                if all(_free(busy[phys][off + k], spans[(reg, k)], start) for k in comps):
+                if all(_free(slots[off + k], span, start) for k, span in wanted):
                     return off
             return None
 
@@ -142,18 +146,17 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
             candidates = [p for p in range(min(len(busy) + 1, limit)) if fits(p) is not None]
             if candidates:
                 phys = min(candidates, key=lambda p: (tainted[p] if p < len(tainted) else -1, p))
-        while fits(phys) is None:
+        while (offset := fits(phys)) is None:
             phys += 1
-        offset = fits(phys)
-        assert offset is not None
         if phys == len(busy):
             busy.append([_Slot(), _Slot(), _Slot(), _Slot()])
             tainted.append(-1)
         for k in comps:
             busy[phys][offset + k].add(spans[(reg, k)])
         reg.phys, reg.offset = phys, offset
-        level[vid] = _level(writers.get(vid, []), level, tainted[phys], len(comps) < 4)
-        tainted[phys] = max(tainted[phys], level[vid])
+        if texture_aware:  # the levels only steer where texture reads go
+            level[vid] = _level(writers.get(vid, []), level, tainted[phys], len(comps) < 4)
+            tainted[phys] = max(tainted[phys], level[vid])
         used = max(used, reg.phys + 1)
     if used > limit:
         raise AllocationError(used)

@@ -8,10 +8,11 @@ instruction, counted from 0, and the rule):
 - setup: `def`/`defi`/`dcl` before the other instructions, each register declared once; inputs
   (t#, v#, vPos, vFace) and samplers declared before use, input components read inside the
   declared mask;
-- registers: types per operand (texld writes r#, reads its coordinate from r#/t# (ps_2_0) or
-  r#/v# (ps_3_0), texkill takes r# or t#, outputs only as destinations), numbers within the
-  profile (r: 12 / 32, c: 32 / 224, t: 8, v: 2 / 10, s: 16, oC: 4, i and b: 16 in ps_3_0);
-  temporaries read only where written before;
+- registers: types per operand (texld writes r#, in ps_3_0 also oC# as fxc's listings do, reads
+  its coordinate from r#/t# (ps_2_0) or r#/v# (ps_3_0), texkill takes r# or t#, outputs only as
+  destinations, b# only as the condition of `if`/`callnz`, i# only as the count of `rep`/`loop`:
+  no arithmetic reads them), numbers within the profile (r: 12 / 32, c: 32 / 224, t: 8, v: 2 / 10,
+  s: 16, oC: 4, i and b: 16 in ps_3_0); temporaries read only where written before;
 - modifiers: ps_2_0 sources take only negation, ps_3_0 also abs; no modifiers on texture-read
   and texkill operands; no shift modifiers; `_sat` only on arithmetic;
 - swizzles: ps_2_0 allows .xyzw, .xxxx-.wwww, .yzxw, .zxyw, .wzyx only; rcp, rsq, exp, log, pow,
@@ -47,6 +48,20 @@ TEXTURE_OPS = {bc.Op.TEX, bc.Op.TEXLDL, bc.Op.TEXLDD}
 GRADIENT_OPS = {bc.Op.TEX, bc.Op.DSX, bc.Op.DSY}
 SETUP_OPS = {bc.Op.DEF, bc.Op.DEFI, bc.Op.DEFB, bc.Op.DCL}
 NO_SAT_OPS = TEXTURE_OPS | {bc.Op.TEXKILL} | SETUP_OPS
+FLOW_OPS = {op for op, info in bc.OPS.items() if info.flow}
+# Register-type sets, built once: every operand of every shader is checked against them.
+READABLE = frozenset({RT.TEMP, RT.CONST, RT.TEXTURE, RT.INPUT, RT.SAMPLER, RT.CONSTINT, RT.CONSTBOOL, RT.MISCTYPE,
+                      RT.LOOP})
+WRITABLE = frozenset({RT.TEMP, RT.COLOROUT, RT.DEPTHOUT})
+DECLARED_INPUTS = frozenset({RT.TEXTURE, RT.INPUT, RT.MISCTYPE})
+KILLABLE = frozenset({RT.TEMP, RT.TEXTURE})
+COORDINATES = {True: frozenset({RT.TEMP, RT.INPUT}), False: frozenset({RT.TEMP, RT.TEXTURE})}  # by sm3
+REPLICATE_SOURCES = frozenset({(bc.Op.DP2ADD, 2), (bc.Op.SINCOS, 0)})  # besides every source of SCALAR_SOURCE_OPS
+# The only readers of the bool and integer constants: flow control (the D3D9 reference's source
+# register tables; an arithmetic instruction reading b0 is refused by the runtime and our reader).
+FLOW_READERS = {RT.CONSTBOOL: (bc.Op.IF, bc.Op.CALLNZ), RT.CONSTINT: (bc.Op.REP, bc.Op.LOOP)}
+SATURATE = int(bc.ResultModifier.SATURATE)
+CENTROID = int(bc.ResultModifier.CENTROID)
 
 
 @dataclass
@@ -107,9 +122,8 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
         if len(params) != head.length:
             report.problems.append(f"instruction at token {at} runs past the end")
             return None
-        try:
-            code = bc.Op(head.op)
-        except ValueError:
+        code = _OPCODES.get(head.op)
+        if code is None:
             report.problems.append(f"#{len(out)}: unknown opcode {head.op}")
             return None
         info = bc.OPS.get(code)
@@ -136,8 +150,33 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
     return out
 
 
-def _mask_comps(mask: int) -> list[int]:
-    return [k for k in range(4) if mask >> k & 1]
+_OPCODES = {int(op): op for op in bc.Op}  # an enum call per instruction is slow
+_MASK_COMPS = tuple(tuple(k for k in range(4) if mask >> k & 1) for mask in range(16))
+
+
+def _mask_comps(mask: int) -> tuple[int, ...]:
+    return _MASK_COMPS[mask & 0xF]
+
+
+def _register_limits(sm3: bool) -> dict[int, int]:
+    return {RT.TEMP: 32 if sm3 else 12, RT.CONST: 224 if sm3 else 32, RT.TEXTURE: 0 if sm3 else 8,
+            RT.INPUT: 10 if sm3 else 2, RT.SAMPLER: 16, RT.COLOROUT: 4, RT.CONSTINT: 16 if sm3 else 0,
+            RT.CONSTBOOL: 16 if sm3 else 0, RT.MISCTYPE: 2 if sm3 else 0, RT.DEPTHOUT: 1,
+            RT.LOOP: 1 if sm3 else 0}
+
+
+_LIMITS = {sm3: _register_limits(sm3) for sm3 in (False, True)}
+_MODIFIERS = {False: frozenset({0, bc.SourceModifier.NEG}),
+              True: frozenset({0, bc.SourceModifier.NEG, bc.SourceModifier.ABS, bc.SourceModifier.ABSNEG})}
+# The lanes each source of an instruction reads, where they depend on the opcode alone (texture
+# reads depend on the sampler; component-wise instructions on the write mask): opcode -> per source.
+_FIXED_LANES: dict[bc.Op, tuple[tuple[int, ...], ...]] = {
+    **{op: ((0,), (0,)) for op in SCALAR_SOURCE_OPS},
+    bc.Op.DP3: ((0, 1, 2),) * 2, bc.Op.CRS: ((0, 1, 2),) * 2, bc.Op.DP4: ((0, 1, 2, 3),) * 2,
+    bc.Op.DP2ADD: ((0, 1), (0, 1), (0,)), bc.Op.SINCOS: ((0,), (0, 1, 2, 3), (0, 1, 2, 3)),
+    bc.Op.NRM: ((0, 1, 2),), bc.Op.TEXKILL: ((0, 1, 2),),
+    **{op: ((0,), (0,)) for op in (bc.Op.IFC, bc.Op.BREAKC, bc.Op.IF, bc.Op.REP, bc.Op.LOOP, bc.Op.BREAKP)},
+}
 
 
 class _Checker:
@@ -150,27 +189,24 @@ class _Checker:
         self.const_values: dict[int, tuple[int, ...]] = {}
         self.written: dict[int, int] = {}  # temp -> components written so far (mask)
         self.max_temp = -1
+        self.limits = _LIMITS[self.sm3]
 
     def problem(self, inst: _Inst, text: str) -> None:
         self.r.problems.append(f"#{inst.at} {bc.OPS[inst.op].mnemonic}: {text}")
 
     # ------------------------------------------------------------------ limits per profile
     def limit(self, kind: int) -> int:
-        sm3 = self.sm3
-        return {RT.TEMP: 32 if sm3 else 12, RT.CONST: 224 if sm3 else 32, RT.TEXTURE: 0 if sm3 else 8,
-                RT.INPUT: 10 if sm3 else 2, RT.SAMPLER: 16, RT.COLOROUT: 4, RT.CONSTINT: 16 if sm3 else 0,
-                RT.CONSTBOOL: 16 if sm3 else 0, RT.MISCTYPE: 2 if sm3 else 0, RT.DEPTHOUT: 1,
-                RT.LOOP: 1 if sm3 else 0}.get(kind, 0)
+        return self.limits.get(kind, 0)
 
     def run(self) -> None:
         setup_done = False
         flow: list[tuple[bc.Op, bool]] = []  # open blocks: (opcode, dynamic)
         outputs: dict[int, int] = {}
         deps: dict[tuple[int, int], int] = {}  # (temp, component) -> order of the texture reads it depends on
+        profile = "ps_3_0" if self.sm3 else "ps_2_0"
         for inst in self.insts:
             op = inst.op
             info = bc.OPS[op]
-            profile = "ps_3_0" if self.sm3 else "ps_2_0"
             if profile not in info.profiles:
                 self.problem(inst, f"not available in {profile}")
                 continue
@@ -181,18 +217,20 @@ class _Checker:
                 continue
             setup_done = True
             self.count(inst)
-            dynamic = any(d for _, d in flow)
-            self.flow(inst, flow, dynamic)
+            dynamic = bool(flow) and any(d for _, d in flow)
+            if op in FLOW_OPS:
+                self.flow(inst, flow, dynamic)
             if op in GRADIENT_OPS and dynamic:
                 self.problem(inst, "a gradient instruction inside dynamic flow control")
             for i, src in enumerate(inst.srcs):
                 self.source(inst, i, src)
             self.ports(inst)
             self.special(inst)
-            written_before = set(self.written)
-            if inst.dst is not None:
+            dst = inst.dst
+            rewrites = dst is not None and dst.kind == RT.TEMP and dst.number in self.written
+            if dst is not None:
                 self.destination(inst, outputs, dynamic)
-            self.dependency(inst, deps, written_before)
+            self.dependency(inst, deps, rewrites)
         if flow:
             self.r.problems.append("flow control left open at the end")
         if not self.sm3:
@@ -289,35 +327,41 @@ class _Checker:
         op = inst.op
         kind = src.kind
         name = bc.register_name(kind, src.number)
-        if kind not in (RT.TEMP, RT.CONST, RT.TEXTURE, RT.INPUT, RT.SAMPLER, RT.CONSTINT, RT.CONSTBOOL,
-                        RT.MISCTYPE, RT.LOOP):
+        if kind not in READABLE:
             self.problem(inst, f"{name} cannot be read")
             return
         if src.number >= self.limit(kind):
             self.problem(inst, f"{name} does not exist in this profile")
+        readers = FLOW_READERS.get(kind)
+        if readers is not None and op not in readers:
+            names = ", ".join(bc.OPS[o].mnemonic for o in readers)
+            self.problem(inst, f"{name} is read only by flow control ({names})")
+            return
         if src.relative:
             self.problem(inst, f"{name}: relative addressing is not used by pixel shaders here")
         mod = src.modifier
-        allowed = {0, bc.SourceModifier.NEG} | ({bc.SourceModifier.ABS, bc.SourceModifier.ABSNEG} if self.sm3 else set())
-        if op is bc.Op.TEXKILL:
-            if kind not in (RT.TEMP, RT.TEXTURE):
+        allowed = _MODIFIERS[self.sm3]
+        texkill = op is bc.Op.TEXKILL
+        texture = op in TEXTURE_OPS
+        if texkill:
+            if kind not in KILLABLE:
                 self.problem(inst, "texkill takes r# or t#")
         elif mod not in allowed:
             self.problem(inst, f"{name}: source modifier {mod} is not allowed in this profile")
-        if op in TEXTURE_OPS and mod != 0:
+        if texture and mod != 0:
             self.problem(inst, f"{name}: texture reads take no source modifier")
         reads = self.read_lanes(inst, index)
-        swz = src.swizzle if op is not bc.Op.TEXKILL else (0, 1, 2, 3)
+        swz = src.swizzle if not texkill else (0, 1, 2, 3)
         comps = {swz[lane] for lane in reads}
         if kind == RT.SAMPLER:
-            if not (op in TEXTURE_OPS and index == 1):
+            if not (texture and index == 1):
                 self.problem(inst, "a sampler read outside a texture instruction")
             if (kind, src.number) not in self.declared:
                 self.problem(inst, f"{name} is not declared")
             if not self.sm3 and swz != (0, 1, 2, 3):
                 self.problem(inst, f"{name}: ps_2_0 texture reads take no swizzle")
             return
-        if kind in (RT.TEXTURE, RT.INPUT, RT.MISCTYPE):
+        if kind in DECLARED_INPUTS:
             mask = self.declared.get((kind, src.number))
             if mask is None:
                 self.problem(inst, f"{name} is not declared")
@@ -328,70 +372,58 @@ class _Checker:
             have = self.written.get(src.number, 0)
             if any(not have >> c & 1 for c in comps):
                 self.problem(inst, f"{name}: reads a component never written before")
-        if kind == RT.CONST and not self.sm3 and op is bc.Op.SINCOS and index > 0:
+        if index > 0 and op is bc.Op.SINCOS and kind == RT.CONST and not self.sm3:
             want = bc.SINCOS_CONST1 if index == 1 else bc.SINCOS_CONST2
             have_values = self.const_values.get(src.number)
             if have_values is None or tuple(bc.token_float(t) for t in have_values) != tuple(
                     bc.token_float(bc.float_token(v)) for v in want) or swz != (0, 1, 2, 3):
                 self.problem(inst, f"{name} does not hold D3DSINCOSCONST{index}")
         # swizzles
-        if op in SCALAR_SOURCE_OPS or (op is bc.Op.DP2ADD and index == 2) or (op is bc.Op.SINCOS and index == 0):
+        if op in SCALAR_SOURCE_OPS or (op, index) in REPLICATE_SOURCES:
             if len(set(swz)) != 1:
                 self.problem(inst, f"{name}: needs a replicate swizzle")
         elif not self.sm3:
-            if op in TEXTURE_OPS and index == 0 and swz != (0, 1, 2, 3):
+            if texture and index == 0 and swz != (0, 1, 2, 3):
                 self.problem(inst, f"{name}: ps_2_0 texture reads take no swizzle")
             elif swz not in PS2_SWIZZLES:
                 self.problem(inst, f"{name}: swizzle .{''.join('xyzw'[c] for c in swz)} is not a ps_2_0 swizzle")
         if op is bc.Op.CRS and swz != (0, 1, 2, 3):
             self.problem(inst, "crs takes unswizzled sources")
-        if op in TEXTURE_OPS and index == 0 and kind not in ((RT.TEMP, RT.INPUT) if self.sm3 else (RT.TEMP, RT.TEXTURE)):
+        if texture and index == 0 and kind not in COORDINATES[self.sm3]:
             self.problem(inst, f"{name}: texture coordinates come from r# or {'v#' if self.sm3 else 't#'}")
 
-    def read_lanes(self, inst: _Inst, index: int) -> list[int]:
+    def read_lanes(self, inst: _Inst, index: int) -> tuple[int, ...]:
         op = inst.op
-        if op in SCALAR_SOURCE_OPS:
-            return [0]
-        if op is bc.Op.DP3 or op is bc.Op.CRS:
-            return [0, 1, 2]
-        if op is bc.Op.DP4:
-            return [0, 1, 2, 3]
-        if op is bc.Op.DP2ADD:
-            return [0, 1] if index < 2 else [0]
-        if op is bc.Op.SINCOS:
-            return [0] if index == 0 else [0, 1, 2, 3]
-        if op is bc.Op.NRM:
-            return [0, 1, 2]
-        if op is bc.Op.TEXKILL:
-            return [0, 1, 2]
+        fixed = _FIXED_LANES.get(op)
+        if fixed is not None:
+            return fixed[index] if index < len(fixed) else fixed[-1]
         if op in TEXTURE_OPS:
             if index == 1:
-                return [0, 1, 2, 3]
+                return (0, 1, 2, 3)
             sampler = inst.srcs[1] if len(inst.srcs) > 1 else None
             texture = self.declared.get((RT.SAMPLER, sampler.number), 2) if sampler is not None else 2
-            lanes = [0, 1] if texture == 2 else [0, 1, 2]
+            lanes = (0, 1) if texture == 2 else (0, 1, 2)
             if op is bc.Op.TEXLDL or (op is bc.Op.TEX and inst.controls in (bc.TEXLD_PROJECT, bc.TEXLD_BIAS)):
-                lanes = lanes + [3]
+                lanes = lanes + (3,)
             return lanes
-        if op in (bc.Op.IFC, bc.Op.BREAKC, bc.Op.IF, bc.Op.REP, bc.Op.LOOP, bc.Op.BREAKP):
-            return [0]
         if inst.dst is not None:
             return _mask_comps(inst.dst.mask)
-        return [0, 1, 2, 3]
+        return (0, 1, 2, 3)
 
     def ports(self, inst: _Inst) -> None:
         srcs = inst.srcs if not (inst.op is bc.Op.SINCOS and not self.sm3) else inst.srcs[:1]
-        consts = [(s.kind, s.number) for s in srcs if s.kind == RT.CONST]
+        const, temp, texture, v = RT.CONST, RT.TEMP, RT.TEXTURE, RT.INPUT
+        consts = [s.number for s in srcs if s.kind == const]
         if len(set(consts)) > 1:
             self.problem(inst, "reads more than one constant register")
         if not self.sm3 and len(consts) > 2:
             self.problem(inst, "reads a constant register more than twice")
-        inputs = [(s.kind, s.number) for s in srcs if s.kind in (RT.TEXTURE, RT.INPUT)]
+        inputs = [(s.kind, s.number) for s in srcs if s.kind == texture or s.kind == v]
         if not self.sm3 and len(inputs) > 1:
             self.problem(inst, "reads more than one input register")
-        if self.sm3 and len(set(i for i in inputs if i[0] == RT.INPUT)) > 1:
+        if self.sm3 and len(set(i for i in inputs if i[0] == v)) > 1:
             self.problem(inst, "reads more than one v# register")
-        temps = {s.number for s in srcs if s.kind == RT.TEMP}
+        temps = {s.number for s in srcs if s.kind == temp}
         if len(temps) > 3:
             self.problem(inst, "reads more than three temporaries")
 
@@ -412,8 +444,9 @@ class _Checker:
             if op is bc.Op.CRS and dst.mask not in (1, 2, 4, 3, 5, 6, 7):
                 self.problem(inst, "crs writes a subset of .xyz")
         if op in TEXTURE_OPS and dst is not None:
-            if dst.kind != RT.TEMP:
-                self.problem(inst, "texture reads write a temporary")
+            # ps_3_0 texld may write an output: fxc's own listings do (`texld oC0, v0, s0`)
+            if dst.kind != RT.TEMP and not (self.sm3 and dst.kind == RT.COLOROUT):
+                self.problem(inst, "texture reads write a temporary" + (" or oC#" if self.sm3 else ""))
             if not self.sm3 and dst.mask != 0xF:
                 self.problem(inst, "ps_2_0 texture reads write .xyzw")
         if op is bc.Op.SINCOS and self.sm3 and len(inst.srcs) != 1:
@@ -423,16 +456,16 @@ class _Checker:
         dst = inst.dst
         assert dst is not None
         name = bc.register_name(dst.kind, dst.number)
-        if dst.kind not in (RT.TEMP, RT.COLOROUT, RT.DEPTHOUT):
+        if dst.kind not in WRITABLE:
             self.problem(inst, f"{name} cannot be written")
             return
         if dst.number >= self.limit(dst.kind):
             self.problem(inst, f"{name} does not exist in this profile")
         if dst.shift:
             self.problem(inst, "shift modifiers do not exist in ps_2_0 and up")
-        if dst.modifiers & bc.ResultModifier.SATURATE and inst.op in NO_SAT_OPS:
+        if dst.modifiers & SATURATE and inst.op in NO_SAT_OPS:
             self.problem(inst, "_sat on a texture instruction")
-        if dst.modifiers & bc.ResultModifier.CENTROID:
+        if dst.modifiers & CENTROID:
             self.problem(inst, "centroid on an instruction result")
         if dst.mask == 0:
             self.problem(inst, "an empty write mask")
@@ -454,7 +487,7 @@ class _Checker:
         if dst.kind == RT.COLOROUT:
             outputs[dst.number] = outputs.get(dst.number, 0) | dst.mask
 
-    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], written_before: set[int]) -> None:
+    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], rewrites: bool) -> None:
         """Dependent texture read orders, by texld's definition in the D3D9 reference, tracked per
         component of each temporary: a read's order comes from the components its coordinate
         lanes read, and a destination register written before counts whole."""
@@ -474,7 +507,7 @@ class _Checker:
             order = 0
             if inst.srcs[0].kind == RT.TEMP:
                 order = max(1, level(0) + 1)
-            if dst is not None and dst.kind == RT.TEMP and dst.number in written_before:
+            if rewrites:  # the texld writes a temporary written before
                 order = max(order, 1, max(deps.get((dst.number, k), -1) for k in range(4)) + 1)
             self.r.dependent_order = max(self.r.dependent_order, order)
             if dst is not None and dst.kind == RT.TEMP:
@@ -482,6 +515,7 @@ class _Checker:
                     deps[(dst.number, k)] = order
             return
         if dst is not None and dst.kind == RT.TEMP:
-            value = max((level(i) for i in range(len(inst.srcs))), default=-1)
+            # before the first texture read every value is of order -1: no need to look
+            value = -1 if self.r.dependent_order < 0 else max((level(i) for i in range(len(inst.srcs))), default=-1)
             for k in _mask_comps(dst.mask):
                 deps[(dst.number, k)] = value
