@@ -56,6 +56,7 @@ DECLARED_INPUTS = frozenset({RT.TEXTURE, RT.INPUT, RT.MISCTYPE})
 KILLABLE = frozenset({RT.TEMP, RT.TEXTURE})
 COORDINATES = {True: frozenset({RT.TEMP, RT.INPUT}), False: frozenset({RT.TEMP, RT.TEXTURE})}  # by sm3
 REPLICATE_SOURCES = frozenset({(bc.Op.DP2ADD, 2), (bc.Op.SINCOS, 0)})  # besides every source of SCALAR_SOURCE_OPS
+SPECIAL_OPS = TEXTURE_OPS | {bc.Op.SINCOS, bc.Op.NRM, bc.Op.CRS}  # those `special` has rules for
 SATURATE = int(bc.ResultModifier.SATURATE)
 CENTROID = int(bc.ResultModifier.CENTROID)
 
@@ -220,8 +221,10 @@ class _Checker:
                 self.problem(inst, "a gradient instruction inside dynamic flow control")
             for i, src in enumerate(inst.srcs):
                 self.source(inst, i, src)
-            self.ports(inst)
-            self.special(inst)
+            if len(inst.srcs) > 1:  # every read-port rule needs two sources or more
+                self.ports(inst)
+            if op in SPECIAL_OPS:
+                self.special(inst)
             dst = inst.dst
             rewrites = dst is not None and dst.kind == RT.TEMP and dst.number in self.written
             if dst is not None:
