@@ -391,9 +391,8 @@ def destination_token(kind: RegType | int, number: int, mask: int = WRITEMASK_AL
 def source_token(kind: RegType | int, number: int, swizzle: tuple[int, int, int, int] = IDENTITY_SWIZZLE,
                  modifier: SourceModifier | int = SourceModifier.NONE, relative: bool = False) -> int:
     """`swizzle` is the component each of x, y, z, w reads (0..3)."""
-    bits = 0
-    for i, c in enumerate(swizzle):
-        bits |= (c & 3) << (16 + 2 * i)
+    x, y, z, w = swizzle
+    bits = ((x & 3) | (y & 3) << 2 | (z & 3) << 4 | (w & 3) << 6) << 16
     return (_register_bits(int(kind), number) | bits | (int(modifier) & 0xF) << 24
             | (RELATIVE_ADDRESSING if relative else 0))
 

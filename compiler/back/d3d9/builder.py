@@ -176,21 +176,24 @@ class Builder:
         `identity`: the operand must read its register unswizzled (ps_2_0 texld coordinates)."""
         lanes = range(len(comps)) if lanes is None else lanes
         # one pass over the lanes: all literals, or all of one register with the same modifiers?
-        literals = 0
-        regs = set()
+        literals = False
+        one: RegComp | None = None  # the first register component; `mixed` once another differs
+        mixed = False
         for k in lanes:
             c = comps[k]
             if isinstance(c, float):
-                literals += 1
-            else:
-                regs.add((c.reg, c.neg, c.abs))
-        if not regs:
+                literals = True
+            elif one is None:
+                one = c
+            elif not mixed and (c.neg != one.neg or c.abs != one.abs or (c.reg is not one.reg and c.reg != one.reg)):
+                mixed = True
+        if one is None:
             values = [0.0, 0.0, 0.0, 0.0]
             for k in lanes:
                 values[k] = comps[k]  # type: ignore[assignment]
             return Src(Lit(tuple(values)))  # type: ignore[arg-type]
         first = comps[lanes[0]]
-        if len(regs) == 1 and not literals:
+        if not mixed and not literals:
             swz = list(IDENTITY) if identity else [first.comp] * 4  # type: ignore[union-attr]
             for k in lanes:
                 swz[k] = comps[k].comp  # type: ignore[union-attr]

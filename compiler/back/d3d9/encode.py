@@ -14,13 +14,18 @@ from dataclasses import dataclass, field
 
 from ... import d3d9_bytecode as bc
 from ...types import SamplerDim
-from .asm import REGTYPE, Fixed, Inst, Lanes, Lit, Op, Src, VReg, lanes_of, mask_components, src_lanes
+from .asm import COMPONENTWISE_OPS, REGTYPE, SCALAR_OPS, Fixed, Inst, Lit, Op, Src, VReg, mask_components, src_lanes
 from .builder import PS2_SWIZZLES
 
 _TEXTURE_TYPES = {SamplerDim.D1: bc.TextureType.TEX_2D, SamplerDim.D2: bc.TextureType.TEX_2D,
                   SamplerDim.GENERIC: bc.TextureType.TEX_2D, SamplerDim.D3: bc.TextureType.VOLUME,
                   SamplerDim.CUBE: bc.TextureType.CUBE}
 _USAGE = {"texcoord": bc.DeclUsage.TEXCOORD, "color": bc.DeclUsage.COLOR}
+# modifier bits as plain ints: IntFlag arithmetic runs in Python, once per operand otherwise
+_SATURATE = int(bc.ResultModifier.SATURATE)
+_PARTIAL = int(bc.ResultModifier.PARTIAL_PRECISION)
+_SOURCE_MODIFIER = {(False, False): int(bc.SourceModifier.NONE), (True, False): int(bc.SourceModifier.NEG),
+                    (False, True): int(bc.SourceModifier.ABS), (True, True): int(bc.SourceModifier.ABSNEG)}
 
 
 @dataclass
@@ -88,7 +93,7 @@ def _dst_token(inst: Inst) -> int:
     dst = inst.dst
     assert dst is not None
     (kind, number), offset = _register(dst.reg)
-    modifiers = (bc.ResultModifier.SATURATE if inst.sat else 0) | (bc.ResultModifier.PARTIAL_PRECISION if inst.pp else 0)
+    modifiers = (_SATURATE if inst.sat else 0) | (_PARTIAL if inst.pp else 0)
     return bc.destination_token(kind, number, mask=(dst.mask << offset) & 0xF, modifiers=modifiers)
 
 
@@ -96,14 +101,13 @@ def physical_swizzle(inst: Inst, index: int, src: Src, sm3: bool) -> tuple[int, 
     """The token's swizzle: for each physical lane, the physical component it reads."""
     _, src_offset = _register(src.reg) if not isinstance(src.reg, Lit) else ((0, 0), 0)
     lanes = src_lanes(inst, index)
-    policy = lanes_of(inst.op)
+    op = inst.op
     dst_offset = 0
-    if policy is Lanes.COMPONENTWISE and inst.dst is not None:
+    if op in COMPONENTWISE_OPS and inst.dst is not None:
         _, dst_offset = _register(inst.dst.reg)
-    used: dict[int, int] = {}
-    for k in lanes:
-        used[k + dst_offset] = src_offset + src.swz[k]
-    if policy is Lanes.SCALAR or len(set(used.values())) == 1:
+    swz = src.swz
+    used = {k + dst_offset: src_offset + swz[k] for k in lanes}
+    if op in SCALAR_OPS or len(set(used.values())) == 1:
         c = next(iter(used.values()))
         return (c, c, c, c)
     fill = tuple(used.get(p, p) for p in range(4))
@@ -118,11 +122,7 @@ def physical_swizzle(inst: Inst, index: int, src: Src, sm3: bool) -> tuple[int, 
 def _src_token(inst: Inst, index: int, src: Src, sm3: bool) -> int:
     (kind, number), _ = _register(src.reg)
     swizzle = physical_swizzle(inst, index, src, sm3)
-    if src.abs:
-        modifier = bc.SourceModifier.ABSNEG if src.neg else bc.SourceModifier.ABS
-    else:
-        modifier = bc.SourceModifier.NEG if src.neg else bc.SourceModifier.NONE
-    return bc.source_token(kind, number, swizzle, modifier)
+    return bc.source_token(kind, number, swizzle, _SOURCE_MODIFIER[(src.neg, src.abs)])
 
 
 __all__ = ["Declarations", "encode", "instruction_tokens", "physical_swizzle", "mask_components"]
