@@ -14,7 +14,19 @@ from dataclasses import dataclass, field
 
 from ... import d3d9_bytecode as bc
 from ...types import SamplerDim
-from .asm import COMPONENTWISE_OPS, REGTYPE, SCALAR_OPS, Fixed, Inst, Lit, Op, Src, VReg, mask_components, src_lanes
+from .asm import (
+    COMPONENTWISE_OPS,
+    REGTYPE,
+    SCALAR_OPS,
+    Fixed,
+    Inst,
+    Lit,
+    Op,
+    Src,
+    VReg,
+    mask_components,
+    src_lanes,
+)
 from .builder import PS2_SWIZZLES
 
 _TEXTURE_TYPES = {SamplerDim.D1: bc.TextureType.TEX_2D, SamplerDim.D2: bc.TextureType.TEX_2D,
