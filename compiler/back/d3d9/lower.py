@@ -114,6 +114,13 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.inputs: dict[tuple[str, int], Input] = {}
         self.outputs = Outputs()
         self._flag_ids = 0
+        # node type -> the (unbound: no reference cycle) method `_<TypeName>` that lowers it, looked
+        # up once instead of by name at every node
+        cls = type(self)
+        self.handlers: dict[type, Callable] = {t: getattr(cls, "_" + t.__name__) for t in _NODE_TYPES
+                                               if hasattr(cls, "_" + t.__name__)}
+        self.consts: dict[int, Value] = {}  # id of an ir.Const -> its value
+        self.uniforms: dict[int, Value] = {}  # id of a uniform variable -> its registers' value
 
     # ------------------------------------------------------------------ the whole shader
     def run(self) -> None:
@@ -156,6 +163,12 @@ class Lowering(Ops, Exprs, Intrinsics):
         return self.env[key]
 
     def uniform_value(self, var: ir.Variable, span: object) -> Value:
+        value = self.uniforms.get(id(var))
+        if value is None:
+            value = self.uniforms[id(var)] = self._uniform_registers(var, span)
+        return value
+
+    def _uniform_registers(self, var: ir.Variable, span: object) -> Value:
         reg = var.register
         if reg is None:
             raise BackendError("X4500", f"'{var.name}' has no register", span)
@@ -249,10 +262,10 @@ class Lowering(Ops, Exprs, Intrinsics):
             return
         if s.span is not None:
             self.b.span = s.span
-        handler: Callable | None = getattr(self, "_" + type(s).__name__, None)
+        handler: Callable | None = self.handlers.get(type(s))
         if handler is None:
             raise BackendError("SZ3100", f"the D3D9 back end cannot compile a {type(s).__name__}", s.span)
-        handler(s)
+        handler(self, s)
 
     def _Block(self, s: ir.Block) -> None:
         for inner in s.body:
@@ -704,6 +717,13 @@ class Lowering(Ops, Exprs, Intrinsics):
 
 
 # --------------------------------------------------------------------------- helpers
+def _subclasses(base: type) -> list[type]:
+    return [base] + [t for sub in base.__subclasses__() for t in _subclasses(sub)]
+
+
+_NODE_TYPES = tuple(_subclasses(ir.Expr) + _subclasses(ir.Stmt))
+
+
 def _as_cond(v: object) -> Cond:
     if isinstance(v, Cond):
         return v

@@ -33,12 +33,12 @@ class Exprs:
 
     # ------------------------------------------------------------------ entry points
     def ex(self, e: ir.Expr):  # -> Value
-        handler = getattr(self, "_" + type(e).__name__, None)
+        handler = self.handlers.get(type(e))  # type: ignore[attr-defined]
         if handler is None:
             from .lower import BackendError
 
             raise BackendError("SZ3100", f"the D3D9 back end cannot compile a {type(e).__name__}", e.span)
-        return handler(e)
+        return handler(self, e)
 
     def num(self, e: ir.Expr) -> Num:
         v = self.ex(e)
@@ -58,7 +58,11 @@ class Exprs:
 
     # ------------------------------------------------------------------ leaves
     def _Const(self, e: ir.Const):
-        return self.unflatten(e.type, list(e.value))
+        # a literal's value is the same every time (unrolled loops read the same literals again)
+        value = self.consts.get(id(e))  # type: ignore[attr-defined]
+        if value is None:
+            value = self.consts[id(e)] = self.unflatten(e.type, list(e.value))  # type: ignore[attr-defined]
+        return value
 
     def unflatten(self, t: Type, values: list):
         from .lower import Agg
