@@ -13,6 +13,7 @@ Folding, simplification and common subexpressions happen as code is written (bui
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Callable
 
 from .asm import (
     COMPONENTWISE_OPS,
@@ -40,27 +41,48 @@ _SHRINKABLE = COMPONENTWISE_OPS | SCALAR_OPS | {Op.DP3, Op.DP4, Op.DP2ADD, Op.SI
 
 
 def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
-    code = dead_code(code)
+    reads = _Reads()  # shared by the dead-code passes: most instructions outlive several
+    code = dead_code(code, reads)
     for _ in range(3):
         before = len(code)
         code = fuse_mad(code, sm3)
         code = retarget(code, sm3)
-        code = dead_code(code)
+        code = dead_code(code, reads)
         if len(code) == before:
             break
     return code
 
 
-def _uses(code: list[Inst]) -> Counter:
-    reads: list = []
+class _Reads:
+    """The components each instruction reads (regalloc.references), remembered per instruction.
+    The passes here replace an instruction rather than change its sources; only dead code changes
+    one in place, its write mask (which decides a component-wise instruction's lanes), so an
+    entry holds while the mask it was computed for does."""
+
+    def __init__(self) -> None:
+        self._known: dict[Inst, tuple[int | None, list[tuple[VReg, int]]]] = {}
+
+    def __call__(self, inst: Inst) -> list[tuple[VReg, int]]:
+        mask = inst.dst.mask if inst.dst is not None else None
+        known = self._known.get(inst)
+        if known is not None and known[0] == mask:
+            return known[1]
+        reads = references(inst)[0]
+        self._known[inst] = (mask, reads)
+        return reads
+
+
+def _uses(code: list[Inst], reads: Callable[[Inst], list[tuple[VReg, int]]]) -> Counter:
+    every: list = []
     for inst in code:
-        reads += references(inst)[0]
-    return Counter(reads)  # counted in one C loop, not an update per instruction
+        every += reads(inst)
+    return Counter(every)  # counted in one C loop, not an update per instruction
 
 
-def dead_code(code: list[Inst]) -> list[Inst]:
+def dead_code(code: list[Inst], reads: Callable[[Inst], list[tuple[VReg, int]]] | None = None) -> list[Inst]:
     """Drop instructions nothing reads; trim write masks to what is read."""
-    uses = _uses(code)
+    reads = reads if reads is not None else (lambda inst: references(inst)[0])
+    uses = _uses(code, reads)
     keep = [True] * len(code)
     # What may go: results in virtual registers that are not homes (a home is a variable's register
     # across flow control, read in later iterations: it stays whole). Trimming never changes this.
@@ -85,39 +107,31 @@ def dead_code(code: list[Inst]) -> list[Inst]:
                 continue
             keep[at] = False
             changed = True
-            for key in references(inst)[0]:
+            for key in reads(inst):
                 uses[key] -= 1
     return [inst for inst, k in zip(code, keep, strict=True) if k]
 
 
-def _definitions(code: list[Inst]) -> dict[int, list[int]]:
-    """VReg id -> indices of the instructions writing it."""
+def _index(code: list[Inst]) -> tuple[dict[int, list[int]], dict[int, list[int]], list[int]]:
+    """One walk over the code for what fuse_mad and retarget look up: VReg id -> indices of the
+    instructions writing it; VReg id -> indices of its readers (once per source reading it); and
+    flow[i], the flow-control instructions before index i, so that whether there is one between two
+    instructions is a subtraction, not a scan (the passes replace instructions in place but never
+    add or remove flow control, so the counts hold through a pass)."""
     defs: dict[int, list[int]] = {}
-    for at, inst in enumerate(code):
-        if inst.dst is not None and isinstance(inst.dst.reg, VReg):
-            defs.setdefault(inst.dst.reg.id, []).append(at)
-    return defs
-
-
-def _readers(code: list[Inst]) -> dict[int, list[int]]:
     readers: dict[int, list[int]] = {}
-    for at, inst in enumerate(code):
-        for s in inst.srcs:
-            if isinstance(s.reg, VReg):
-                readers.setdefault(s.reg.id, []).append(at)
-    return readers
-
-
-def _flow_counts(code: list[Inst]) -> list[int]:
-    """counts[i]: the flow-control instructions before index i, so that whether there is one
-    between two instructions is a subtraction, not a scan (the passes below replace instructions
-    in place but never add or remove flow control, so the counts hold through a pass)."""
-    counts = [0]
+    flow = [0]
     n = 0
-    for inst in code:
+    for at, inst in enumerate(code):
+        dst = inst.dst
+        if dst is not None and isinstance(dst.reg, VReg):
+            defs.setdefault(dst.reg.id, []).append(at)
+        for src in inst.srcs:
+            if isinstance(src.reg, VReg):
+                readers.setdefault(src.reg.id, []).append(at)
         n += inst.op in FLOW_OPS
-        counts.append(n)
-    return counts
+        flow.append(n)
+    return defs, readers, flow
 
 
 def _between_flow(counts: list[int], a: int, b: int) -> bool:
@@ -127,9 +141,7 @@ def _between_flow(counts: list[int], a: int, b: int) -> bool:
 def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
     """`op t; ...; mov d.m, t.s` (t read only by the mov) becomes `op d.m` with remapped sources;
     a `mov_sat` puts _sat on the op (saturate() after the instruction that computes its argument)."""
-    defs = _definitions(code)
-    readers = _readers(code)
-    flow = _flow_counts(code)
+    defs, readers, flow = _index(code)
     removed: set[int] = set()
     for at, mov in enumerate(code):
         if mov.op is not Op.MOV or mov.dst is None:
@@ -237,9 +249,7 @@ def _legal(src: Src, lanes: list[int], sm3: bool) -> bool:
 
 def fuse_mad(code: list[Inst], sm3: bool) -> list[Inst]:
     """mul t, a, b + add d, t, c (t read only by the add) -> mad d, a, b, c."""
-    defs = _definitions(code)
-    readers = _readers(code)
-    flow = _flow_counts(code)
+    defs, readers, flow = _index(code)
     removed: set[int] = set()
     for at, add in enumerate(code):
         if add.op is not Op.ADD or add.dst is None:
