@@ -274,13 +274,13 @@ class Builder:
 
     def _instruction(self, op: Op, cols: list[list[Comp]], sat: bool = False, controls: int = 0,
                      size: int | None = None, aligned: bool = False) -> list[RegComp]:
-        key = (op, tuple(self._keys(c) for c in cols), sat, controls, size)
+        key = (op, tuple(map(self._keys, cols)), sat, controls, size)
         found = self._cse.get(key)
         if found is not None:
             return found
         m = size if size is not None else len(cols[0])
         dst = self.vreg(m, aligned=aligned)
-        srcs = [self.source(col) for col in cols]
+        srcs = list(map(self.source, cols))
         self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat=sat, controls=controls))
         out = [RegComp(dst, k) for k in range(m)]
         self._cse[key] = out
@@ -330,7 +330,7 @@ class Builder:
         """A fixed-lane instruction: source i reads cols[i][k] in lane k; the result has `size`
         components (a replicated scalar: 1). `identity` lists sources that must be unswizzled;
         `read` (texture reads) the lanes of the coordinates (and gradients) that matter."""
-        key = (op, tuple(self._keys(c) for c in cols), controls, size, identity, read)
+        key = (op, tuple(map(self._keys, cols)), controls, size, identity, read)
         found = self._cse.get(key)
         if found is not None:
             return found

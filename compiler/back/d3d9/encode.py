@@ -111,12 +111,13 @@ def _dst_token(inst: Inst) -> int:
 
 def physical_swizzle(inst: Inst, index: int, src: Src, sm3: bool) -> tuple[int, int, int, int]:
     """The token's swizzle: for each physical lane, the physical component it reads."""
-    _, src_offset = _register(src.reg) if not isinstance(src.reg, Lit) else ((0, 0), 0)
+    # the registers' offsets (callers have turned both registers into tokens: they are allocated)
+    src_offset = src.reg.offset if isinstance(src.reg, VReg) else 0
     lanes = src_lanes(inst, index)
     op = inst.op
     dst_offset = 0
-    if op in COMPONENTWISE_OPS and inst.dst is not None:
-        _, dst_offset = _register(inst.dst.reg)
+    if op in COMPONENTWISE_OPS and inst.dst is not None and isinstance(inst.dst.reg, VReg):
+        dst_offset = inst.dst.reg.offset
     swz = src.swz
     used = {k + dst_offset: src_offset + swz[k] for k in lanes}
     if op in SCALAR_OPS or len(set(used.values())) == 1:
