@@ -50,6 +50,7 @@ from .lower_ops import Ops
 from .values import Comp, Cond, CondComp, Num, RegComp, Value, cond_literal
 
 MAX_REP = 255  # the largest rep count ps_3_0 takes
+_FLAG_KINDS = frozenset({"returned", "broken", "continued"})  # env keys (kind, id) of the flags
 
 
 def _is_num(v: object) -> bool:
@@ -186,7 +187,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         return key
 
     def flag_keys(self) -> list:
-        return [k for k in self.env if isinstance(k, tuple) and k[0] in ("returned", "broken", "continued")]
+        return [k for k in self.env if isinstance(k, tuple) and k[0] in _FLAG_KINDS]
 
     def running(self, keys: list | None = None) -> Cond | None:
         """The condition under which code here runs (None: every pixel that got here), from the
@@ -202,7 +203,8 @@ class Lowering(Ops, Exprs, Intrinsics):
 
     def dead(self) -> bool:
         """Every pixel that reached this point has returned, broken or continued."""
-        return any(self.env[k] is True for k in self.flag_keys())
+        # one pass over env without building flag_keys(): this runs before every statement
+        return any(v is True and isinstance(k, tuple) and k[0] in _FLAG_KINDS for k, v in self.env.items())
 
     def set_var(self, var_key: object, value: Value) -> None:
         """An assignment: pixels a flag has stopped keep the old value."""
