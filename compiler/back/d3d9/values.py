@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 import struct
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .asm import Fixed, VReg
 
@@ -26,12 +26,20 @@ from .asm import Fixed, VReg
 # builds hundreds of thousands of them over the sample library.
 
 
-@dataclass(slots=True, unsafe_hash=True)  # immutable: see VALUE_CLASSES
+@dataclass(slots=True, eq=True)  # immutable: see VALUE_CLASSES
 class RegComp:
     reg: VReg | Fixed
     comp: int
     neg: bool = False
     abs: bool = False
+    _hash: int = field(default=0, init=False, repr=False, compare=False)
+
+    def __hash__(self) -> int:
+        # remembered: every CSE key holds register components, and a key is hashed on each lookup
+        h = self._hash
+        if not h:
+            h = self._hash = hash((self.reg, self.comp, self.neg, self.abs)) or 1
+        return h
 
     def negated(self) -> RegComp:
         return RegComp(self.reg, self.comp, not self.neg, self.abs)
