@@ -112,23 +112,25 @@ def dead_code(code: list[Inst], reads: Callable[[Inst], list[tuple[VReg, int]]] 
     return [inst for inst, k in zip(code, keep, strict=True) if k]
 
 
-def _index(code: list[Inst]) -> tuple[dict[int, list[int]], dict[int, list[int]], list[int]]:
-    """One walk over the code for what fuse_mad and retarget look up: VReg id -> indices of the
-    instructions writing it; VReg id -> indices of its readers (once per source reading it); and
-    flow[i], the flow-control instructions before index i, so that whether there is one between two
+def _index(code: list[Inst]) -> tuple[dict[int, int], dict[int, int], list[int]]:
+    """One walk over the code for what fuse_mad and retarget look up: VReg id -> the index of the
+    instruction writing it (-1 when several do); VReg id -> how many sources read it; and flow[i],
+    the flow-control instructions before index i, so that whether there is one between two
     instructions is a subtraction, not a scan (the passes replace instructions in place but never
     add or remove flow control, so the counts hold through a pass)."""
-    defs: dict[int, list[int]] = {}
-    readers: dict[int, list[int]] = {}
+    defs: dict[int, int] = {}
+    readers: dict[int, int] = {}
     flow = [0]
     n = 0
     for at, inst in enumerate(code):
         dst = inst.dst
         if dst is not None and isinstance(dst.reg, VReg):
-            defs.setdefault(dst.reg.id, []).append(at)
+            vid = dst.reg.id
+            defs[vid] = at if vid not in defs else -1
         for src in inst.srcs:
             if isinstance(src.reg, VReg):
-                readers.setdefault(src.reg.id, []).append(at)
+                vid = src.reg.id
+                readers[vid] = readers.get(vid, 0) + 1
         n += inst.op in FLOW_OPS
         flow.append(n)
     return defs, readers, flow
@@ -150,9 +152,9 @@ def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
         t = src.reg
         if not isinstance(t, VReg) or t.home or src.neg or src.abs:
             continue
-        if len(defs.get(t.id, [])) != 1 or len(readers.get(t.id, [])) != 1:
+        d_at = defs.get(t.id, -1)  # t's only definition
+        if d_at < 0 or readers.get(t.id, 0) != 1:
             continue
-        d_at = defs[t.id][0]
         op_inst = code[d_at]
         if d_at in removed or d_at > at or _between_flow(flow, d_at, at):
             continue
@@ -259,9 +261,9 @@ def fuse_mad(code: list[Inst], sm3: bool) -> list[Inst]:
             t = s.reg
             if not isinstance(t, VReg) or t.home or s.abs:
                 continue
-            if len(defs.get(t.id, [])) != 1 or len(readers.get(t.id, [])) != 1:
+            d_at = defs.get(t.id, -1)  # t's only definition
+            if d_at < 0 or readers.get(t.id, 0) != 1:
                 continue
-            d_at = defs[t.id][0]
             mul = code[d_at]
             if mul.op is not Op.MUL or mul.sat or d_at in removed or _between_flow(flow, d_at, at):
                 continue
