@@ -219,8 +219,9 @@ class _Checker:
                 self.flow(inst, flow, dynamic)
             if op in GRADIENT_OPS and dynamic:
                 self.problem(inst, "a gradient instruction inside dynamic flow control")
+            lanes = [self.read_lanes(inst, i) for i in range(len(inst.srcs))]  # for source and dependency
             for i, src in enumerate(inst.srcs):
-                self.source(inst, i, src)
+                self.source(inst, i, src, lanes[i])
             if len(inst.srcs) > 1:  # every read-port rule needs two sources or more
                 self.ports(inst)
             if op in SPECIAL_OPS:
@@ -229,7 +230,7 @@ class _Checker:
             rewrites = dst is not None and dst.kind == RT.TEMP and dst.number in self.written
             if dst is not None:
                 self.destination(inst, outputs, dynamic)
-            self.dependency(inst, deps, rewrites)
+            self.dependency(inst, deps, rewrites, lanes)
         if flow:
             self.r.problems.append("flow control left open at the end")
         if not self.sm3:
@@ -322,7 +323,8 @@ class _Checker:
                 flow[index] = (flow[index][0], True)  # a data-dependent break makes the loop dynamic
 
     # ------------------------------------------------------------------ operands
-    def source(self, inst: _Inst, index: int, src: bc.Parameter) -> None:
+    def source(self, inst: _Inst, index: int, src: bc.Parameter, reads: tuple[int, ...]) -> None:
+        """The rules of one source operand; `reads`: the lanes the instruction reads it in."""
         op = inst.op
         kind = src.kind
         name = bc.register_name(kind, src.number)
@@ -344,7 +346,6 @@ class _Checker:
             self.problem(inst, f"{name}: source modifier {mod} is not allowed in this profile")
         if texture and mod != 0:
             self.problem(inst, f"{name}: texture reads take no source modifier")
-        reads = self.read_lanes(inst, index)
         swz = src.swizzle if not texkill else (0, 1, 2, 3)
         comps = {swz[lane] for lane in reads}
         if kind == RT.SAMPLER:
@@ -480,7 +481,8 @@ class _Checker:
         if dst.kind == RT.COLOROUT:
             outputs[dst.number] = outputs.get(dst.number, 0) | dst.mask
 
-    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], rewrites: bool) -> None:
+    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], rewrites: bool,
+                   lanes: list[tuple[int, ...]]) -> None:
         """Dependent texture read orders, by texld's definition in the D3D9 reference, tracked per
         component of each temporary: a read's order comes from the components its coordinate
         lanes read, and a destination register written before counts whole."""
@@ -492,8 +494,8 @@ class _Checker:
             src = inst.srcs[index]
             if src.kind != RT.TEMP:
                 return -1
-            return max((deps.get((src.number, src.swizzle[lane]), -1) for lane in self.read_lanes(inst, index)),
-                       default=-1)
+            number, swizzle = src.number, src.swizzle
+            return max((deps.get((number, swizzle[lane]), -1) for lane in lanes[index]), default=-1)
 
         dst = inst.dst
         if op in TEXTURE_OPS:
