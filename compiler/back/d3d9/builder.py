@@ -252,13 +252,13 @@ class Builder:
                 return self.componentwise(Op.MUL, args[:2])
         results: list[Comp | None] = [None] * n
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
-        keys = self._keys
+        homes = self._homes
         for k, lane in enumerate(zip(*args, strict=False)):  # as args[i][k] for k < len(args[0])
             r = _simplify(op, lane, sat)
             if r is not None:
                 results[k] = r
             else:
-                key = keys(lane)
+                key = self._keys(lane) if homes else lane  # (what _keys gives without homes)
                 found = pending.get(key)
                 if found is None:
                     pending[key] = (lane, [k])
@@ -363,32 +363,42 @@ def _simplify(op: Op, lane: tuple, sat: bool) -> Comp | None:
             return min(max(value, 0.0), 1.0) if sat and not math.isnan(value) else (0.0 if sat else value)
     if sat:
         return None
-    if op is Op.MOV:
-        return lane[0]
-    if op is Op.ADD:
-        a, b = lane
-        if _zero(b):
-            return a
-        if _zero(a):
-            return b
-    elif op is Op.MUL:
-        a, b = lane
-        for x, y in ((a, b), (b, a)):
-            if is_literal(y):
-                if y == 1.0:
-                    return x
-                if y == -1.0:
-                    return -x if is_literal(x) else x.negated()
-                if y == 0.0:
-                    return 0.0
-    elif op is Op.MAD:
-        a, b, c = lane
-        if _zero(a) or _zero(b):
-            return c
-    elif op is Op.CMP:
-        a, b, c = lane
-        if is_literal(a):
-            return b if a >= 0 else c
-        if b == c:
-            return b
+    rule = _RULES.get(op)  # one lookup instead of a chain of opcode tests per lane
+    return rule(*lane) if rule is not None else None
+
+
+def _add_rule(a: Comp, b: Comp) -> Comp | None:
+    if _zero(b):
+        return a
+    if _zero(a):
+        return b
     return None
+
+
+def _mul_rule(a: Comp, b: Comp) -> Comp | None:
+    for x, y in ((a, b), (b, a)):
+        if is_literal(y):
+            if y == 1.0:
+                return x
+            if y == -1.0:
+                return -x if is_literal(x) else x.negated()  # type: ignore[union-attr]
+            if y == 0.0:
+                return 0.0
+    return None
+
+
+def _mad_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
+    return c if _zero(a) or _zero(b) else None
+
+
+def _cmp_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
+    if is_literal(a):
+        return b if a >= 0 else c  # type: ignore[operator]
+    if b == c:
+        return b
+    return None
+
+
+# Lanes that simplify to an operand (x + 0, x * 1, x * 0, ...), by opcode.
+_RULES: dict[Op, Callable[..., Comp | None]] = {Op.MOV: lambda a: a, Op.ADD: _add_rule, Op.MUL: _mul_rule,
+                                                 Op.MAD: _mad_rule, Op.CMP: _cmp_rule}
