@@ -119,6 +119,8 @@ def physical_swizzle(inst: Inst, index: int, src: Src, sm3: bool) -> tuple[int, 
     if op in COMPONENTWISE_OPS and inst.dst is not None and isinstance(inst.dst.reg, VReg):
         dst_offset = inst.dst.reg.offset
     swz = src.swz
+    if len(lanes) == 4 and not src_offset and not dst_offset and op not in SCALAR_OPS:
+        return tuple(swz)  # every lane read, nothing moved: what the general case below gives
     used = {k + dst_offset: src_offset + swz[k] for k in lanes}
     if op in SCALAR_OPS or len(set(used.values())) == 1:
         c = next(iter(used.values()))
