@@ -22,7 +22,7 @@ from ... import ir
 from ...diagnostics import Diagnostics
 from ...front.check import register_count
 from ...loops import UNROLL_LIMIT, loop_bounds
-from .asm import Fixed, Inst, Op, VReg
+from .asm import File, Fixed, Inst, Op, VReg
 from .builder import MAX_CODE, CodeTooLong
 from .ctab import constant_table
 from .encode import Declarations, encode, is_noop, physical_listing
@@ -144,7 +144,7 @@ def _emit(module: ir.Module, diags: Diagnostics, creator: str, profile: str, spa
             diags.error(code, message, span)  # type: ignore[arg-type]
         return None
     constants = len({s.reg.number for inst in code for s in inst.srcs
-                     if isinstance(s.reg, Fixed) and s.reg.file.value == "c"} | {n for n, _ in defs})
+                     if isinstance(s.reg, Fixed) and s.reg.file is File.CONST} | {n for n, _ in defs})
     spans = tuple((inst.span, bc.OPS[inst.op].slots) for inst in code)
     return D3D9Shader(profile, data, report, constants, spans, tuple(code), tuple(defs))
 
