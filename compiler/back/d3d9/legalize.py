@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from .asm import FLOW_OPS, IDENTITY, Dst, File, Fixed, Inst, Op, Src, VReg, src_lanes
+from .asm import FLOW_OPS, IDENTITY, TEXTURE_READ_OPS, Dst, File, Fixed, Inst, Op, Src, VReg, src_lanes
 
 _INPUTS = (File.TEXCOORD, File.INPUT)
 
@@ -43,6 +43,8 @@ def _operands_to_copy(inst: Inst, sm3: bool) -> list[int]:
     if inst.op is Op.TEXKILL or inst.op in (Op.REP, Op.LOOP, Op.IF):
         return []
     srcs = inst.srcs
+    if inst.op not in TEXTURE_READ_OPS and sum(isinstance(s.reg, Fixed) for s in srcs) < 2:
+        return []  # the port rules below need two reads of constant or input registers
     checked = range(1) if inst.op is Op.SINCOS and not sm3 else range(len(srcs))
     copy: list[int] = []
     if inst.op in (Op.TEX, Op.TEXLDL, Op.TEXLDD):
