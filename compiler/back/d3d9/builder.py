@@ -176,21 +176,24 @@ class Builder:
         `identity`: the operand must read its register unswizzled (ps_2_0 texld coordinates)."""
         lanes = range(len(comps)) if lanes is None else lanes
         # one pass over the lanes: all literals, or all of one register with the same modifiers?
-        literals = 0
-        regs = set()
+        literals = False
+        one: RegComp | None = None  # the first register component; `mixed` once another differs
+        mixed = False
         for k in lanes:
             c = comps[k]
             if isinstance(c, float):
-                literals += 1
-            else:
-                regs.add((c.reg, c.neg, c.abs))
-        if not regs:
+                literals = True
+            elif one is None:
+                one = c
+            elif not mixed and (c.neg != one.neg or c.abs != one.abs or (c.reg is not one.reg and c.reg != one.reg)):
+                mixed = True
+        if one is None:
             values = [0.0, 0.0, 0.0, 0.0]
             for k in lanes:
                 values[k] = comps[k]  # type: ignore[assignment]
             return Src(Lit(tuple(values)))  # type: ignore[arg-type]
         first = comps[lanes[0]]
-        if len(regs) == 1 and not literals:
+        if not mixed and not literals:
             swz = list(IDENTITY) if identity else [first.comp] * 4  # type: ignore[union-attr]
             for k in lanes:
                 swz[k] = comps[k].comp  # type: ignore[union-attr]
@@ -249,13 +252,13 @@ class Builder:
                 return self.componentwise(Op.MUL, args[:2])
         results: list[Comp | None] = [None] * n
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
-        keys = self._keys
+        homes = self._homes
         for k, lane in enumerate(zip(*args, strict=False)):  # as args[i][k] for k < len(args[0])
             r = _simplify(op, lane, sat)
             if r is not None:
                 results[k] = r
             else:
-                key = keys(lane)
+                key = self._keys(lane) if homes else lane  # (what _keys gives without homes)
                 found = pending.get(key)
                 if found is None:
                     pending[key] = (lane, [k])
@@ -271,13 +274,13 @@ class Builder:
 
     def _instruction(self, op: Op, cols: list[list[Comp]], sat: bool = False, controls: int = 0,
                      size: int | None = None, aligned: bool = False) -> list[RegComp]:
-        key = (op, tuple(self._keys(c) for c in cols), sat, controls, size)
+        key = (op, tuple(map(self._keys, cols)), sat, controls, size)
         found = self._cse.get(key)
         if found is not None:
             return found
         m = size if size is not None else len(cols[0])
         dst = self.vreg(m, aligned=aligned)
-        srcs = [self.source(col) for col in cols]
+        srcs = list(map(self.source, cols))
         self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat=sat, controls=controls))
         out = [RegComp(dst, k) for k in range(m)]
         self._cse[key] = out
@@ -327,7 +330,7 @@ class Builder:
         """A fixed-lane instruction: source i reads cols[i][k] in lane k; the result has `size`
         components (a replicated scalar: 1). `identity` lists sources that must be unswizzled;
         `read` (texture reads) the lanes of the coordinates (and gradients) that matter."""
-        key = (op, tuple(self._keys(c) for c in cols), controls, size, identity, read)
+        key = (op, tuple(map(self._keys, cols)), controls, size, identity, read)
         found = self._cse.get(key)
         if found is not None:
             return found
@@ -360,32 +363,42 @@ def _simplify(op: Op, lane: tuple, sat: bool) -> Comp | None:
             return min(max(value, 0.0), 1.0) if sat and not math.isnan(value) else (0.0 if sat else value)
     if sat:
         return None
-    if op is Op.MOV:
-        return lane[0]
-    if op is Op.ADD:
-        a, b = lane
-        if _zero(b):
-            return a
-        if _zero(a):
-            return b
-    elif op is Op.MUL:
-        a, b = lane
-        for x, y in ((a, b), (b, a)):
-            if is_literal(y):
-                if y == 1.0:
-                    return x
-                if y == -1.0:
-                    return -x if is_literal(x) else x.negated()
-                if y == 0.0:
-                    return 0.0
-    elif op is Op.MAD:
-        a, b, c = lane
-        if _zero(a) or _zero(b):
-            return c
-    elif op is Op.CMP:
-        a, b, c = lane
-        if is_literal(a):
-            return b if a >= 0 else c
-        if b == c:
-            return b
+    rule = _RULES.get(op)  # one lookup instead of a chain of opcode tests per lane
+    return rule(*lane) if rule is not None else None
+
+
+def _add_rule(a: Comp, b: Comp) -> Comp | None:
+    if _zero(b):
+        return a
+    if _zero(a):
+        return b
     return None
+
+
+def _mul_rule(a: Comp, b: Comp) -> Comp | None:
+    for x, y in ((a, b), (b, a)):
+        if is_literal(y):
+            if y == 1.0:
+                return x
+            if y == -1.0:
+                return -x if is_literal(x) else x.negated()  # type: ignore[union-attr]
+            if y == 0.0:
+                return 0.0
+    return None
+
+
+def _mad_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
+    return c if _zero(a) or _zero(b) else None
+
+
+def _cmp_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
+    if is_literal(a):
+        return b if a >= 0 else c  # type: ignore[operator]
+    if b == c:
+        return b
+    return None
+
+
+# Lanes that simplify to an operand (x + 0, x * 1, x * 0, ...), by opcode.
+_RULES: dict[Op, Callable[..., Comp | None]] = {Op.MOV: lambda a: a, Op.ADD: _add_rule, Op.MUL: _mul_rule,
+                                                 Op.MAD: _mad_rule, Op.CMP: _cmp_rule}

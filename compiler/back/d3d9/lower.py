@@ -55,6 +55,7 @@ from .lower_ops import Ops
 from .values import Comp, Cond, CondComp, Num, RegComp, Value, cond_literal
 
 MAX_REP = 255  # the largest rep count ps_3_0 takes
+_FLAG_KINDS = frozenset({"returned", "broken", "continued"})  # env keys (kind, id) of the flags
 
 
 def _is_num(v: object) -> bool:
@@ -119,6 +120,13 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.inputs: dict[tuple[str, int], Input] = {}
         self.outputs = Outputs()
         self._flag_ids = 0
+        # node type -> the (unbound: no reference cycle) method `_<TypeName>` that lowers it, looked
+        # up once instead of by name at every node
+        cls = type(self)
+        self.handlers: dict[type, Callable] = {t: getattr(cls, "_" + t.__name__) for t in _NODE_TYPES
+                                               if hasattr(cls, "_" + t.__name__)}
+        self.consts: dict[int, Value] = {}  # id of an ir.Const -> its value
+        self.uniforms: dict[int, Value] = {}  # id of a uniform variable -> its registers' value
 
     # ------------------------------------------------------------------ the whole shader
     def run(self) -> None:
@@ -162,6 +170,12 @@ class Lowering(Ops, Exprs, Intrinsics):
         return self.env[key]
 
     def uniform_value(self, var: ir.Variable, span: object) -> Value:
+        value = self.uniforms.get(id(var))
+        if value is None:
+            value = self.uniforms[id(var)] = self._uniform_registers(var, span)
+        return value
+
+    def _uniform_registers(self, var: ir.Variable, span: object) -> Value:
         reg = var.register
         if reg is None:
             raise BackendError("X4500", f"'{var.name}' has no register", span)
@@ -179,7 +193,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         return key
 
     def flag_keys(self) -> list:
-        return [k for k in self.env if isinstance(k, tuple) and k[0] in ("returned", "broken", "continued")]
+        return [k for k in self.env if isinstance(k, tuple) and k[0] in _FLAG_KINDS]
 
     def running(self, keys: list | None = None) -> Cond | None:
         """The condition under which code here runs (None: every pixel that got here), from the
@@ -195,7 +209,8 @@ class Lowering(Ops, Exprs, Intrinsics):
 
     def dead(self) -> bool:
         """Every pixel that reached this point has returned, broken or continued."""
-        return any(self.env[k] is True for k in self.flag_keys())
+        # one pass over env without building flag_keys(): this runs before every statement
+        return any(v is True and isinstance(k, tuple) and k[0] in _FLAG_KINDS for k, v in self.env.items())
 
     def set_var(self, var_key: object, value: Value) -> None:
         """An assignment: pixels a flag has stopped keep the old value."""
@@ -255,10 +270,10 @@ class Lowering(Ops, Exprs, Intrinsics):
             return
         if s.span is not None:
             self.b.span = s.span
-        handler: Callable | None = getattr(self, "_" + type(s).__name__, None)
+        handler: Callable | None = self.handlers.get(type(s))
         if handler is None:
             raise BackendError("SZ3100", f"the D3D9 back end cannot compile a {type(s).__name__}", s.span)
-        handler(s)
+        handler(self, s)
 
     def _Block(self, s: ir.Block) -> None:
         for inner in s.body:
@@ -710,6 +725,13 @@ class Lowering(Ops, Exprs, Intrinsics):
 
 
 # --------------------------------------------------------------------------- helpers
+def _subclasses(base: type) -> list[type]:
+    return [base] + [t for sub in base.__subclasses__() for t in _subclasses(sub)]
+
+
+_NODE_TYPES = tuple(_subclasses(ir.Expr) + _subclasses(ir.Stmt))
+
+
 def _as_cond(v: object) -> Cond:
     if isinstance(v, Cond):
         return v

@@ -60,6 +60,7 @@ REPLICATE_SOURCES = frozenset({(bc.Op.DP2ADD, 2), (bc.Op.SINCOS, 0)})  # besides
 # The only readers of the bool and integer constants: flow control (the D3D9 reference's source
 # register tables; an arithmetic instruction reading b0 is refused by the runtime and our reader).
 FLOW_READERS = {RT.CONSTBOOL: (bc.Op.IF, bc.Op.CALLNZ), RT.CONSTINT: (bc.Op.REP, bc.Op.LOOP)}
+SPECIAL_OPS = TEXTURE_OPS | {bc.Op.SINCOS, bc.Op.NRM, bc.Op.CRS}  # those `special` has rules for
 SATURATE = int(bc.ResultModifier.SATURATE)
 CENTROID = int(bc.ResultModifier.CENTROID)
 
@@ -222,15 +223,18 @@ class _Checker:
                 self.flow(inst, flow, dynamic)
             if op in GRADIENT_OPS and dynamic:
                 self.problem(inst, "a gradient instruction inside dynamic flow control")
+            lanes = [self.read_lanes(inst, i) for i in range(len(inst.srcs))]  # for source and dependency
             for i, src in enumerate(inst.srcs):
-                self.source(inst, i, src)
-            self.ports(inst)
-            self.special(inst)
+                self.source(inst, i, src, lanes[i])
+            if len(inst.srcs) > 1:  # every read-port rule needs two sources or more
+                self.ports(inst)
+            if op in SPECIAL_OPS:
+                self.special(inst)
             dst = inst.dst
             rewrites = dst is not None and dst.kind == RT.TEMP and dst.number in self.written
             if dst is not None:
                 self.destination(inst, outputs, dynamic)
-            self.dependency(inst, deps, rewrites)
+            self.dependency(inst, deps, rewrites, lanes)
         if flow:
             self.r.problems.append("flow control left open at the end")
         if not self.sm3:
@@ -323,7 +327,8 @@ class _Checker:
                 flow[index] = (flow[index][0], True)  # a data-dependent break makes the loop dynamic
 
     # ------------------------------------------------------------------ operands
-    def source(self, inst: _Inst, index: int, src: bc.Parameter) -> None:
+    def source(self, inst: _Inst, index: int, src: bc.Parameter, reads: tuple[int, ...]) -> None:
+        """The rules of one source operand; `reads`: the lanes the instruction reads it in."""
         op = inst.op
         kind = src.kind
         name = bc.register_name(kind, src.number)
@@ -350,7 +355,6 @@ class _Checker:
             self.problem(inst, f"{name}: source modifier {mod} is not allowed in this profile")
         if texture and mod != 0:
             self.problem(inst, f"{name}: texture reads take no source modifier")
-        reads = self.read_lanes(inst, index)
         swz = src.swizzle if not texkill else (0, 1, 2, 3)
         comps = {swz[lane] for lane in reads}
         if kind == RT.SAMPLER:
@@ -487,7 +491,8 @@ class _Checker:
         if dst.kind == RT.COLOROUT:
             outputs[dst.number] = outputs.get(dst.number, 0) | dst.mask
 
-    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], rewrites: bool) -> None:
+    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], rewrites: bool,
+                   lanes: list[tuple[int, ...]]) -> None:
         """Dependent texture read orders, by texld's definition in the D3D9 reference, tracked per
         component of each temporary: a read's order comes from the components its coordinate
         lanes read, and a destination register written before counts whole."""
@@ -499,8 +504,8 @@ class _Checker:
             src = inst.srcs[index]
             if src.kind != RT.TEMP:
                 return -1
-            return max((deps.get((src.number, src.swizzle[lane]), -1) for lane in self.read_lanes(inst, index)),
-                       default=-1)
+            number, swizzle = src.number, src.swizzle
+            return max((deps.get((number, swizzle[lane]), -1) for lane in lanes[index]), default=-1)
 
         dst = inst.dst
         if op in TEXTURE_OPS:
