@@ -185,3 +185,17 @@ def test_ps_2_0_never_gets_a_rep():
     shader, errors = emitted((ESCAPING % "").replace("200", "3"))
     assert shader is not None, errors
     assert "rep" not in listing_of(shader.bytecode)
+
+
+HALF_SHADER = (Path(__file__).resolve().parents[1] / "compiler" / "diff_corpus" / "half_precision.fx").read_text()
+
+
+@pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
+def test_arithmetic_on_half_values_is_partial_precision_and_float_arithmetic_is_not(profile: str):
+    shader, diags = emitted(HALF_SHADER, profile)
+    assert shader is not None, diags
+    ops = [line.split()[0] for line in listing_of(shader.bytecode).splitlines()
+           if line.startswith("    ") and not line.strip().startswith(("def", "dcl"))]
+    assert {"dp3_pp", "add_pp", "mad_pp"} <= set(ops)  # g and the half lerp
+    assert any(op == "mul" for op in ops) and "mul_pp" not in ops  # `* 1.5` is float: full precision
+    assert not any(op.startswith("texld_pp") for op in ops)

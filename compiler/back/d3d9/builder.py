@@ -17,7 +17,7 @@ import functools
 import math
 from collections.abc import Callable, Sequence
 
-from .asm import IDENTITY, Dst, Inst, Lit, Op, Src, VReg
+from .asm import IDENTITY, SATURABLE_OPS, Dst, Inst, Lit, Op, Src, VReg
 from .values import Comp, Num, RegComp, f32, is_literal
 
 PS2_SWIZZLES = ((0, 1, 2, 3), (0, 0, 0, 0), (1, 1, 1, 1), (2, 2, 2, 2), (3, 3, 3, 3),
@@ -129,6 +129,10 @@ class Builder:
         self._scopes: list[dict] = []
         self._generation: dict[int, int] = {}  # home VReg id -> writes so far
         self._homes = False  # whether any home VReg exists (until one does, a key is its components)
+        # Arithmetic on `half` values gets fxc's partial-precision modifier (_pp): the lowering sets
+        # this while it lowers a half-typed expression. It is part of every instruction's CSE key
+        # (the same operation at full precision is another value).
+        self.partial = False
 
     # ------------------------------------------------------------------ registers and scopes
     def vreg(self, size: int, aligned: bool = False, home: bool = False) -> VReg:
@@ -274,14 +278,14 @@ class Builder:
 
     def _instruction(self, op: Op, cols: list[list[Comp]], sat: bool = False, controls: int = 0,
                      size: int | None = None, aligned: bool = False) -> list[RegComp]:
-        key = (op, tuple(map(self._keys, cols)), sat, controls, size)
+        key = (op, tuple(map(self._keys, cols)), sat, controls, size, self.partial)
         found = self._cse.get(key)
         if found is not None:
             return found
         m = size if size is not None else len(cols[0])
         dst = self.vreg(m, aligned=aligned)
         srcs = list(map(self.source, cols))
-        self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat=sat, controls=controls))
+        self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat=sat, pp=self._pp(op), controls=controls))
         out = [RegComp(dst, k) for k in range(m)]
         self._cse[key] = out
         return out
@@ -303,13 +307,18 @@ class Builder:
         if len(new) >= 2:
             reg = self.vreg(len(value))
             for key, (k, c) in new.items():
-                self.emit(Inst(op, Dst(reg, 1 << k), [self.source([c])]))
+                self.emit(Inst(op, Dst(reg, 1 << k), [self.source([c])], pp=self._pp(op)))
                 self._cse[key] = [RegComp(reg, k)]
         return tuple(self.scalar(op, [c]) for c in value)
 
     def _scalar_key(self, op: Op, c: Comp) -> tuple:
         """The key `_instruction` files a scalar instruction of `c` under."""
-        return (op, ((self._key(c),),), False, 0, None)
+        return (op, ((self._key(c),),), False, 0, None, self.partial)
+
+    def _pp(self, op: Op) -> bool:
+        """Whether an instruction made now is partial precision (arithmetic only: fxc writes
+        texture reads and copies of half values at full precision as often as not)."""
+        return self.partial and op in SATURABLE_OPS
 
     def dot(self, a: Num, b: Num) -> Comp:
         """dot(a, b): mul for one component, dp2add for two, dp3, dp4; literal zero lanes dropped."""
@@ -330,14 +339,14 @@ class Builder:
         """A fixed-lane instruction: source i reads cols[i][k] in lane k; the result has `size`
         components (a replicated scalar: 1). `identity` lists sources that must be unswizzled;
         `read` (texture reads) the lanes of the coordinates (and gradients) that matter."""
-        key = (op, tuple(map(self._keys, cols)), controls, size, identity, read)
+        key = (op, tuple(map(self._keys, cols)), controls, size, identity, read, self.partial)
         found = self._cse.get(key)
         if found is not None:
             return found
         dst = self.vreg(size, aligned=aligned)
         srcs = [self.source(col, lanes=read if read and i != 1 else None, identity=i in identity)
                 for i, col in enumerate(cols)]
-        self.emit(Inst(op, Dst(dst, (1 << size) - 1), srcs, controls=controls, read=read))
+        self.emit(Inst(op, Dst(dst, (1 << size) - 1), srcs, pp=self._pp(op), controls=controls, read=read))
         out = [RegComp(dst, k) for k in range(size)]
         self._cse[key] = out
         return out

@@ -38,7 +38,17 @@ class Exprs:
             from .lower import BackendError
 
             raise BackendError("SZ3100", f"the D3D9 back end cannot compile a {type(e).__name__}", e.span)
-        return handler(self, e)
+        # fxc computes `half` values at partial precision (_pp): each expression sets the builder's
+        # precision for its own instructions, its operands theirs as they are lowered
+        b = self.b  # type: ignore[attr-defined]
+        partial = getattr(e.type, "kind", None) is ScalarKind.HALF
+        if partial is b.partial:
+            return handler(self, e)
+        outer, b.partial = b.partial, partial
+        try:
+            return handler(self, e)
+        finally:
+            b.partial = outer
 
     def num(self, e: ir.Expr) -> Num:
         v = self.ex(e)

@@ -274,7 +274,7 @@ def fuse_mad(code: list[Inst], sm3: bool) -> list[Inst]:
             if new_a is None or new_b is None or not _legal(new_a, lanes, sm3) or not _legal(new_b, lanes, sm3):
                 continue
             other = add.srcs[1 - side]
-            code[at] = Inst(Op.MAD, Dst(add.dst.reg, add.dst.mask), [new_a, new_b, other], add.sat, add.pp,
+            code[at] = Inst(Op.MAD, Dst(add.dst.reg, add.dst.mask), [new_a, new_b, other], add.sat, add.pp and mul.pp,
                             span=add.span)
             removed.add(d_at)
             break
