@@ -230,3 +230,17 @@ def test_an_estimate_past_the_limits_is_not_said_when_the_real_count_fits():
     assert "SZ5612" in [d.code for d in estimated.diagnostics]  # the whole array counted, and the literals
     real = build_effect(source, "Effect.fx", BuildOptions(languages=(), bytecode=True))
     assert real.bytecode is not None and "SZ5612" not in [d.code for d in real.diagnostics]
+
+
+HALF_SHADER = (Path(__file__).resolve().parents[1] / "compiler" / "diff_corpus" / "half_precision.fx").read_text()
+
+
+@pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
+def test_arithmetic_on_half_values_is_partial_precision_and_float_arithmetic_is_not(profile: str):
+    shader, diags = emitted(HALF_SHADER, profile)
+    assert shader is not None, diags
+    ops = [line.split()[0] for line in listing_of(shader.bytecode).splitlines()
+           if line.startswith("    ") and not line.strip().startswith(("def", "dcl"))]
+    assert {"dp3_pp", "add_pp", "mad_pp"} <= set(ops)  # g and the half lerp
+    assert any(op == "mul" for op in ops) and "mul_pp" not in ops  # `* 1.5` is float: full precision
+    assert not any(op.startswith("texld_pp") for op in ops)
