@@ -244,3 +244,13 @@ def test_arithmetic_on_half_values_is_partial_precision_and_float_arithmetic_is_
     assert {"dp3_pp", "add_pp", "mad_pp"} <= set(ops)  # g and the half lerp
     assert any(op == "mul" for op in ops) and "mul_pp" not in ops  # `* 1.5` is float: full precision
     assert not any(op.startswith("texld_pp") for op in ops)
+
+
+def test_a_ps_2_0_vector_no_one_swizzle_reads_is_gathered_in_the_fewest_movs():
+    # float4(t.x, t.y, t.w, t.w): identity serves x, y and w, a replicate serves z (fxc's listing
+    # of the DirectX SDK's HDRCubeMap light shader: 3 slots with the output's mov)
+    source = "float4 main(float4 t : TEXCOORD1) : COLOR\n{\n    return t.xyww;\n}\n"
+    shader, diags = emitted(source)
+    assert shader is not None, diags
+    movs = [line.strip() for line in listing_of(shader.bytecode).splitlines() if line.strip().startswith("mov")]
+    assert movs == ["mov r0.xyw, t1", "mov r0.z, t1.w", "mov oC0, r0"]

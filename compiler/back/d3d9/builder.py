@@ -236,10 +236,21 @@ class Builder:
             if legal_swizzle(swz, lanes, self.sm3):
                 self._mov_lanes(reg, lanes, Src(src_reg, tuple(swz), neg, ab))
             else:
-                for k in lanes:
-                    self._mov_lanes(reg, [k], Src(src_reg, (comps[k].comp,) * 4, neg, ab))  # type: ignore[union-attr]
+                self._mov_by_ps2_swizzles(reg, lanes, [comps[k].comp for k in lanes], Src(src_reg, IDENTITY, neg, ab))  # type: ignore[union-attr]
         self._cse[key] = reg
         return reg
+
+    def _mov_by_ps2_swizzles(self, reg: VReg, lanes: list[int], wanted: list[int], src: Src) -> None:
+        """ps_2_0, where one swizzle cannot read these components into these lanes: the fewest movs
+        of ps_2_0's swizzles, the one serving the most lanes first (`mov r0.xyw, t1` then
+        `mov r0.z, t1.w`, as fxc writes it). A replicate serves any one lane, so each mov serves one."""
+        want = dict(zip(lanes, wanted, strict=True))
+        while want:
+            best, served = max(((p, [k for k, c in want.items() if p[k] == c]) for p in PS2_SWIZZLES),
+                               key=lambda ps: len(ps[1]))
+            self._mov_lanes(reg, served, Src(src.reg, best, src.neg, src.abs))
+            for k in served:
+                del want[k]
 
     def _mov_lanes(self, reg: VReg, lanes: list[int], src: Src) -> None:
         mask = 0
