@@ -254,3 +254,15 @@ def test_a_ps_2_0_vector_no_one_swizzle_reads_is_gathered_in_the_fewest_movs():
     assert shader is not None, diags
     movs = [line.strip() for line in listing_of(shader.bytecode).splitlines() if line.strip().startswith("mov")]
     assert movs == ["mov r0.xyw, t1", "mov r0.z, t1.w", "mov oC0, r0"]
+
+
+def test_neighbouring_scalar_products_into_one_register_become_one_vector_instruction():
+    # float4(c.r * s, c.g * s, c.b * s, 1) in ps_3_0: one mul of .xyz, as fxc writes the DirectX
+    # SDK's HDRPipeline source shader
+    source = ("float s : register(c0);\nfloat4 main(float4 c : TEXCOORD0) : COLOR\n{\n"
+              "    return float4(c.r * s, c.g * s, c.b * s, 1);\n}\n")
+    shader, diags = emitted(source, "ps_3_0")
+    assert shader is not None, diags
+    body = [line.strip() for line in listing_of(shader.bytecode).splitlines()
+            if line.strip().startswith(("mul", "mov", "mad"))]
+    assert body[0] == "mul oC0.xyz, v0, c0.x" and len(body) == 2

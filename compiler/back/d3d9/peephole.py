@@ -29,6 +29,7 @@ from .asm import (
     Fixed,
     Inst,
     Lanes,
+    Lit,
     Op,
     Src,
     VReg,
@@ -53,7 +54,49 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
         code = dead_code(code, reads)
         if len(code) == before:
             break
-    return code
+    return merge_lanes(code, sm3)
+
+
+def merge_lanes(code: list[Inst], sm3: bool) -> list[Inst]:
+    """Neighbouring component-wise instructions of one kind that write other components of one
+    register, each operand reading one register (or literals) in both, become one instruction:
+    `mul oC0.x, v0.x, c0.x` and `mul oC0.y, v0.y, c0.x` are `mul oC0.xy, v0.xy, c0.x`, as fxc
+    writes `float3(c.r * s, c.g * s, c.b * s)`."""
+    out: list[Inst] = []
+    for inst in code:
+        merged = _merged(out[-1], inst, sm3) if out else None
+        if merged is None:
+            out.append(inst)
+        else:
+            out[-1] = merged
+    return out
+
+
+def _merged(a: Inst, b: Inst, sm3: bool) -> Inst | None:
+    if a.op is not b.op or a.op not in COMPONENTWISE_OPS or a.dst is None or b.dst is None:
+        return None
+    if a.sat != b.sat or a.pp != b.pp or a.controls != b.controls or a.dst.mask & b.dst.mask:
+        return None
+    reg = a.dst.reg
+    if (b.dst.reg is not reg and b.dst.reg != reg) or any(src.reg == reg for src in b.srcs):
+        return None  # another register, or b reads what a has just written
+    lanes = mask_components(a.dst.mask | b.dst.mask)
+    srcs = []
+    for sa, sb in zip(a.srcs, b.srcs, strict=True):
+        if sa.neg != sb.neg or sa.abs != sb.abs:
+            return None
+        if isinstance(sa.reg, Lit) and isinstance(sb.reg, Lit):
+            values = tuple(sb.reg.values[k] if b.dst.mask >> k & 1 else sa.reg.values[k] for k in range(4))
+            srcs.append(Src(Lit(values), sa.swz, sa.neg, sa.abs))
+            continue
+        if sa.reg != sb.reg:
+            return None
+        swz = tuple(sb.swz[k] if b.dst.mask >> k & 1 else sa.swz[k] for k in range(4))
+        src = Src(sa.reg, swz, sa.neg, sa.abs)
+        if not _legal(src, list(lanes), sm3):
+            return None
+        srcs.append(src)
+    return Inst(a.op, Dst(reg, a.dst.mask | b.dst.mask), srcs, a.sat, a.pp, a.controls, span=a.span)
 
 
 class _Reads:
