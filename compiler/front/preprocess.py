@@ -180,6 +180,8 @@ class _Preprocessor:
     expanded_tokens: int = 0  # produced by macro expansion so far (MAX_EXPANDED_TOKENS)
     argument_reads: int = 0  # tokens read as macro arguments so far, retries included (MAX_ARGUMENT_READS)
     unterminated: set[tuple[int, int]] = field(default_factory=set)  # where SZ1006 was said
+    # (hide set, macro name) -> that set with the name: one set per distinct value (`_hidden`)
+    hide_sets: dict[tuple[frozenset[str], str], frozenset[str]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         for name in _BUILTINS:
@@ -611,7 +613,7 @@ class _Preprocessor:
             if m.plain is not None and self.expanded_tokens + len(m.body) > MAX_EXPANDED_TOKENS:
                 self._spend(len(m.body), tok)  # refused before the copy is made: it is the body, token for token
                 return True
-            result = self._substitute(m, tok, [], hide | {m.name})
+            result = self._substitute(m, tok, [], self._hidden(hide, m.name))
         else:
             if not self._next_is_lparen(pending, cursor):
                 return False
@@ -624,11 +626,21 @@ class _Preprocessor:
                     cursor.i = saved[1]
                 return False
             args, rparen_hide = collected
-            result = self._substitute(m, tok, args, (hide & rparen_hide) | {m.name})
+            result = self._substitute(m, tok, args, self._hidden(hide & rparen_hide, m.name))
         if not self._spend(len(result), tok):
             return True  # the budget is spent: the rest of the expansion is dropped
         pending.extend(reversed(result))
         return True
+
+    def _hidden(self, hide: frozenset[str], name: str) -> frozenset[str]:
+        """`hide` with `name` added, one set per distinct value: every expanded token carries its
+        expansion's set, and an exponential chain (`#define A0 A1 A1`, 64 deep) makes a quarter of
+        a million expansions of 64 distinct sets; a new set each took 400 MB before SZ1016."""
+        key = (hide, name)
+        found = self.hide_sets.get(key)
+        if found is None:
+            found = self.hide_sets[key] = hide | {name}
+        return found
 
     def _spend(self, n: int, tok: Token) -> bool:
         """Count `n` expanded tokens; False (and one error) past the budget."""
