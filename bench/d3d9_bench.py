@@ -53,7 +53,7 @@ def run(shaders: list[Shader], repeats: int, renderer=None) -> tuple[str, dict]:
                     lambda s=shader, p=profile: emit_d3d9(build_effect(s.source, s.name, BuildOptions(
                         profile=p, languages=())).compilation.module), max(1, repeats // 3)))
             est = b.compilation.slots
-            if est is not None and est.arithmetic:
+            if est is not None and est.arithmetic and out.arithmetic:  # a lone texld into oC0 has none
                 estimate_errors.append((est.arithmetic - out.arithmetic) / out.arithmetic)
             estimate = f" (est. {est.arithmetic}+{est.texture})" if est is not None else ""
             cells.append(f"{out.arithmetic}+{out.texture} slots, r{out.temporaries}, c{out.constants}{estimate}")
