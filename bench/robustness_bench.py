@@ -53,7 +53,7 @@ def fuzz_section() -> str:
     findings = ", ".join(f"{k} {v}" for k, v in s["findings"].items())
     return "\n".join([
         f"Last long campaign (`tools/fuzz.py --minutes {s['seconds'] / 60:.0f} --workers {s['workers']} --seed {s['seed']}`, "
-        f"run under `nice` on a shared machine):",
+        "on this machine):",
         "",
         "| measure | value |",
         "| --- | --- |",
