@@ -139,7 +139,11 @@ def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
         body: list[ir.Stmt] = []
         for s in b.body:
             body.extend(check_stmt(ctx, s))
-        return ir.Block(b.span, body)
+        # Statements after a return, break or continue of the same block never run: checked (their
+        # errors are errors, as in fxc) but not kept, so no back end emits them (fifty thousand
+        # `return`s in a row crashed the GL driver's compiler).
+        end = next((i for i, x in enumerate(body) if isinstance(x, ir.Return | ir.Break | ir.Continue)), None)
+        return ir.Block(b.span, body if end is None else body[:end + 1])
     finally:
         if scoped:
             ctx.pop()

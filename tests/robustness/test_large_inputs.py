@@ -171,3 +171,16 @@ def test_an_array_longer_than_gl_drivers_compile_quickly_is_refused_at_its_decla
     fits = build_effect(table.replace("2048", "1024").replace(", 0.5" * 1024, "", 1) + MAIN + "return uv.x * table[3];\n}\n",
                         options=BuildOptions(profile="ps_3_0"))  # fmt: skip
     assert fits.glsl is not None and "[1024]" in fits.glsl.source
+
+
+def test_statements_after_a_return_are_checked_but_never_emitted():
+    # a megabyte of `return c;` in a row (a fuzzed Stars.fx): the GL driver's compiler crashed on
+    # the fifty thousand returns the GLSL back end wrote
+    from shazzam.compiler.pipeline import BuildOptions, build_effect
+
+    body = "float4 c = float4(uv, 0, 1);\n" + "return c;\n" * 5000 + "}\n"
+    build = build_effect(MAIN + body, options=BuildOptions(bytecode=True))
+    assert build.ok and build.glsl.source.count("return") == 1
+    assert len(build.compilation.module.entry.body.body) == 2
+    broken = compile_hlsl(MAIN + "return uv.xyxy;\nreturn undefined_name;\n}\n")
+    assert [d.code for d in broken.errors] == ["X3004"]  # unreachable, still checked, as fxc does
