@@ -7,6 +7,7 @@ mistake gives one message.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 
@@ -485,6 +486,15 @@ def _cast(ctx: Ctx, e: ast.Cast) -> ir.Expr:
 
 
 # --------------------------------------------------------------------------- calls
+@functools.lru_cache(maxsize=4096)
+def _best_intrinsic(name: str, types: tuple[Type, ...]) -> Match | None:
+    """The cheapest overload of intrinsic `name` for these argument types, the first of equals: a
+    pure function of them, so asked once per distinct call, not once per call (`max` has dozens of
+    overloads; fifty thousand calls of it took seconds)."""
+    found = [m for i in INTRINSICS.get(name, ()) if (m := match(i, list(types))) is not None]
+    return min(found, key=lambda m: m.cost, default=None)
+
+
 def _call(ctx: Ctx, e: ast.Call) -> ir.Expr:
     args = [check_expr(ctx, a) for a in e.args]
     if any(is_error(a.type) for a in args):
@@ -508,9 +518,8 @@ def _call(ctx: Ctx, e: ast.Call) -> ir.Expr:
         # ahead of any intrinsic, found without costing every overload.
         return _user_call(ctx, exact, args, e)
     user_costs = [(c, f) for f in users if (c := _user_cost(f, args)) is not None]
-    matches = [m for i in intrinsics if (m := match(i, types)) is not None]
     best_user = min((c for c, _ in user_costs), default=None)
-    best_intr = min(matches, key=lambda m: m.cost, default=None)
+    best_intr = _best_intrinsic(e.callee, tuple(types)) if intrinsics else None
     if best_user is not None and (best_intr is None or best_user <= best_intr.cost):
         tied = [f for c, f in user_costs if c == best_user]
         if len(tied) > 1:

@@ -142,7 +142,8 @@ def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
         # Statements after a return, break or continue of the same block never run: checked (their
         # errors are errors, as in fxc) but not kept, so no back end emits them (fifty thousand
         # `return`s in a row crashed the GL driver's compiler).
-        end = next((i for i, x in enumerate(body) if isinstance(x, ir.Return | ir.Break | ir.Continue)), None)
+        leaves = ir.Return | ir.Break | ir.Continue if ctx.loop_depth or ctx.switch_depth else ir.Return
+        end = next((i for i, x in enumerate(body) if isinstance(x, leaves)), None)  # a stray break: X3000 of its own
         return ir.Block(b.span, body if end is None else body[:end + 1])
     finally:
         if scoped:
