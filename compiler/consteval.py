@@ -27,6 +27,22 @@ from .types import (
 Value = tuple[bool | int | float, ...]
 
 
+def literal_value(e: ir.Expr) -> Value | None:
+    """The components of a literal written out (`0`, `(float)1`, `float2(0, 0)`), or None.
+    A cheap test, unlike `fold`: asked of nearly every operand by the passes that treat literal
+    zeros and ones as fxc does, it looks no deeper than the literal's own nodes."""
+    t = type(e)  # compared by identity: most operands asked about are variables
+    while t is ir.Convert:
+        e = e.operand
+        t = type(e)
+    if t is ir.Const:
+        return e.value
+    if t is ir.Construct:
+        parts = [literal_value(a) for a in e.args]
+        return None if any(p is None for p in parts) else tuple(x for p in parts for x in p)
+    return None
+
+
 def fold(expr: ir.Expr) -> Value | None:
     """The constant value of `expr`, or None if it depends on anything not known at compile time."""
     try:

@@ -93,6 +93,15 @@ def nodes(code: ir.Stmt | ir.Expr) -> Iterator[object]:
             extend(getattr(x, name) or ())
 
 
+def parts(x: object) -> list[object]:
+    """The statements, switch cases and expressions directly inside `x` (one level of `nodes`)."""
+    single, lists = _node_fields(type(x))
+    out: list[object] = [c for c in (getattr(x, n) for n in single) if c is not None]
+    for n in lists:
+        out.extend(getattr(x, n) or ())
+    return out
+
+
 def root_variable(target: ir.Expr) -> ir.Variable | None:
     """The variable an l-value writes into, through swizzles, indexing and members (None: not one)."""
     while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):

@@ -161,7 +161,9 @@ def _last_frames(exc: BaseException) -> str:
 # --------------------------------------------------------------------------- in the parent
 class _Worker:
     def __init__(self, glsl: bool, memory_mb: int) -> None:
-        env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
+        # No shader cache: every input costs the GL driver what it costs a user's first compile, and
+        # a finding replays as it was found (a cached program once hid a 4.5 GB driver compile).
+        env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1", "MESA_SHADER_CACHE_DISABLE": "true"}
         self.process = subprocess.Popen(
             [sys.executable, __file__, "--glsl" if glsl else "--no-glsl", str(memory_mb)],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=env, start_new_session=True,

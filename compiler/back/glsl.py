@@ -36,6 +36,7 @@ from collections import ChainMap
 from dataclasses import dataclass, field
 
 from .. import ir
+from ..deadcode import dead_stores
 from ..diagnostics import CompileError, Diagnostic, Diagnostics, Severity
 from ..front.check import register_count  # the checker's layout: the registers it assigned
 from ..ir_walk import children, expressions, statements
@@ -259,6 +260,7 @@ class FunctionEmitter:
         self.depth = 1
         self.loop_counter = 0
         self.ex = ExprEmitter(ctx, self.names, self.new_temp)
+        self.dead: set[int] = set()  # ids of the stores nothing reads (compiler.deadcode), left out
 
     def new_temp(self, t: Type) -> str:
         name = unique(f"shz_t{len(self.temps)}", self.local_taken)
@@ -300,11 +302,14 @@ class FunctionEmitter:
     def _Declare(self, s: ir.Declare) -> None:
         if s.var.kind is ir.VarKind.STATIC_LOCAL:
             return  # hoisted to a global, initialised at the start of main
-        init = self.ex.ex(s.init) if s.init is not None else zero_value(s.var.type, self.ctx)
+        live = s.init is not None and id(s) not in self.dead
+        init = self.ex.ex(s.init) if live else zero_value(s.var.type, self.ctx)
         name = self.local(s.var)  # after the initialiser: `float x = x;` reads an outer x
         self.line(f"{declaration(s.var.type, name, self.ctx.structs, s.span)} = {init};")
 
     def _ExprStmt(self, s: ir.ExprStmt) -> None:
+        if id(s) in self.dead:
+            return
         self.line(f"{self.ex.statement(s.expr)};")
 
     def _If(self, s: ir.If) -> None:
@@ -551,6 +556,7 @@ def _emit(module: ir.Module, precision: str) -> GlslShader:
         for p in fn.params:
             qualifier = {ir.Direction.IN: "", ir.Direction.OUT: "out ", ir.Direction.INOUT: "inout "}[p.direction]
             params.append(qualifier + declaration(p.type, fe.local(p), ctx.structs, p.span))
+        fe.dead = dead_stores(fn.body)
         for s in fn.body.body:
             fe.stmt(s)
         if not isinstance(fn.return_type, VoidType) and not (fn.body.body and isinstance(fn.body.body[-1], ir.Return)):

@@ -19,6 +19,7 @@ from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING
 
 from .. import ir
+from ..deadcode import is_zero_product
 from ..ir_walk import has_effects
 from ..types import (
     ArrayType,
@@ -30,6 +31,7 @@ from ..types import (
     Type,
     VectorType,
     VoidType,
+    component_count,
     from_shape,
     shape,
     with_kind,
@@ -274,6 +276,8 @@ class ExprEmitter:
         op = e.op
         if op in ("&&", "||"):
             return self.logical(e)
+        if is_zero_product(e):  # fxc's 0, as the D3D9 back end writes it (what compiler.deadcode assumes)
+            return self.const_text(e.type, [0] * component_count(e.type), e.span)
         left, right = self.ex(e.left), self.ex(e.right)
         if op in ("<", ">", "<=", ">=", "==", "!="):
             if is_native_matrix(t):
