@@ -49,9 +49,11 @@ def run(shaders: list[Shader], repeats: int, renderer=None) -> tuple[str, dict]:
             seconds = median_time(lambda m=module: emit_d3d9(m), repeats)
             emit_times.append(seconds)
             if profile == shader.profile:
+                # the path `shazzam-compile --out` takes to the .ps (no GLSL, which only a preview
+                # or --precision-report renders); the C#/VB wrappers are left out
+                whole = BuildOptions(profile=profile, languages=(), glsl=False, bytecode=True)
                 whole_times.append(median_time(
-                    lambda s=shader, p=profile: emit_d3d9(build_effect(s.source, s.name, BuildOptions(
-                        profile=p, languages=())).compilation.module), max(1, repeats // 3)))
+                    lambda s=shader, o=whole: build_effect(s.source, s.name, o), max(1, repeats // 3)))
             est = b.compilation.slots
             if est is not None and est.arithmetic and out.arithmetic:  # a lone texld into oC0 has none
                 estimate_errors.append((est.arithmetic - out.arithmetic) / out.arithmetic)
@@ -68,7 +70,7 @@ def run(shaders: list[Shader], repeats: int, renderer=None) -> tuple[str, dict]:
         "tried as ps_2_0).",
         f"Emission (IR to bytecode, `emit_d3d9`): median **{ms(statistics.median(emit_times))} ms**, "
         f"max {ms(max(emit_times))} ms over {len(emit_times)} sample/profile pairs; the whole compile "
-        f"(HLSL to `.ps`, no C#/VB): median **{ms(statistics.median(whole_times))} ms** over "
+        f"(HLSL to `.ps` as `shazzam-compile --out` builds it: metadata, no GLSL, no C#/VB): median **{ms(statistics.median(whole_times))} ms** over "
         f"{len(whole_times)} samples in their own profile.",
         f"compiler/limits.py's arithmetic estimate against the real count: median error "
         f"{statistics.median(estimate_errors) * 100:+.0f} %, worst {max(estimate_errors, key=abs) * 100:+.0f} %.",
