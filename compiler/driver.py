@@ -53,15 +53,18 @@ def compile_hlsl(
     include_dirs: Sequence[str | Path] = (),
     defines: Mapping[str, str] | None = None,
     read_file: Callable[[Path], str | Decoded] | None = None,
+    estimate: bool = True,
 ) -> Compilation:
     """Preprocess, parse and check `text`. Syntax errors stop before type checking (as fxc).
 
     `profile` is the default shader model: a `<profile>` tag in the main file overrides it, and
     the module's `profile` is the one it was checked for. `entry` is the default entry point,
-    which an `<entry>` tag overrides likewise.
+    which an `<entry>` tag overrides likewise. `estimate=False` leaves out the slot estimate
+    (`estimate_limits`: `slots` stays None) for a caller that counts the emitted `.ps` instead
+    and runs the estimate itself only where that count cannot answer (compiler.pipeline).
     """
     with cyclic_gc_paused():
-        return _compile(text, filename, profile, entry, include_dirs, defines, read_file)
+        return _compile(text, filename, profile, entry, include_dirs, defines, read_file, estimate)
 
 
 @contextlib.contextmanager
@@ -89,7 +92,8 @@ def cyclic_gc_paused() -> Iterator[None]:
 
 
 def _compile(text: str, filename: str, profile: str, entry: str, include_dirs: Sequence[str | Path],
-             defines: Mapping[str, str] | None, read_file: Callable[[Path], str | Decoded] | None) -> Compilation:  # fmt: skip
+             defines: Mapping[str, str] | None, read_file: Callable[[Path], str | Decoded] | None,
+             estimate: bool) -> Compilation:  # fmt: skip
     source = SourceFile(filename, text)
     diags = Diagnostics()
     profile = declared_profile(source, profile, diags)
@@ -107,9 +111,17 @@ def _compile(text: str, filename: str, profile: str, entry: str, include_dirs: S
             # one search for the loop bounds serves every stage (it walks every expression)
             bounds = loop_bounds(module) if bounds is None else bounds
             check_uninitialized(module, diags, bounds)
-            slots = check_limits(module, diags, bounds)
-            _refuse_far_too_many_slots(module, slots, diags)
+            if estimate:
+                slots = estimate_limits(module, diags, bounds)
     return Compilation(source, module, list(diags), slots)
+
+
+def estimate_limits(module: ir.Module, diags: Diagnostics, bounds: dict | None = None) -> SlotEstimate:
+    """The last stage of a compile: compiler.limits' estimate, its warnings, and the error for a
+    shader certainly past every profile's slots."""
+    slots = check_limits(module, diags, bounds)
+    _refuse_far_too_many_slots(module, slots, diags)
+    return slots
 
 
 # fxc refuses past 512 instruction slots (X5608, the most any pixel shader profile here allows).
@@ -146,6 +158,7 @@ def compile_file(
     include_dirs: Sequence[str | Path] = (),
     defines: Mapping[str, str] | None = None,
     read_file: Callable[[Path], str | Decoded] | None = None,
+    estimate: bool = True,
 ) -> Compilation:
     """`compile_hlsl` on a file; a file that cannot be read gives an X1507 diagnostic, not an exception.
 
@@ -183,7 +196,8 @@ def compile_file(
         diags.error("X1507", problem or f"failed to open source file: '{path}'", Span(source, 0, 0))
         return Compilation(source, None, list(diags))
     compilation = compile_hlsl(decoded.text, str(path), profile=profile, entry=entry,
-                               include_dirs=(path.parent, *include_dirs), defines=defines, read_file=read_file)
+                               include_dirs=(path.parent, *include_dirs), defines=defines, read_file=read_file,
+                               estimate=estimate)
     if decoded.assumed:
         span = Span(compilation.source, decoded.at, decoded.at + 1)
         compilation.diagnostics.insert(0, Diagnostic(Severity.WARNING, W_ENCODING_ASSUMED, decoded.warning, span))

@@ -16,17 +16,26 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from . import ir
 from .back.csharp import generate_csharp
 from .back.d3d9 import E_INVALID_CODE, D3D9Shader, emit_d3d9
 from .back.dotnet import DotNetOptions, UnsafeNameError
 from .back.glsl import GlslShader, emit_glsl
 from .back.vb import generate_vb
 from .diagnostics import Diagnostic, Diagnostics, Severity
-from .driver import MAX_SOURCE_BYTES, Compilation, compile_file, compile_hlsl, cyclic_gc_paused
+from .driver import (
+    MAX_SOURCE_BYTES,
+    Compilation,
+    compile_file,
+    compile_hlsl,
+    cyclic_gc_paused,
+    estimate_limits,
+)
 from .effect import effect_metadata
 from .front.d3dbc import BYTECODE_SUFFIXES, looks_like_bytecode, read_bytecode
 from .front.d3dbc.errors import E_FILE
-from .limits import SlotEstimate
+from .limits import SlotEstimate, limits_for
+from .loops import loop_bounds
 from .metadata import EffectMetadata
 from .source import SourceFile, Span
 
@@ -87,6 +96,7 @@ def build_effect(text: str, filename: str = "Effect.fx", options: BuildOptions |
         entry=options.entry,
         include_dirs=options.include_dirs,
         defines=options.defines,
+        estimate=not _counts_instead(options),
     )
     return _finish(compilation, options)
 
@@ -113,8 +123,18 @@ def build_file(path: str | Path, options: BuildOptions | None = None) -> Build:
         entry=options.entry,
         include_dirs=options.include_dirs,
         defines=options.defines,
+        estimate=not _counts_instead(options),
     )
     return _finish(compilation, options)
+
+
+def _counts_instead(options: BuildOptions) -> bool:
+    """Whether a build of HLSL leaves the slot estimate to `_back_ends`: one for the `.ps` without
+    the GLSL preview (`shazzam-compile --out`) counts the emitted code, whose real counts make the
+    estimate moot where it fits (a third of a millisecond saved on a 3 ms budget). With GLSL the
+    estimate runs first as always: its refusal of a shader far past the slots keeps that GLSL
+    from the GL driver."""
+    return options.bytecode and not options.glsl
 
 
 def bytecode_file(path: Path) -> bytes | Build | None:
@@ -165,6 +185,8 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
     build = Build(compilation, list(compilation.diagnostics))
     if compilation.module is None or not compilation.ok:
         return build
+    # compile_hlsl left the estimate out (_counts_instead): it runs below only if the .ps cannot answer
+    deferred = bytecode is None and compilation.slots is None and _counts_instead(options)
     diags = Diagnostics()
     build.metadata = effect_metadata(
         compilation,
@@ -186,6 +208,7 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
                 build.vb = generate_vb(build.metadata, dotnet)
         except UnsafeNameError as e:
             diags.error(E_WRAPPER, str(e), _wrapper_error_span(compilation, build.metadata, str(e)))
+    emitted = None
     if options.bytecode and not diags.has_errors:
         if bytecode is not None:
             build.bytecode = bytecode
@@ -193,24 +216,55 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
             emitted = Diagnostics()
             build.d3d9 = emit_d3d9(compilation.module, emitted)
             build.bytecode = build.d3d9.bytecode if build.d3d9 is not None else None
-            for d in emitted:
-                # Past the profile's limits by our count: fxc's count may differ a little, so (fxc
-                # accepts it is the rule) a warning, and no .ps; fxc's other refusals stay errors.
-                code = LIMIT_WARNINGS.get(d.code) if d.is_error else None
-                if d.code == E_INVALID_CODE:  # our bug, not the shader's: no .ps, and a warning
-                    diags.warning(d.code, d.message, d.span)
-                elif code is None:
-                    diags.add(d)
-                else:
-                    hint = "target ps_3_0 (WPF 4+) or use fxc" if compilation.module.profile == "ps_2_0" else "use fxc"
-                    diags.warning(code, f"no .ps written: {d.message} (fxc's {d.code} by this compiler's "
-                                  f"count; {hint})", d.span)
-            if build.d3d9 is not None and compilation.slots is not None:
-                compilation.slots = counted(compilation.slots, build.d3d9)
-                # the real counts fit the profile: an estimate's warning that they would not is moot
-                build.diagnostics = [d for d in build.diagnostics if d.code not in _ESTIMATE_WARNINGS]
+    if deferred and (build.d3d9 is None or _may_execute_past_limit(compilation.module)):
+        # the diagnostics compile_hlsl would have ended with, in their place
+        estimated = Diagnostics()
+        compilation.slots = estimate_limits(compilation.module, estimated, loop_bounds(compilation.module))
+        compilation.diagnostics.extend(estimated)
+        build.diagnostics = list(compilation.diagnostics)
+        if estimated.has_errors:  # refused before any back end, as compile_hlsl would have
+            return Build(compilation, list(compilation.diagnostics))
+    if emitted is not None:
+        _add_emitted(emitted, compilation.module.profile, diags)
+    if build.d3d9 is not None:
+        if compilation.slots is not None:
+            compilation.slots = counted(compilation.slots, build.d3d9)
+            # the real counts fit the profile: an estimate's warning that they would not is moot
+            build.diagnostics = [d for d in build.diagnostics if d.code not in _ESTIMATE_WARNINGS]
+        elif deferred:  # never estimated: the counts alone
+            compilation.slots = counted(_uncounted(compilation.module.profile), build.d3d9)
     build.diagnostics.extend(diags)
     return build
+
+
+def _add_emitted(emitted: Diagnostics, profile: str, diags: Diagnostics) -> None:
+    """The D3D9 back end's diagnostics as a build reports them."""
+    for d in emitted:
+        # Past the profile's limits by our count: fxc's count may differ a little, so (fxc
+        # accepts it is the rule) a warning, and no .ps; fxc's other refusals stay errors.
+        code = LIMIT_WARNINGS.get(d.code) if d.is_error else None
+        if d.code == E_INVALID_CODE:  # our bug, not the shader's: no .ps, and a warning
+            diags.warning(d.code, d.message, d.span)
+        elif code is None:
+            diags.add(d)
+        else:
+            hint = "target ps_3_0 (WPF 4+) or use fxc" if profile == "ps_2_0" else "use fxc"
+            diags.warning(code, f"no .ps written: {d.message} (fxc's {d.code} by this compiler's "
+                          f"count; {hint})", d.span)
+
+
+def _may_execute_past_limit(module: ir.Module) -> bool:
+    """Whether a .ps that fits its slots may still run past the profile's executed instructions
+    (ps_3_0's 65535), which only the estimate counts (SZ5613): a loop of ps_3_0, which it may keep
+    as a `rep`. Without loops the estimate executes what it lays out: past 65535, far past the
+    slots (an error, for an estimate so far off the .ps that fits that no shader here comes near)."""
+    return limits_for(module.profile).executed is not None and bool(loop_bounds(module))
+
+
+def _uncounted(profile: str) -> SlotEstimate:
+    """A SlotEstimate for `counted` to fill where no estimate ran: no per-function or per-line
+    breakdown (what the real counts cannot tell, like a .ps input's)."""
+    return SlotEstimate(profile, 0, 0, 0, 0, 0, 0, True, functions=(), heaviest=())
 
 
 def _wrapper_error_span(compilation: Compilation, metadata: EffectMetadata | None, message: str) -> Span | None:

@@ -169,6 +169,52 @@ def test_a_build_with_bytecode_reports_the_real_counts_in_place_of_the_estimate(
     assert estimated.compilation.slots.texture == slots.texture == 16
 
 
+def _heavy_ps2(trips):
+    return ("sampler2D input : register(s0);\nfloat amount : register(c0);\n"
+            "float4 main(float2 uv : TEXCOORD) : COLOR {\n    float4 c = tex2D(input, uv);\n"
+            f"    for (int i = 0; i < {trips}; i++) {{ c.rgb += sin(c.gbr * amount + i) * 0.01; c.a = cos(c.r * i); }}\n"
+            "    return c;\n}\n")
+
+
+EXECUTES_PAST_65535 = """/// <profile>ps_3_0</profile>
+sampler2D input : register(s0);
+float amount : register(c0);
+float4 main(float2 uv : TEXCOORD) : COLOR {
+    float4 c = tex2D(input, uv);
+    [loop] for (int i = 0; i < 250; i++) {
+        [loop] for (int j = 0; j < 250; j++) { c.rgb += sin(c.gbr * amount + i * j) * 0.01; c = c.gbra * 1.01; }
+    }
+    return c;
+}
+"""
+
+
+@pytest.mark.parametrize("source", [
+    (Path(__file__).resolve().parents[2] / "samples" / "blur" / "BoxBlur.fx").read_text(),  # fits: counted
+    _heavy_ps2(6),  # past 64 slots: no .ps, the estimate's warning and the back end's
+    _heavy_ps2(200),  # the estimate's X5608, far past: refused before any back end
+    EXECUTES_PAST_65535,  # fits 512 slots as rep loops, yet past 65535 executed: the estimate's SZ5613
+])
+def test_a_bytecode_build_without_glsl_reports_what_one_with_glsl_does(source):
+    # Without GLSL the estimate waits for the .ps (pipeline._counts_instead): the same diagnostics
+    # and counts either way, and the same bytes.
+    with_glsl = build_effect(source, "Effect.fx", BuildOptions(languages=(), bytecode=True))
+    alone = build_effect(source, "Effect.fx", BuildOptions(languages=(), bytecode=True, glsl=False))
+    assert [d.format() for d in alone.diagnostics] == [d.format() for d in with_glsl.diagnostics]
+    assert alone.bytecode == with_glsl.bytecode and alone.ok == with_glsl.ok
+    counts = [(s.profile, s.arithmetic, s.texture, s.temporaries, s.constants, s.dependent_depth, s.executed)
+              for s in (alone.compilation.slots, with_glsl.compilation.slots)]
+    assert counts[0] == counts[1]
+
+
+def test_a_bytecode_build_without_glsl_whose_ps_fits_runs_no_estimate():
+    source = (Path(__file__).resolve().parents[2] / "samples" / "blur" / "BoxBlur.fx").read_text()
+    alone = build_effect(source, "BoxBlur.fx", BuildOptions(languages=(), bytecode=True, glsl=False))
+    assert alone.ok and alone.d3d9 is not None
+    assert alone.compilation.slots.heaviest == ()  # the counts alone: no estimate's costliest lines
+    assert alone.compilation.slots.texture == alone.d3d9.texture == 16
+
+
 ESCAPING = """sampler2D input : register(s0);
 float Gain : register(c0);
 float4 main(float2 uv : TEXCOORD) : COLOR
