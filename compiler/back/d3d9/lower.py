@@ -27,6 +27,7 @@ branch, so texture reads and outputs may follow anywhere).
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -121,10 +122,8 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.outputs = Outputs()
         self._flag_ids = 0
         # node type -> the (unbound: no reference cycle) method `_<TypeName>` that lowers it, looked
-        # up once instead of by name at every node
-        cls = type(self)
-        self.handlers: dict[type, Callable] = {t: getattr(cls, "_" + t.__name__) for t in _NODE_TYPES
-                                               if hasattr(cls, "_" + t.__name__)}
+        # up once per class instead of by name at every node (or for every shader)
+        self.handlers: dict[type, Callable] = _handlers(type(self))
         self.consts: dict[int, Value] = {}  # id of an ir.Const -> its value
         self.uniforms: dict[int, Value] = {}  # id of a uniform variable -> its registers' value
 
@@ -730,6 +729,12 @@ def _subclasses(base: type) -> list[type]:
 
 
 _NODE_TYPES = tuple(_subclasses(ir.Expr) + _subclasses(ir.Stmt))
+
+
+@functools.cache
+def _handlers(cls: type) -> dict[type, Callable]:
+    """The lowering method of each IR node type `cls` has one for (shared, never changed)."""
+    return {t: getattr(cls, "_" + t.__name__) for t in _NODE_TYPES if hasattr(cls, "_" + t.__name__)}
 
 
 def _as_cond(v: object) -> Cond:

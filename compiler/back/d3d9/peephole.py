@@ -49,8 +49,11 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
     code = dead_code(code, reads)
     for _ in range(3):
         before = len(code)
-        code = fuse_mad(code, sm3)
-        code = retarget(code, sm3)
+        index = _index(code)
+        code = fuse_mad(code, sm3, index)
+        # a fusion removes its mul: the same length is the same code, and its index still holds
+        # (the last round of most shaders finds nothing to fuse, then nothing to retarget)
+        code = retarget(code, sm3, index if len(code) == before else None)
         code = dead_code(code, reads)
         if len(code) == before:
             break
@@ -186,10 +189,11 @@ def _between_flow(counts: list[int], a: int, b: int) -> bool:
     return b > a + 1 and counts[b] - counts[a + 1] > 0
 
 
-def retarget(code: list[Inst], sm3: bool) -> list[Inst]:
+def retarget(code: list[Inst], sm3: bool, index: tuple | None = None) -> list[Inst]:
     """`op t; ...; mov d.m, t.s` (t read only by the mov) becomes `op d.m` with remapped sources;
-    a `mov_sat` puts _sat on the op (saturate() after the instruction that computes its argument)."""
-    defs, readers, flow = _index(code)
+    a `mov_sat` puts _sat on the op (saturate() after the instruction that computes its argument).
+    `index`: `_index(code)` where the caller has it."""
+    defs, readers, flow = index if index is not None else _index(code)
     removed: set[int] = set()
     for at, mov in enumerate(code):
         if mov.op is not Op.MOV or mov.dst is None:
@@ -337,9 +341,10 @@ def _legal(src: Src, lanes: list[int], sm3: bool) -> bool:
     return legal_swizzle(src.swz, lanes, sm3)
 
 
-def fuse_mad(code: list[Inst], sm3: bool) -> list[Inst]:
-    """mul t, a, b + add d, t, c (t read only by the add) -> mad d, a, b, c."""
-    defs, readers, flow = _index(code)
+def fuse_mad(code: list[Inst], sm3: bool, index: tuple | None = None) -> list[Inst]:
+    """mul t, a, b + add d, t, c (t read only by the add) -> mad d, a, b, c.
+    `index`: `_index(code)` where the caller has it."""
+    defs, readers, flow = index if index is not None else _index(code)
     removed: set[int] = set()
     for at, add in enumerate(code):
         if add.op is not Op.ADD or add.dst is None:
