@@ -209,12 +209,21 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
         except UnsafeNameError as e:
             diags.error(E_WRAPPER, str(e), _wrapper_error_span(compilation, build.metadata, str(e)))
     emitted = None
+    failed: Exception | None = None
     if options.bytecode and not diags.has_errors:
         if bytecode is not None:
             build.bytecode = bytecode
         else:
             emitted = Diagnostics()
-            build.d3d9 = emit_d3d9(compilation.module, emitted)
+            try:
+                build.d3d9 = emit_d3d9(compilation.module, emitted)
+            except Exception as e:
+                if not deferred:
+                    raise
+                # held until the estimate below, which compile_hlsl would have run first: it refuses
+                # a shader far past the slots (an expression thousands of operators deep that the
+                # back end's recursion cannot follow) before any back end could fail on it
+                failed = e
             build.bytecode = build.d3d9.bytecode if build.d3d9 is not None else None
     if deferred and (build.d3d9 is None or _may_execute_past_limit(compilation.module)):
         # the diagnostics compile_hlsl would have ended with, in their place
@@ -224,6 +233,8 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
         build.diagnostics = list(compilation.diagnostics)
         if estimated.has_errors:  # refused before any back end, as compile_hlsl would have
             return Build(compilation, list(compilation.diagnostics))
+    if failed is not None:
+        raise failed
     if emitted is not None:
         _add_emitted(emitted, compilation.module.profile, diags)
     if build.d3d9 is not None:

@@ -194,10 +194,13 @@ float4 main(float2 uv : TEXCOORD) : COLOR {
     _heavy_ps2(6),  # past 64 slots: no .ps, the estimate's warning and the back end's
     _heavy_ps2(200),  # the estimate's X5608, far past: refused before any back end
     EXECUTES_PAST_65535,  # fits 512 slots as rep loops, yet past 65535 executed: the estimate's SZ5613
+    # an expression 600 operators deep: the estimate's X5608 before the back end's recursion gives up
+    "sampler2D input : register(s0);\nfloat4 main(float2 uv : TEXCOORD) : COLOR {\n    float4 c = tex2D(input, uv);\n"
+    "    return " + " + ".join(["c.gbra * c.r"] * 600) + ";\n}\n",
 ])
 def test_a_bytecode_build_without_glsl_reports_what_one_with_glsl_does(source):
     # Without GLSL the estimate waits for the .ps (pipeline._counts_instead): the same diagnostics
-    # and counts either way, and the same bytes.
+    # and counts either way, and the same bytes (the profile's limits: ps_3_0 for the tagged one).
     with_glsl = build_effect(source, "Effect.fx", BuildOptions(languages=(), bytecode=True))
     alone = build_effect(source, "Effect.fx", BuildOptions(languages=(), bytecode=True, glsl=False))
     assert [d.format() for d in alone.diagnostics] == [d.format() for d in with_glsl.diagnostics]
