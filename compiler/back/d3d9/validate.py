@@ -61,6 +61,8 @@ REPLICATE_SOURCES = frozenset({(bc.Op.DP2ADD, 2), (bc.Op.SINCOS, 0)})  # besides
 # register tables; an arithmetic instruction reading b0 is refused by the runtime and our reader).
 FLOW_READERS = {RT.CONSTBOOL: (bc.Op.IF, bc.Op.CALLNZ), RT.CONSTINT: (bc.Op.REP, bc.Op.LOOP)}
 SPECIAL_OPS = TEXTURE_OPS | {bc.Op.SINCOS, bc.Op.NRM, bc.Op.CRS}  # those `special` has rules for
+_PS2_SWIZZLE_SET = frozenset(PS2_SWIZZLES)
+_IDENTITY = (0, 1, 2, 3)
 SATURATE = int(bc.ResultModifier.SATURATE)
 CENTROID = int(bc.ResultModifier.CENTROID)
 
@@ -107,6 +109,10 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
     out: list[_Inst] = []
     at = 1
     ended = False
+    # A shader reads the same few operand tokens over and over (c0.xxxx, r0): a Parameter is
+    # immutable, so one decoded object per distinct token of this stream serves every read.
+    sources: dict[int, bc.Parameter] = {}
+    decode_source = bc.decode_source
     while at < len(tokens):
         token = tokens[at]
         op = token & 0xFFFF
@@ -141,7 +147,12 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
         else:
             has_dst = info.dst
             dst = bc.decode_destination(params[0]) if has_dst else None
-            srcs = [bc.decode_source(p) for p in params[has_dst:]]
+            srcs = []
+            for p in params[has_dst:]:
+                src = sources.get(p)
+                if src is None:
+                    src = sources[p] = decode_source(p)
+                srcs.append(src)
             out.append(_Inst(index, code, head.controls, dst, srcs, []))
         if head.predicated:
             report.problems.append(f"#{index}: predication is not used by this writer")
@@ -223,9 +234,10 @@ class _Checker:
                 self.flow(inst, flow, dynamic)
             if op in GRADIENT_OPS and dynamic:
                 self.problem(inst, "a gradient instruction inside dynamic flow control")
-            lanes = [self.read_lanes(inst, i) for i in range(len(inst.srcs))]  # for source and dependency
+            lanes = self.read_lanes(inst)  # for source and dependency
+            source = self.source
             for i, src in enumerate(inst.srcs):
-                self.source(inst, i, src, lanes[i])
+                source(inst, i, src, lanes[i])
             if len(inst.srcs) > 1:  # every read-port rule needs two sources or more
                 self.ports(inst)
             if op in SPECIAL_OPS:
@@ -328,106 +340,120 @@ class _Checker:
 
     # ------------------------------------------------------------------ operands
     def source(self, inst: _Inst, index: int, src: bc.Parameter, reads: tuple[int, ...]) -> None:
-        """The rules of one source operand; `reads`: the lanes the instruction reads it in."""
+        """The rules of one source operand; `reads`: the lanes the instruction reads it in.
+        Every shader's every operand comes here: names are formatted only for a problem, and the
+        components read are a bit mask, not a set."""
         op = inst.op
         kind = src.kind
-        name = bc.register_name(kind, src.number)
+        number = src.number
         if kind not in READABLE:
-            self.problem(inst, f"{name} cannot be read")
+            self.problem(inst, f"{bc.register_name(kind, number)} cannot be read")
             return
-        if src.number >= self.limit(kind):
-            self.problem(inst, f"{name} does not exist in this profile")
+        if number >= self.limits.get(kind, 0):
+            self.problem(inst, f"{bc.register_name(kind, number)} does not exist in this profile")
         readers = FLOW_READERS.get(kind)
         if readers is not None and op not in readers:
             names = ", ".join(bc.OPS[o].mnemonic for o in readers)
-            self.problem(inst, f"{name} is read only by flow control ({names})")
+            self.problem(inst, f"{bc.register_name(kind, number)} is read only by flow control ({names})")
             return
         if src.relative:
-            self.problem(inst, f"{name}: relative addressing is not used by pixel shaders here")
+            self.problem(inst, f"{bc.register_name(kind, number)}: relative addressing is not used by pixel shaders here")
         mod = src.modifier
-        allowed = _MODIFIERS[self.sm3]
         texkill = op is bc.Op.TEXKILL
         texture = op in TEXTURE_OPS
+        sm3 = self.sm3
         if texkill:
             if kind not in KILLABLE:
                 self.problem(inst, "texkill takes r# or t#")
-        elif mod not in allowed:
-            self.problem(inst, f"{name}: source modifier {mod} is not allowed in this profile")
+        elif mod not in _MODIFIERS[sm3]:
+            self.problem(inst, f"{bc.register_name(kind, number)}: source modifier {mod} is not allowed in this profile")
         if texture and mod != 0:
-            self.problem(inst, f"{name}: texture reads take no source modifier")
-        swz = src.swizzle if not texkill else (0, 1, 2, 3)
-        comps = {swz[lane] for lane in reads}
+            self.problem(inst, f"{bc.register_name(kind, number)}: texture reads take no source modifier")
+        swz = src.swizzle if not texkill else _IDENTITY
         if kind == RT.SAMPLER:
             if not (texture and index == 1):
                 self.problem(inst, "a sampler read outside a texture instruction")
-            if (kind, src.number) not in self.declared:
-                self.problem(inst, f"{name} is not declared")
-            if not self.sm3 and swz != (0, 1, 2, 3):
-                self.problem(inst, f"{name}: ps_2_0 texture reads take no swizzle")
+            if (kind, number) not in self.declared:
+                self.problem(inst, f"{bc.register_name(kind, number)} is not declared")
+            if not sm3 and swz != _IDENTITY:
+                self.problem(inst, f"{bc.register_name(kind, number)}: ps_2_0 texture reads take no swizzle")
             return
-        if kind in DECLARED_INPUTS:
-            mask = self.declared.get((kind, src.number))
-            if mask is None:
-                self.problem(inst, f"{name} is not declared")
-            elif any(not mask >> c & 1 for c in comps):
-                self.problem(inst, f"{name}: reads components it was not declared with")
+        comps = 0  # the components read, as a mask
+        for lane in reads:
+            comps |= 1 << swz[lane]
         if kind == RT.TEMP:
-            self.max_temp = max(self.max_temp, src.number)
-            have = self.written.get(src.number, 0)
-            if any(not have >> c & 1 for c in comps):
-                self.problem(inst, f"{name}: reads a component never written before")
-        if index > 0 and op is bc.Op.SINCOS and kind == RT.CONST and not self.sm3:
+            if number > self.max_temp:
+                self.max_temp = number
+            if comps & ~self.written.get(number, 0):
+                self.problem(inst, f"{bc.register_name(kind, number)}: reads a component never written before")
+        elif kind in DECLARED_INPUTS:
+            mask = self.declared.get((kind, number))
+            if mask is None:
+                self.problem(inst, f"{bc.register_name(kind, number)} is not declared")
+            elif comps & ~mask:
+                self.problem(inst, f"{bc.register_name(kind, number)}: reads components it was not declared with")
+        if index > 0 and op is bc.Op.SINCOS and kind == RT.CONST and not sm3:
             want = bc.SINCOS_CONST1 if index == 1 else bc.SINCOS_CONST2
-            have_values = self.const_values.get(src.number)
+            have_values = self.const_values.get(number)
             if have_values is None or tuple(bc.token_float(t) for t in have_values) != tuple(
-                    bc.token_float(bc.float_token(v)) for v in want) or swz != (0, 1, 2, 3):
-                self.problem(inst, f"{name} does not hold D3DSINCOSCONST{index}")
+                    bc.token_float(bc.float_token(v)) for v in want) or swz != _IDENTITY:
+                self.problem(inst, f"{bc.register_name(kind, number)} does not hold D3DSINCOSCONST{index}")
         # swizzles
         if op in SCALAR_SOURCE_OPS or (op, index) in REPLICATE_SOURCES:
-            if len(set(swz)) != 1:
-                self.problem(inst, f"{name}: needs a replicate swizzle")
-        elif not self.sm3:
-            if texture and index == 0 and swz != (0, 1, 2, 3):
-                self.problem(inst, f"{name}: ps_2_0 texture reads take no swizzle")
-            elif swz not in PS2_SWIZZLES:
-                self.problem(inst, f"{name}: swizzle .{''.join('xyzw'[c] for c in swz)} is not a ps_2_0 swizzle")
-        if op is bc.Op.CRS and swz != (0, 1, 2, 3):
+            if not swz[0] == swz[1] == swz[2] == swz[3]:
+                self.problem(inst, f"{bc.register_name(kind, number)}: needs a replicate swizzle")
+        elif not sm3:
+            if texture and index == 0 and swz != _IDENTITY:
+                self.problem(inst, f"{bc.register_name(kind, number)}: ps_2_0 texture reads take no swizzle")
+            elif swz not in _PS2_SWIZZLE_SET:
+                self.problem(inst, f"{bc.register_name(kind, number)}: swizzle .{''.join('xyzw'[c] for c in swz)} "
+                                   "is not a ps_2_0 swizzle")
+        if op is bc.Op.CRS and swz != _IDENTITY:
             self.problem(inst, "crs takes unswizzled sources")
-        if texture and index == 0 and kind not in COORDINATES[self.sm3]:
-            self.problem(inst, f"{name}: texture coordinates come from r# or {'v#' if self.sm3 else 't#'}")
+        if texture and index == 0 and kind not in COORDINATES[sm3]:
+            self.problem(inst, f"{bc.register_name(kind, number)}: texture coordinates come from r# or "
+                               f"{'v#' if sm3 else 't#'}")
 
-    def read_lanes(self, inst: _Inst, index: int) -> tuple[int, ...]:
+    def read_lanes(self, inst: _Inst) -> list[tuple[int, ...]]:
+        """The lanes the instruction reads of each of its sources."""
         op = inst.op
+        count = len(inst.srcs)
         fixed = _FIXED_LANES.get(op)
         if fixed is not None:
-            return fixed[index] if index < len(fixed) else fixed[-1]
+            return [fixed[index] if index < len(fixed) else fixed[-1] for index in range(count)]
         if op in TEXTURE_OPS:
-            if index == 1:
-                return (0, 1, 2, 3)
-            sampler = inst.srcs[1] if len(inst.srcs) > 1 else None
+            sampler = inst.srcs[1] if count > 1 else None
             texture = self.declared.get((RT.SAMPLER, sampler.number), 2) if sampler is not None else 2
             lanes = (0, 1) if texture == 2 else (0, 1, 2)
             if op is bc.Op.TEXLDL or (op is bc.Op.TEX and inst.controls in (bc.TEXLD_PROJECT, bc.TEXLD_BIAS)):
                 lanes = lanes + (3,)
-            return lanes
-        if inst.dst is not None:
-            return _mask_comps(inst.dst.mask)
-        return (0, 1, 2, 3)
+            return [lanes if index != 1 else _IDENTITY for index in range(count)]
+        # component-wise: every source is read in the lanes the destination writes
+        return [_mask_comps(inst.dst.mask) if inst.dst is not None else _IDENTITY] * count
 
     def ports(self, inst: _Inst) -> None:
         srcs = inst.srcs if not (inst.op is bc.Op.SINCOS and not self.sm3) else inst.srcs[:1]
         const, temp, texture, v = RT.CONST, RT.TEMP, RT.TEXTURE, RT.INPUT
-        consts = [s.number for s in srcs if s.kind == const]
-        if len(set(consts)) > 1:
+        # one pass over the sources gathers what every read-port rule counts
+        consts: list[int] = []
+        inputs: list[tuple[int, int]] = []
+        temps: set[int] = set()
+        for s in srcs:
+            kind = s.kind
+            if kind == const:
+                consts.append(s.number)
+            elif kind == temp:
+                temps.add(s.number)
+            elif kind in (texture, v):
+                inputs.append((kind, s.number))
+        if len(consts) > 1 and len(set(consts)) > 1:
             self.problem(inst, "reads more than one constant register")
         if not self.sm3 and len(consts) > 2:
             self.problem(inst, "reads a constant register more than twice")
-        inputs = [(s.kind, s.number) for s in srcs if s.kind == texture or s.kind == v]
         if not self.sm3 and len(inputs) > 1:
             self.problem(inst, "reads more than one input register")
-        if self.sm3 and len(set(i for i in inputs if i[0] == v)) > 1:
+        if self.sm3 and len(inputs) > 1 and len(set(i for i in inputs if i[0] == v)) > 1:
             self.problem(inst, "reads more than one v# register")
-        temps = {s.number for s in srcs if s.kind == temp}
         if len(temps) > 3:
             self.problem(inst, "reads more than three temporaries")
 
