@@ -112,6 +112,7 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
     # A shader reads the same few operand tokens over and over (c0.xxxx, r0): a Parameter is
     # immutable, so one decoded object per distinct token of this stream serves every read.
     sources: dict[int, bc.Parameter] = {}
+    destinations: dict[int, bc.Parameter] = {}
     decode_source = bc.decode_source
     while at < len(tokens):
         token = tokens[at]
@@ -146,7 +147,11 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
             out.append(_Inst(index, code, head.controls, None, [bc.decode_destination(params[0])], []))
         else:
             has_dst = info.dst
-            dst = bc.decode_destination(params[0]) if has_dst else None
+            dst = None
+            if has_dst:
+                dst = destinations.get(params[0])
+                if dst is None:
+                    dst = destinations[params[0]] = bc.decode_destination(params[0])
             srcs = []
             for p in params[has_dst:]:
                 src = sources.get(p)
@@ -525,19 +530,11 @@ class _Checker:
         op = inst.op
         if op is bc.Op.TEXKILL:
             return
-
-        def level(index: int) -> int:
-            src = inst.srcs[index]
-            if src.kind != RT.TEMP:
-                return -1
-            number, swizzle = src.number, src.swizzle
-            return max((deps.get((number, swizzle[lane]), -1) for lane in lanes[index]), default=-1)
-
         dst = inst.dst
         if op in TEXTURE_OPS:
             order = 0
             if inst.srcs[0].kind == RT.TEMP:
-                order = max(1, level(0) + 1)
+                order = max(1, _level(deps, inst.srcs[0], lanes[0]) + 1)
             if rewrites:  # the texld writes a temporary written before
                 order = max(order, 1, max(deps.get((dst.number, k), -1) for k in range(4)) + 1)
             self.r.dependent_order = max(self.r.dependent_order, order)
@@ -547,6 +544,22 @@ class _Checker:
             return
         if dst is not None and dst.kind == RT.TEMP:
             # before the first texture read every value is of order -1: no need to look
-            value = -1 if self.r.dependent_order < 0 else max((level(i) for i in range(len(inst.srcs))), default=-1)
+            value = -1
+            if self.r.dependent_order >= 0:
+                for src, reads in zip(inst.srcs, lanes, strict=True):
+                    value = max(value, _level(deps, src, reads))
             for k in _mask_comps(dst.mask):
                 deps[(dst.number, k)] = value
+
+
+def _level(deps: dict[tuple[int, int], int], src: bc.Parameter, lanes: tuple[int, ...]) -> int:
+    """The highest texture-read order among the components `src` reads in `lanes`; -1 for none."""
+    if src.kind != RT.TEMP:
+        return -1
+    number, swizzle = src.number, src.swizzle
+    best = -1
+    for lane in lanes:
+        order = deps.get((number, swizzle[lane]), -1)
+        if order > best:
+            best = order
+    return best
