@@ -81,7 +81,7 @@ class Report:
         return not self.problems
 
 
-@dataclass
+@dataclass(slots=True)
 class _Inst:
     at: int
     op: bc.Op
@@ -125,14 +125,16 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
         if op == bc.COMMENT_OPCODE:
             at += 1 + ((token >> 16) & 0x7FFF)
             continue
-        head = bc.decode_instruction(token)
-        params = tokens[at + 1: at + 1 + head.length]
-        if len(params) != head.length:
+        # the instruction token's fields (bc.decode_instruction's), without an object per instruction
+        length = (token >> 24) & 0xF
+        controls = (token >> 16) & 0xFF
+        params = tokens[at + 1: at + 1 + length]
+        if len(params) != length:
             report.problems.append(f"instruction at token {at} runs past the end")
             return None
-        code = _OPCODES.get(head.op)
+        code = _OPCODES.get(op)
         if code is None:
-            report.problems.append(f"#{len(out)}: unknown opcode {head.op}")
+            report.problems.append(f"#{len(out)}: unknown opcode {op}")
             return None
         info = bc.OPS.get(code)
         if info is None:
@@ -144,7 +146,7 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
         elif code is bc.Op.DCL:
             out.append(_Inst(index, code, 0, bc.decode_destination(params[1]), [], params[:1]))
         elif code is bc.Op.TEXKILL:
-            out.append(_Inst(index, code, head.controls, None, [bc.decode_destination(params[0])], []))
+            out.append(_Inst(index, code, controls, None, [bc.decode_destination(params[0])], []))
         else:
             has_dst = info.dst
             dst = None
@@ -158,10 +160,10 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
                 if src is None:
                     src = sources[p] = decode_source(p)
                 srcs.append(src)
-            out.append(_Inst(index, code, head.controls, dst, srcs, []))
-        if head.predicated:
+            out.append(_Inst(index, code, controls, dst, srcs, []))
+        if token & bc.INSTRUCTION_PREDICATED:
             report.problems.append(f"#{index}: predication is not used by this writer")
-        at += 1 + head.length
+        at += 1 + length
     if not ended:
         report.problems.append("no end token")
     return out
