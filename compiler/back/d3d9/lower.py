@@ -121,6 +121,9 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.inputs: dict[tuple[str, int], Input] = {}
         self.outputs = Outputs()
         self._flag_ids = 0
+        # the flag keys made and not yet dropped (a superset of those in env): `dead` runs before
+        # every statement and looks at these few instead of scanning every variable in env
+        self._flags: set[tuple] = set()
         # node type -> the (unbound: no reference cycle) method `_<TypeName>` that lowers it, looked
         # up once per class instead of by name at every node (or for every shader)
         self.handlers: dict[type, Callable] = _handlers(type(self))
@@ -189,7 +192,13 @@ class Lowering(Ops, Exprs, Intrinsics):
         self._flag_ids += 1
         key = (kind, self._flag_ids)
         self.env[key] = False
+        self._flags.add(key)
         return key
+
+    def drop_flag(self, key: tuple) -> Value:
+        """The flag's last value; it leaves env (its loop, switch or call is over)."""
+        self._flags.discard(key)
+        return self.env.pop(key)
 
     def flag_keys(self) -> list:
         return [k for k in self.env if isinstance(k, tuple) and k[0] in _FLAG_KINDS]
@@ -208,8 +217,8 @@ class Lowering(Ops, Exprs, Intrinsics):
 
     def dead(self) -> bool:
         """Every pixel that reached this point has returned, broken or continued."""
-        # one pass over env without building flag_keys(): this runs before every statement
-        return any(v is True and isinstance(k, tuple) and k[0] in _FLAG_KINDS for k, v in self.env.items())
+        env = self.env
+        return any(env.get(k) is True for k in self._flags)
 
     def set_var(self, var_key: object, value: Value) -> None:
         """An assignment: pixels a flag has stopped keep the old value."""
@@ -339,7 +348,7 @@ class Lowering(Ops, Exprs, Intrinsics):
                 hit = self.cond_or(hit, self.cond_not(self.cond_or(matched_any, later)))
             entered = self.cond_or(entered, hit)
             self.flattened_if(entered, ir.Block(case.span, list(case.body)), None)
-        del self.env[broken]
+        self.drop_flag(broken)
 
     def _Break(self, s: ir.Break) -> None:
         key = self._innermost("broken")
@@ -482,10 +491,10 @@ class Lowering(Ops, Exprs, Intrinsics):
             self._break_unless(self.cond(condition))
         continued = self.new_flag("continued")
         self.stmt(body)
-        del self.env[continued]
+        self.drop_flag(continued)
         for e in step:
             self.ex(e)
-        flag = self.env.pop(broken)
+        flag = self.drop_flag(broken)
         stays = [] if flag is False else [self.cond_not(_as_cond(flag))]
         if condition is not None and not test_first:
             stays.append(self.cond(condition))
@@ -560,7 +569,7 @@ class Lowering(Ops, Exprs, Intrinsics):
                 break
             continued = self.new_flag("continued")
             self.stmt(body)
-            del self.env[continued]
+            self.drop_flag(continued)
             if self.env[broken] is True or self._returned_all():
                 break
             for e in step:
@@ -572,7 +581,7 @@ class Lowering(Ops, Exprs, Intrinsics):
             if trips is None:
                 raise BackendError("X3511", "unable to unroll loop, loop does not appear to terminate in a "
                                    f"timely manner ({self.unroll_limit} iterations)", s.span)
-        del self.env[broken]
+        self.drop_flag(broken)
 
     def _returned_all(self) -> bool:
         return any(self.env[k] is True for k in self.flag_keys() if k[0] == "returned")
@@ -593,11 +602,12 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.guard = self._side_effect_guard(outer_guard, outer_flags)
         self.env[("frame", frame)] = True
         self.env[("returned", frame)] = False
+        self._flags.add(("returned", frame))
         for p, value in zip(fn.params, args, strict=True):
             self.env[id(p)] = value
         self.stmt(fn.body)
         result = self.env.pop(("ret", frame), None)
-        del self.env[("returned", frame)]
+        self.drop_flag(("returned", frame))
         del self.env[("frame", frame)]
         self.env.update(outer_flags)
         self.guard = outer_guard
