@@ -34,7 +34,7 @@ from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
 from .front.check import register_count
-from .ir_walk import child_statements, children, expressions, nodes
+from .ir_walk import nodes
 from .limits_costs import (
     VECTOR_INTRINSICS,
     determinant_slots,
@@ -1174,25 +1174,32 @@ _EXPRS = {  # constants and variable reads are answered by `expr` itself
 
 
 def _rough(module: ir.Module) -> SlotEstimate:
-    """A flat count without recursion (one slot per operation, loops once): for pathological nesting."""
+    """A flat count without recursion (one slot per operation, loops once): for pathological nesting.
+    A called function's body is counted once, where it is first called. (One `nodes` walk per
+    function body and a test of each node's class by identity: this runs on megabyte expressions.)"""
     arith = tex = 0
-    stack: list[object] = [module.entry.body] if module.entry is not None and module.entry.body else []
     seen: set[int] = set()
-    while stack:
-        node = stack.pop()
-        if isinstance(node, ir.Call) and id(node.function) not in seen and node.function.body is not None:
-            seen.add(id(node.function))
-            stack.append(node.function.body)
-        if isinstance(node, ir.IntrinsicCall) and node.name.startswith("tex"):
-            tex += 1
-        elif isinstance(node, ir.Binary | ir.Unary | ir.IntrinsicCall | ir.Select):
-            arith += 1
-        if isinstance(node, ir.Stmt):
-            stack.extend(child_statements(node))
-            stack.extend(expressions(node))
-        elif isinstance(node, ir.Expr):
-            stack.extend(children(node))
+    pending = [module.entry.body] if module.entry is not None and module.entry.body else []
+    counted = _ROUGH_ARITH
+    while pending:
+        for node in nodes(pending.pop()):
+            t = type(node)
+            if t is ir.Call:
+                fn = node.function
+                if id(fn) not in seen and fn.body is not None:
+                    seen.add(id(fn))
+                    pending.append(fn.body)
+            elif t is ir.IntrinsicCall:
+                if node.name.startswith("tex"):
+                    tex += 1
+                else:
+                    arith += 1
+            elif t in counted:
+                arith += 1
     return SlotEstimate(module.profile, arith, tex, 1 if tex else 0, 1, 0, arith + tex, True, (), ())
+
+
+_ROUGH_ARITH = frozenset((ir.Binary, ir.Unary, ir.Select))
 
 
 # --------------------------------------------------------------------------- helpers
