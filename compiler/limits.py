@@ -162,7 +162,10 @@ REG = _Val(False, 0, False)
 
 
 class _Tally:
-    """Slots of one piece of code: static (as laid out) and executed, and which span each came from."""
+    """Slots of one piece of code: static (as laid out) and executed, and which span each came from.
+
+    The spans are keyed by their ids (the estimator keeps the objects): a Span hashes through a
+    Python-level __hash__, and every instruction and every merge of a tally looked one up."""
 
     __slots__ = ("arith", "tex", "dyn", "spans")
 
@@ -170,21 +173,22 @@ class _Tally:
         self.arith = 0
         self.tex = 0
         self.dyn = 0
-        self.spans: dict[Span, int] = {}
+        self.spans: dict[int, int] = {}  # id of a span -> slots
 
     def add(self, arith: int, tex: int, span: Span | None) -> None:
         self.arith += arith
         self.tex += tex
         self.dyn += arith + tex
         if span is not None:
-            self.spans[span] = self.spans.get(span, 0) + arith + tex
+            key = id(span)
+            self.spans[key] = self.spans.get(key, 0) + arith + tex
 
     def merge(self, other: _Tally, times: int = 1, dyn_times: int | None = None) -> None:
         self.arith += other.arith * times
         self.tex += other.tex * times
         self.dyn += other.dyn * (times if dyn_times is None else dyn_times)
-        for span, n in other.spans.items():
-            self.spans[span] = self.spans.get(span, 0) + n * times
+        for key, n in other.spans.items():
+            self.spans[key] = self.spans.get(key, 0) + n * times
 
 
 class _Def:
@@ -192,7 +196,7 @@ class _Def:
     costs nothing in the end unless a live statement reads what it wrote, directly or through
     other assignments (fxc drops dead code)."""
 
-    __slots__ = ("var", "whole", "tally", "deps", "root")
+    __slots__ = ("var", "whole", "tally", "deps", "root", "live")
 
     def __init__(self, var: ir.Variable, whole: bool) -> None:
         self.var = var
@@ -200,6 +204,7 @@ class _Def:
         self.tally = _Tally()
         self.deps: list[_Def] = []  # assignments whose values this one read
         self.root = False  # read by something that is not an assignment: an output, a condition...
+        self.live = False  # found by drop_dead: a root, or read by a live assignment
 
 
 class _Frame:
@@ -231,6 +236,7 @@ class _Estimator:
         self.sm = 3 if module.profile.startswith("ps_3") else 2
         self.bounds = loop_bounds(module) if bounds is None else bounds
         self.tally = _Tally()
+        self.span_of: dict[int, Span] = {}  # id -> span, of every span a tally counts slots of
         self.const_vars: set[ir.Variable] = {
             v for v in module.globals
             if v.kind is ir.VarKind.STATIC_GLOBAL and (v.initializer is None or isinstance(v.initializer, ir.Const))
@@ -290,10 +296,10 @@ class _Estimator:
             result = frame.result
             returns = result is not None and not isinstance(entry.return_type, VoidType)
             if returns and (self.sm < 3 or not result.fresh):
-                self.tally.add(_output_registers(entry.return_type), 0, frame.span)
+                self.emit(_output_registers(entry.return_type), 0, frame.span)
             outs = [p for p in entry.params if p.direction is not ir.Direction.IN]
             if outs and self.sm < 3:
-                self.tally.add(len(outs), 0, entry.span)
+                self.emit(len(outs), 0, entry.span)
             self.fn_slots = {entry.name: self.tally.arith + self.tally.tex, **self.fn_slots}
         t = self.tally
         uniform_regs = sum(register_count(v.type, "c") for v in self.uniforms
@@ -309,11 +315,13 @@ class _Estimator:
             executed=t.dyn,
             executed_bounded=self.bounded,
             functions=tuple(self.fn_slots.items()),
-            heaviest=_heaviest(t.spans),
+            heaviest=_heaviest(t.spans, self.span_of),
         )
 
     def emit(self, arith: int, tex: int, span: Span | None) -> None:
         if arith or tex:
+            if span is not None:
+                self.span_of[id(span)] = span
             self.tally.add(arith, tex, span)
 
     # ------------------------------------------------------------------ variables
@@ -438,24 +446,23 @@ class _Estimator:
         self.defs.append(d)
 
     def drop_dead(self) -> None:
-        live: set[int] = set()
         stack = [d for d in self.defs if d.root]
         while stack:
             d = stack.pop()
-            if id(d) not in live:
-                live.add(id(d))
+            if not d.live:
+                d.live = True
                 stack.extend(d.deps)
         t = self.tally
         kept: set[ir.Variable] = set()
         for d in self.defs:
-            if id(d) in live:
+            if d.live:
                 kept.add(d.var)
                 continue
             t.arith -= d.tally.arith
             t.tex -= d.tally.tex
             t.dyn -= d.tally.dyn
-            for span, n in d.tally.spans.items():
-                t.spans[span] = t.spans.get(span, 0) - n
+            for key, n in d.tally.spans.items():
+                t.spans[key] = t.spans.get(key, 0) - n
         for d in self.defs:
             if d.var not in kept:
                 self.intervals.pop(d.var, None)
@@ -1340,12 +1347,14 @@ def _is_scalar_like(t: Type) -> bool:
     return isinstance(t, ScalarType) or (isinstance(t, VectorType) and t.size == 1)
 
 
-def _heaviest(spans: dict[Span, int]) -> tuple[tuple[Span, int], ...]:
-    """Slots per source line (macro uses stand for their expansions), costliest first."""
+def _heaviest(spans: dict[int, int], span_of: dict[int, Span]) -> tuple[tuple[Span, int], ...]:
+    """Slots per source line (macro uses stand for their expansions), costliest first.
+    `spans`: id of a span -> slots; `span_of`: id -> the span."""
     lines: dict[tuple[int, int], list] = {}
-    for span, n in spans.items():
+    for key, n in spans.items():
         if n <= 0:
             continue  # dead code given back
+        span = span_of[key]
         while span.expanded_from is not None:
             span = span.expanded_from
         file = span.file
