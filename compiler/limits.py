@@ -25,7 +25,6 @@ The model, in short (limits_costs.py has the per-intrinsic table):
 from __future__ import annotations
 
 import math
-import operator
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -175,14 +174,6 @@ class _Tally:
         self.dyn = 0
         self.spans: dict[int, int] = {}  # id of a span -> slots
 
-    def add(self, arith: int, tex: int, span: Span | None) -> None:
-        self.arith += arith
-        self.tex += tex
-        self.dyn += arith + tex
-        if span is not None:
-            key = id(span)
-            self.spans[key] = self.spans.get(key, 0) + arith + tex
-
     def merge(self, other: _Tally, times: int = 1, dyn_times: int | None = None) -> None:
         self.arith += other.arith * times
         self.tex += other.tex * times
@@ -319,10 +310,15 @@ class _Estimator:
         )
 
     def emit(self, arith: int, tex: int, span: Span | None) -> None:
-        if arith or tex:
+        if arith or tex:  # into the tally here, not through a method of it: once per instruction
+            t = self.tally
+            t.arith += arith
+            t.tex += tex
+            t.dyn += arith + tex
             if span is not None:
-                self.span_of[id(span)] = span
-            self.tally.add(arith, tex, span)
+                key = id(span)
+                self.span_of[key] = span
+                t.spans[key] = t.spans.get(key, 0) + arith + tex
 
     # ------------------------------------------------------------------ variables
     def write(self, var: ir.Variable | None, v: _Val, whole: bool, span: Span | None = None,
@@ -780,15 +776,14 @@ class _Estimator:
         return k
 
     def _make_key(self, e: ir.Expr, t: type) -> int | None:
-        spec = _KEY_PARTS.get(t)
-        if spec is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
+        parts = _KEY_PARTS.get(t)
+        if parts is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
             return None  # assignments, calls with out parameters: not pure
-        tag, attrs, operands = spec
-        out: list[object] = [tag, *attrs(e)]
+        out, operands = parts(e)
         if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
             out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
         key, versions = self.key, self.versions
-        for x in operands(e):
+        for x in operands:
             tx = type(x)
             if tx is ir.VarRef:  # the leaves' keys as `key` makes them, without a call per leaf
                 out.append((id(x.var), versions.get(x.var, 0)))
@@ -1119,30 +1114,21 @@ class _Estimator:
         return max(peak, 1 if busy else 0)
 
 
-# node type -> (tag, its attributes that distinguish it, its operands) for CSE keys, as getters
-# of tuples (built once: a key is made for every node the walk meets); the operands' keys carry
-# their types, so only conversions and constructors name theirs.
-def _fields(*names: str) -> Callable[[object], tuple]:
-    if len(names) == 1:
-        (name,) = names
-        return lambda e: (getattr(e, name),)
-    return operator.attrgetter(*names)
-
-
-_NO_FIELDS: Callable[[object], tuple] = lambda e: ()  # noqa: E731
-_ARGS = operator.attrgetter("args")
-_KEY_PARTS: dict[type, tuple[str, Callable[[object], tuple], Callable[[object], Iterable[ir.Expr]]]] = {
-    ir.Swizzle: ("s", _fields("components"), _fields("base")),
-    ir.MatrixElements: ("m", _fields("elements"), _fields("base")),
-    ir.Member: ("f", _fields("field"), _fields("base")),
-    ir.Index: ("i", _NO_FIELDS, _fields("base", "index")),
-    ir.Unary: ("u", _fields("op"), _fields("operand")),
-    ir.Binary: ("b", _fields("op"), _fields("left", "right")),
-    ir.Select: ("?", _NO_FIELDS, _fields("condition", "if_true", "if_false")),
-    ir.Convert: ("x", _fields("mode", "type"), _fields("operand")),
-    ir.Construct: ("n", _fields("type"), _ARGS),
-    ir.IntrinsicCall: ("t", _fields("name"), _ARGS),
-    ir.Call: ("call", _fields("function"), _ARGS),
+# node type -> a function giving ([tag, the attributes that distinguish the node], its operands)
+# for CSE keys (one call per node: a key is made for every node the walk meets); the operands'
+# keys carry their types, so only conversions and constructors name theirs.
+_KEY_PARTS: dict[type, Callable[[object], tuple[list[object], Iterable[ir.Expr]]]] = {
+    ir.Swizzle: lambda e: (["s", e.components], (e.base,)),
+    ir.MatrixElements: lambda e: (["m", e.elements], (e.base,)),
+    ir.Member: lambda e: (["f", e.field], (e.base,)),
+    ir.Index: lambda e: (["i"], (e.base, e.index)),
+    ir.Unary: lambda e: (["u", e.op], (e.operand,)),
+    ir.Binary: lambda e: (["b", e.op], (e.left, e.right)),
+    ir.Select: lambda e: (["?"], (e.condition, e.if_true, e.if_false)),
+    ir.Convert: lambda e: (["x", e.mode, e.type], (e.operand,)),
+    ir.Construct: lambda e: (["n", e.type], e.args),
+    ir.IntrinsicCall: lambda e: (["t", e.name], e.args),
+    ir.Call: lambda e: (["call", e.function], e.args),
 }
 
 _CSE_NODES = frozenset((ir.Binary, ir.Unary, ir.IntrinsicCall, ir.Select, ir.Convert, ir.Construct, ir.Index,
@@ -1259,12 +1245,21 @@ def _literal_value(e: ir.Expr) -> tuple | None:
     return None
 
 
+# the node classes a literal value can be written with (asked of nearly every operand: most are
+# variables and operations, answered without a call)
+_LITERAL_NODES = frozenset((ir.Const, ir.Convert, ir.Construct))
+
+
 def _is_zero(e: ir.Expr) -> bool:
+    if type(e) not in _LITERAL_NODES:
+        return False
     v = _literal_value(e)
     return v is not None and all(x == 0 for x in v)
 
 
 def _is_one(e: ir.Expr) -> bool:
+    if type(e) not in _LITERAL_NODES:
+        return False
     v = _literal_value(e)
     return v is not None and all(x == 1 for x in v)
 
