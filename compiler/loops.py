@@ -24,8 +24,9 @@ import itertools
 import math
 import operator
 import struct
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from . import ir
 from .consteval import fold
@@ -343,11 +344,18 @@ def _simulate(
         return None, {}
     best = 0
     values: dict[ir.Variable, set[Value]] = {c: set() for c in starts}
+    affine = _affine(starts, condition, steps, known)
     for combo in combos:
         state: dict[ir.Variable, Value | tuple[Value, ...]] = {**known.values, **dict(zip(used, combo, strict=True))}
         try:
             for counter, start in starts.items():
                 state[counter] = _eval(start, state, known)
+            counted = _count_affine(affine, state, known, test_after, values) if affine is not None else None
+            if counted is not None:
+                if counted > MAX_TRIPS:
+                    return None, {}
+                best = max(best, counted)
+                continue
             trips = 0
             first = test_after
             while first or _truthy(_eval(condition, state, known)):
@@ -363,6 +371,103 @@ def _simulate(
             return None, {}
         best = max(best, trips)
     return best, {c: sorted(v, key=float) for c, v in values.items()}
+
+
+class _Affine(NamedTuple):
+    """A loop of one counter stepped by a constant, tested against a constant: `c OP bound`
+    (or `bound OP c`), then `c = c + delta` (or `c - delta`, `delta + c`)."""
+
+    counter: ir.Variable
+    read: ScalarKind  # the kind the condition reads the counter as
+    compare: Callable[[Value, Value], bool]
+    counter_left: bool  # `c OP bound`, else `bound OP c`
+    bound: ir.Expr
+    sign: int  # +1: c + delta, -1: c - delta
+    delta: ir.Expr
+    kind: ScalarKind  # of the step's result
+
+
+_MONOTONE = {"<": operator.lt, ">": operator.gt, "<=": operator.le, ">=": operator.ge}
+_EXACT = 2**24  # integers up to this are exact in float32 (and far inside int32)
+
+
+def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps, known: _Known) -> _Affine | None:
+    """The loop as an `_Affine`, when it is one (else None: it is simulated step by step)."""
+    if len(starts) != 1 or len(steps) != 1 or type(condition) is not ir.Binary or condition.op not in _MONOTONE:
+        return None
+    counter, step = steps[0]
+    if type(step) is not ir.Binary or step.op not in ("+", "-"):
+        return None
+    left_is = type(step.left) is ir.VarRef and step.left.var is counter
+    right_is = type(step.right) is ir.VarRef and step.right.var is counter
+    if left_is == right_is or (right_is and step.op == "-"):
+        return None
+    delta = step.right if left_is else step.left
+    ref = condition.left if type(condition.left) is ir.VarRef and condition.left.var is counter else condition.right
+    if type(ref) is not ir.VarRef or ref.var is not counter:
+        return None
+    bound = condition.right if ref is condition.left else condition.left
+    if counter in _reads([bound, delta], known):
+        return None  # they change as the counter does: simulated
+    try:
+        read, kind, ref_kind = _kind(ref), _kind(step), _kind(step.left if left_is else step.right)
+    except _NotConstant:
+        return None
+    if read is not kind or ref_kind is not kind or kind is ScalarKind.BOOL:
+        return None
+    return _Affine(counter, read, _MONOTONE[condition.op], ref is condition.left, bound, 1 if step.op == "+" else -1,
+                   delta, kind)
+
+
+def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool, values: dict[ir.Variable, set[Value]]) -> int | None:
+    """The trips of an affine loop from the counter's start in `state`, found by arithmetic (a
+    binary search of the first value that fails the test, which moves one way): what the step by
+    step simulation gives, without MAX_TRIPS evaluations per loop (thousands of loops of thousands
+    of trips took minutes). Past MAX_TRIPS: MAX_TRIPS + 1. None where a value the counter may take
+    is not an integer that float32 and int32 hold exactly (rounding, wrapping): simulated then.
+    The values the counter takes are added to `values`."""
+    c0 = state[a.counter]
+    try:
+        b, d = _eval(a.bound, state, known), _eval(a.delta, state, known)
+    except _NotConstant:
+        return None  # the simulation says when (a step never taken is never evaluated)
+    if not all(type(x) in (int, float) and float(x).is_integer() for x in (c0, b, d)):
+        return None
+    low = 0 if a.kind is ScalarKind.UINT else -_EXACT
+    last = c0 + a.sign * d * (MAX_TRIPS + 1)
+    if not (low <= c0 <= _EXACT and low <= last <= _EXACT):
+        return None
+    step = a.sign * d
+
+    def value(k: int) -> Value:  # the counter after k steps, as the simulation holds it
+        return c0 if k == 0 else _cast(c0 + k * step, a.kind)
+
+    def holds(k: int) -> bool:
+        c = _cast(value(k), a.read)
+        return a.compare(c, b) if a.counter_left else a.compare(b, c)
+
+    first = 1 if test_after else 0  # a do loop's first pass runs untested
+    if holds(first):
+        if holds(MAX_TRIPS):  # the test is monotone in k: true at both ends, true throughout
+            return MAX_TRIPS + 1
+        lo, hi = first, MAX_TRIPS  # holds(lo), not holds(hi)
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            if holds(mid):
+                lo = mid
+            else:
+                hi = mid
+        trips = hi
+    else:
+        trips = first
+    taken = values[a.counter]
+    if trips:
+        taken.add(c0)
+    if trips > 1:
+        start, stop = int(c0) + int(step), int(c0) + int(step) * trips
+        ints = range(start, stop, int(step)) if step else ()
+        taken.update(ints if a.kind is not ScalarKind.FLOAT else map(float, ints))
+    return trips
 
 
 # --------------------------------------------------------------------------- while loops

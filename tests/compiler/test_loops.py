@@ -191,3 +191,52 @@ def test_the_uninitialised_check_warns_alike_with_bounds_given_or_found():
     check_uninitialized(m, found)
     assert [(d.code, d.span) for d in given] == [(d.code, d.span) for d in found]
     assert [d.code for d in found] == ["X4000"]  # w: the loop that assigns it never runs
+
+
+# --------------------------------------------------------------------------- affine counters by arithmetic
+# (start, test, bound, step, with an inner loop over the counter's values): the long ones alone,
+# simulated they take thousands of steps (and an inner loop per value, millions)
+_AFFINE = [
+    (0, "<", 10, "i++", True), (0, "<=", 10, "i += 3", True), (10, ">", 0, "i--", True),
+    (10, ">=", 0, "i -= 3", True), (5, "<", 3, "i++", True), (0, "<", 5, "i -= 1", True),
+    (3, "<", 3, "i += 0", True), (0, ">", 5, "i++", True), (7, ">", 2, "i = i - 2", True),
+    (2, "<", 9, "i = 2 + i", True), (0, "<", 4096, "i++", False), (0, "<", 4097, "i++", False),
+    (0, "<=", 4096, "i++", False), (0, "<", 100000, "i += 50", False), (16777000, "<", 16777300, "i += 1", False),
+]
+AFFINE_LOOPS = [
+    loop.format(kind=kind, start=start, test=f"i {op} {bound}", step=step, body=f"s += 1; {inner}")
+    for kind in ("int", "float", "uint")
+    for start, op, bound, step, nested in _AFFINE
+    if kind != "uint" or op not in (">", ">=")  # a uint counting down past 0 wraps: simulated, as before
+    for loop in ("for ({kind} i = {start}; {test}; {step}) {{ {body} }}",
+                 "{kind} i = {start}; while ({test}) {{ {body} {step}; }}",
+                 "{kind} i = {start}; do {{ {body} {step}; }} while ({test});")
+    for inner in ("", "for (int j = 0; j < i; j++) s += j;")[: 2 if nested else 1]
+]
+
+
+@pytest.mark.parametrize("loop", AFFINE_LOOPS)
+def test_an_affine_counter_gets_by_arithmetic_the_count_the_simulation_gives(loop, monkeypatch):
+    from shazzam.compiler import loops
+
+    fast = bounds(loop)
+    monkeypatch.setattr(loops, "_affine", lambda *args: None)  # every loop simulated step by step
+    assert fast == bounds(loop)
+
+
+def test_a_loop_of_thousands_of_trips_is_counted_without_a_step_per_trip(monkeypatch):
+    from shazzam.compiler import loops
+
+    calls = 0
+    real = loops._eval
+
+    def counted(*args, **kwargs):
+        nonlocal calls
+        calls += 1
+        return real(*args, **kwargs)
+
+    m = module("for (int i = 0; i < 4000; i++) s += 1; float k = 0; while (k < 3999) { s += 2; k += 1; }")
+    monkeypatch.setattr(loops, "_eval", counted)
+    found = loop_bounds(m)
+    assert sorted(found.values()) == [3999, 4000]
+    assert calls < 200  # a binary search of the first failing value, not 8000 simulated steps
