@@ -55,13 +55,15 @@ def loop_bounds(module: ir.Module) -> dict[Loop, int | None]:
 
 def _search(module: ir.Module) -> dict[Loop, int | None]:
     """`loop_bounds` of a module known to have loops."""
-    # what each function writes, walked once for both uses below (a walk of every expression)
-    written = {id(fn): written_variables(fn.body) for fn in module.functions if fn.body is not None}
+    # what each function writes, walked once for both uses below (a walk of every expression),
+    # and what each of its statements writes, kept for the walk (`_written`)
+    memo: dict[int, set[int]] = {}
+    written = {id(fn): _written(fn.body, memo) for fn in module.functions if fn.body is not None}
     consts = _constant_globals(module, written)
     found: dict[Loop, int | None] = {}
     for fn in module.functions:
         if fn.body is not None:
-            known = _Known(consts, _single_definitions(fn.body, written[id(fn)]))
+            known = _Known(consts, _single_definitions(fn.body, written[id(fn)]), written_by=memo)
             _walk(fn.body, {}, known, found, [])
     return found
 
@@ -146,16 +148,20 @@ class _Known:
     # id of an expression -> the variables it reads (`_variables`), shared by every _Known of one
     # function's search: a loop's bound asks for its condition's variables four times over
     read_by: dict[int, list[ir.Variable]] = field(default_factory=dict, compare=False)
+    # id of a statement or expression -> `written_variables` of it, shared likewise (`written`)
+    written_by: dict[int, set[int]] = field(default_factory=dict, compare=False)
 
     def with_before(self, before: dict[ir.Variable, ir.Expr]) -> _Known:
-        return _Known(self.values, self.definitions, before, self.read_by) if before else self
+        return _Known(self.values, self.definitions, before, self.read_by, self.written_by) if before else self
 
     def definition(self, var: ir.Variable) -> tuple[ir.Expr, _Known] | None:
         """The expression `var` holds, and what that expression may be evaluated with."""
         if var in self.before:
-            return self.before[var], _Known(self.values, self.definitions, read_by=self.read_by)
+            return self.before[var], _Known(self.values, self.definitions, read_by=self.read_by,
+                                            written_by=self.written_by)
         if var in self.definitions:
-            return self.definitions[var], _Known(self.values, self.definitions, read_by=self.read_by)
+            return self.definitions[var], _Known(self.values, self.definitions, read_by=self.read_by,
+                                                 written_by=self.written_by)
         return None
 
     def variables(self, e: ir.Expr) -> list[ir.Variable]:
@@ -164,6 +170,28 @@ class _Known:
         if found is None:
             found = self.read_by[id(e)] = _variables(e)
         return found
+
+    def written(self, code: ir.Stmt | ir.Expr) -> set[int]:
+        """`_written(code)` with the search's memo."""
+        return _written(code, self.written_by)
+
+
+def _written(code: ir.Stmt | ir.Expr, memo: dict[int, set[int]]) -> set[int]:
+    """`written_variables(code)`, found once per statement or expression (shared: not to be
+    changed). The search asks it of each function's body, a block's table of writers of each of
+    its statements, a while loop's bound of its condition and of each statement of its body: a
+    block's or a while loop's set is made as the union of its parts', so each part is walked once."""
+    found = memo.get(id(code))
+    if found is None:
+        t = type(code)
+        if t is ir.Block:
+            found = set().union(*(_written(x, memo) for x in code.body))
+        elif t is ir.While or t is ir.DoWhile:
+            found = _written(code.condition, memo) | _written(code.body, memo)
+        else:
+            found = written_variables(code)
+        memo[id(code)] = found
+    return found
 
 
 def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> dict[ir.Variable, Value | tuple[Value, ...]]:
@@ -207,10 +235,11 @@ class _Writers:
     in one pass (built when first asked). A loop's bound looks back for its counter's start: walking
     back statement by statement made n loops after n declarations cost n**2 walks of statements."""
 
-    __slots__ = ("body", "_at")
+    __slots__ = ("body", "written", "_at")
 
-    def __init__(self, body: list[ir.Stmt]) -> None:
+    def __init__(self, body: list[ir.Stmt], written: Callable[[ir.Stmt], set[int]]) -> None:
         self.body = body
+        self.written = written  # `_Known.written`
         self._at: dict[int, list[int]] | None = None
 
     def last_before(self, var: ir.Variable, end: int) -> ir.Stmt | None:
@@ -218,9 +247,9 @@ class _Writers:
         if self._at is None:
             at: dict[int, list[int]] = {}
             for i, stmt in enumerate(self.body):
-                ids = written_variables(stmt)
+                ids = self.written(stmt)
                 if isinstance(stmt, ir.Declare):
-                    ids.add(id(stmt.var))
+                    ids = ids | {id(stmt.var)}
                 for v in ids:
                     at.setdefault(v, []).append(i)
             self._at = at
@@ -247,7 +276,7 @@ Siblings = Sequence[ir.Stmt] | _Before  # what stands before a loop in its block
 
 def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) -> None:
     if isinstance(s, ir.Block):
-        writers = _Writers(s.body)
+        writers = _Writers(s.body, known.written)
         for i, inner in enumerate(s.body):
             _walk(inner, env, known, found, _Before(s.body, i, writers))
         return
@@ -268,7 +297,7 @@ def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) 
             _walk(s.otherwise, env, known, found, [])
     elif isinstance(s, ir.Switch):
         for case in s.cases:
-            writers = _Writers(case.body)
+            writers = _Writers(case.body, known.written)
             for i, inner in enumerate(case.body):
                 _walk(inner, env, known, found, _Before(case.body, i, writers))
 
@@ -407,8 +436,10 @@ def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps
     if type(ref) is not ir.VarRef or ref.var is not counter:
         return None
     bound = condition.right if ref is condition.left else condition.left
-    if counter in _reads([bound, delta], known):
-        return None  # they change as the counter does: simulated
+    if counter in known.variables(bound) or counter in known.variables(delta):
+        # they change as the counter does: simulated (through a single definition they cannot
+        # read it: `_simulate` gives up on those first)
+        return None
     try:
         read, kind, ref_kind = _kind(ref), _kind(step), _kind(step.left if left_is else step.right)
     except _NotConstant:
@@ -421,7 +452,7 @@ def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps
 
 def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool, values: dict[ir.Variable, set[Value]]) -> int | None:
     """The trips of an affine loop from the counter's start in `state`, found by arithmetic (a
-    binary search of the first value that fails the test, which moves one way): what the step by
+    search of the first value that fails the test, which moves one way): what the step by
     step simulation gives, without MAX_TRIPS evaluations per loop (thousands of loops of thousands
     of trips took minutes). Past MAX_TRIPS: MAX_TRIPS + 1. None where a value the counter may take
     is not an integer that float32 and int32 hold exactly (rounding, wrapping): simulated then.
@@ -448,10 +479,17 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool, valu
 
     first = 1 if test_after else 0  # a do loop's first pass runs untested
     if holds(first):
-        if holds(MAX_TRIPS):  # the test is monotone in k: true at both ends, true throughout
-            return MAX_TRIPS + 1
-        lo, hi = first, MAX_TRIPS  # holds(lo), not holds(hi)
-        while hi - lo > 1:
+        # the test is monotone in k: gallop (1, 2, 4... steps on) to a k where it fails, so a
+        # loop of a few trips takes a few tests, then bisect
+        lo, span = first, 1
+        while True:
+            hi = min(lo + span, MAX_TRIPS)
+            if not holds(hi):
+                break
+            if hi == MAX_TRIPS:
+                return MAX_TRIPS + 1  # true at every k up to MAX_TRIPS
+            lo, span = hi, span * 2
+        while hi - lo > 1:  # holds(lo), not holds(hi)
             mid = (lo + hi) // 2
             if holds(mid):
                 lo = mid
@@ -479,10 +517,10 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
         pass
     body = s.body.body if isinstance(s.body, ir.Block) else [s.body]
     read = _reads([s.condition], known)
-    written = written_variables(s.condition)
+    written = known.written(s.condition)
     if any(id(v) in written for v in read):
         return None
-    body_writes = [written_variables(x) for x in body] if read else []  # once, for every counter
+    body_writes = [known.written(x) for x in body] if read else []  # once, for every counter
     for counter in read:  # the variable the body steps, once, at its top level
         writes = [i for i, ids in enumerate(body_writes) if id(counter) in ids]
         if len(writes) != 1:
