@@ -237,6 +237,12 @@ class _Estimator:
         # loop compares the depths after a pass with those before through the variables changed
         # (a copy of every depth per loop made n loops after n declarations cost n**2)
         self.depth_log: list[tuple[ir.Variable, object]] = []
+        # the same, of `depth` and of membership in `const_vars`, while inside a branch: an `if`
+        # sets the depths back for its else side and asks which variables were constants before
+        # it through what changed (a copy of every depth and constant per `if` made n ifs after
+        # n declarations cost n**2)
+        self.depth_undo: list[tuple[ir.Variable, object]] = []
+        self.const_undo: list[tuple[ir.Variable, bool]] = []
         entry = module.entry
         self.raw_vars: set[ir.Variable] = {  # hold an interpolated input as it comes
             p for p in (entry.params if entry is not None else []) if p.direction is ir.Direction.IN
@@ -337,13 +343,13 @@ class _Estimator:
         self.keys.clear()
         self.raw_vars.discard(var)
         if v.const and (whole or var in self.const_vars):
-            self.const_vars.add(var)
+            self.make_const(var, True)
         else:
             if not whole and not v.fresh and not first:
                 # a partial write of a register or constant is a mov, unless it is the first
                 # write: then the variable can live in that register (`o.a = c.a; o.rgb = ...`)
                 self.emit(1, 0, span)
-            self.const_vars.discard(var)
+            self.make_const(var, False)
             if self.counting and var.kind in _TEMP_KINDS:
                 iv = self.intervals.get(var)
                 if iv is None:
@@ -361,7 +367,33 @@ class _Estimator:
     def set_depth(self, var: ir.Variable, d: int) -> None:
         if self.loop_depth:
             self.depth_log.append((var, self.depth.get(var, _MISSING)))
+        if self.branch_depth:
+            self.depth_undo.append((var, self.depth.get(var, _MISSING)))
         self.depth[var] = d
+
+    def make_const(self, var: ir.Variable, const: bool) -> None:
+        """Add `var` to the constants or take it out (logged inside a branch)."""
+        if self.branch_depth:
+            self.const_undo.append((var, var in self.const_vars))
+        if const:
+            self.const_vars.add(var)
+        else:
+            self.const_vars.discard(var)
+
+    def rewind_depths(self, mark: int) -> dict[ir.Variable, object]:
+        """Set the depths back to what they were at `mark` of `depth_undo`; gives the values (or
+        _MISSING) that the variables changed since had."""
+        first: dict[ir.Variable, object] = {}
+        for var, old in self.depth_undo[mark:]:
+            first.setdefault(var, old)
+        depth = self.depth
+        now = {var: depth.get(var, _MISSING) for var in first}
+        for var, old in first.items():
+            if old is _MISSING:
+                depth.pop(var, None)
+            else:
+                depth[var] = old
+        return now
 
     def depth_state(self) -> tuple[int, int]:
         """What `depth_changed` compares with: the deepest read so far and the log's length."""
@@ -492,7 +524,7 @@ class _Estimator:
 
     def s_declare(self, s: ir.Declare) -> None:
         if s.init is None:
-            self.const_vars.add(s.var)  # fxc zero-initialises: a constant until written
+            self.make_const(s.var, True)  # fxc zero-initialises: a constant until written
             self.zeros.add(s.var)
             return
         d = self.open_def(s.var, True, s.init)
@@ -535,22 +567,30 @@ class _Estimator:
                 if chosen is not None:
                     self.stmt(chosen)
                 return
-        before_depth = dict(self.depth)
-        before_const = set(self.const_vars)
+        depth_mark, const_mark = len(self.depth_undo), len(self.const_undo)
         outer_writes, self.writes = self.writes, []
         outer_tally = self.tally
         first_def = len(self.defs)
         then_tally = self.tally = _Tally()
         self.branch_depth += 1
         self.stmt(s.then)
-        then_depth = self.depth
         else_tally = self.tally = _Tally()
-        if s.otherwise is not None:
-            self.depth = dict(before_depth)
+        then_depths: dict[ir.Variable, object] = {}  # what the then side left that may differ
+        if s.otherwise is not None:  # the else side starts from the depths before the if
+            then_depths = self.rewind_depths(depth_mark)
+            else_mark = len(self.depth_undo)
             self.stmt(s.otherwise)
+            for var, old in self.depth_undo[else_mark:]:
+                then_depths.setdefault(var, old)  # left as it was by the then side
         self.branch_depth -= 1
-        for var, d in then_depth.items():
-            if d > self.depth.get(var, 0):
+        was_const: dict[ir.Variable, bool] = {}  # of the variables the branches changed
+        for var, const in self.const_undo[const_mark:]:
+            was_const.setdefault(var, const)
+        if not self.branch_depth:  # no enclosing branch sets these back
+            self.depth_undo.clear()
+            self.const_undo.clear()
+        for var, d in then_depths.items():  # the deeper side wins
+            if d is not _MISSING and d > self.depth.get(var, 0):
                 self.set_depth(var, d)
         self.tally = outer_tally
         written, self.writes = self.writes, outer_writes
@@ -562,8 +602,9 @@ class _Estimator:
                 d.root = True  # its tally may be the side left out: never subtract it
             return
         for var in set(written):
-            self.const_vars.discard(var)
-            if var in before_const:
+            before = was_const.get(var, var in self.const_vars)
+            self.make_const(var, False)
+            if before:
                 self.write(var, REG, True, s.span)
             self.computed.add(var)  # the merging cmp (or the branch) computed it
         if self._branches(s, then_tally, else_tally):
@@ -627,15 +668,22 @@ class _Estimator:
             for var, d in self.depth.items():
                 merged[var] = max(merged.get(var, 0), d)
         self.branch_depth -= 1
-        if self.loop_depth:  # the merged depths replace the dict: log what differs (a copy already)
-            self.depth_log.extend((var, before.get(var, _MISSING)) for var in before.keys() | merged.keys()
-                                  if before.get(var, _MISSING) != merged.get(var, _MISSING))
+        if self.loop_depth or self.branch_depth:  # the merged depths replace the dict: log what differs
+            changed = [(var, before.get(var, _MISSING)) for var in before.keys() | merged.keys()
+                       if before.get(var, _MISSING) != merged.get(var, _MISSING)]
+            if self.loop_depth:
+                self.depth_log.extend(changed)
+            if self.branch_depth:
+                self.depth_undo.extend(changed)
+        if not self.branch_depth:  # no enclosing branch sets these back
+            self.depth_undo.clear()
+            self.const_undo.clear()
         self.depth = merged
         written, self.writes = self.writes, outer_writes
         if outer_writes is not None:
             outer_writes.extend(written)
         for var in set(written):
-            self.const_vars.discard(var)
+            self.make_const(var, False)
         merges = sum(_register_rows(v.type) for v in set(written)) * len(s.cases)
         self.emit(merges, 0, s.span)
 
@@ -950,10 +998,7 @@ class _Estimator:
         self.keys.clear()
         for p, v in zip(fn.params, vals, strict=False):
             self.versions[p] = self.versions.get(p, 0) + 1
-            if v is not None and v.const:
-                self.const_vars.add(p)
-            else:
-                self.const_vars.discard(p)
+            self.make_const(p, v is not None and v.const)
             self.set_depth(p, v.depth if v is not None else 0)
         frame = _Frame(False)
         self.frames.append(frame)

@@ -466,3 +466,41 @@ def test_many_counters_then_many_loops_count_every_loop():
     loops = "".join(f"while (k{i} < 2) {{ x += uv.y; k{i} += 1; }}\n" for i in range(n))
     e = est(f"float x = uv.x;\n{decls}{loops}return x;", "ps_3_0")
     assert e.executed >= 2 * n and e.dependent_depth == 0
+
+
+# --------------------------------------------------------------------------- ifs after many variables
+def test_the_else_side_starts_from_the_depths_before_the_if_and_the_deeper_side_wins():
+    # the else side reads p as it was before the if (interpolated), not as the then side left it
+    # (a dependent read): q is one read deep, p two, and the read at p after the if three
+    branches = "if (uv.x > 0.5) p = tex2D(input, uv * 2).xy; else q = tex2D(input, p).xy;"
+    in_a_row = "p = tex2D(input, uv * 2).xy; q = tex2D(input, p).xy;"
+    tail = "return tex2D(map, p) + tex2D(map, q);"
+    assert est(f"float2 p = uv; float2 q = uv; {branches} {tail}").dependent_depth == 3
+    assert est(f"float2 p = uv; float2 q = uv; {in_a_row} {tail}").dependent_depth == 4
+
+
+def test_a_constant_written_in_either_branch_is_a_register_after_the_if():
+    inside = "float k = 2; float x = uv.x; if (uv.y > 0.5) k = 3; else x = 1; return x * k;"
+    outside = "float k = 2; float x = uv.x; if (uv.y > 0.5) x = 3; return x * k;"
+    assert est(inside).arithmetic > est(outside).arithmetic  # k merged by a cmp, then a real mul
+
+
+def test_each_if_after_many_declarations_looks_only_at_what_its_branches_changed(monkeypatch):
+    from shazzam.compiler import limits
+
+    seen = 0
+    real = limits._Estimator.rewind_depths
+
+    def counted(self, mark):
+        nonlocal seen
+        changed = real(self, mark)
+        seen += len(changed)
+        return changed
+
+    monkeypatch.setattr(limits._Estimator, "rewind_depths", counted)
+    n = 150  # about 750 slots: past the limit (a warning), not twice past it (an error)
+    decls = "".join(f"float v{i} = uv.x * {i}.5;\n" for i in range(n))
+    ifs = "".join(f"if (x > {i % 10}.5) x -= v{i}; else x += 0.5;\n" for i in range(n))
+    e = est("float x = uv.x;\n" + decls + ifs + "return x;")
+    assert e.arithmetic > n
+    assert seen <= 2 * n  # the variable each then side wrote, not every variable per if (n**2)
