@@ -657,28 +657,46 @@ class _Estimator:
                         self.stmt(inner)
                     return
         outer_writes, self.writes = self.writes, []
-        before = dict(self.depth)
-        merged: dict[ir.Variable, int] = {}
         self.branch_depth += 1
+        # each case starts from the depths before the switch; after it, each variable a case
+        # changed has the deepest of the cases' values (the value before counts for the cases
+        # that left it alone). Through the log of what each case changed, not a copy of every
+        # depth per case (n switches after n declarations cost n**2)
+        deepest: dict[ir.Variable, list] = {}  # var -> [deepest value or _MISSING, cases that changed it]
         for case in s.cases:
-            self.depth = dict(before)
+            mark = len(self.depth_undo)
             self.emit(1, 0, case.span or s.span)  # selector - label
             for inner in case.body:
                 self.stmt(inner)
-            for var, d in self.depth.items():
-                merged[var] = max(merged.get(var, 0), d)
+            for var, d in self.rewind_depths(mark).items():  # d: _MISSING where the case dropped it
+                seen = deepest.get(var)
+                if seen is None:
+                    deepest[var] = [d, 1]
+                else:
+                    if d is not _MISSING:
+                        seen[0] = d if seen[0] is _MISSING else max(seen[0], d)
+                    seen[1] += 1
         self.branch_depth -= 1
-        if self.loop_depth or self.branch_depth:  # the merged depths replace the dict: log what differs
-            changed = [(var, before.get(var, _MISSING)) for var in before.keys() | merged.keys()
-                       if before.get(var, _MISSING) != merged.get(var, _MISSING)]
+        depth = self.depth
+        if not s.cases:
+            deepest = {var: [_MISSING, 1] for var in depth}  # no case: no depth survives (as before)
+        for var, (d, cases) in deepest.items():
+            old = depth.get(var, _MISSING)
+            if cases < len(s.cases) and old is not _MISSING:
+                d = old if d is _MISSING else max(d, old)
+            if d == old:
+                continue
             if self.loop_depth:
-                self.depth_log.extend(changed)
+                self.depth_log.append((var, old))
             if self.branch_depth:
-                self.depth_undo.extend(changed)
+                self.depth_undo.append((var, old))
+            if d is _MISSING:
+                del depth[var]
+            else:
+                depth[var] = d
         if not self.branch_depth:  # no enclosing branch sets these back
             self.depth_undo.clear()
             self.const_undo.clear()
-        self.depth = merged
         written, self.writes = self.writes, outer_writes
         if outer_writes is not None:
             outer_writes.extend(written)

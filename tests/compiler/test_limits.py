@@ -504,3 +504,35 @@ def test_each_if_after_many_declarations_looks_only_at_what_its_branches_changed
     e = est("float x = uv.x;\n" + decls + ifs + "return x;")
     assert e.arithmetic > n
     assert seen <= 2 * n  # the variable each then side wrote, not every variable per if (n**2)
+
+
+def test_each_switch_after_many_declarations_looks_only_at_what_its_cases_changed(monkeypatch):
+    from shazzam.compiler import limits
+
+    seen = 0
+    real = limits._Estimator.rewind_depths
+
+    def counted(self, mark):
+        nonlocal seen
+        changed = real(self, mark)
+        seen += len(changed)
+        return changed
+
+    monkeypatch.setattr(limits._Estimator, "rewind_depths", counted)
+
+    def looked_at(n: int) -> int:
+        nonlocal seen
+        seen = 0
+        decls = "".join(f"float v{i} = uv.x * {i}.5;\n" for i in range(n))
+        cases = "".join(f"switch (k) {{ case 0: x -= v{i}; break; default: x += 0.5; break; }}\n" for i in range(n))
+        e = est("float x = uv.x; int k = (int)(uv.y * 4);\n" + decls + cases + "return x;", "ps_3_0")
+        assert e.arithmetic > n
+        return seen
+
+    assert looked_at(100) <= 2 * looked_at(50)  # what each case wrote, not every variable per case (n**2)
+
+
+def test_a_switch_merges_the_deepest_read_of_its_cases():
+    cases = "switch (k) { case 0: p = tex2D(input, uv * 2).xy; break; case 1: q = tex2D(input, p).xy; break; default: break; }"
+    tail = "return tex2D(map, p) + tex2D(map, q);"
+    assert est(f"float2 p = uv; float2 q = uv; int k = (int)(uv.y * 3); {cases} {tail}", "ps_3_0").dependent_depth == 3
