@@ -23,7 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from large_inputs import SHAPES, sized  # noqa: E402
 
 STAGES = ("preprocess", "parse", "check", "loops", "uninit", "limits", "back end", "total")
-PROFILE = {"switch_cases": "ps_3_0"}
+PROFILE = {"switch_cases": "ps_3_0", "declared_switches": "ps_3_0"}
 
 
 def stage_times(shape: str, size: int) -> dict:

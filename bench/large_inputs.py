@@ -126,6 +126,28 @@ def while_loops(n: int) -> str:
     return MAIN_HEAD + "    float x = uv.x;\n" + decls + loops + "    return x;\n}\n"
 
 
+def declared_ifs(n: int) -> str:
+    """n locals, then n if/else statements, each reading one (an if that copies every variable's
+    state for its else side costs n**2)."""
+    decls = "".join(f"    float v{i} = uv.x * {i}.5;\n" for i in range(n))
+    ifs = "".join(f"    if (x > {i % 10}.5) x -= v{i}; else x += 0.5;\n" for i in range(n))
+    return MAIN_HEAD + "    float x = uv.x;\n" + decls + ifs + "    return x;\n}\n"
+
+
+def declared_switches(n: int) -> str:
+    """n locals, then n switches of two cases, each reading one (ps_3_0)."""
+    decls = "".join(f"    float v{i} = uv.x * {i}.5;\n" for i in range(n))
+    cases = "".join(f"    switch (k) {{ case 0: x -= v{i}; break; default: x += 0.5; break; }}\n" for i in range(n))
+    return MAIN_HEAD + "    float x = uv.x;\n    int k = (int)(uv.y * 4);\n" + decls + cases + "    return x;\n}\n"
+
+
+def long_loops(n: int) -> str:
+    """n while loops of 4000 trips each (the loop-bound search must not take a step per trip)."""
+    decls = "".join(f"    float k{i} = 0;\n" for i in range(n))
+    loops = "".join(f"    while (k{i} < 4000) {{ x += uv.y; k{i} += 1; }}\n" for i in range(n))
+    return MAIN_HEAD + "    float x = uv.x;\n" + decls + loops + "    return x;\n}\n"
+
+
 SHAPES: dict[str, Callable[[int], str]] = {
     "sum_chain": sum_chain,
     "statements": statements,
@@ -145,6 +167,9 @@ SHAPES: dict[str, Callable[[int], str]] = {
     "switch_cases": switch_cases,
     "ifs": ifs,
     "while_loops": while_loops,
+    "declared_ifs": declared_ifs,
+    "declared_switches": declared_switches,
+    "long_loops": long_loops,
 }
 
 

@@ -332,7 +332,9 @@ def _for_bound(s: ir.For, env: Env, known: _Known, siblings: Siblings) -> tuple[
         return None, {}
     steps = [(c, v) for c, v in steps if c in starts]
     known = known.with_before(_definitions_before(siblings, s, [v for v in needed if v not in counters], known))
-    return _simulate({c: starts[c] for c in counters if c in starts}, s.condition, steps, env, known, False)
+    # the values the counters take are the bounds of loops inside (thousands per loop: only for those)
+    nested = any(isinstance(x, ir.For | ir.While | ir.DoWhile) for x in statements(s.body))
+    return _simulate({c: starts[c] for c in counters if c in starts}, s.condition, steps, env, known, False, nested)
 
 
 def _flatten(e: ir.Expr) -> list[ir.Expr]:
@@ -361,8 +363,10 @@ def _simulate(
     env: Env,
     known: _Known,
     test_after: bool,
+    values_wanted: bool = True,
 ) -> tuple[int | None, Env]:
-    """Run the counters for every combination of enclosing-counter values; the largest count wins."""
+    """Run the counters for every combination of enclosing-counter values; the largest count wins.
+    Gives the values each counter takes, where `values_wanted` (else none: {})."""
     exprs = [condition, *starts.values(), *(v for _, v in steps)]
     read = _reads(exprs, known)
     if _through_definitions(exprs, known) & set(starts):  # a local set from a counter before the loop
@@ -379,7 +383,8 @@ def _simulate(
         try:
             for counter, start in starts.items():
                 state[counter] = _eval(start, state, known)
-            counted = _count_affine(affine, state, known, test_after, values) if affine is not None else None
+            kept = values if values_wanted else None
+            counted = _count_affine(affine, state, known, test_after, kept) if affine is not None else None
             if counted is not None:
                 if counted > MAX_TRIPS:
                     return None, {}
@@ -389,8 +394,9 @@ def _simulate(
             first = test_after
             while first or _truthy(_eval(condition, state, known)):
                 first = False
-                for counter in starts:
-                    values[counter].add(state[counter])  # type: ignore[arg-type]
+                if values_wanted:
+                    for counter in starts:
+                        values[counter].add(state[counter])  # type: ignore[arg-type]
                 trips += 1
                 if trips > MAX_TRIPS:
                     return None, {}
@@ -399,7 +405,7 @@ def _simulate(
         except _NotConstant:
             return None, {}
         best = max(best, trips)
-    return best, {c: sorted(v, key=float) for c, v in values.items()}
+    return best, {c: sorted(v, key=float) for c, v in values.items()} if values_wanted else {}
 
 
 class _Affine(NamedTuple):
@@ -450,13 +456,14 @@ def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps
                    delta, kind)
 
 
-def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool, values: dict[ir.Variable, set[Value]]) -> int | None:
+def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
+                  values: dict[ir.Variable, set[Value]] | None) -> int | None:
     """The trips of an affine loop from the counter's start in `state`, found by arithmetic (a
     search of the first value that fails the test, which moves one way): what the step by
     step simulation gives, without MAX_TRIPS evaluations per loop (thousands of loops of thousands
     of trips took minutes). Past MAX_TRIPS: MAX_TRIPS + 1. None where a value the counter may take
     is not an integer that float32 and int32 hold exactly (rounding, wrapping): simulated then.
-    The values the counter takes are added to `values`."""
+    The values the counter takes are added to `values` (unless None)."""
     c0 = state[a.counter]
     try:
         b, d = _eval(a.bound, state, known), _eval(a.delta, state, known)
@@ -498,6 +505,8 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool, valu
         trips = hi
     else:
         trips = first
+    if values is None:
+        return trips
     taken = values[a.counter]
     if trips:
         taken.add(c0)
@@ -535,7 +544,7 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
         needed = [v for v in _reads([s.condition, step.expr.value], known) if v is not counter]
         inner = known.with_before(_definitions_before(siblings, s, needed, known))
         trips, _ = _simulate({counter: start}, s.condition, [(counter, step.expr.value)], env, inner,
-                             isinstance(s, ir.DoWhile))
+                             isinstance(s, ir.DoWhile), values_wanted=False)
         if trips is not None:
             return trips
     return None
