@@ -25,7 +25,6 @@ The model, in short (limits_costs.py has the per-intrinsic table):
 from __future__ import annotations
 
 import math
-import operator
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -34,7 +33,7 @@ from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
 from .front.check import register_count
-from .ir_walk import child_statements, children, expressions, nodes
+from .ir_walk import nodes
 from .limits_costs import (
     VECTOR_INTRINSICS,
     determinant_slots,
@@ -162,7 +161,10 @@ REG = _Val(False, 0, False)
 
 
 class _Tally:
-    """Slots of one piece of code: static (as laid out) and executed, and which span each came from."""
+    """Slots of one piece of code: static (as laid out) and executed, and which span each came from.
+
+    The spans are keyed by their ids (the estimator keeps the objects): a Span hashes through a
+    Python-level __hash__, and every instruction and every merge of a tally looked one up."""
 
     __slots__ = ("arith", "tex", "dyn", "spans")
 
@@ -170,21 +172,14 @@ class _Tally:
         self.arith = 0
         self.tex = 0
         self.dyn = 0
-        self.spans: dict[Span, int] = {}
-
-    def add(self, arith: int, tex: int, span: Span | None) -> None:
-        self.arith += arith
-        self.tex += tex
-        self.dyn += arith + tex
-        if span is not None:
-            self.spans[span] = self.spans.get(span, 0) + arith + tex
+        self.spans: dict[int, int] = {}  # id of a span -> slots
 
     def merge(self, other: _Tally, times: int = 1, dyn_times: int | None = None) -> None:
         self.arith += other.arith * times
         self.tex += other.tex * times
         self.dyn += other.dyn * (times if dyn_times is None else dyn_times)
-        for span, n in other.spans.items():
-            self.spans[span] = self.spans.get(span, 0) + n * times
+        for key, n in other.spans.items():
+            self.spans[key] = self.spans.get(key, 0) + n * times
 
 
 class _Def:
@@ -192,7 +187,7 @@ class _Def:
     costs nothing in the end unless a live statement reads what it wrote, directly or through
     other assignments (fxc drops dead code)."""
 
-    __slots__ = ("var", "whole", "tally", "deps", "root")
+    __slots__ = ("var", "whole", "tally", "deps", "root", "live")
 
     def __init__(self, var: ir.Variable, whole: bool) -> None:
         self.var = var
@@ -200,6 +195,7 @@ class _Def:
         self.tally = _Tally()
         self.deps: list[_Def] = []  # assignments whose values this one read
         self.root = False  # read by something that is not an assignment: an output, a condition...
+        self.live = False  # found by drop_dead: a root, or read by a live assignment
 
 
 class _Frame:
@@ -231,6 +227,7 @@ class _Estimator:
         self.sm = 3 if module.profile.startswith("ps_3") else 2
         self.bounds = loop_bounds(module) if bounds is None else bounds
         self.tally = _Tally()
+        self.span_of: dict[int, Span] = {}  # id -> span, of every span a tally counts slots of
         self.const_vars: set[ir.Variable] = {
             v for v in module.globals
             if v.kind is ir.VarKind.STATIC_GLOBAL and (v.initializer is None or isinstance(v.initializer, ir.Const))
@@ -240,6 +237,12 @@ class _Estimator:
         # loop compares the depths after a pass with those before through the variables changed
         # (a copy of every depth per loop made n loops after n declarations cost n**2)
         self.depth_log: list[tuple[ir.Variable, object]] = []
+        # the same, of `depth` and of membership in `const_vars`, while inside a branch: an `if`
+        # sets the depths back for its else side and asks which variables were constants before
+        # it through what changed (a copy of every depth and constant per `if` made n ifs after
+        # n declarations cost n**2)
+        self.depth_undo: list[tuple[ir.Variable, object]] = []
+        self.const_undo: list[tuple[ir.Variable, bool]] = []
         entry = module.entry
         self.raw_vars: set[ir.Variable] = {  # hold an interpolated input as it comes
             p for p in (entry.params if entry is not None else []) if p.direction is ir.Direction.IN
@@ -290,10 +293,10 @@ class _Estimator:
             result = frame.result
             returns = result is not None and not isinstance(entry.return_type, VoidType)
             if returns and (self.sm < 3 or not result.fresh):
-                self.tally.add(_output_registers(entry.return_type), 0, frame.span)
+                self.emit(_output_registers(entry.return_type), 0, frame.span)
             outs = [p for p in entry.params if p.direction is not ir.Direction.IN]
             if outs and self.sm < 3:
-                self.tally.add(len(outs), 0, entry.span)
+                self.emit(len(outs), 0, entry.span)
             self.fn_slots = {entry.name: self.tally.arith + self.tally.tex, **self.fn_slots}
         t = self.tally
         uniform_regs = sum(register_count(v.type, "c") for v in self.uniforms
@@ -309,12 +312,19 @@ class _Estimator:
             executed=t.dyn,
             executed_bounded=self.bounded,
             functions=tuple(self.fn_slots.items()),
-            heaviest=_heaviest(t.spans),
+            heaviest=_heaviest(t.spans, self.span_of),
         )
 
     def emit(self, arith: int, tex: int, span: Span | None) -> None:
-        if arith or tex:
-            self.tally.add(arith, tex, span)
+        if arith or tex:  # into the tally here, not through a method of it: once per instruction
+            t = self.tally
+            t.arith += arith
+            t.tex += tex
+            t.dyn += arith + tex
+            if span is not None:
+                key = id(span)
+                self.span_of[key] = span
+                t.spans[key] = t.spans.get(key, 0) + arith + tex
 
     # ------------------------------------------------------------------ variables
     def write(self, var: ir.Variable | None, v: _Val, whole: bool, span: Span | None = None,
@@ -333,13 +343,13 @@ class _Estimator:
         self.keys.clear()
         self.raw_vars.discard(var)
         if v.const and (whole or var in self.const_vars):
-            self.const_vars.add(var)
+            self.make_const(var, True)
         else:
             if not whole and not v.fresh and not first:
                 # a partial write of a register or constant is a mov, unless it is the first
                 # write: then the variable can live in that register (`o.a = c.a; o.rgb = ...`)
                 self.emit(1, 0, span)
-            self.const_vars.discard(var)
+            self.make_const(var, False)
             if self.counting and var.kind in _TEMP_KINDS:
                 iv = self.intervals.get(var)
                 if iv is None:
@@ -357,7 +367,33 @@ class _Estimator:
     def set_depth(self, var: ir.Variable, d: int) -> None:
         if self.loop_depth:
             self.depth_log.append((var, self.depth.get(var, _MISSING)))
+        if self.branch_depth:
+            self.depth_undo.append((var, self.depth.get(var, _MISSING)))
         self.depth[var] = d
+
+    def make_const(self, var: ir.Variable, const: bool) -> None:
+        """Add `var` to the constants or take it out (logged inside a branch)."""
+        if self.branch_depth:
+            self.const_undo.append((var, var in self.const_vars))
+        if const:
+            self.const_vars.add(var)
+        else:
+            self.const_vars.discard(var)
+
+    def rewind_depths(self, mark: int) -> dict[ir.Variable, object]:
+        """Set the depths back to what they were at `mark` of `depth_undo`; gives the values (or
+        _MISSING) that the variables changed since had."""
+        first: dict[ir.Variable, object] = {}
+        for var, old in self.depth_undo[mark:]:
+            first.setdefault(var, old)
+        depth = self.depth
+        now = {var: depth.get(var, _MISSING) for var in first}
+        for var, old in first.items():
+            if old is _MISSING:
+                depth.pop(var, None)
+            else:
+                depth[var] = old
+        return now
 
     def depth_state(self) -> tuple[int, int]:
         """What `depth_changed` compares with: the deepest read so far and the log's length."""
@@ -438,24 +474,23 @@ class _Estimator:
         self.defs.append(d)
 
     def drop_dead(self) -> None:
-        live: set[int] = set()
         stack = [d for d in self.defs if d.root]
         while stack:
             d = stack.pop()
-            if id(d) not in live:
-                live.add(id(d))
+            if not d.live:
+                d.live = True
                 stack.extend(d.deps)
         t = self.tally
         kept: set[ir.Variable] = set()
         for d in self.defs:
-            if id(d) in live:
+            if d.live:
                 kept.add(d.var)
                 continue
             t.arith -= d.tally.arith
             t.tex -= d.tally.tex
             t.dyn -= d.tally.dyn
-            for span, n in d.tally.spans.items():
-                t.spans[span] = t.spans.get(span, 0) - n
+            for key, n in d.tally.spans.items():
+                t.spans[key] = t.spans.get(key, 0) - n
         for d in self.defs:
             if d.var not in kept:
                 self.intervals.pop(d.var, None)
@@ -489,7 +524,7 @@ class _Estimator:
 
     def s_declare(self, s: ir.Declare) -> None:
         if s.init is None:
-            self.const_vars.add(s.var)  # fxc zero-initialises: a constant until written
+            self.make_const(s.var, True)  # fxc zero-initialises: a constant until written
             self.zeros.add(s.var)
             return
         d = self.open_def(s.var, True, s.init)
@@ -532,22 +567,30 @@ class _Estimator:
                 if chosen is not None:
                     self.stmt(chosen)
                 return
-        before_depth = dict(self.depth)
-        before_const = set(self.const_vars)
+        depth_mark, const_mark = len(self.depth_undo), len(self.const_undo)
         outer_writes, self.writes = self.writes, []
         outer_tally = self.tally
         first_def = len(self.defs)
         then_tally = self.tally = _Tally()
         self.branch_depth += 1
         self.stmt(s.then)
-        then_depth = self.depth
         else_tally = self.tally = _Tally()
-        if s.otherwise is not None:
-            self.depth = dict(before_depth)
+        then_depths: dict[ir.Variable, object] = {}  # what the then side left that may differ
+        if s.otherwise is not None:  # the else side starts from the depths before the if
+            then_depths = self.rewind_depths(depth_mark)
+            else_mark = len(self.depth_undo)
             self.stmt(s.otherwise)
+            for var, old in self.depth_undo[else_mark:]:
+                then_depths.setdefault(var, old)  # left as it was by the then side
         self.branch_depth -= 1
-        for var, d in then_depth.items():
-            if d > self.depth.get(var, 0):
+        was_const: dict[ir.Variable, bool] = {}  # of the variables the branches changed
+        for var, const in self.const_undo[const_mark:]:
+            was_const.setdefault(var, const)
+        if not self.branch_depth:  # no enclosing branch sets these back
+            self.depth_undo.clear()
+            self.const_undo.clear()
+        for var, d in then_depths.items():  # the deeper side wins
+            if d is not _MISSING and d > self.depth.get(var, 0):
                 self.set_depth(var, d)
         self.tally = outer_tally
         written, self.writes = self.writes, outer_writes
@@ -559,8 +602,9 @@ class _Estimator:
                 d.root = True  # its tally may be the side left out: never subtract it
             return
         for var in set(written):
-            self.const_vars.discard(var)
-            if var in before_const:
+            before = was_const.get(var, var in self.const_vars)
+            self.make_const(var, False)
+            if before:
                 self.write(var, REG, True, s.span)
             self.computed.add(var)  # the merging cmp (or the branch) computed it
         if self._branches(s, then_tally, else_tally):
@@ -613,26 +657,51 @@ class _Estimator:
                         self.stmt(inner)
                     return
         outer_writes, self.writes = self.writes, []
-        before = dict(self.depth)
-        merged: dict[ir.Variable, int] = {}
         self.branch_depth += 1
+        # each case starts from the depths before the switch; after it, each variable a case
+        # changed has the deepest of the cases' values (the value before counts for the cases
+        # that left it alone). Through the log of what each case changed, not a copy of every
+        # depth per case (n switches after n declarations cost n**2)
+        deepest: dict[ir.Variable, list] = {}  # var -> [deepest value or _MISSING, cases that changed it]
         for case in s.cases:
-            self.depth = dict(before)
+            mark = len(self.depth_undo)
             self.emit(1, 0, case.span or s.span)  # selector - label
             for inner in case.body:
                 self.stmt(inner)
-            for var, d in self.depth.items():
-                merged[var] = max(merged.get(var, 0), d)
+            for var, d in self.rewind_depths(mark).items():  # d: _MISSING where the case dropped it
+                seen = deepest.get(var)
+                if seen is None:
+                    deepest[var] = [d, 1]
+                else:
+                    if d is not _MISSING:
+                        seen[0] = d if seen[0] is _MISSING else max(seen[0], d)
+                    seen[1] += 1
         self.branch_depth -= 1
-        if self.loop_depth:  # the merged depths replace the dict: log what differs (a copy already)
-            self.depth_log.extend((var, before.get(var, _MISSING)) for var in before.keys() | merged.keys()
-                                  if before.get(var, _MISSING) != merged.get(var, _MISSING))
-        self.depth = merged
+        depth = self.depth
+        if not s.cases:
+            deepest = {var: [_MISSING, 1] for var in depth}  # no case: no depth survives (as before)
+        for var, (d, cases) in deepest.items():
+            old = depth.get(var, _MISSING)
+            if cases < len(s.cases) and old is not _MISSING:
+                d = old if d is _MISSING else max(d, old)
+            if d == old:
+                continue
+            if self.loop_depth:
+                self.depth_log.append((var, old))
+            if self.branch_depth:
+                self.depth_undo.append((var, old))
+            if d is _MISSING:
+                del depth[var]
+            else:
+                depth[var] = d
+        if not self.branch_depth:  # no enclosing branch sets these back
+            self.depth_undo.clear()
+            self.const_undo.clear()
         written, self.writes = self.writes, outer_writes
         if outer_writes is not None:
             outer_writes.extend(written)
         for var in set(written):
-            self.const_vars.discard(var)
+            self.make_const(var, False)
         merges = sum(_register_rows(v.type) for v in set(written)) * len(s.cases)
         self.emit(merges, 0, s.span)
 
@@ -773,15 +842,14 @@ class _Estimator:
         return k
 
     def _make_key(self, e: ir.Expr, t: type) -> int | None:
-        spec = _KEY_PARTS.get(t)
-        if spec is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
+        parts = _KEY_PARTS.get(t)
+        if parts is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
             return None  # assignments, calls with out parameters: not pure
-        tag, attrs, operands = spec
-        out: list[object] = [tag, *attrs(e)]
+        out, operands = parts(e)
         if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
             out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
         key, versions = self.key, self.versions
-        for x in operands(e):
+        for x in operands:
             tx = type(x)
             if tx is ir.VarRef:  # the leaves' keys as `key` makes them, without a call per leaf
                 out.append((id(x.var), versions.get(x.var, 0)))
@@ -948,10 +1016,7 @@ class _Estimator:
         self.keys.clear()
         for p, v in zip(fn.params, vals, strict=False):
             self.versions[p] = self.versions.get(p, 0) + 1
-            if v is not None and v.const:
-                self.const_vars.add(p)
-            else:
-                self.const_vars.discard(p)
+            self.make_const(p, v is not None and v.const)
             self.set_depth(p, v.depth if v is not None else 0)
         frame = _Frame(False)
         self.frames.append(frame)
@@ -1112,30 +1177,21 @@ class _Estimator:
         return max(peak, 1 if busy else 0)
 
 
-# node type -> (tag, its attributes that distinguish it, its operands) for CSE keys, as getters
-# of tuples (built once: a key is made for every node the walk meets); the operands' keys carry
-# their types, so only conversions and constructors name theirs.
-def _fields(*names: str) -> Callable[[object], tuple]:
-    if len(names) == 1:
-        (name,) = names
-        return lambda e: (getattr(e, name),)
-    return operator.attrgetter(*names)
-
-
-_NO_FIELDS: Callable[[object], tuple] = lambda e: ()  # noqa: E731
-_ARGS = operator.attrgetter("args")
-_KEY_PARTS: dict[type, tuple[str, Callable[[object], tuple], Callable[[object], Iterable[ir.Expr]]]] = {
-    ir.Swizzle: ("s", _fields("components"), _fields("base")),
-    ir.MatrixElements: ("m", _fields("elements"), _fields("base")),
-    ir.Member: ("f", _fields("field"), _fields("base")),
-    ir.Index: ("i", _NO_FIELDS, _fields("base", "index")),
-    ir.Unary: ("u", _fields("op"), _fields("operand")),
-    ir.Binary: ("b", _fields("op"), _fields("left", "right")),
-    ir.Select: ("?", _NO_FIELDS, _fields("condition", "if_true", "if_false")),
-    ir.Convert: ("x", _fields("mode", "type"), _fields("operand")),
-    ir.Construct: ("n", _fields("type"), _ARGS),
-    ir.IntrinsicCall: ("t", _fields("name"), _ARGS),
-    ir.Call: ("call", _fields("function"), _ARGS),
+# node type -> a function giving ([tag, the attributes that distinguish the node], its operands)
+# for CSE keys (one call per node: a key is made for every node the walk meets); the operands'
+# keys carry their types, so only conversions and constructors name theirs.
+_KEY_PARTS: dict[type, Callable[[object], tuple[list[object], Iterable[ir.Expr]]]] = {
+    ir.Swizzle: lambda e: (["s", e.components], (e.base,)),
+    ir.MatrixElements: lambda e: (["m", e.elements], (e.base,)),
+    ir.Member: lambda e: (["f", e.field], (e.base,)),
+    ir.Index: lambda e: (["i"], (e.base, e.index)),
+    ir.Unary: lambda e: (["u", e.op], (e.operand,)),
+    ir.Binary: lambda e: (["b", e.op], (e.left, e.right)),
+    ir.Select: lambda e: (["?"], (e.condition, e.if_true, e.if_false)),
+    ir.Convert: lambda e: (["x", e.mode, e.type], (e.operand,)),
+    ir.Construct: lambda e: (["n", e.type], e.args),
+    ir.IntrinsicCall: lambda e: (["t", e.name], e.args),
+    ir.Call: lambda e: (["call", e.function], e.args),
 }
 
 _CSE_NODES = frozenset((ir.Binary, ir.Unary, ir.IntrinsicCall, ir.Select, ir.Convert, ir.Construct, ir.Index,
@@ -1174,25 +1230,32 @@ _EXPRS = {  # constants and variable reads are answered by `expr` itself
 
 
 def _rough(module: ir.Module) -> SlotEstimate:
-    """A flat count without recursion (one slot per operation, loops once): for pathological nesting."""
+    """A flat count without recursion (one slot per operation, loops once): for pathological nesting.
+    A called function's body is counted once, where it is first called. (One `nodes` walk per
+    function body and a test of each node's class by identity: this runs on megabyte expressions.)"""
     arith = tex = 0
-    stack: list[object] = [module.entry.body] if module.entry is not None and module.entry.body else []
     seen: set[int] = set()
-    while stack:
-        node = stack.pop()
-        if isinstance(node, ir.Call) and id(node.function) not in seen and node.function.body is not None:
-            seen.add(id(node.function))
-            stack.append(node.function.body)
-        if isinstance(node, ir.IntrinsicCall) and node.name.startswith("tex"):
-            tex += 1
-        elif isinstance(node, ir.Binary | ir.Unary | ir.IntrinsicCall | ir.Select):
-            arith += 1
-        if isinstance(node, ir.Stmt):
-            stack.extend(child_statements(node))
-            stack.extend(expressions(node))
-        elif isinstance(node, ir.Expr):
-            stack.extend(children(node))
+    pending = [module.entry.body] if module.entry is not None and module.entry.body else []
+    counted = _ROUGH_ARITH
+    while pending:
+        for node in nodes(pending.pop()):
+            t = type(node)
+            if t is ir.Call:
+                fn = node.function
+                if id(fn) not in seen and fn.body is not None:
+                    seen.add(id(fn))
+                    pending.append(fn.body)
+            elif t is ir.IntrinsicCall:
+                if node.name.startswith("tex"):
+                    tex += 1
+                else:
+                    arith += 1
+            elif t in counted:
+                arith += 1
     return SlotEstimate(module.profile, arith, tex, 1 if tex else 0, 1, 0, arith + tex, True, (), ())
+
+
+_ROUGH_ARITH = frozenset((ir.Binary, ir.Unary, ir.Select))
 
 
 # --------------------------------------------------------------------------- helpers
@@ -1245,12 +1308,21 @@ def _literal_value(e: ir.Expr) -> tuple | None:
     return None
 
 
+# the node classes a literal value can be written with (asked of nearly every operand: most are
+# variables and operations, answered without a call)
+_LITERAL_NODES = frozenset((ir.Const, ir.Convert, ir.Construct))
+
+
 def _is_zero(e: ir.Expr) -> bool:
+    if type(e) not in _LITERAL_NODES:
+        return False
     v = _literal_value(e)
     return v is not None and all(x == 0 for x in v)
 
 
 def _is_one(e: ir.Expr) -> bool:
+    if type(e) not in _LITERAL_NODES:
+        return False
     v = _literal_value(e)
     return v is not None and all(x == 1 for x in v)
 
@@ -1333,12 +1405,14 @@ def _is_scalar_like(t: Type) -> bool:
     return isinstance(t, ScalarType) or (isinstance(t, VectorType) and t.size == 1)
 
 
-def _heaviest(spans: dict[Span, int]) -> tuple[tuple[Span, int], ...]:
-    """Slots per source line (macro uses stand for their expansions), costliest first."""
+def _heaviest(spans: dict[int, int], span_of: dict[int, Span]) -> tuple[tuple[Span, int], ...]:
+    """Slots per source line (macro uses stand for their expansions), costliest first.
+    `spans`: id of a span -> slots; `span_of`: id -> the span."""
     lines: dict[tuple[int, int], list] = {}
-    for span, n in spans.items():
+    for key, n in spans.items():
         if n <= 0:
             continue  # dead code given back
+        span = span_of[key]
         while span.expanded_from is not None:
             span = span.expanded_from
         file = span.file

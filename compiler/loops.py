@@ -24,8 +24,9 @@ import itertools
 import math
 import operator
 import struct
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from . import ir
 from .consteval import fold
@@ -54,13 +55,15 @@ def loop_bounds(module: ir.Module) -> dict[Loop, int | None]:
 
 def _search(module: ir.Module) -> dict[Loop, int | None]:
     """`loop_bounds` of a module known to have loops."""
-    # what each function writes, walked once for both uses below (a walk of every expression)
-    written = {id(fn): written_variables(fn.body) for fn in module.functions if fn.body is not None}
+    # what each function writes, walked once for both uses below (a walk of every expression),
+    # and what each of its statements writes, kept for the walk (`_written`)
+    memo: dict[int, set[int]] = {}
+    written = {id(fn): _written(fn.body, memo) for fn in module.functions if fn.body is not None}
     consts = _constant_globals(module, written)
     found: dict[Loop, int | None] = {}
     for fn in module.functions:
         if fn.body is not None:
-            known = _Known(consts, _single_definitions(fn.body, written[id(fn)]))
+            known = _Known(consts, _single_definitions(fn.body, written[id(fn)]), written_by=memo)
             _walk(fn.body, {}, known, found, [])
     return found
 
@@ -145,16 +148,20 @@ class _Known:
     # id of an expression -> the variables it reads (`_variables`), shared by every _Known of one
     # function's search: a loop's bound asks for its condition's variables four times over
     read_by: dict[int, list[ir.Variable]] = field(default_factory=dict, compare=False)
+    # id of a statement or expression -> `written_variables` of it, shared likewise (`written`)
+    written_by: dict[int, set[int]] = field(default_factory=dict, compare=False)
 
     def with_before(self, before: dict[ir.Variable, ir.Expr]) -> _Known:
-        return _Known(self.values, self.definitions, before, self.read_by) if before else self
+        return _Known(self.values, self.definitions, before, self.read_by, self.written_by) if before else self
 
     def definition(self, var: ir.Variable) -> tuple[ir.Expr, _Known] | None:
         """The expression `var` holds, and what that expression may be evaluated with."""
         if var in self.before:
-            return self.before[var], _Known(self.values, self.definitions, read_by=self.read_by)
+            return self.before[var], _Known(self.values, self.definitions, read_by=self.read_by,
+                                            written_by=self.written_by)
         if var in self.definitions:
-            return self.definitions[var], _Known(self.values, self.definitions, read_by=self.read_by)
+            return self.definitions[var], _Known(self.values, self.definitions, read_by=self.read_by,
+                                                 written_by=self.written_by)
         return None
 
     def variables(self, e: ir.Expr) -> list[ir.Variable]:
@@ -163,6 +170,28 @@ class _Known:
         if found is None:
             found = self.read_by[id(e)] = _variables(e)
         return found
+
+    def written(self, code: ir.Stmt | ir.Expr) -> set[int]:
+        """`_written(code)` with the search's memo."""
+        return _written(code, self.written_by)
+
+
+def _written(code: ir.Stmt | ir.Expr, memo: dict[int, set[int]]) -> set[int]:
+    """`written_variables(code)`, found once per statement or expression (shared: not to be
+    changed). The search asks it of each function's body, a block's table of writers of each of
+    its statements, a while loop's bound of its condition and of each statement of its body: a
+    block's or a while loop's set is made as the union of its parts', so each part is walked once."""
+    found = memo.get(id(code))
+    if found is None:
+        t = type(code)
+        if t is ir.Block:
+            found = set().union(*(_written(x, memo) for x in code.body))
+        elif t is ir.While or t is ir.DoWhile:
+            found = _written(code.condition, memo) | _written(code.body, memo)
+        else:
+            found = written_variables(code)
+        memo[id(code)] = found
+    return found
 
 
 def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> dict[ir.Variable, Value | tuple[Value, ...]]:
@@ -206,10 +235,11 @@ class _Writers:
     in one pass (built when first asked). A loop's bound looks back for its counter's start: walking
     back statement by statement made n loops after n declarations cost n**2 walks of statements."""
 
-    __slots__ = ("body", "_at")
+    __slots__ = ("body", "written", "_at")
 
-    def __init__(self, body: list[ir.Stmt]) -> None:
+    def __init__(self, body: list[ir.Stmt], written: Callable[[ir.Stmt], set[int]]) -> None:
         self.body = body
+        self.written = written  # `_Known.written`
         self._at: dict[int, list[int]] | None = None
 
     def last_before(self, var: ir.Variable, end: int) -> ir.Stmt | None:
@@ -217,9 +247,9 @@ class _Writers:
         if self._at is None:
             at: dict[int, list[int]] = {}
             for i, stmt in enumerate(self.body):
-                ids = written_variables(stmt)
+                ids = self.written(stmt)
                 if isinstance(stmt, ir.Declare):
-                    ids.add(id(stmt.var))
+                    ids = ids | {id(stmt.var)}
                 for v in ids:
                     at.setdefault(v, []).append(i)
             self._at = at
@@ -246,7 +276,7 @@ Siblings = Sequence[ir.Stmt] | _Before  # what stands before a loop in its block
 
 def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) -> None:
     if isinstance(s, ir.Block):
-        writers = _Writers(s.body)
+        writers = _Writers(s.body, known.written)
         for i, inner in enumerate(s.body):
             _walk(inner, env, known, found, _Before(s.body, i, writers))
         return
@@ -267,7 +297,7 @@ def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) 
             _walk(s.otherwise, env, known, found, [])
     elif isinstance(s, ir.Switch):
         for case in s.cases:
-            writers = _Writers(case.body)
+            writers = _Writers(case.body, known.written)
             for i, inner in enumerate(case.body):
                 _walk(inner, env, known, found, _Before(case.body, i, writers))
 
@@ -302,7 +332,9 @@ def _for_bound(s: ir.For, env: Env, known: _Known, siblings: Siblings) -> tuple[
         return None, {}
     steps = [(c, v) for c, v in steps if c in starts]
     known = known.with_before(_definitions_before(siblings, s, [v for v in needed if v not in counters], known))
-    return _simulate({c: starts[c] for c in counters if c in starts}, s.condition, steps, env, known, False)
+    # the values the counters take are the bounds of loops inside (thousands per loop: only for those)
+    nested = any(isinstance(x, ir.For | ir.While | ir.DoWhile) for x in statements(s.body))
+    return _simulate({c: starts[c] for c in counters if c in starts}, s.condition, steps, env, known, False, nested)
 
 
 def _flatten(e: ir.Expr) -> list[ir.Expr]:
@@ -331,8 +363,10 @@ def _simulate(
     env: Env,
     known: _Known,
     test_after: bool,
+    values_wanted: bool = True,
 ) -> tuple[int | None, Env]:
-    """Run the counters for every combination of enclosing-counter values; the largest count wins."""
+    """Run the counters for every combination of enclosing-counter values; the largest count wins.
+    Gives the values each counter takes, where `values_wanted` (else none: {})."""
     exprs = [condition, *starts.values(), *(v for _, v in steps)]
     read = _reads(exprs, known)
     if _through_definitions(exprs, known) & set(starts):  # a local set from a counter before the loop
@@ -343,17 +377,26 @@ def _simulate(
         return None, {}
     best = 0
     values: dict[ir.Variable, set[Value]] = {c: set() for c in starts}
+    affine = _affine(starts, condition, steps, known)
     for combo in combos:
         state: dict[ir.Variable, Value | tuple[Value, ...]] = {**known.values, **dict(zip(used, combo, strict=True))}
         try:
             for counter, start in starts.items():
                 state[counter] = _eval(start, state, known)
+            kept = values if values_wanted else None
+            counted = _count_affine(affine, state, known, test_after, kept) if affine is not None else None
+            if counted is not None:
+                if counted > MAX_TRIPS:
+                    return None, {}
+                best = max(best, counted)
+                continue
             trips = 0
             first = test_after
             while first or _truthy(_eval(condition, state, known)):
                 first = False
-                for counter in starts:
-                    values[counter].add(state[counter])  # type: ignore[arg-type]
+                if values_wanted:
+                    for counter in starts:
+                        values[counter].add(state[counter])  # type: ignore[arg-type]
                 trips += 1
                 if trips > MAX_TRIPS:
                     return None, {}
@@ -362,7 +405,116 @@ def _simulate(
         except _NotConstant:
             return None, {}
         best = max(best, trips)
-    return best, {c: sorted(v, key=float) for c, v in values.items()}
+    return best, {c: sorted(v, key=float) for c, v in values.items()} if values_wanted else {}
+
+
+class _Affine(NamedTuple):
+    """A loop of one counter stepped by a constant, tested against a constant: `c OP bound`
+    (or `bound OP c`), then `c = c + delta` (or `c - delta`, `delta + c`)."""
+
+    counter: ir.Variable
+    read: ScalarKind  # the kind the condition reads the counter as
+    compare: Callable[[Value, Value], bool]
+    counter_left: bool  # `c OP bound`, else `bound OP c`
+    bound: ir.Expr
+    sign: int  # +1: c + delta, -1: c - delta
+    delta: ir.Expr
+    kind: ScalarKind  # of the step's result
+
+
+_MONOTONE = {"<": operator.lt, ">": operator.gt, "<=": operator.le, ">=": operator.ge}
+_EXACT = 2**24  # integers up to this are exact in float32 (and far inside int32)
+
+
+def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps, known: _Known) -> _Affine | None:
+    """The loop as an `_Affine`, when it is one (else None: it is simulated step by step)."""
+    if len(starts) != 1 or len(steps) != 1 or type(condition) is not ir.Binary or condition.op not in _MONOTONE:
+        return None
+    counter, step = steps[0]
+    if type(step) is not ir.Binary or step.op not in ("+", "-"):
+        return None
+    left_is = type(step.left) is ir.VarRef and step.left.var is counter
+    right_is = type(step.right) is ir.VarRef and step.right.var is counter
+    if left_is == right_is or (right_is and step.op == "-"):
+        return None
+    delta = step.right if left_is else step.left
+    ref = condition.left if type(condition.left) is ir.VarRef and condition.left.var is counter else condition.right
+    if type(ref) is not ir.VarRef or ref.var is not counter:
+        return None
+    bound = condition.right if ref is condition.left else condition.left
+    if counter in known.variables(bound) or counter in known.variables(delta):
+        # they change as the counter does: simulated (through a single definition they cannot
+        # read it: `_simulate` gives up on those first)
+        return None
+    try:
+        read, kind, ref_kind = _kind(ref), _kind(step), _kind(step.left if left_is else step.right)
+    except _NotConstant:
+        return None
+    if read is not kind or ref_kind is not kind or kind is ScalarKind.BOOL:
+        return None
+    return _Affine(counter, read, _MONOTONE[condition.op], ref is condition.left, bound, 1 if step.op == "+" else -1,
+                   delta, kind)
+
+
+def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
+                  values: dict[ir.Variable, set[Value]] | None) -> int | None:
+    """The trips of an affine loop from the counter's start in `state`, found by arithmetic (a
+    search of the first value that fails the test, which moves one way): what the step by
+    step simulation gives, without MAX_TRIPS evaluations per loop (thousands of loops of thousands
+    of trips took minutes). Past MAX_TRIPS: MAX_TRIPS + 1. None where a value the counter may take
+    is not an integer that float32 and int32 hold exactly (rounding, wrapping): simulated then.
+    The values the counter takes are added to `values` (unless None)."""
+    c0 = state[a.counter]
+    try:
+        b, d = _eval(a.bound, state, known), _eval(a.delta, state, known)
+    except _NotConstant:
+        return None  # the simulation says when (a step never taken is never evaluated)
+    if not all(type(x) in (int, float) and float(x).is_integer() for x in (c0, b, d)):
+        return None
+    low = 0 if a.kind is ScalarKind.UINT else -_EXACT
+    last = c0 + a.sign * d * (MAX_TRIPS + 1)
+    if not (low <= c0 <= _EXACT and low <= last <= _EXACT):
+        return None
+    step = a.sign * d
+
+    def value(k: int) -> Value:  # the counter after k steps, as the simulation holds it
+        return c0 if k == 0 else _cast(c0 + k * step, a.kind)
+
+    def holds(k: int) -> bool:
+        c = _cast(value(k), a.read)
+        return a.compare(c, b) if a.counter_left else a.compare(b, c)
+
+    first = 1 if test_after else 0  # a do loop's first pass runs untested
+    if holds(first):
+        # the test is monotone in k: gallop (1, 2, 4... steps on) to a k where it fails, so a
+        # loop of a few trips takes a few tests, then bisect
+        lo, span = first, 1
+        while True:
+            hi = min(lo + span, MAX_TRIPS)
+            if not holds(hi):
+                break
+            if hi == MAX_TRIPS:
+                return MAX_TRIPS + 1  # true at every k up to MAX_TRIPS
+            lo, span = hi, span * 2
+        while hi - lo > 1:  # holds(lo), not holds(hi)
+            mid = (lo + hi) // 2
+            if holds(mid):
+                lo = mid
+            else:
+                hi = mid
+        trips = hi
+    else:
+        trips = first
+    if values is None:
+        return trips
+    taken = values[a.counter]
+    if trips:
+        taken.add(c0)
+    if trips > 1:
+        start, stop = int(c0) + int(step), int(c0) + int(step) * trips
+        ints = range(start, stop, int(step)) if step else ()
+        taken.update(ints if a.kind is not ScalarKind.FLOAT else map(float, ints))
+    return trips
 
 
 # --------------------------------------------------------------------------- while loops
@@ -374,10 +526,10 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
         pass
     body = s.body.body if isinstance(s.body, ir.Block) else [s.body]
     read = _reads([s.condition], known)
-    written = written_variables(s.condition)
+    written = known.written(s.condition)
     if any(id(v) in written for v in read):
         return None
-    body_writes = [written_variables(x) for x in body] if read else []  # once, for every counter
+    body_writes = [known.written(x) for x in body] if read else []  # once, for every counter
     for counter in read:  # the variable the body steps, once, at its top level
         writes = [i for i, ids in enumerate(body_writes) if id(counter) in ids]
         if len(writes) != 1:
@@ -392,7 +544,7 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
         needed = [v for v in _reads([s.condition, step.expr.value], known) if v is not counter]
         inner = known.with_before(_definitions_before(siblings, s, needed, known))
         trips, _ = _simulate({counter: start}, s.condition, [(counter, step.expr.value)], env, inner,
-                             isinstance(s, ir.DoWhile))
+                             isinstance(s, ir.DoWhile), values_wanted=False)
         if trips is not None:
             return trips
     return None
