@@ -43,6 +43,27 @@ def literal_value(e: ir.Expr) -> Value | None:
     return None
 
 
+# the node classes a literal can be written with (asked of nearly every operand: most are
+# variables and operations, answered without a call)
+_LITERAL_NODES = frozenset((ir.Const, ir.Convert, ir.Construct))
+
+
+def is_literal_zero(e: ir.Expr) -> bool:
+    """A literal whose every component is 0 (fxc folds `x * 0` to 0 and `x + 0` to x)."""
+    if type(e) not in _LITERAL_NODES:
+        return False
+    v = literal_value(e)
+    return v is not None and all(x == 0 for x in v)
+
+
+def is_literal_one(e: ir.Expr) -> bool:
+    """A literal whose every component is 1."""
+    if type(e) not in _LITERAL_NODES:
+        return False
+    v = literal_value(e)
+    return v is not None and all(x == 1 for x in v)
+
+
 def fold(expr: ir.Expr) -> Value | None:
     """The constant value of `expr`, or None if it depends on anything not known at compile time."""
     try:

@@ -14,7 +14,7 @@ switch), and a store whose value has side effects is kept.
 from __future__ import annotations
 
 from . import ir
-from .consteval import literal_value
+from .consteval import is_literal_zero
 from .ir_walk import has_effects, parts, root_variable
 
 
@@ -22,14 +22,9 @@ def is_zero_product(e: ir.Expr) -> bool:
     """`x * 0` (either side a compile-time zero, neither with side effects): fxc's value is 0."""
     if not (isinstance(e, ir.Binary) and e.op == "*"):
         return False
-    if not (_is_zero(e.left) or _is_zero(e.right)):
+    if not (is_literal_zero(e.left) or is_literal_zero(e.right)):
         return False
     return not (has_effects(e.left) or has_effects(e.right))
-
-
-def _is_zero(e: ir.Expr) -> bool:
-    value = literal_value(e)
-    return value is not None and all(x == 0 for x in value)
 
 
 def dead_stores(body: ir.Block) -> set[int]:

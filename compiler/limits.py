@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 from . import ir
-from .consteval import fold
+from .consteval import fold, is_literal_one, is_literal_zero
 from .diagnostics import Diagnostics
 from .front.check import register_count
 from .ir_walk import nodes
@@ -508,7 +508,7 @@ class _Estimator:
             self.folded[id(e)] = max(self.folded.get(id(e), 0), _components(e.type) * self.mult)
 
     def is_zero(self, e: ir.Expr) -> bool:
-        return _is_zero(e) or (isinstance(e, ir.VarRef) and e.var in self.zeros)
+        return is_literal_zero(e) or (isinstance(e, ir.VarRef) and e.var in self.zeros)
 
     # ------------------------------------------------------------------ statements
     def stmt(self, s: ir.Stmt) -> None:
@@ -528,7 +528,7 @@ class _Estimator:
             self.zeros.add(s.var)
             return
         d = self.open_def(s.var, True, s.init)
-        self.write(s.var, self.expr(s.init), True, s.span, _is_zero(s.init))
+        self.write(s.var, self.expr(s.init), True, s.span, is_literal_zero(s.init))
         if self._is_raw(s.init):
             self.raw_vars.add(s.var)  # a copy of the input: fxc reads t# itself
         self.close_def(d)
@@ -641,7 +641,7 @@ class _Estimator:
             for x, v in ((e.left, left), (e.right, right)):
                 if v.const:
                     self.literal(x)
-            sub = 0 if _is_zero(e.left) or _is_zero(e.right) else _register_rows(e.left.type)
+            sub = 0 if is_literal_zero(e.left) or is_literal_zero(e.right) else _register_rows(e.left.type)
             if emit:
                 self.emit(sub, 0, e.span or span)
             return _Val(False, max(left.depth, right.depth), True), e.op, sub
@@ -909,7 +909,7 @@ class _Estimator:
         rows = _register_rows(e.type)
         if op == "+" and (self.is_zero(e.left) or self.is_zero(e.right)):
             return right if self.is_zero(e.left) else left
-        if op == "*" and (_is_zero(e.left) or _is_zero(e.right)):
+        if op == "*" and (is_literal_zero(e.left) or is_literal_zero(e.right)):
             return CONST
         if left.const:
             self.literal(e.left)
@@ -918,13 +918,13 @@ class _Estimator:
         if op in ("+", "-", "*", "&&", "||"):
             n = rows
         elif op == "/":
-            n = rows if right.const else _source_components(e.right) + (0 if _is_one(e.left) else rows)
+            n = rows if right.const else _source_components(e.right) + (0 if is_literal_one(e.left) else rows)
             if _is_integer(e.type):
                 n += 3 * rows  # truncation toward zero
         elif op == "%":
             n = (5 * rows) if right.const else _source_components(e.right) + 5 * rows
         elif op in _COMPARE:
-            n = rows * (1 if _is_zero(e.left) or _is_zero(e.right) else 2)  # add, cmp
+            n = rows * (1 if is_literal_zero(e.left) or is_literal_zero(e.right) else 2)  # add, cmp
         elif op in _EQUALITY:
             n = rows * (2 if self.sm >= 3 else 3)  # add, abs, cmp
         else:
@@ -934,7 +934,7 @@ class _Estimator:
 
     def _mad(self, e: ir.Binary, mul: ir.Binary, other: ir.Expr) -> _Val:
         a, b, c = self.expr(mul.left), self.expr(mul.right), self.expr(other)
-        if _is_zero(mul.left) or _is_zero(mul.right):
+        if is_literal_zero(mul.left) or is_literal_zero(mul.right):
             return c  # x * 0 + c folds to c
         product_const = a.const and b.const
         if product_const and c.const:
@@ -1042,7 +1042,7 @@ class _Estimator:
                 self.emit(t.length if isinstance(t, ArrayType) else _components(t), 0, e.span)
             target = target.base
         var = target.var if isinstance(target, ir.VarRef) else None
-        self.write(var, v, isinstance(e.target, ir.VarRef), e.span, _is_zero(e.value))
+        self.write(var, v, isinstance(e.target, ir.VarRef), e.span, is_literal_zero(e.value))
         if var is not None and isinstance(e.target, ir.VarRef) and self._is_raw(e.value):
             self.raw_vars.add(var)
         return v
@@ -1090,7 +1090,7 @@ class _Estimator:
             return vector_slots(name, _components(t0))
         if name == "determinant":
             return determinant_slots(rows)
-        if name == "saturate" or (name == "clamp" and _is_zero(e.args[1]) and _is_one(e.args[2])):
+        if name == "saturate" or (name == "clamp" and is_literal_zero(e.args[1]) and is_literal_one(e.args[2])):
             return 0 if vals[0].fresh else rows  # _sat on the instruction that made it, else mov_sat
         if name == "pow":
             exponent = fold(e.args[1]) if vals[1].const else None
@@ -1100,7 +1100,7 @@ class _Estimator:
             return 4 * rows  # mad_sat with the folded edges, then t * t * (3 - 2t)
         if name == "fmod" and vals[1].const:
             return 5 * rows
-        if name == "step" and (_is_zero(e.args[0]) or _is_zero(e.args[1])):
+        if name == "step" and (is_literal_zero(e.args[0]) or is_literal_zero(e.args[1])):
             return rows  # a single cmp
         return intrinsic_slots(name, n, self.sm) * rows
 
@@ -1293,38 +1293,6 @@ def _is_float_mul(e: ir.Expr) -> bool:
         return False
     k = _kind(e.type)
     return k is not None and k.is_float
-
-
-def _literal_value(e: ir.Expr) -> tuple | None:
-    t = type(e)  # compared by identity: asked of nearly every operand, most of them variables
-    while t is ir.Convert:
-        e = e.operand
-        t = type(e)
-    if t is ir.Const:
-        return e.value
-    if t is ir.Construct:  # float2(0, 0): literal components
-        parts = [_literal_value(a) for a in e.args]
-        return None if any(p is None for p in parts) else tuple(x for p in parts for x in p)
-    return None
-
-
-# the node classes a literal value can be written with (asked of nearly every operand: most are
-# variables and operations, answered without a call)
-_LITERAL_NODES = frozenset((ir.Const, ir.Convert, ir.Construct))
-
-
-def _is_zero(e: ir.Expr) -> bool:
-    if type(e) not in _LITERAL_NODES:
-        return False
-    v = _literal_value(e)
-    return v is not None and all(x == 0 for x in v)
-
-
-def _is_one(e: ir.Expr) -> bool:
-    if type(e) not in _LITERAL_NODES:
-        return False
-    v = _literal_value(e)
-    return v is not None and all(x == 1 for x in v)
 
 
 def _components(t: Type) -> int:
