@@ -53,7 +53,7 @@ def run(shaders: list[Shader], repeats: int, renderer=None) -> tuple[str, dict]:
                 # or --precision-report renders); the C#/VB wrappers are left out
                 whole = BuildOptions(profile=profile, languages=(), glsl=False, bytecode=True)
                 whole_times.append(median_time(
-                    lambda s=shader, o=whole: build_effect(s.source, s.name, o), max(1, repeats // 3)))
+                    lambda s=shader, o=whole: build_effect(s.source, s.name, o), repeats))
             est = b.compilation.slots
             if est is not None and est.arithmetic and out.arithmetic:  # a lone texld into oC0 has none
                 estimate_errors.append((est.arithmetic - out.arithmetic) / out.arithmetic)
