@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from . import ir
 from .consteval import is_literal_zero
-from .ir_walk import has_effects, parts, root_variable
+from .ir_walk import has_effects, nodes, root_variable
 
 
 def is_zero_product(e: ir.Expr) -> bool:
@@ -82,15 +82,9 @@ def _assign(s: ir.ExprStmt, live: set[int], dead: set[int]) -> None:
 
 def _reads(code: ir.Stmt | ir.Expr) -> set[int]:
     """Ids of the locals `code` reads (a zero product reads neither side)."""
-    found: set[int] = set()
-    stack: list[object] = [code]
-    while stack:
-        x = stack.pop()
-        if type(x) is ir.VarRef:
-            if x.var.kind is ir.VarKind.LOCAL:
-                found.add(id(x.var))
-        elif type(x) is ir.Binary and x.op == "*" and is_zero_product(x):
-            continue
-        else:
-            stack.extend(parts(x))
-    return found
+    return {id(x.var) for x in nodes(code, _is_zero_product_node)
+            if type(x) is ir.VarRef and x.var.kind is ir.VarKind.LOCAL}
+
+
+def _is_zero_product_node(x: object) -> bool:
+    return type(x) is ir.Binary and x.op == "*" and is_zero_product(x)  # type: ignore[attr-defined]

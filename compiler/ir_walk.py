@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 
 from . import ir
 
@@ -76,14 +76,17 @@ def _operand_fields(cls: type) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return tuple(n for n in _EXPR_FIELDS if n in names), tuple(n for n in _EXPR_LIST_FIELDS if n in names)
 
 
-def nodes(code: ir.Stmt | ir.Expr) -> Iterator[object]:
+def nodes(code: ir.Stmt | ir.Expr, prune: Callable[[object], bool] | None = None) -> Iterator[object]:
     """`code` and every statement, switch case and expression inside it, in no promised order
-    (for questions about the whole: does it call, write, discard...)."""
+    (for questions about the whole: does it call, write, discard...); `prune(x)`: x is yielded
+    but nothing inside it."""
     stack: list[object] = [code]
     pop, push, extend = stack.pop, stack.append, stack.extend
     while stack:
         x = pop()
         yield x
+        if prune is not None and prune(x):
+            continue
         single, lists = _node_fields(type(x))
         for name in single:
             child = getattr(x, name)
@@ -91,15 +94,6 @@ def nodes(code: ir.Stmt | ir.Expr) -> Iterator[object]:
                 push(child)
         for name in lists:
             extend(getattr(x, name) or ())
-
-
-def parts(x: object) -> list[object]:
-    """The statements, switch cases and expressions directly inside `x` (one level of `nodes`)."""
-    single, lists = _node_fields(type(x))
-    out: list[object] = [c for c in (getattr(x, n) for n in single) if c is not None]
-    for n in lists:
-        out.extend(getattr(x, n) or ())
-    return out
 
 
 def root_variable(target: ir.Expr) -> ir.Variable | None:

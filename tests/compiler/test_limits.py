@@ -485,49 +485,42 @@ def test_a_constant_written_in_either_branch_is_a_register_after_the_if():
     assert est(inside).arithmetic > est(outside).arithmetic  # k merged by a cmp, then a real mul
 
 
-def test_each_if_after_many_declarations_looks_only_at_what_its_branches_changed(monkeypatch):
+def _count_rewound(monkeypatch) -> list[int]:
+    """A one-element counter of the depths the estimator sets back after branches (all rewinds)."""
     from shazzam.compiler import limits
 
-    seen = 0
+    seen = [0]
     real = limits._Estimator.rewind_depths
 
     def counted(self, mark):
-        nonlocal seen
         changed = real(self, mark)
-        seen += len(changed)
+        seen[0] += len(changed)
         return changed
 
     monkeypatch.setattr(limits._Estimator, "rewind_depths", counted)
+    return seen
+
+
+def test_each_if_after_many_declarations_looks_only_at_what_its_branches_changed(monkeypatch):
+    seen = _count_rewound(monkeypatch)
     n = 150  # about 750 slots: past the limit (a warning), not twice past it (an error)
     decls = "".join(f"float v{i} = uv.x * {i}.5;\n" for i in range(n))
     ifs = "".join(f"if (x > {i % 10}.5) x -= v{i}; else x += 0.5;\n" for i in range(n))
     e = est("float x = uv.x;\n" + decls + ifs + "return x;")
     assert e.arithmetic > n
-    assert seen <= 2 * n  # the variable each then side wrote, not every variable per if (n**2)
+    assert seen[0] <= 2 * n  # the variable each then side wrote, not every variable per if (n**2)
 
 
 def test_each_switch_after_many_declarations_looks_only_at_what_its_cases_changed(monkeypatch):
-    from shazzam.compiler import limits
-
-    seen = 0
-    real = limits._Estimator.rewind_depths
-
-    def counted(self, mark):
-        nonlocal seen
-        changed = real(self, mark)
-        seen += len(changed)
-        return changed
-
-    monkeypatch.setattr(limits._Estimator, "rewind_depths", counted)
+    seen = _count_rewound(monkeypatch)
 
     def looked_at(n: int) -> int:
-        nonlocal seen
-        seen = 0
+        seen[0] = 0
         decls = "".join(f"float v{i} = uv.x * {i}.5;\n" for i in range(n))
         cases = "".join(f"switch (k) {{ case 0: x -= v{i}; break; default: x += 0.5; break; }}\n" for i in range(n))
         e = est("float x = uv.x; int k = (int)(uv.y * 4);\n" + decls + cases + "return x;", "ps_3_0")
         assert e.arithmetic > n
-        return seen
+        return seen[0]
 
     assert looked_at(100) <= 2 * looked_at(50)  # what each case wrote, not every variable per case (n**2)
 
