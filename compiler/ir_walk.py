@@ -107,10 +107,7 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
     """Ids of the variables a statement or expression may write: assignment targets and out
     arguments (of user functions and intrinsics), anywhere inside it."""
     targets: list[ir.Expr] = []  # what is written, resolved to variables at the end
-    stack: list[object] = [code]
-    pop, push, extend = stack.pop, stack.append, stack.extend
-    while stack:  # a loop over statements and expressions alike, so deep code cannot overflow
-        x = pop()
+    for x in nodes(code):  # an explicit stack inside, so deep code cannot overflow
         t = type(x)
         if t is ir.Assign:
             targets.append(x.target)
@@ -121,15 +118,6 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
         elif t is ir.IntrinsicCall:
             for i in x.out_args:
                 targets.append(x.args[i])
-        # every node's parts through one table lookup per class, without building a list per
-        # node (the hot loop of every pass that asks what code writes)
-        single, lists = _node_fields(t)
-        for name in single:
-            child = getattr(x, name)
-            if child is not None:
-                push(child)
-        for name in lists:
-            extend(getattr(x, name) or ())
     found: set[int] = set()
     for target in targets:
         var = root_variable(target)
