@@ -8,7 +8,9 @@
   piece takes every piece directly (`mul oC0.xyz, ...; mov oC0.w, ...`, even `texld oC0`), as
   fxc writes it (ps_2_0 writes oC# only with a mov of a whole register: _output_pieces);
 - mad fusion: `mul t, a, b; add d, t, c` with t read only there is `mad d, a, b, c`;
-- saturation: `mov_sat d, t` after t's only computation puts _sat on it.
+- saturation: `mov_sat d, t` after t's only computation puts _sat on it;
+- literal mads: `mov d.a, v0.x; mov d.b, (1, 2)` (a vector of an input register's components and
+  literals) is one `mad d.ab, v0.x, (1, 0, 0), (0, 1, 2)`, as fxc writes `float4(t.x, 0, 1, t.y)`.
 Folding, simplification and common subexpressions happen as code is written (builder.py).
 """
 
@@ -38,7 +40,7 @@ from .asm import (
     mask_components,
     read_components,
 )
-from .builder import legal_swizzle
+from .builder import PS2_SWIZZLES, legal_swizzle
 from .regalloc import references
 
 _SHRINKABLE = COMPONENTWISE_OPS | SCALAR_OPS | {Op.DP3, Op.DP4, Op.DP2ADD, Op.SINCOS}
@@ -57,7 +59,7 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
         code = dead_code(code, reads)
         if len(code) == before:
             break
-    return merge_lanes(code, sm3)
+    return literal_mads(merge_lanes(code, sm3), sm3)
 
 
 def merge_lanes(code: list[Inst], sm3: bool) -> list[Inst]:
@@ -100,6 +102,123 @@ def _merged(a: Inst, b: Inst, sm3: bool) -> Inst | None:
             return None
         srcs.append(src)
     return Inst(a.op, Dst(reg, a.dst.mask | b.dst.mask), srcs, a.sat, a.pp, a.controls, span=a.span)
+
+
+_INPUT_FILES = (File.TEXCOORD, File.INPUT)
+
+
+def literal_mads(code: list[Inst], sm3: bool) -> list[Inst]:
+    """Neighbouring writes of other components of one register, one a `mov` of literals and the
+    other an affine function of an input register (`mov`, or `add`/`mul`/`mad` with literals),
+    become one `mad d, v.s, scale, offset`, the literal lanes scaled by 0: `float4(t.x, 0, 1, t.y)`
+    is `mad d, v0.xxxy, (1, 0, 0, 1), (0, 0, 1, 0)`, as fxc writes it. Only inputs (interpolated
+    values, always finite): a temporary holding an infinity would give 0 * inf = NaN."""
+    out: list[Inst] = []
+    for inst in code:
+        out.append(inst)
+        # the pair may be apart in a run of writes of the register's other components (a ps_2_0
+        # gather is a mov per swizzle): the earlier one moves down to the later one's place, which
+        # nothing in between may notice (reading the register or writing the same components)
+        mask = 0
+        for j in range(len(out) - 2, max(len(out) - 6, -1), -1):
+            prev = out[j]
+            if prev.dst is None or inst.dst is None or (prev.dst.reg is not inst.dst.reg and prev.dst.reg != inst.dst.reg):
+                break
+            fused = _literal_mad(prev, inst, sm3) if not mask & (prev.dst.mask | inst.dst.mask) else None
+            if fused is not None:
+                del out[j]
+                out[-1] = fused
+                break
+            if any(src.reg is prev.dst.reg for src in prev.srcs):
+                break
+            mask |= prev.dst.mask
+    return out
+
+
+def _literal_mad(a: Inst, b: Inst, sm3: bool) -> Inst | None:
+    if a.dst is None or b.dst is None or a.sat != b.sat or a.pp != b.pp or a.dst.mask & b.dst.mask:
+        return None
+    if b.dst.reg is not a.dst.reg and b.dst.reg != a.dst.reg:
+        return None
+    if a.op is Op.MOV and isinstance(a.srcs[0].reg, Lit):
+        lit, other = a, b
+    elif b.op is Op.MOV and isinstance(b.srcs[0].reg, Lit):
+        lit, other = b, a
+    else:
+        return None
+    affine = _affine(other)
+    if affine is None:
+        return None
+    src, scale, offset = affine
+    reg_lanes = mask_components(other.dst.mask)  # type: ignore[union-attr]
+    mask = a.dst.mask | b.dst.mask
+    swz = _mad_swizzle(src.swz, reg_lanes, mask_components(mask), sm3)
+    if swz is None:
+        return None
+    lsrc = lit.srcs[0]
+    for k in mask_components(lit.dst.mask):  # type: ignore[union-attr]
+        v = lsrc.reg.values[k]  # type: ignore[union-attr]
+        v = abs(v) if lsrc.abs else v
+        scale[k], offset[k] = 0.0, -v if lsrc.neg else v
+    if not sm3 and not _one_register([{k: scale[k] for k in mask_components(mask)},
+                                      {k: offset[k] for k in mask_components(mask)}]):
+        return None  # ps_2_0 could not read both from one register: a copy would undo the saving
+    return Inst(Op.MAD, Dst(a.dst.reg, mask),
+                [Src(src.reg, swz, src.neg, src.abs), Src(Lit(tuple(scale))), Src(Lit(tuple(offset)))],  # type: ignore[arg-type]
+                a.sat, a.pp, span=a.span)
+
+
+def _affine(inst: Inst) -> tuple[Src, list[float], list[float]] | None:
+    """`inst` as input * scale + offset per lane (scale and offset literal), or None."""
+    srcs = inst.srcs
+    inputs = [i for i, s in enumerate(srcs) if isinstance(s.reg, Fixed) and s.reg.file in _INPUT_FILES]
+    if len(inputs) != 1 or any(not isinstance(s.reg, Lit) for i, s in enumerate(srcs) if i != inputs[0]):
+        return None
+    src = srcs[inputs[0]]
+    lits = [_lit_values(s) for i, s in enumerate(srcs) if i != inputs[0]]
+    one, zero = [1.0] * 4, [0.0] * 4
+    if inst.op is Op.MOV:
+        return src, one, zero
+    if inst.op is Op.ADD:
+        return src, one, lits[0]
+    if inst.op is Op.MUL:
+        return src, lits[0], zero
+    if inst.op is Op.MAD and inputs[0] < 2:
+        return src, lits[0], lits[1]
+    return None
+
+
+def _lit_values(src: Src) -> list[float]:
+    values = [abs(v) for v in src.reg.values] if src.abs else list(src.reg.values)  # type: ignore[union-attr]
+    return [-v for v in values] if src.neg else values
+
+
+def _mad_swizzle(swz: tuple[int, ...], reg_lanes: tuple[int, ...], lanes: tuple[int, ...],
+                 sm3: bool) -> tuple[int, int, int, int] | None:
+    """The input's swizzle over all the mad's lanes: its own lanes as the mov read them, the
+    literal lanes (multiplied by 0) reading its first component, as fxc's listings show
+    (`v0.xxxy` for `float4(t.x, 0, 1, t.y)`); in ps_2_0 one of the profile's swizzles that agrees."""
+    first = swz[reg_lanes[0]]
+    new = [first] * 4
+    for k in reg_lanes:
+        new[k] = swz[k]
+    if legal_swizzle(new, lanes, sm3):
+        return tuple(new)  # type: ignore[return-value]
+    for p in PS2_SWIZZLES:
+        if all(p[k] == swz[k] for k in reg_lanes):
+            return p  # type: ignore[return-value]
+    return None
+
+
+def _one_register(needs: list[dict[int, float]]) -> bool:
+    """Whether ps_2_0 can read these literal sources from one constant register."""
+    from .literals import ConstantsExhausted, Pool
+
+    try:
+        Pool([0], False).place(needs, [False] * len(needs))
+    except ConstantsExhausted:
+        return False
+    return True
 
 
 class _Reads:

@@ -1,0 +1,84 @@
+"""Instruction selections fxc makes that this back end makes the same way (fxc's listings of the
+same source, in the DirectX SDK and DXDecompiler corpora): each checked through the reader's
+listing of the bytes, and rendered through the lifted bytecode against the HLSL's own render."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from d3d9_helpers import picture
+from shazzam.compiler.back.d3d9 import emit_d3d9
+from shazzam.compiler.diagnostics import Diagnostics
+from shazzam.compiler.front.d3dbc import disassemble, read_shader
+from shazzam.compiler.pipeline import BuildOptions, build_bytecode, build_effect
+from shazzam.runtime import registers
+
+SIZE = (16, 8)
+
+
+def compiled(source: str, profile: str):
+    """(the direct build, the emitted shader, the reader's instruction lines)."""
+    b = build_effect(source, "Effect.fx", BuildOptions(profile=profile, languages=()))
+    assert b.ok, [d.format() for d in b.diagnostics]
+    diags = Diagnostics()
+    shader = emit_d3d9(b.compilation.module, diags)
+    assert shader is not None and shader.report.ok, [d.format() for d in diags]
+    read = read_shader(shader.bytecode, "Effect.ps", Diagnostics())
+    assert read is not None
+    lines = [line.strip() for line in disassemble(read).splitlines()
+             if line.startswith("    ") and not line.strip().startswith(("ps_", "def", "dcl"))]
+    return b, shader, [line for line in lines if line]
+
+
+def renders_the_same(renderer, b, shader, values: dict | None = None) -> None:
+    """The lifted bytecode's render equals the HLSL's within 1/255 (same inputs, same values)."""
+    lifted = build_bytecode(shader.bytecode, "Effect.ps", BuildOptions(languages=()))
+    assert lifted.ok, [d.format() for d in lifted.diagnostics]
+    inputs = {s.register: picture(*SIZE, seed=s.register + 1) for s in b.metadata.samplers}
+    values = values or {}
+    out = []
+    for build in (b, lifted):
+        effect = renderer.effect(build.glsl, build.metadata)
+        names = {c.name for c in build.metadata.constants}
+        for c in b.metadata.constants:
+            if c.name in names:
+                raw = values.get(c.name, c.default)
+                effect.set(c.name, registers.components(c.property_name, c.dotnet_type, raw))
+        for reg, image in inputs.items():
+            effect.set_input(reg, image)
+        out.append(effect.render(SIZE).astype(int))
+    assert np.abs(out[0] - out[1]).max() <= 1
+
+
+@pytest.mark.parametrize(("profile", "want"), [
+    # ps_3_0: fxc's `mad oC0, v0.xxxy, c0.xyyx, c0.yyxy` (DXDecompiler's float4_construct2 test)
+    ("ps_3_0", ["mad oC0, v0.xxxy, c0.xyyx, c0.yyxy"]),
+    # ps_2_0 has no swizzle reading t0.x into x and t0.y into w: one mov, the mad takes the rest
+    ("ps_2_0", ["mov r0.w, t0.y", "mad r0.xyz, t0.x, c0, c0.yzxw", "mov oC0, r0"]),
+])
+def test_a_vector_of_an_inputs_components_and_literals_is_a_mad_by_one_and_zero(renderer, profile, want):
+    # float4(t.x, 0, 1, t.y): the literal lanes are the input times 0 plus the literal, no mov for them
+    source = "float4 main(float2 t : TEXCOORD0) : COLOR\n{\n    return float4(t.x, 0, 1, t.y);\n}\n"
+    b, shader, lines = compiled(source, profile)
+    assert lines == want
+    renders_the_same(renderer, b, shader)
+
+
+def test_an_affine_function_of_an_input_and_literals_share_one_mad_in_ps_3_0(renderer):
+    # float4(3 * t.xw - 1, 8, ...): fxc's `mad oC0.xyz, v0.xwxw, c0.xxyw, c0.zzww`
+    source = ("float4 main(float4 t : TEXCOORD0) : COLOR\n{\n"
+              "    return float4(3 * t.xw - 1, 8, abs(3 * t.x));\n}\n")
+    b, shader, lines = compiled(source, "ps_3_0")
+    assert "mad oC0.xyz, v0.xwxw" in "\n".join(lines)
+    assert len(lines) == 3  # the mad, the product for abs, and its copy into oC0.w
+    renders_the_same(renderer, b, shader)
+
+
+def test_a_temporarys_components_and_literals_stay_movs():
+    # 0 * inf is NaN: a computed value may be infinite, so its literal lanes are not multiplied by 0
+    source = ("float4 main(float2 t : TEXCOORD0) : COLOR\n{\n"
+              "    float2 q = 1 / t;\n    return float4(q.x, 0, 1, q.y) + q.x;\n}\n")
+    _, _, lines = compiled(source, "ps_3_0")
+    assert not any(line.startswith("mad") for line in lines)
+    gathered = [line for line in lines if line.startswith("mov r1")]
+    assert len(gathered) == 2  # the temporary's components, then the literal
