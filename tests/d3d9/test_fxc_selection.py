@@ -82,3 +82,16 @@ def test_a_temporarys_components_and_literals_stay_movs():
     assert not any(line.startswith("mad") for line in lines)
     gathered = [line for line in lines if line.startswith("mov r1")]
     assert len(gathered) == 2  # the temporary's components, then the literal
+
+
+@pytest.mark.parametrize("flag", [False, True])
+def test_a_ps_2_0_bool_in_a_float_register_is_tested_negated_without_abs(renderer, flag):
+    # a bool register holds 0 or 1: fxc's `cmp r0.xyz, -c0.x, v0, r0` (the DirectX SDK's
+    # MeshFromOBJ), where -|b| would need an `abs` instruction in ps_2_0
+    source = ("sampler2D input : register(s0);\nbool flag : register(c0);\n"
+              "float4 main(float2 uv : TEXCOORD) : COLOR\n{\n    float4 c = tex2D(input, uv);\n"
+              "    if (flag)\n        c.rgb *= uv.x;\n    return c;\n}\n")
+    b, shader, lines = compiled(source, "ps_2_0")
+    assert not any(line.startswith("abs") for line in lines)
+    assert any(line.startswith("cmp") and ", -c0.x, " in line for line in lines), lines
+    renders_the_same(renderer, b, shader, {"flag": flag})

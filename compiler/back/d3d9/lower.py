@@ -53,7 +53,7 @@ from .builder import MAX_CODE, Builder
 from .lower_expr import Exprs
 from .lower_intrinsics import Intrinsics
 from .lower_ops import Ops
-from .values import Comp, Cond, CondComp, Num, RegComp, Value, cond_literal
+from .values import Comp, Cond, CondComp, Num, RegComp, Value, cond_literal, negate
 
 MAX_REP = 255  # the largest rep count ps_3_0 takes
 _FLAG_KINDS = frozenset({"returned", "broken", "continued"})  # env keys (kind, id) of the flags
@@ -790,7 +790,10 @@ def _array_length(t: Type) -> int:
 
 def _converted(comps: Num, t: Type) -> Value:
     if isinstance(t, ScalarType | VectorType) and t.kind is ScalarKind.BOOL:
-        return Cond(tuple(CondComp(c, "ne") for c in comps))
+        # a bool in a float register holds 0 or 1, so "true" is "-b < 0": `cmp d, -c0.x, ...`
+        # with no `abs` for ps_2_0's missing modifier, as fxc writes it (the DirectX SDK's MeshFromOBJ)
+        return Cond(tuple(CondComp(negate(c), "lt") if isinstance(c, RegComp) and c.reg.file is File.CONST
+                          else CondComp(c, "ne") for c in comps))
     return comps
 
 
