@@ -95,3 +95,27 @@ def test_a_ps_2_0_bool_in_a_float_register_is_tested_negated_without_abs(rendere
     assert not any(line.startswith("abs") for line in lines)
     assert any(line.startswith("cmp") and ", -c0.x, " in line for line in lines), lines
     renders_the_same(renderer, b, shader, {"flag": flag})
+
+
+_PS3_FLAG = ("sampler2D input : register(s0);\nbool flag : register(b0);\n"
+             "float4 main(float2 uv : TEXCOORD) : COLOR\n{\n    float4 c = tex2D(input, uv);\n"
+             "    if (flag)\n        c.rgb *= uv.x;\n{more}    return c;\n}}\n")
+
+
+@pytest.mark.parametrize("flag", [False, True])
+def test_a_ps_3_0_bool_register_read_once_as_a_value_chooses_by_a_static_if(renderer, flag):
+    # `mov d, no / if b0 / mov d, yes / endif` (6 slots) instead of the 0/1 copy of b0 (if, mov,
+    # else, mov, endif: 7) and a cmp on it (fxc itself puts such a bool in a float register)
+    source = _PS3_FLAG.replace("{more}", "").replace("}}", "}")
+    b, shader, lines = compiled(source, "ps_3_0")
+    assert "else" not in lines and "if b0" in lines and "cmp" not in " ".join(lines)
+    at = lines.index("if b0")
+    assert lines[at + 1].startswith("mov ") and lines[at + 2] == "endif"  # (the mov before it: allocation's)
+    renders_the_same(renderer, b, shader, {"flag": flag})
+
+
+def test_a_ps_3_0_bool_register_read_twice_is_copied_once_as_0_or_1():
+    source = _PS3_FLAG.replace("{more}", "    if (flag)\n        c.a *= uv.y;\n").replace("}}", "}")
+    _, _, lines = compiled(source, "ps_3_0")
+    assert lines[:5][0] == "if b0" and lines[2] == "else" and lines[4] == "endif"
+    assert sum(line.startswith("cmp") for line in lines) >= 1

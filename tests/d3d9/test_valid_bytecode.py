@@ -71,13 +71,15 @@ def test_bytes_the_validator_refuses_are_not_shipped_but_refused_with_the_proble
     assert "b0 is read only by flow control" in refused[0][1] and "no .ps written" in refused[0][1]
 
 
-def test_a_bool_uniform_read_as_a_value_in_ps_3_0_is_copied_out_of_its_b_register_by_an_if():
+def test_a_bool_uniform_read_as_a_value_in_ps_3_0_is_read_only_by_an_if():
     b, shader = build(BOOL_SELECT, "ps_3_0")
     _read_back(shader.bytecode)
     assert _arithmetic_reads(shader.bytecode, bc.RegType.CONSTBOOL) == []
     diags = Diagnostics()
     text = disassemble(read_shader(shader.bytecode, "Effect.ps", diags))
-    assert "    if b0\n" in text and "    else\n" in text  # b0 unswizzled, as in fxc's listings
+    # b0 unswizzled, as in fxc's listings; read once, it chooses by a static if with no else
+    # (test_fxc_selection.py has the forms for one read and for two)
+    assert "    if b0\n" in text
 
 
 @pytest.mark.parametrize("flag", [True, False])

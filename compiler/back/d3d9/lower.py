@@ -758,13 +758,24 @@ def _as_cond(v: object) -> Cond:
 def _bools_as_numbers(code: list[Inst], vreg: Callable[..., VReg]) -> list[Inst]:
     """The code with every read of a b register outside `if` reading a temporary that holds it as
     1.0 / 0.0, set at the top by static flow control (the module docstring says why)."""
+    readers: dict[Fixed, list[Inst]] = {}
+    for inst in code:
+        if inst.op is not Op.IF:
+            for s in inst.srcs:
+                if isinstance(s.reg, Fixed) and s.reg.file is File.CONSTBOOL:
+                    readers.setdefault(s.reg, []).append(inst)
+    if not readers:
+        return code
+    selects = {reg: insts[0] for reg, insts in readers.items() if len(insts) == 1 and _static_select(insts[0])}
+    if selects:
+        code = _selects_as_static_ifs(code, selects)
     temps: dict[Fixed, VReg] = {}
     for inst in code:
         if inst.op is Op.IF:
             continue
         for i, s in enumerate(inst.srcs):
             reg = s.reg
-            if isinstance(reg, Fixed) and reg.file is File.CONSTBOOL:
+            if isinstance(reg, Fixed) and reg.file is File.CONSTBOOL and reg not in selects:
                 if reg not in temps:
                     temps[reg] = vreg(1, home=True)  # a home: written on two paths, never moved or dropped
                 inst.srcs[i] = Src(temps[reg], s.swz, s.neg, s.abs)
@@ -778,6 +789,40 @@ def _bools_as_numbers(code: list[Inst], vreg: Callable[..., VReg]) -> list[Inst]
     for inst in top:
         inst.span = span
     return top + code
+
+
+def _static_select(inst: Inst) -> bool:
+    """Whether `inst` is a `cmp` choosing by a b register alone (its condition, nothing else)."""
+    return inst.op is Op.CMP and isinstance(inst.dst.reg, VReg) and inst.dst.reg.size == len(_mask_lanes(inst)) \
+        and all(not (isinstance(s.reg, Fixed) and s.reg.file is File.CONSTBOOL) for s in inst.srcs[1:])  # type: ignore[union-attr]
+
+
+def _mask_lanes(inst: Inst) -> list[int]:
+    return [k for k in range(4) if inst.dst.mask >> k & 1]  # type: ignore[union-attr]
+
+
+def _selects_as_static_ifs(code: list[Inst], selects: dict[Fixed, Inst]) -> list[Inst]:
+    """A b register's only read as a value, a `cmp d, ±|b|, x, y`, becomes `mov d, x / if b /
+    mov d, y / endif`: 6 slots, where the 0/1 temporary (`if / mov / else / mov / endif`, 7)
+    and the cmp (1) would take 8. The cmp's operand is b's 0/1 with its modifiers: false (0)
+    always picks x, true (1) picks y only when negated."""
+    out: list[Inst] = []
+    chosen = {id(inst): reg for reg, inst in selects.items()}
+    for inst in code:
+        reg = chosen.get(id(inst))
+        if reg is None:
+            out.append(inst)
+            continue
+        dst = inst.dst
+        assert dst is not None and isinstance(dst.reg, VReg)
+        cond, when_false, when_true = inst.srcs
+        dst.reg.home = True  # written on two paths: dead code and retargeting leave it whole
+        out.append(Inst(Op.MOV, Dst(dst.reg, dst.mask), [when_false], span=inst.span))
+        if cond.neg:
+            out += [Inst(Op.IF, None, [Src(reg)], span=inst.span),
+                    Inst(Op.MOV, Dst(dst.reg, dst.mask), [when_true], span=inst.span),
+                    Inst(Op.ENDIF, span=inst.span)]
+    return out
 
 
 def _array_length(t: Type) -> int:
