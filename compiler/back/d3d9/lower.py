@@ -22,7 +22,8 @@ struct or array, a bool, a `return` flag), unrolls as before.
 A ps_3_0 `bool` uniform lives in a b register, which only flow control can read: where the code
 uses it as a value (`flag ? a : b` is a `cmp` on it), it is copied into a temporary first, at the
 top, with `if b# / mov 1 / else / mov 0 / endif` (static flow control: every pixel takes the same
-branch, so texture reads and outputs may follow anywhere).
+branch, so texture reads and outputs may follow anywhere). A b register read once as a value,
+by one `cmp`, chooses by itself instead: `mov d, no / if b# / mov d, yes / endif`.
 """
 
 from __future__ import annotations
@@ -757,7 +758,8 @@ def _as_cond(v: object) -> Cond:
 
 def _bools_as_numbers(code: list[Inst], vreg: Callable[..., VReg]) -> list[Inst]:
     """The code with every read of a b register outside `if` reading a temporary that holds it as
-    1.0 / 0.0, set at the top by static flow control (the module docstring says why)."""
+    1.0 / 0.0, set at the top by static flow control (the module docstring says why); a b
+    register whose only such read is one `cmp` gets a static if there instead."""
     readers: dict[Fixed, list[Inst]] = {}
     for inst in code:
         if inst.op is not Op.IF:
