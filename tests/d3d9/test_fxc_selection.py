@@ -119,3 +119,27 @@ def test_a_ps_3_0_bool_register_read_twice_is_copied_once_as_0_or_1():
     _, _, lines = compiled(source, "ps_3_0")
     assert lines[:5][0] == "if b0" and lines[2] == "else" and lines[4] == "endif"
     assert sum(line.startswith("cmp") for line in lines) >= 1
+
+
+_LIGHT = ("float3 light : register(c0);\nfloat4 main(float3 p : TEXCOORD0, float3 n : TEXCOORD1) : COLOR\n{\n"
+          "    float3 l = light - p;\n{body}\n}\n")
+
+
+@pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
+@pytest.mark.parametrize("body", [
+    "    float k = saturate(dot(normalize(l), n));\n    return float4(k, k, k, 1) / dot(l, l);",
+    "    float d2 = dot(l, l);\n    return float4(saturate(dot(normalize(l), n)) / d2, 0, 0, 1);",
+])
+def test_normalize_beside_dot_of_the_same_vector_shares_its_dp3(renderer, profile, body):
+    # fxc's `dp3 r1.w, r1, r1 / rsq r0.x, r1.w / mul r1.xyz, r0.x, r1` beside the dot's other use
+    # (the DirectX SDK's HDRCubeMap scene shader): 2 slots for the normalize, not nrm's 3;
+    # the dot before the normalize or after it
+    b, shader, lines = compiled(_LIGHT.replace("{body}", body), profile)
+    ops = [line.split()[0] for line in lines]
+    assert "nrm" not in ops and ops.count("dp3") == 1 and "rsq" in ops
+    renders_the_same(renderer, b, shader, {"light": (0.3, 0.7, 0.2)})
+
+
+def test_normalize_alone_stays_nrm():
+    b, shader, lines = compiled(_LIGHT.replace("{body}", "    return float4(normalize(l), 1);"), "ps_2_0")
+    assert [line.split()[0] for line in lines].count("nrm") == 1

@@ -59,7 +59,73 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
         code = dead_code(code, reads)
         if len(code) == before:
             break
-    return literal_mads(merge_lanes(code, sm3), sm3)
+    return literal_mads(merge_lanes(shared_dp3(code), sm3), sm3)
+
+
+def shared_dp3(code: list[Inst]) -> list[Inst]:
+    """`nrm n, v` where `dp3 d, v, v` is computed too (`normalize(v)` beside `dot(v, v)` or
+    `length(v)`) becomes `rsq n.x, d; mul n, v, n.x`, sharing the dp3 (2 slots for nrm's 3), as
+    fxc writes the DirectX SDK's HDRCubeMap scene shader. A dp3 after the nrm moves up to it;
+    its result must be a temporary nothing else touches in between."""
+    dots: dict[tuple, int] = {}
+    for at, inst in enumerate(code):
+        if inst.op is Op.DP3 and not inst.sat and inst.dst is not None and _same_xyz(inst.srcs[0], inst.srcs[1]):
+            dots.setdefault(_xyz_key(inst.srcs[0]), at)
+    if not dots:
+        return code
+    flow = _index(code)[2]
+    out = list(code)
+    moved: set[int] = set()
+    for at, nrm in enumerate(code):
+        if nrm.op is not Op.NRM or nrm.dst is None or not isinstance(nrm.dst.reg, VReg) or nrm.dst.reg.home:
+            continue
+        d_at = dots.get(_xyz_key(nrm.srcs[0]))
+        if d_at is None or d_at in moved:
+            continue
+        dp3 = code[d_at]
+        d = dp3.dst
+        if not isinstance(d.reg, VReg) or d.reg.home or _between_flow(flow, min(at, d_at), max(at, d_at)):  # type: ignore[union-attr]
+            continue
+        v = nrm.srcs[0]
+        lo, hi = min(at, d_at), max(at, d_at)
+        if isinstance(v.reg, VReg) and (v.reg.home or _written_between(code, v.reg, lo, hi, _read_mask(v))):
+            continue
+        if d_at > at and (_written_between(code, d.reg, at - 1, d_at, d.mask)  # type: ignore[union-attr]
+                          or _read_between(code, d.reg, at, d_at, d.mask)):  # type: ignore[union-attr]
+            continue
+        if d_at < at and _written_between(code, d.reg, d_at, at, d.mask):  # type: ignore[union-attr]
+            continue
+        n = nrm.dst.reg
+        c = mask_components(d.mask)[0]  # type: ignore[union-attr]
+        pieces = [Inst(Op.RSQ, Dst(n, 1), [Src(d.reg, (c, c, c, c))], pp=nrm.pp, span=nrm.span),  # type: ignore[union-attr]
+                  Inst(Op.MUL, Dst(n, nrm.dst.mask), [v, Src(n, (0, 0, 0, 0))], sat=nrm.sat, pp=nrm.pp,
+                       span=nrm.span)]
+        if d_at > at:
+            pieces.insert(0, dp3)
+            out[d_at] = None  # type: ignore[call-overload]
+            moved.add(d_at)
+        out[at] = pieces  # type: ignore[call-overload]
+    result: list[Inst] = []
+    for item in out:
+        if isinstance(item, list):
+            result += item
+        elif item is not None:
+            result.append(item)
+    return result
+
+
+def _xyz_key(src: Src) -> tuple:
+    """What a dp3 or nrm reads of a source: its register and x, y, z components (the sign does
+    not change dot(v, v), and the nrm's own sign goes with it into the mul)."""
+    return (id(src.reg) if isinstance(src.reg, VReg) else src.reg, src.swz[:3], src.abs)
+
+
+def _same_xyz(a: Src, b: Src) -> bool:
+    return (a.reg is b.reg or a.reg == b.reg) and a.swz[:3] == b.swz[:3] and a.abs == b.abs and a.neg == b.neg
+
+
+def _read_mask(src: Src) -> int:
+    return (1 << src.swz[0]) | (1 << src.swz[1]) | (1 << src.swz[2])
 
 
 def merge_lanes(code: list[Inst], sm3: bool) -> list[Inst]:
