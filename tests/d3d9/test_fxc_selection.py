@@ -143,3 +143,19 @@ def test_normalize_beside_dot_of_the_same_vector_shares_its_dp3(renderer, profil
 def test_normalize_alone_stays_nrm():
     b, shader, lines = compiled(_LIGHT.replace("{body}", "    return float4(normalize(l), 1);"), "ps_2_0")
     assert [line.split()[0] for line in lines].count("nrm") == 1
+
+
+@pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
+def test_abs_is_a_source_modifier_in_ps_3_0_and_an_instruction_in_ps_2_0(renderer, profile):
+    # ps_3_0 sources take _abs and -_abs (fxc's `mov oC0.x, -v0_abs.z` for -abs(t.z), DXDecompiler's
+    # negate_absolute test); ps_2_0's take negation only, so abs is an instruction there
+    source = ("float4 main(float4 t : TEXCOORD0) : COLOR\n{\n"
+              "    float4 u = t * 2 - 1;\n    return float4(-abs(u.z), abs(u.x) * u.y, u.w, 1);\n}\n")
+    b, shader, lines = compiled(source, profile)
+    ops = [line.split()[0] for line in lines]
+    text = "\n".join(lines)
+    if profile == "ps_3_0":
+        assert "abs" not in ops and "-r0_abs." in text and "_abs." in text.replace("-r0_abs.", "")
+    else:
+        assert "abs" in ops and "_abs" not in text
+    renders_the_same(renderer, b, shader)
