@@ -180,15 +180,20 @@ def literal_mads(code: list[Inst], sm3: bool) -> list[Inst]:
     is `mad d, v0.xxxy, (1, 0, 0, 1), (0, 0, 1, 0)`, as fxc writes it. Only inputs (interpolated
     values, always finite): a temporary holding an infinity would give 0 * inf = NaN."""
     out: list[Inst] = []
+    last = None  # the register the previous instruction wrote
     for inst in code:
         out.append(inst)
+        dst = inst.dst
+        reg, last = last, (dst.reg if dst is not None else None)
+        if reg is None or dst is None or (reg is not dst.reg and reg != dst.reg):
+            continue  # most instructions: not a run of writes of one register
         # the pair may be apart in a run of writes of the register's other components (a ps_2_0
         # gather is a mov per swizzle): the earlier one moves down to the later one's place, which
         # nothing in between may notice (reading the register or writing the same components)
         mask = 0
         for j in range(len(out) - 2, max(len(out) - 6, -1), -1):
             prev = out[j]
-            if prev.dst is None or inst.dst is None or (prev.dst.reg is not inst.dst.reg and prev.dst.reg != inst.dst.reg):
+            if prev.dst is None or (prev.dst.reg is not dst.reg and prev.dst.reg != dst.reg):
                 break
             fused = _literal_mad(prev, inst, sm3) if not mask & (prev.dst.mask | inst.dst.mask) else None
             if fused is not None:
