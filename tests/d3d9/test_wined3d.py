@@ -45,3 +45,29 @@ def test_a_ps_past_the_end_token_is_refused_by_psrender_not_by_the_driver(psrend
     truncated.bytecode = shader.bytecode[:-4]
     out = psrender.render([truncated])[0]
     assert isinstance(out, str) and out.startswith("fail 0 6")
+
+
+# fxc's selections of test_fxc_selection.py, in a real runtime: a literal mad of an input, a
+# normalize sharing its dot's dp3, a ps_2_0 bool tested as -c0.x
+SELECTIONS = [
+    ("float4 main(float2 t : TEXCOORD0) : COLOR\n{\n    return float4(t.x, 0, 1, t.y);\n}\n", "ps_2_0", {}),
+    ("float4 main(float2 t : TEXCOORD0) : COLOR\n{\n    return float4(t.x, 0, 1, t.y);\n}\n", "ps_3_0", {}),
+    # (psrender feeds TEXCOORD0 only: the normal is made from it)
+    ("float3 light : register(c0);\nfloat4 main(float3 p : TEXCOORD0) : COLOR\n{\n"
+     "    float3 l = light - p;\n    float3 n = p.zxy * 2 - 1;\n    float k = saturate(dot(normalize(l), n));\n"
+     "    return float4(k, k, k, 1) / (1 + dot(l, l));\n}\n", "ps_2_0", {"light": (0.3, 0.7, 0.2)}),
+    ("sampler2D input : register(s0);\nbool flag : register(c0);\nfloat4 main(float2 uv : TEXCOORD) : COLOR\n"
+     "{\n    float4 c = tex2D(input, uv);\n    if (flag)\n        c.rgb *= uv.x;\n    return c;\n}\n",
+     "ps_2_0", {"flag": True}),
+]
+
+
+@pytest.mark.parametrize(("source", "profile", "values"), SELECTIONS,
+                         ids=["literal-mad-ps_2_0", "literal-mad-ps_3_0", "shared-dp3", "bool-in-c0"])
+def test_fxcs_selections_render_in_wined3d_as_in_the_preview(psrender, renderer, source, profile, values):
+    b, shader = build(source, profile)
+    inputs = {s.register: picture(*SIZE, seed=s.register + 1) for s in b.metadata.samplers}
+    out = psrender.render([job(b, shader, SIZE, inputs, values)])[0]
+    assert not isinstance(out, str), out
+    want = preview(renderer, b, SIZE, inputs, values)
+    assert np.abs(out.astype(int) - want.astype(int)).max() <= 1
