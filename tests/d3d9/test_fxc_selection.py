@@ -159,3 +159,10 @@ def test_abs_is_a_source_modifier_in_ps_3_0_and_an_instruction_in_ps_2_0(rendere
     else:
         assert "abs" in ops and "_abs" not in text
     renders_the_same(renderer, b, shader)
+
+
+def test_an_inputs_components_beside_more_literals_than_one_register_holds_stay_movs():
+    # 1 and 0 for the input's lanes plus three other literals: five values, no one def register
+    source = "float4 main(float2 t : TEXCOORD0) : COLOR\n{\n    return float4(t.x, 0.25, 0.5, 0.75);\n}\n"
+    _, _, lines = compiled(source, "ps_3_0")
+    assert not any(line.startswith("mad") for line in lines) and len(lines) == 2

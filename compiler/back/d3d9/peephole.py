@@ -231,9 +231,9 @@ def _literal_mad(a: Inst, b: Inst, sm3: bool) -> Inst | None:
         v = lsrc.reg.values[k]  # type: ignore[union-attr]
         v = abs(v) if lsrc.abs else v
         scale[k], offset[k] = 0.0, -v if lsrc.neg else v
-    if not sm3 and not _one_register([{k: scale[k] for k in mask_components(mask)},
-                                      {k: offset[k] for k in mask_components(mask)}]):
-        return None  # ps_2_0 could not read both from one register: a copy would undo the saving
+    if not _one_register([{k: scale[k] for k in mask_components(mask)},
+                          {k: offset[k] for k in mask_components(mask)}], sm3):
+        return None  # both not from one register (ps_2_0's swizzles, five values): a copy would undo it
     return Inst(Op.MAD, Dst(a.dst.reg, mask),
                 [Src(src.reg, swz, src.neg, src.abs), Src(Lit(tuple(scale))), Src(Lit(tuple(offset)))],  # type: ignore[arg-type]
                 a.sat, a.pp, span=a.span)
@@ -281,12 +281,12 @@ def _mad_swizzle(swz: tuple[int, ...], reg_lanes: tuple[int, ...], lanes: tuple[
     return None
 
 
-def _one_register(needs: list[dict[int, float]]) -> bool:
-    """Whether ps_2_0 can read these literal sources from one constant register."""
+def _one_register(needs: list[dict[int, float]], sm3: bool) -> bool:
+    """Whether the profile can read these literal sources from one constant register."""
     from .literals import ConstantsExhausted, Pool
 
     try:
-        Pool([0], False).place(needs, [False] * len(needs))
+        Pool([0], sm3).place(needs, [False] * len(needs))
     except ConstantsExhausted:
         return False
     return True
