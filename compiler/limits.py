@@ -158,6 +158,18 @@ class _Val(NamedTuple):
 
 CONST = _Val(True, 0, False)
 REG = _Val(False, 0, False)
+# the runtime values of the shallow depths, made once: a NamedTuple's constructor is a Python
+# function, and the walk makes a value for nearly every node
+_SHARED_DEPTHS = 16
+_STALE = tuple(_Val(False, d, False) for d in range(_SHARED_DEPTHS))
+_FRESH = tuple(_Val(False, d, True) for d in range(_SHARED_DEPTHS))
+
+
+def _runtime(depth: int, fresh: bool) -> _Val:
+    """A value computed at run time, of that dependent-read depth (made by an instruction of its own: fresh)."""
+    if depth < _SHARED_DEPTHS:
+        return _FRESH[depth] if fresh else _STALE[depth]
+    return _Val(False, depth, fresh)
 
 
 class _Tally:
@@ -182,17 +194,20 @@ class _Tally:
             self.spans[key] = self.spans.get(key, 0) + n * times
 
 
-class _Def:
+class _Def(_Tally):
     """One assignment statement of the entry point outside loops, for dead-code elimination: it
     costs nothing in the end unless a live statement reads what it wrote, directly or through
-    other assignments (fxc drops dead code)."""
+    other assignments (fxc drops dead code). It is the tally of its own slots (one object per
+    assignment, not two: the walk makes one for nearly every statement)."""
 
-    __slots__ = ("var", "whole", "tally", "deps", "root", "live")
+    __slots__ = ("var", "whole", "outer", "deps", "root", "live")
 
     def __init__(self, var: ir.Variable, whole: bool) -> None:
+        self.arith = self.tex = self.dyn = 0
+        self.spans = {}
         self.var = var
         self.whole = whole
-        self.tally = _Tally()
+        self.outer: _Tally | None = None  # the tally it stands in for while evaluated
         self.deps: list[_Def] = []  # assignments whose values this one read
         self.root = False  # read by something that is not an assignment: an output, a condition...
         self.live = False  # found by drop_dead: a root, or read by a live assignment
@@ -270,6 +285,8 @@ class _Estimator:
         self.versions: dict[ir.Variable, int] = {}  # writes so far: keys of expressions over them
         self.keys: dict[int, object] = {}  # id(expr) -> its key, for the current versions
         self.interned: dict[tuple, int] = {}  # (operation, operand keys) -> its key
+        self.type_numbers: dict[Type, int] = {}  # the literals' types, numbered for their keys
+        self.type_ids: dict[int, int] = {}  # id of a type object -> its number
         # key -> (value of an expression already computed, the assignment that computed it)
         self.seen: dict[object, tuple[_Val, _Def | None]] = {}
         self.purity: dict[ir.Function, bool] = {}
@@ -337,19 +354,22 @@ class _Estimator:
             self.zeros.discard(var)
         if self.writes is not None:
             self.writes.append(var)
-        version = self.versions.get(var, 0)
-        first = version == 0
-        self.versions[var] = version + 1
+        versions = self.versions
+        version = versions.get(var, 0)
+        versions[var] = version + 1
         self.keys.clear()
         self.raw_vars.discard(var)
         if v.const and (whole or var in self.const_vars):
             self.make_const(var, True)
         else:
-            if not whole and not v.fresh and not first:
+            if not whole and not v.fresh and version:
                 # a partial write of a register or constant is a mov, unless it is the first
                 # write: then the variable can live in that register (`o.a = c.a; o.rgb = ...`)
                 self.emit(1, 0, span)
-            self.make_const(var, False)
+            if self.branch_depth:
+                self.make_const(var, False)
+            else:  # `make_const` without its call: nothing to log outside branches
+                self.const_vars.discard(var)
             if self.counting and var.kind in _TEMP_KINDS:
                 iv = self.intervals.get(var)
                 if iv is None:
@@ -362,7 +382,11 @@ class _Estimator:
             self.computed.add(var)  # fxc can aim that instruction where the value is wanted
         elif whole:
             self.computed.discard(var)
-        self.set_depth(var, v.depth if whole else max(v.depth, self.depth.get(var, 0)))
+        d = v.depth if whole else max(v.depth, self.depth.get(var, 0))
+        if self.loop_depth or self.branch_depth:
+            self.set_depth(var, d)
+        else:  # `set_depth` without its call: nothing to log outside loops and branches
+            self.depth[var] = d
 
     def set_depth(self, var: ir.Variable, d: int) -> None:
         if self.loop_depth:
@@ -426,7 +450,7 @@ class _Estimator:
         defs = self.pending.get(var)
         if defs:
             self._uses(defs)
-        return _Val(False, self.depth.get(var, 0), var in self.computed)
+        return _runtime(self.depth.get(var, 0), var in self.computed)
 
     def _uses(self, defs: list[_Def]) -> None:
         ctx = self.ctx_def
@@ -448,16 +472,16 @@ class _Estimator:
         if self.key(value) is None:
             d.root = True  # a call or a nested assignment: keep it
         self.ctx_def = d
-        d.tally, self.tally = self.tally, d.tally  # swapped back in close_def
+        d.outer, self.tally = self.tally, d  # set back in close_def
         return d
 
     def close_def(self, d: _Def | None) -> None:
         if d is None:
             return
         self.ctx_def = None
-        mine, self.tally = self.tally, d.tally
-        d.tally = mine
-        self.tally.merge(mine)
+        outer = self.tally = d.outer
+        d.outer = None
+        outer.merge(d)
         if d.whole and not self.branch_depth:  # in a branch, the old value may survive
             self.pending[d.var] = [d]
         else:
@@ -486,10 +510,10 @@ class _Estimator:
             if d.live:
                 kept.add(d.var)
                 continue
-            t.arith -= d.tally.arith
-            t.tex -= d.tally.tex
-            t.dyn -= d.tally.dyn
-            for key, n in d.tally.spans.items():
+            t.arith -= d.arith
+            t.tex -= d.tex
+            t.dyn -= d.dyn
+            for key, n in d.spans.items():
                 t.spans[key] = t.spans.get(key, 0) - n
         for d in self.defs:
             if d.var not in kept:
@@ -535,9 +559,9 @@ class _Estimator:
 
     def s_expr(self, s: ir.ExprStmt) -> None:
         e = s.expr
-        if isinstance(e, ir.Assign) and not e.yields_old:
-            d = self.open_def(_root(e.target), isinstance(e.target, ir.VarRef), e.value)
-            self.expr(e)
+        if type(e) is ir.Assign and not e.yields_old:
+            d = self.open_def(_root(e.target), type(e.target) is ir.VarRef, e.value)
+            self.e_assign(e)  # what `expr` would call
             self.close_def(d)
             return
         self.expr(e)
@@ -644,7 +668,7 @@ class _Estimator:
             sub = 0 if is_literal_zero(e.left) or is_literal_zero(e.right) else _register_rows(e.left.type)
             if emit:
                 self.emit(sub, 0, e.span or span)
-            return _Val(False, max(left.depth, right.depth), True), e.op, sub
+            return _runtime(max(left.depth, right.depth), True), e.op, sub
         return self.expr(e), None, 0
 
     def s_switch(self, s: ir.Switch) -> None:
@@ -810,7 +834,11 @@ class _Estimator:
         if self.counting and t in _CSE_NODES:
             # fxc computes a repeated pure expression once (tex2D(input, uv) written twice is
             # one texld): the same operation on the same variable versions costs nothing again.
-            k = self.key(e)
+            # (`key`, without its call: most keys were made by the statement's `open_def`.)
+            keys = self.keys
+            k = keys.get(id(e), _MISSING)
+            if k is _MISSING:
+                k = keys[id(e)] = self._make_key(e, t)
             if k is not None:
                 hit = self.seen.get(k)
                 if hit is not None:
@@ -820,7 +848,7 @@ class _Estimator:
                     return value
                 v = handler(self, e)
                 if not v.const:  # stored not fresh (built directly: NamedTuple._replace is slow)
-                    self.seen[k] = (_Val(False, v.depth, False), self.ctx_def)
+                    self.seen[k] = (_runtime(v.depth, False), self.ctx_def)
                 return v
         return handler(self, e)
 
@@ -834,12 +862,20 @@ class _Estimator:
         if t is ir.VarRef:
             return (id(e.var), self.versions.get(e.var, 0))
         if t is ir.Const:
-            return ("c", e.value, e.type)
+            return self.const_key(e)
         keys = self.keys
         k = keys.get(id(e), _MISSING)
         if k is _MISSING:
             k = keys[id(e)] = self._make_key(e, t)
         return k
+
+    def const_key(self, e: ir.Const) -> tuple:
+        """A literal's key: its value and its type's number (a type hashes through a Python
+        function; its number is found by the type object's id)."""
+        number = self.type_ids.get(id(e.type))
+        if number is None:
+            number = self.type_ids[id(e.type)] = self.type_numbers.setdefault(e.type, len(self.type_numbers))
+        return ("c", e.value, number)
 
     def _make_key(self, e: ir.Expr, t: type) -> int | None:
         parts = _KEY_PARTS.get(t)
@@ -848,16 +884,19 @@ class _Estimator:
         out, operands = parts(e)
         if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
             out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
-        key, versions = self.key, self.versions
+        keys, versions = self.keys, self.versions
         for x in operands:
             tx = type(x)
-            if tx is ir.VarRef:  # the leaves' keys as `key` makes them, without a call per leaf
+            # the operands' keys as `key` makes them, without a call per operand
+            if tx is ir.VarRef:
                 out.append((id(x.var), versions.get(x.var, 0)))
                 continue
             if tx is ir.Const:
-                out.append(("c", x.value, x.type))
+                out.append(self.const_key(x))
                 continue
-            k = key(x)
+            k = keys.get(id(x), _MISSING)
+            if k is _MISSING:
+                k = keys[id(x)] = self._make_key(x, tx)
             if k is None:
                 return None
             out.append(k)
@@ -886,16 +925,16 @@ class _Estimator:
         else:
             n = t.size if isinstance(t, VectorType) else _register_rows(t)
         self.emit(n, 0, e.span)
-        return _Val(False, max(base.depth, index.depth), True)
+        return _runtime(max(base.depth, index.depth), True)
 
     def e_unary(self, e: ir.Unary) -> _Val:
         v = self.expr(e.operand)
         if v.const:
             return CONST
         if e.op in ("-", "+"):
-            return _Val(v.const, v.depth, False)  # a source modifier
+            return _runtime(v.depth, False)  # a source modifier (v is not a constant)
         self.emit(_register_rows(e.type), 0, e.span)
-        return _Val(False, v.depth, True)
+        return _runtime(v.depth, True)
 
     def e_binary(self, e: ir.Binary) -> _Val:
         op = e.op
@@ -930,7 +969,7 @@ class _Estimator:
         else:
             n = 4 * rows  # integer bit operations emulated in float
         self.emit(n, 0, e.span)
-        return _Val(False, max(left.depth, right.depth), True)
+        return _runtime(max(left.depth, right.depth), True)
 
     def _mad(self, e: ir.Binary, mul: ir.Binary, other: ir.Expr) -> _Val:
         a, b, c = self.expr(mul.left), self.expr(mul.right), self.expr(other)
@@ -945,7 +984,7 @@ class _Estimator:
         if product_const:
             self.literal(mul)
         self.emit(_register_rows(e.type), 0, e.span)  # one mad (or add/mul when the product folds)
-        return _Val(False, max(a.depth, b.depth, c.depth), True)
+        return _runtime(max(a.depth, b.depth, c.depth), True)
 
     def e_select(self, e: ir.Select) -> _Val:
         cond, compare, _ = self.condition(e.condition, e.span)
@@ -957,7 +996,7 @@ class _Estimator:
                 self.literal(x)
         per = 2 if compare in _EQUALITY else 1
         self.emit(per * _register_rows(e.type), 0, e.span)
-        return _Val(False, max(cond.depth, t.depth, f.depth), True)
+        return _runtime(max(cond.depth, t.depth, f.depth), True)
 
     def e_convert(self, e: ir.Convert) -> _Val:
         v = self.expr(e.operand)
@@ -967,10 +1006,10 @@ class _Estimator:
         rows = _register_rows(e.type)
         if src is not None and dst is not None and src.is_float and dst.is_integer:
             self.emit(3 * rows, 0, e.span)  # frc, add, cmp: truncation toward zero
-            return _Val(False, v.depth, True)
+            return _runtime(v.depth, True)
         if dst is ScalarKind.BOOL and src is not ScalarKind.BOOL:
             self.emit(rows, 0, e.span)  # cmp against zero
-            return _Val(False, v.depth, True)
+            return _runtime(v.depth, True)
         return v
 
     def e_construct(self, e: ir.Construct) -> _Val:
@@ -989,7 +1028,7 @@ class _Estimator:
             sources = {_root(a) or id(a) for a, v in zip(e.args, vals, strict=True) if not v.const and not v.fresh}
             movs = max(len(sources) - 1, 0) + (1 if consts else 0)
             self.emit(movs, 0, e.span)
-        return _Val(False, depth, True)
+        return _runtime(depth, True)
 
     def e_call(self, e: ir.Call) -> _Val:
         fn = e.function
@@ -998,7 +1037,7 @@ class _Estimator:
             vals.append(None if p.direction is ir.Direction.OUT else self.expr(arg))
         depth = max((v.depth for v in vals if v is not None), default=0)
         if fn in self.calling or fn.body is None:
-            return _Val(False, depth, True)
+            return _runtime(depth, True)
         key = (fn, tuple(None if v is None else (v.const, v.depth) for v in vals))
         done = self.memo.get(key)
         if done is None:
@@ -1064,7 +1103,7 @@ class _Estimator:
         depth = max((v.depth for v in ins), default=0)
         if name == "clip":
             self.emit(0, 1, e.span)  # texkill
-            return _Val(False, depth, False)
+            return _runtime(depth, False)
         if all(v.const for v in ins):
             for i in e.out_args:
                 self.write(_root(e.args[i]), CONST, isinstance(e.args[i], ir.VarRef))
@@ -1074,9 +1113,9 @@ class _Estimator:
                 self.literal(a)
         n = self._intrinsic_slots(e, vals)
         self.emit(n, 0, e.span)
-        result = _Val(False, depth, n > 0 or (name == "saturate" and vals[0].fresh))
+        result = _runtime(depth, n > 0 or (name == "saturate" and vals[0].fresh))
         for i in e.out_args:
-            self.write(_root(e.args[i]), _Val(result.const, result.depth, True), isinstance(e.args[i], ir.VarRef))
+            self.write(_root(e.args[i]), _runtime(result.depth, True), isinstance(e.args[i], ir.VarRef))
         return result
 
     def _intrinsic_slots(self, e: ir.IntrinsicCall, vals: list[_Val]) -> int:
@@ -1128,7 +1167,7 @@ class _Estimator:
         elif e.name.endswith("grad"):
             arith += 2  # texldd takes 3 slots
         self.emit(arith, 1, e.span)
-        return _Val(False, depth, False)
+        return _runtime(depth, False)
 
     def _is_raw(self, e: ir.Expr) -> bool:
         """Whether `e` is an interpolated input as it comes (a t# register, at most truncated)."""
