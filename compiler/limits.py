@@ -24,6 +24,7 @@ The model, in short (limits_costs.py has the per-intrinsic table):
 
 from __future__ import annotations
 
+import heapq
 import math
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -186,6 +187,15 @@ class _Tally:
         self.dyn = 0
         self.spans: dict[int, int] = {}  # id of a span -> slots
 
+    def add(self, other: _Tally) -> None:
+        """`merge(other)`, without its multiplications: once per assignment statement."""
+        self.arith += other.arith
+        self.tex += other.tex
+        self.dyn += other.dyn
+        spans = self.spans
+        for key, n in other.spans.items():
+            spans[key] = spans.get(key, 0) + n
+
     def merge(self, other: _Tally, times: int = 1, dyn_times: int | None = None) -> None:
         self.arith += other.arith * times
         self.tex += other.tex * times
@@ -232,6 +242,7 @@ _TEMP_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL, ir.VarKind.STATIC_GLOB
 _READ_ONLY_KINDS = (ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL)
 _DEF_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL)  # assignments dead-code elimination judges
 _SELECTIONS = (ir.Swizzle, ir.MatrixElements, ir.Member, ir.Index)
+_RAW_SHAPES = frozenset((ir.VarRef, ir.Swizzle, ir.Member, ir.Convert))  # what `_is_raw` can accept
 Loop = ir.For | ir.While | ir.DoWhile
 
 
@@ -293,7 +304,7 @@ class _Estimator:
         self.loop_depth = 0
         self.branch_depth = 0
         self.defs: list[_Def] = []
-        self.pending: dict[ir.Variable, list[_Def]] = {}  # var -> assignments a read would see
+        self.pending: dict[ir.Variable, _Def] = {}  # var -> the assignment (or join of them) a read would see
         self.ctx_def: _Def | None = None  # the assignment being evaluated
 
     # ------------------------------------------------------------------ driver
@@ -447,18 +458,17 @@ class _Estimator:
                 iv[1] = self.time
                 if self.loop_depth:
                     self.touched.append(var)
-        defs = self.pending.get(var)
-        if defs:
-            self._uses(defs)
+        d = self.pending.get(var)
+        if d is not None:
+            self._uses(d)
         return _runtime(self.depth.get(var, 0), var in self.computed)
 
-    def _uses(self, defs: list[_Def]) -> None:
+    def _uses(self, d: _Def) -> None:
         ctx = self.ctx_def
         if ctx is None:
-            for d in defs:
-                d.root = True
+            d.root = True
         else:
-            ctx.deps.extend(defs)
+            ctx.deps.append(d)
 
     # ------------------------------------------------------------------ dead code
     def open_def(self, var: ir.Variable | None, whole: bool, value: ir.Expr) -> _Def | None:
@@ -481,20 +491,17 @@ class _Estimator:
         self.ctx_def = None
         outer = self.tally = d.outer
         d.outer = None
-        outer.merge(d)
-        if d.whole and not self.branch_depth:  # in a branch, the old value may survive
-            self.pending[d.var] = [d]
+        outer.add(d)
+        seen = None if d.whole and not self.branch_depth else self.pending.get(d.var)  # in a branch, the old value may survive
+        if seen is not None:
+            # One join standing for both, so a read depends on one node, not on every
+            # assignment of every branch before it (n `if`s in a row cost n**2 otherwise).
+            join = _Def(d.var, False)
+            join.deps = [seen, d]
+            self.pending[d.var] = join
+            self.defs.append(join)  # costs nothing; read by a non-assignment, it is a root
         else:
-            seen = self.pending.get(d.var)
-            if seen:
-                # One join standing for both, so a read depends on one node, not on every
-                # assignment of every branch before it (n `if`s in a row cost n**2 otherwise).
-                join = _Def(d.var, False)
-                join.deps = [*seen, d]
-                self.pending[d.var] = [join]
-                self.defs.append(join)  # costs nothing; read by a non-assignment, it is a root
-            else:
-                self.pending[d.var] = [d]
+            self.pending[d.var] = d
         self.defs.append(d)
 
     def drop_dead(self) -> None:
@@ -521,18 +528,19 @@ class _Estimator:
 
     def literal(self, e: ir.Expr) -> None:
         """A constant operand of a runtime instruction: fxc puts it in a `def` register."""
-        while isinstance(e, ir.Convert):
+        while type(e) is ir.Convert:
             e = e.operand
-        if isinstance(e, ir.Const):
+        if type(e) is ir.Const:
             self.literals.update(map(float, e.value))
-        elif isinstance(e, ir.Construct):
+        elif type(e) is ir.Construct:
             for a in e.args:
                 self.literal(a)
         else:  # folded: it may differ per unrolled iteration (a loop counter in it)
             self.folded[id(e)] = max(self.folded.get(id(e), 0), _components(e.type) * self.mult)
 
-    def is_zero(self, e: ir.Expr) -> bool:
-        return is_literal_zero(e) or (isinstance(e, ir.VarRef) and e.var in self.zeros)
+    def is_zero(self, e: ir.Expr, v: _Val) -> bool:
+        """Whether `e` (of value `v`) is known to be zero: a literal (a constant), or a variable set to one."""
+        return (v.const and is_literal_zero(e)) or (type(e) is ir.VarRef and e.var in self.zeros)
 
     # ------------------------------------------------------------------ statements
     def stmt(self, s: ir.Stmt) -> None:
@@ -552,8 +560,9 @@ class _Estimator:
             self.zeros.add(s.var)
             return
         d = self.open_def(s.var, True, s.init)
-        self.write(s.var, self.expr(s.init), True, s.span, is_literal_zero(s.init))
-        if self._is_raw(s.init):
+        v = self.expr(s.init)
+        self.write(s.var, v, True, s.span, v.const and is_literal_zero(s.init))  # a literal is a constant
+        if type(s.init) in _RAW_SHAPES and self._is_raw(s.init):
             self.raw_vars.add(s.var)  # a copy of the input: fxc reads t# itself
         self.close_def(d)
 
@@ -639,8 +648,8 @@ class _Estimator:
             self.emit(1 + (s.otherwise is not None), 0, s.span)  # (else,) endif
             return
         self.emit(sub, 0, s.condition.span or s.span)
-        self.tally.merge(then_tally)
-        self.tally.merge(else_tally)
+        self.tally.add(then_tally)
+        self.tally.add(else_tally)
         per_var = 2 if compare in _EQUALITY else 1
         merges = sum(_register_rows(v.type) for v in set(written))
         self.emit(merges * per_var, 0, s.span)  # one cmp per register the branches wrote
@@ -844,7 +853,7 @@ class _Estimator:
                 if hit is not None:
                     value, made_by = hit
                     if made_by is not None:
-                        self._uses([made_by])
+                        self._uses(made_by)
                     return value
                 v = handler(self, e)
                 if not v.const:  # stored not fresh (built directly: NamedTuple._replace is slow)
@@ -878,28 +887,32 @@ class _Estimator:
         return ("c", e.value, number)
 
     def _make_key(self, e: ir.Expr, t: type) -> int | None:
-        parts = _KEY_PARTS.get(t)
-        if parts is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
-            return None  # assignments, calls with out parameters: not pure
-        out, operands = parts(e)
-        if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
-            out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
-        keys, versions = self.keys, self.versions
+        if t is ir.Binary:  # the commonest operation: without the table's call
+            out: list[object] = ["b", e.op]
+            operands: Iterable[ir.Expr] = (e.left, e.right)
+        else:
+            parts = _KEY_PARTS.get(t)
+            if parts is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
+                return None  # assignments, calls with out parameters: not pure
+            out, operands = parts(e)
+            if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
+                out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
+        keys = self.keys
         for x in operands:
             tx = type(x)
             # the operands' keys as `key` makes them, without a call per operand
             if tx is ir.VarRef:
-                out.append((id(x.var), versions.get(x.var, 0)))
-                continue
-            if tx is ir.Const:
-                out.append(self.const_key(x))
-                continue
-            k = keys.get(id(x), _MISSING)
-            if k is _MISSING:
-                k = keys[id(x)] = self._make_key(x, tx)
-            if k is None:
-                return None
-            out.append(k)
+                out.append((id(x.var), self.versions.get(x.var, 0)))
+            elif tx is ir.Const:
+                number = self.type_ids.get(id(x.type))
+                out.append(("c", x.value, number) if number is not None else self.const_key(x))
+            else:
+                k = keys.get(id(x), _MISSING)
+                if k is _MISSING:
+                    k = keys[id(x)] = self._make_key(x, tx)
+                if k is None:
+                    return None
+                out.append(k)
         interned = self.interned
         # one lookup: the parts hash through types and enums, whose hashes are Python functions
         return interned.setdefault(tuple(out), len(interned))
@@ -938,17 +951,22 @@ class _Estimator:
 
     def e_binary(self, e: ir.Binary) -> _Val:
         op = e.op
-        if op in ("+", "-"):
-            for mul, other in ((e.left, e.right), (e.right, e.left)):
-                if _is_float_mul(mul):
-                    return self._mad(e, mul, other)
+        if op == "+" or op == "-":
+            if _is_float_mul(e.left):
+                return self._mad(e, e.left, e.right)
+            if _is_float_mul(e.right):
+                return self._mad(e, e.right, e.left)
         left, right = self.expr(e.left), self.expr(e.right)
         if left.const and right.const:
             return CONST
         rows = _register_rows(e.type)
-        if op == "+" and (self.is_zero(e.left) or self.is_zero(e.right)):
-            return right if self.is_zero(e.left) else left
-        if op == "*" and (is_literal_zero(e.left) or is_literal_zero(e.right)):
+        # (a literal is a constant: `v.const and` spares the test of the other operands)
+        if op == "+":
+            if self.is_zero(e.left, left):
+                return right
+            if self.is_zero(e.right, right):
+                return left
+        if op == "*" and ((left.const and is_literal_zero(e.left)) or (right.const and is_literal_zero(e.right))):
             return CONST
         if left.const:
             self.literal(e.left)
@@ -973,16 +991,20 @@ class _Estimator:
 
     def _mad(self, e: ir.Binary, mul: ir.Binary, other: ir.Expr) -> _Val:
         a, b, c = self.expr(mul.left), self.expr(mul.right), self.expr(other)
-        if is_literal_zero(mul.left) or is_literal_zero(mul.right):
-            return c  # x * 0 + c folds to c
+        if (a.const and is_literal_zero(mul.left)) or (b.const and is_literal_zero(mul.right)):
+            return c  # x * 0 + c folds to c (a literal is a constant: `.const` spares the test)
         product_const = a.const and b.const
-        if product_const and c.const:
-            return CONST
-        for x, v in ((mul.left, a), (mul.right, b), (other, c)):
-            if v.const and not (product_const and x is not other):
-                self.literal(x)
         if product_const:
-            self.literal(mul)
+            if c.const:
+                return CONST
+            self.literal(mul)  # folded: one `def` (c is computed)
+        else:
+            if a.const:
+                self.literal(mul.left)
+            if b.const:
+                self.literal(mul.right)
+            if c.const:
+                self.literal(other)
         self.emit(_register_rows(e.type), 0, e.span)  # one mad (or add/mul when the product folds)
         return _runtime(max(a.depth, b.depth, c.depth), True)
 
@@ -1080,9 +1102,11 @@ class _Estimator:
                 t = target.base.type
                 self.emit(t.length if isinstance(t, ArrayType) else _components(t), 0, e.span)
             target = target.base
-        var = target.var if isinstance(target, ir.VarRef) else None
-        self.write(var, v, isinstance(e.target, ir.VarRef), e.span, is_literal_zero(e.value))
-        if var is not None and isinstance(e.target, ir.VarRef) and self._is_raw(e.value):
+        var = target.var if type(target) is ir.VarRef else None
+        whole = type(e.target) is ir.VarRef
+        # (a literal is a constant, and a raw input a variable or a part of one: the cheap tests first)
+        self.write(var, v, whole, e.span, v.const and is_literal_zero(e.value))
+        if var is not None and whole and type(e.value) in _RAW_SHAPES and self._is_raw(e.value):
             self.raw_vars.add(var)
         return v
 
@@ -1225,7 +1249,6 @@ _KEY_PARTS: dict[type, Callable[[object], tuple[list[object], Iterable[ir.Expr]]
     ir.Member: lambda e: (["f", e.field], (e.base,)),
     ir.Index: lambda e: (["i"], (e.base, e.index)),
     ir.Unary: lambda e: (["u", e.op], (e.operand,)),
-    ir.Binary: lambda e: (["b", e.op], (e.left, e.right)),
     ir.Select: lambda e: (["?"], (e.condition, e.if_true, e.if_false)),
     ir.Convert: lambda e: (["x", e.mode, e.type], (e.operand,)),
     ir.Construct: lambda e: (["n", e.type], e.args),
@@ -1328,7 +1351,7 @@ def _is_integer(t: Type) -> bool:
 
 
 def _is_float_mul(e: ir.Expr) -> bool:
-    if not (isinstance(e, ir.Binary) and e.op == "*"):
+    if type(e) is not ir.Binary or e.op != "*":
         return False
     k = _kind(e.type)
     return k is not None and k.is_float
@@ -1350,6 +1373,8 @@ def _source_components(e: ir.Expr) -> int:
 
 def _register_rows(t: Type) -> int:
     """Registers (instructions) one vector operation on a value of type `t` needs."""
+    if type(t) is ScalarType or type(t) is VectorType:  # the commonest, answered first
+        return 1
     if isinstance(t, MatrixType):
         return t.rows
     if isinstance(t, ArrayType):
@@ -1415,25 +1440,30 @@ def _is_scalar_like(t: Type) -> bool:
 def _heaviest(spans: dict[int, int], span_of: dict[int, Span]) -> tuple[tuple[Span, int], ...]:
     """Slots per source line (macro uses stand for their expansions), costliest first.
     `spans`: id of a span -> slots; `span_of`: id -> the span."""
-    lines: dict[tuple[int, int], list] = {}
+    lines: dict[tuple[int, int], list] = {}  # (id of the file, the line's start) -> [slots, first span on it]
     for key, n in spans.items():
         if n <= 0:
             continue  # dead code given back
         span = span_of[key]
         while span.expanded_from is not None:
             span = span.expanded_from
-        file = span.file
         # the line's start from the file's table of line starts (its column says how far back):
         # a search back for the newline went through the whole line for every span on it (n**2
         # on a one-line megabyte)
-        start = span.start - file.line_col(span.start)[1] + 1
-        key = (id(file), start)
-        entry = lines.get(key)
+        line = (id(span.file), span.start - span.file.line_col(span.start)[1] + 1)
+        entry = lines.get(line)
         if entry is None:
-            text = file.text
-            end = text.find("\n", span.start)
-            lines[key] = [Span(span.file, start, len(text) if end < 0 else end), n]
+            lines[line] = [n, span]
         else:
-            entry[1] += n
-    ranked = sorted(lines.values(), key=lambda x: (-x[1], x[0].start))
-    return tuple((s, n) for s, n in ranked[:HEAVIEST_LINES])
+            entry[0] += n
+    # costliest first, then by position, then as met; the whole-line spans are made for those
+    # kept only (a Span and a search for the line's end per line was a tenth of the estimate of
+    # a megabyte of statements)
+    ranked = heapq.nsmallest(HEAVIEST_LINES, ((-n, line[1], i, span)
+                                              for i, (line, (n, span)) in enumerate(lines.items())))
+    out = []
+    for slots, start, _, span in ranked:
+        text = span.file.text
+        end = text.find("\n", span.start)
+        out.append((Span(span.file, start, len(text) if end < 0 else end), -slots))
+    return tuple(out)
