@@ -461,7 +461,10 @@ class _Estimator:
         d = self.pending.get(var)
         if d is not None:
             self._uses(d)
-        return _runtime(self.depth.get(var, 0), var in self.computed)
+        depth = self.depth.get(var, 0)
+        if depth < _SHARED_DEPTHS:  # `_runtime` without its call: a read is the commonest node
+            return _FRESH[depth] if var in self.computed else _STALE[depth]
+        return _Val(False, depth, var in self.computed)
 
     def _uses(self, d: _Def) -> None:
         ctx = self.ctx_def
@@ -569,7 +572,9 @@ class _Estimator:
     def s_expr(self, s: ir.ExprStmt) -> None:
         e = s.expr
         if type(e) is ir.Assign and not e.yields_old:
-            d = self.open_def(_root(e.target), type(e.target) is ir.VarRef, e.value)
+            target = e.target
+            whole = type(target) is ir.VarRef
+            d = self.open_def(target.var if whole else _root(target), whole, e.value)
             self.e_assign(e)  # what `expr` would call
             self.close_def(d)
             return
@@ -634,7 +639,8 @@ class _Estimator:
             for d in self.defs[first_def:]:
                 d.root = True  # its tally may be the side left out: never subtract it
             return
-        for var in set(written):
+        changed = set(written)
+        for var in changed:
             before = was_const.get(var, var in self.const_vars)
             self.make_const(var, False)
             if before:
@@ -651,7 +657,7 @@ class _Estimator:
         self.tally.add(then_tally)
         self.tally.add(else_tally)
         per_var = 2 if compare in _EQUALITY else 1
-        merges = sum(_register_rows(v.type) for v in set(written))
+        merges = sum(_register_rows(v.type) for v in changed)
         self.emit(merges * per_var, 0, s.span)  # one cmp per register the branches wrote
 
     def _branches(self, s: ir.If, then_tally: _Tally, else_tally: _Tally) -> bool:
