@@ -515,19 +515,21 @@ class _Estimator:
                 d.live = True
                 stack.extend(d.deps)
         t = self.tally
+        spans = t.spans
         kept: set[ir.Variable] = set()
+        dropped: set[ir.Variable] = set()
         for d in self.defs:
             if d.live:
                 kept.add(d.var)
                 continue
+            dropped.add(d.var)
             t.arith -= d.arith
             t.tex -= d.tex
             t.dyn -= d.dyn
             for key, n in d.spans.items():
-                t.spans[key] = t.spans.get(key, 0) - n
-        for d in self.defs:
-            if d.var not in kept:
-                self.intervals.pop(d.var, None)
+                spans[key] = spans.get(key, 0) - n
+        for var in dropped - kept:  # no live assignment: no register
+            self.intervals.pop(var, None)
 
     def literal(self, e: ir.Expr) -> None:
         """A constant operand of a runtime instruction: fxc puts it in a `def` register."""
