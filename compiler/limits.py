@@ -864,7 +864,7 @@ class _Estimator:
                         self._uses(made_by)
                     return value
                 v = handler(self, e)
-                if not v.const:  # stored not fresh (built directly: NamedTuple._replace is slow)
+                if not v.const:  # stored not fresh (NamedTuple._replace is slow)
                     self.seen[k] = (_runtime(v.depth, False), self.ctx_def)
                 return v
         return handler(self, e)
@@ -959,10 +959,10 @@ class _Estimator:
 
     def e_binary(self, e: ir.Binary) -> _Val:
         op = e.op
-        if op == "+" or op == "-":
-            if _is_float_mul(e.left):
+        if op == "+" or op == "-":  # (a product's class tested here: most operands are leaves)
+            if type(e.left) is ir.Binary and _is_float_mul(e.left):
                 return self._mad(e, e.left, e.right)
-            if _is_float_mul(e.right):
+            if type(e.right) is ir.Binary and _is_float_mul(e.right):
                 return self._mad(e, e.right, e.left)
         left, right = self.expr(e.left), self.expr(e.right)
         if left.const and right.const:
