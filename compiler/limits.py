@@ -964,7 +964,9 @@ class _Estimator:
                 return self._mad(e, e.left, e.right)
             if type(e.right) is ir.Binary and _is_float_mul(e.right):
                 return self._mad(e, e.right, e.left)
-        left, right = self.expr(e.left), self.expr(e.right)
+        # (a literal operand answered here, without the call to `expr`: most operands are leaves)
+        left = CONST if type(e.left) is ir.Const else self.expr(e.left)
+        right = CONST if type(e.right) is ir.Const else self.expr(e.right)
         if left.const and right.const:
             return CONST
         rows = _register_rows(e.type)
@@ -998,7 +1000,10 @@ class _Estimator:
         return _runtime(max(left.depth, right.depth), True)
 
     def _mad(self, e: ir.Binary, mul: ir.Binary, other: ir.Expr) -> _Val:
-        a, b, c = self.expr(mul.left), self.expr(mul.right), self.expr(other)
+        # (a literal operand answered here, without the call to `expr`: most operands are leaves)
+        a = CONST if type(mul.left) is ir.Const else self.expr(mul.left)
+        b = CONST if type(mul.right) is ir.Const else self.expr(mul.right)
+        c = CONST if type(other) is ir.Const else self.expr(other)
         if (a.const and is_literal_zero(mul.left)) or (b.const and is_literal_zero(mul.right)):
             return c  # x * 0 + c folds to c (a literal is a constant: `.const` spares the test)
         product_const = a.const and b.const
