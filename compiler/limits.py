@@ -864,8 +864,9 @@ class _Estimator:
                         self._uses(made_by)
                     return value
                 v = handler(self, e)
-                if not v.const:  # stored not fresh (NamedTuple._replace is slow)
-                    self.seen[k] = (_runtime(v.depth, False), self.ctx_def)
+                if not v.const:  # stored not fresh (`_runtime` without its call: once per operation)
+                    d = v.depth
+                    self.seen[k] = (_STALE[d] if d < _SHARED_DEPTHS else _Val(False, d, False), self.ctx_def)
                 return v
         return handler(self, e)
 

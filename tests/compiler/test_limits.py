@@ -283,6 +283,13 @@ def test_dependent_reads_deepen_through_local_variables_and_loop_iterations():
                     "return tex2D(input, p);") == ["SZ5610"]
 
 
+def test_a_chain_of_dependent_reads_deepens_past_any_fixed_table_of_depths():
+    # the walk shares its values of shallow depths; a deeper chain still counts every level
+    chain = est("float2 p = uv;\n" + "p = tex2D(map, p).rg;\n" * 40 + "return tex2D(input, p);", "ps_3_0")
+    assert chain.dependent_depth == 41
+    assert chain.texture == 41
+
+
 def test_reads_at_interpolated_and_computed_coordinates_are_levels_one_and_two():
     # D3D: a read at a t# register is not dependent; at a computed r# it is first order
     assert est("float2 p = uv;\nreturn tex2D(input, p) * tex2D(map, uv);").dependent_depth == 1
