@@ -24,6 +24,7 @@ The model, in short (limits_costs.py has the per-intrinsic table):
 
 from __future__ import annotations
 
+import heapq
 import math
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -158,6 +159,18 @@ class _Val(NamedTuple):
 
 CONST = _Val(True, 0, False)
 REG = _Val(False, 0, False)
+# the runtime values of the shallow depths, made once: a NamedTuple's constructor is a Python
+# function, and the walk makes a value for nearly every node
+_SHARED_DEPTHS = 16
+_STALE = tuple(_Val(False, d, False) for d in range(_SHARED_DEPTHS))
+_FRESH = tuple(_Val(False, d, True) for d in range(_SHARED_DEPTHS))
+
+
+def _runtime(depth: int, fresh: bool) -> _Val:
+    """A value computed at run time, of that dependent-read depth (made by an instruction of its own: fresh)."""
+    if depth < _SHARED_DEPTHS:
+        return _FRESH[depth] if fresh else _STALE[depth]
+    return _Val(False, depth, fresh)
 
 
 class _Tally:
@@ -174,6 +187,15 @@ class _Tally:
         self.dyn = 0
         self.spans: dict[int, int] = {}  # id of a span -> slots
 
+    def add(self, other: _Tally) -> None:
+        """`merge(other)`, without its multiplications: once per assignment statement."""
+        self.arith += other.arith
+        self.tex += other.tex
+        self.dyn += other.dyn
+        spans = self.spans
+        for key, n in other.spans.items():
+            spans[key] = spans.get(key, 0) + n
+
     def merge(self, other: _Tally, times: int = 1, dyn_times: int | None = None) -> None:
         self.arith += other.arith * times
         self.tex += other.tex * times
@@ -182,17 +204,20 @@ class _Tally:
             self.spans[key] = self.spans.get(key, 0) + n * times
 
 
-class _Def:
+class _Def(_Tally):
     """One assignment statement of the entry point outside loops, for dead-code elimination: it
     costs nothing in the end unless a live statement reads what it wrote, directly or through
-    other assignments (fxc drops dead code)."""
+    other assignments (fxc drops dead code). It is the tally of its own slots (one object per
+    assignment, not two: the walk makes one for nearly every statement)."""
 
-    __slots__ = ("var", "whole", "tally", "deps", "root", "live")
+    __slots__ = ("var", "whole", "outer", "deps", "root", "live")
 
     def __init__(self, var: ir.Variable, whole: bool) -> None:
+        self.arith = self.tex = self.dyn = 0
+        self.spans = {}
         self.var = var
         self.whole = whole
-        self.tally = _Tally()
+        self.outer: _Tally | None = None  # the tally it stands in for while evaluated
         self.deps: list[_Def] = []  # assignments whose values this one read
         self.root = False  # read by something that is not an assignment: an output, a condition...
         self.live = False  # found by drop_dead: a root, or read by a live assignment
@@ -217,6 +242,7 @@ _TEMP_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL, ir.VarKind.STATIC_GLOB
 _READ_ONLY_KINDS = (ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL)
 _DEF_KINDS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL)  # assignments dead-code elimination judges
 _SELECTIONS = (ir.Swizzle, ir.MatrixElements, ir.Member, ir.Index)
+_RAW_SHAPES = frozenset((ir.VarRef, ir.Swizzle, ir.Member, ir.Convert))  # what `_is_raw` can accept
 Loop = ir.For | ir.While | ir.DoWhile
 
 
@@ -270,13 +296,15 @@ class _Estimator:
         self.versions: dict[ir.Variable, int] = {}  # writes so far: keys of expressions over them
         self.keys: dict[int, object] = {}  # id(expr) -> its key, for the current versions
         self.interned: dict[tuple, int] = {}  # (operation, operand keys) -> its key
+        self.type_numbers: dict[Type, int] = {}  # the literals' types, numbered for their keys
+        self.type_ids: dict[int, int] = {}  # id of a type object -> its number
         # key -> (value of an expression already computed, the assignment that computed it)
         self.seen: dict[object, tuple[_Val, _Def | None]] = {}
         self.purity: dict[ir.Function, bool] = {}
         self.loop_depth = 0
         self.branch_depth = 0
         self.defs: list[_Def] = []
-        self.pending: dict[ir.Variable, list[_Def]] = {}  # var -> assignments a read would see
+        self.pending: dict[ir.Variable, _Def] = {}  # var -> the assignment (or join of them) a read would see
         self.ctx_def: _Def | None = None  # the assignment being evaluated
 
     # ------------------------------------------------------------------ driver
@@ -337,19 +365,22 @@ class _Estimator:
             self.zeros.discard(var)
         if self.writes is not None:
             self.writes.append(var)
-        version = self.versions.get(var, 0)
-        first = version == 0
-        self.versions[var] = version + 1
+        versions = self.versions
+        version = versions.get(var, 0)
+        versions[var] = version + 1
         self.keys.clear()
         self.raw_vars.discard(var)
         if v.const and (whole or var in self.const_vars):
             self.make_const(var, True)
         else:
-            if not whole and not v.fresh and not first:
+            if not whole and not v.fresh and version:
                 # a partial write of a register or constant is a mov, unless it is the first
                 # write: then the variable can live in that register (`o.a = c.a; o.rgb = ...`)
                 self.emit(1, 0, span)
-            self.make_const(var, False)
+            if self.branch_depth:
+                self.make_const(var, False)
+            else:  # `make_const` without its call: nothing to log outside branches
+                self.const_vars.discard(var)
             if self.counting and var.kind in _TEMP_KINDS:
                 iv = self.intervals.get(var)
                 if iv is None:
@@ -362,7 +393,11 @@ class _Estimator:
             self.computed.add(var)  # fxc can aim that instruction where the value is wanted
         elif whole:
             self.computed.discard(var)
-        self.set_depth(var, v.depth if whole else max(v.depth, self.depth.get(var, 0)))
+        d = v.depth if whole else max(v.depth, self.depth.get(var, 0))
+        if self.loop_depth or self.branch_depth:
+            self.set_depth(var, d)
+        else:  # `set_depth` without its call: nothing to log outside loops and branches
+            self.depth[var] = d
 
     def set_depth(self, var: ir.Variable, d: int) -> None:
         if self.loop_depth:
@@ -423,18 +458,20 @@ class _Estimator:
                 iv[1] = self.time
                 if self.loop_depth:
                     self.touched.append(var)
-        defs = self.pending.get(var)
-        if defs:
-            self._uses(defs)
-        return _Val(False, self.depth.get(var, 0), var in self.computed)
+        d = self.pending.get(var)
+        if d is not None:
+            self._uses(d)
+        depth = self.depth.get(var, 0)
+        if depth < _SHARED_DEPTHS:  # `_runtime` without its call: a read is the commonest node
+            return _FRESH[depth] if var in self.computed else _STALE[depth]
+        return _Val(False, depth, var in self.computed)
 
-    def _uses(self, defs: list[_Def]) -> None:
+    def _uses(self, d: _Def) -> None:
         ctx = self.ctx_def
         if ctx is None:
-            for d in defs:
-                d.root = True
+            d.root = True
         else:
-            ctx.deps.extend(defs)
+            ctx.deps.append(d)
 
     # ------------------------------------------------------------------ dead code
     def open_def(self, var: ir.Variable | None, whole: bool, value: ir.Expr) -> _Def | None:
@@ -448,29 +485,26 @@ class _Estimator:
         if self.key(value) is None:
             d.root = True  # a call or a nested assignment: keep it
         self.ctx_def = d
-        d.tally, self.tally = self.tally, d.tally  # swapped back in close_def
+        d.outer, self.tally = self.tally, d  # set back in close_def
         return d
 
     def close_def(self, d: _Def | None) -> None:
         if d is None:
             return
         self.ctx_def = None
-        mine, self.tally = self.tally, d.tally
-        d.tally = mine
-        self.tally.merge(mine)
-        if d.whole and not self.branch_depth:  # in a branch, the old value may survive
-            self.pending[d.var] = [d]
+        outer = self.tally = d.outer
+        d.outer = None
+        outer.add(d)
+        seen = None if d.whole and not self.branch_depth else self.pending.get(d.var)  # in a branch, the old value may survive
+        if seen is not None:
+            # One join standing for both, so a read depends on one node, not on every
+            # assignment of every branch before it (n `if`s in a row cost n**2 otherwise).
+            join = _Def(d.var, False)
+            join.deps = [seen, d]
+            self.pending[d.var] = join
+            self.defs.append(join)  # costs nothing; read by a non-assignment, it is a root
         else:
-            seen = self.pending.get(d.var)
-            if seen:
-                # One join standing for both, so a read depends on one node, not on every
-                # assignment of every branch before it (n `if`s in a row cost n**2 otherwise).
-                join = _Def(d.var, False)
-                join.deps = [*seen, d]
-                self.pending[d.var] = [join]
-                self.defs.append(join)  # costs nothing; read by a non-assignment, it is a root
-            else:
-                self.pending[d.var] = [d]
+            self.pending[d.var] = d
         self.defs.append(d)
 
     def drop_dead(self) -> None:
@@ -481,34 +515,37 @@ class _Estimator:
                 d.live = True
                 stack.extend(d.deps)
         t = self.tally
+        spans = t.spans
         kept: set[ir.Variable] = set()
+        dropped: set[ir.Variable] = set()
         for d in self.defs:
             if d.live:
                 kept.add(d.var)
                 continue
-            t.arith -= d.tally.arith
-            t.tex -= d.tally.tex
-            t.dyn -= d.tally.dyn
-            for key, n in d.tally.spans.items():
-                t.spans[key] = t.spans.get(key, 0) - n
-        for d in self.defs:
-            if d.var not in kept:
-                self.intervals.pop(d.var, None)
+            dropped.add(d.var)
+            t.arith -= d.arith
+            t.tex -= d.tex
+            t.dyn -= d.dyn
+            for key, n in d.spans.items():
+                spans[key] = spans.get(key, 0) - n
+        for var in dropped - kept:  # no live assignment: no register
+            self.intervals.pop(var, None)
 
     def literal(self, e: ir.Expr) -> None:
         """A constant operand of a runtime instruction: fxc puts it in a `def` register."""
-        while isinstance(e, ir.Convert):
+        while type(e) is ir.Convert:
             e = e.operand
-        if isinstance(e, ir.Const):
+        if type(e) is ir.Const:
             self.literals.update(map(float, e.value))
-        elif isinstance(e, ir.Construct):
+        elif type(e) is ir.Construct:
             for a in e.args:
                 self.literal(a)
         else:  # folded: it may differ per unrolled iteration (a loop counter in it)
             self.folded[id(e)] = max(self.folded.get(id(e), 0), _components(e.type) * self.mult)
 
-    def is_zero(self, e: ir.Expr) -> bool:
-        return is_literal_zero(e) or (isinstance(e, ir.VarRef) and e.var in self.zeros)
+    def is_zero(self, e: ir.Expr, v: _Val) -> bool:
+        """Whether `e` (of value `v`) is known to be zero: a literal (a constant), or a variable set to one."""
+        return (v.const and is_literal_zero(e)) or (type(e) is ir.VarRef and e.var in self.zeros)
 
     # ------------------------------------------------------------------ statements
     def stmt(self, s: ir.Stmt) -> None:
@@ -528,16 +565,19 @@ class _Estimator:
             self.zeros.add(s.var)
             return
         d = self.open_def(s.var, True, s.init)
-        self.write(s.var, self.expr(s.init), True, s.span, is_literal_zero(s.init))
-        if self._is_raw(s.init):
+        v = self.expr(s.init)
+        self.write(s.var, v, True, s.span, v.const and is_literal_zero(s.init))  # a literal is a constant
+        if type(s.init) in _RAW_SHAPES and self._is_raw(s.init):
             self.raw_vars.add(s.var)  # a copy of the input: fxc reads t# itself
         self.close_def(d)
 
     def s_expr(self, s: ir.ExprStmt) -> None:
         e = s.expr
-        if isinstance(e, ir.Assign) and not e.yields_old:
-            d = self.open_def(_root(e.target), isinstance(e.target, ir.VarRef), e.value)
-            self.expr(e)
+        if type(e) is ir.Assign and not e.yields_old:
+            target = e.target
+            whole = type(target) is ir.VarRef
+            d = self.open_def(target.var if whole else _root(target), whole, e.value)
+            self.e_assign(e)  # what `expr` would call
             self.close_def(d)
             return
         self.expr(e)
@@ -601,7 +641,8 @@ class _Estimator:
             for d in self.defs[first_def:]:
                 d.root = True  # its tally may be the side left out: never subtract it
             return
-        for var in set(written):
+        changed = set(written)
+        for var in changed:
             before = was_const.get(var, var in self.const_vars)
             self.make_const(var, False)
             if before:
@@ -615,10 +656,10 @@ class _Estimator:
             self.emit(1 + (s.otherwise is not None), 0, s.span)  # (else,) endif
             return
         self.emit(sub, 0, s.condition.span or s.span)
-        self.tally.merge(then_tally)
-        self.tally.merge(else_tally)
+        self.tally.add(then_tally)
+        self.tally.add(else_tally)
         per_var = 2 if compare in _EQUALITY else 1
-        merges = sum(_register_rows(v.type) for v in set(written))
+        merges = sum(_register_rows(v.type) for v in changed)
         self.emit(merges * per_var, 0, s.span)  # one cmp per register the branches wrote
 
     def _branches(self, s: ir.If, then_tally: _Tally, else_tally: _Tally) -> bool:
@@ -644,7 +685,7 @@ class _Estimator:
             sub = 0 if is_literal_zero(e.left) or is_literal_zero(e.right) else _register_rows(e.left.type)
             if emit:
                 self.emit(sub, 0, e.span or span)
-            return _Val(False, max(left.depth, right.depth), True), e.op, sub
+            return _runtime(max(left.depth, right.depth), True), e.op, sub
         return self.expr(e), None, 0
 
     def s_switch(self, s: ir.Switch) -> None:
@@ -810,17 +851,22 @@ class _Estimator:
         if self.counting and t in _CSE_NODES:
             # fxc computes a repeated pure expression once (tex2D(input, uv) written twice is
             # one texld): the same operation on the same variable versions costs nothing again.
-            k = self.key(e)
+            # (`key`, without its call: most keys were made by the statement's `open_def`.)
+            keys = self.keys
+            k = keys.get(id(e), _MISSING)
+            if k is _MISSING:
+                k = keys[id(e)] = self._make_key(e, t)
             if k is not None:
                 hit = self.seen.get(k)
                 if hit is not None:
                     value, made_by = hit
                     if made_by is not None:
-                        self._uses([made_by])
+                        self._uses(made_by)
                     return value
                 v = handler(self, e)
-                if not v.const:  # stored not fresh (built directly: NamedTuple._replace is slow)
-                    self.seen[k] = (_Val(False, v.depth, False), self.ctx_def)
+                if not v.const:  # stored not fresh (`_runtime` without its call: once per operation)
+                    d = v.depth
+                    self.seen[k] = (_STALE[d] if d < _SHARED_DEPTHS else _Val(False, d, False), self.ctx_def)
                 return v
         return handler(self, e)
 
@@ -834,33 +880,48 @@ class _Estimator:
         if t is ir.VarRef:
             return (id(e.var), self.versions.get(e.var, 0))
         if t is ir.Const:
-            return ("c", e.value, e.type)
+            return self.const_key(e)
         keys = self.keys
         k = keys.get(id(e), _MISSING)
         if k is _MISSING:
             k = keys[id(e)] = self._make_key(e, t)
         return k
 
+    def const_key(self, e: ir.Const) -> tuple:
+        """A literal's key: its value and its type's number (a type hashes through a Python
+        function; its number is found by the type object's id)."""
+        number = self.type_ids.get(id(e.type))
+        if number is None:
+            number = self.type_ids[id(e.type)] = self.type_numbers.setdefault(e.type, len(self.type_numbers))
+        return ("c", e.value, number)
+
     def _make_key(self, e: ir.Expr, t: type) -> int | None:
-        parts = _KEY_PARTS.get(t)
-        if parts is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
-            return None  # assignments, calls with out parameters: not pure
-        out, operands = parts(e)
-        if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
-            out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
-        key, versions = self.key, self.versions
+        if t is ir.Binary:  # the commonest operation: without the table's call
+            out: list[object] = ["b", e.op]
+            operands: Iterable[ir.Expr] = (e.left, e.right)
+        else:
+            parts = _KEY_PARTS.get(t)
+            if parts is None or (t is ir.IntrinsicCall and e.out_args) or (t is ir.Call and not self.pure(e.function)):
+                return None  # assignments, calls with out parameters: not pure
+            out, operands = parts(e)
+            if t is ir.IntrinsicCall and e.name in ("sin", "cos"):
+                out[1] = "sincos"  # one sincos gives both: sin(a) after cos(a) costs nothing
+        keys = self.keys
         for x in operands:
             tx = type(x)
-            if tx is ir.VarRef:  # the leaves' keys as `key` makes them, without a call per leaf
-                out.append((id(x.var), versions.get(x.var, 0)))
-                continue
-            if tx is ir.Const:
-                out.append(("c", x.value, x.type))
-                continue
-            k = key(x)
-            if k is None:
-                return None
-            out.append(k)
+            # the operands' keys as `key` makes them, without a call per operand
+            if tx is ir.VarRef:
+                out.append((id(x.var), self.versions.get(x.var, 0)))
+            elif tx is ir.Const:
+                number = self.type_ids.get(id(x.type))
+                out.append(("c", x.value, number) if number is not None else self.const_key(x))
+            else:
+                k = keys.get(id(x), _MISSING)
+                if k is _MISSING:
+                    k = keys[id(x)] = self._make_key(x, tx)
+                if k is None:
+                    return None
+                out.append(k)
         interned = self.interned
         # one lookup: the parts hash through types and enums, whose hashes are Python functions
         return interned.setdefault(tuple(out), len(interned))
@@ -886,30 +947,37 @@ class _Estimator:
         else:
             n = t.size if isinstance(t, VectorType) else _register_rows(t)
         self.emit(n, 0, e.span)
-        return _Val(False, max(base.depth, index.depth), True)
+        return _runtime(max(base.depth, index.depth), True)
 
     def e_unary(self, e: ir.Unary) -> _Val:
         v = self.expr(e.operand)
         if v.const:
             return CONST
         if e.op in ("-", "+"):
-            return _Val(v.const, v.depth, False)  # a source modifier
+            return _runtime(v.depth, False)  # a source modifier (v is not a constant)
         self.emit(_register_rows(e.type), 0, e.span)
-        return _Val(False, v.depth, True)
+        return _runtime(v.depth, True)
 
     def e_binary(self, e: ir.Binary) -> _Val:
         op = e.op
-        if op in ("+", "-"):
-            for mul, other in ((e.left, e.right), (e.right, e.left)):
-                if _is_float_mul(mul):
-                    return self._mad(e, mul, other)
-        left, right = self.expr(e.left), self.expr(e.right)
+        if op == "+" or op == "-":  # (a product's class tested here: most operands are leaves)
+            if type(e.left) is ir.Binary and _is_float_mul(e.left):
+                return self._mad(e, e.left, e.right)
+            if type(e.right) is ir.Binary and _is_float_mul(e.right):
+                return self._mad(e, e.right, e.left)
+        # (a literal operand answered here, without the call to `expr`: most operands are leaves)
+        left = CONST if type(e.left) is ir.Const else self.expr(e.left)
+        right = CONST if type(e.right) is ir.Const else self.expr(e.right)
         if left.const and right.const:
             return CONST
         rows = _register_rows(e.type)
-        if op == "+" and (self.is_zero(e.left) or self.is_zero(e.right)):
-            return right if self.is_zero(e.left) else left
-        if op == "*" and (is_literal_zero(e.left) or is_literal_zero(e.right)):
+        # (a literal is a constant: `v.const and` spares the test of the other operands)
+        if op == "+":
+            if self.is_zero(e.left, left):
+                return right
+            if self.is_zero(e.right, right):
+                return left
+        if op == "*" and ((left.const and is_literal_zero(e.left)) or (right.const and is_literal_zero(e.right))):
             return CONST
         if left.const:
             self.literal(e.left)
@@ -930,22 +998,29 @@ class _Estimator:
         else:
             n = 4 * rows  # integer bit operations emulated in float
         self.emit(n, 0, e.span)
-        return _Val(False, max(left.depth, right.depth), True)
+        return _runtime(max(left.depth, right.depth), True)
 
     def _mad(self, e: ir.Binary, mul: ir.Binary, other: ir.Expr) -> _Val:
-        a, b, c = self.expr(mul.left), self.expr(mul.right), self.expr(other)
-        if is_literal_zero(mul.left) or is_literal_zero(mul.right):
-            return c  # x * 0 + c folds to c
+        # (a literal operand answered here, without the call to `expr`: most operands are leaves)
+        a = CONST if type(mul.left) is ir.Const else self.expr(mul.left)
+        b = CONST if type(mul.right) is ir.Const else self.expr(mul.right)
+        c = CONST if type(other) is ir.Const else self.expr(other)
+        if (a.const and is_literal_zero(mul.left)) or (b.const and is_literal_zero(mul.right)):
+            return c  # x * 0 + c folds to c (a literal is a constant: `.const` spares the test)
         product_const = a.const and b.const
-        if product_const and c.const:
-            return CONST
-        for x, v in ((mul.left, a), (mul.right, b), (other, c)):
-            if v.const and not (product_const and x is not other):
-                self.literal(x)
         if product_const:
-            self.literal(mul)
+            if c.const:
+                return CONST
+            self.literal(mul)  # folded: one `def` (c is computed)
+        else:
+            if a.const:
+                self.literal(mul.left)
+            if b.const:
+                self.literal(mul.right)
+            if c.const:
+                self.literal(other)
         self.emit(_register_rows(e.type), 0, e.span)  # one mad (or add/mul when the product folds)
-        return _Val(False, max(a.depth, b.depth, c.depth), True)
+        return _runtime(max(a.depth, b.depth, c.depth), True)
 
     def e_select(self, e: ir.Select) -> _Val:
         cond, compare, _ = self.condition(e.condition, e.span)
@@ -957,7 +1032,7 @@ class _Estimator:
                 self.literal(x)
         per = 2 if compare in _EQUALITY else 1
         self.emit(per * _register_rows(e.type), 0, e.span)
-        return _Val(False, max(cond.depth, t.depth, f.depth), True)
+        return _runtime(max(cond.depth, t.depth, f.depth), True)
 
     def e_convert(self, e: ir.Convert) -> _Val:
         v = self.expr(e.operand)
@@ -967,10 +1042,10 @@ class _Estimator:
         rows = _register_rows(e.type)
         if src is not None and dst is not None and src.is_float and dst.is_integer:
             self.emit(3 * rows, 0, e.span)  # frc, add, cmp: truncation toward zero
-            return _Val(False, v.depth, True)
+            return _runtime(v.depth, True)
         if dst is ScalarKind.BOOL and src is not ScalarKind.BOOL:
             self.emit(rows, 0, e.span)  # cmp against zero
-            return _Val(False, v.depth, True)
+            return _runtime(v.depth, True)
         return v
 
     def e_construct(self, e: ir.Construct) -> _Val:
@@ -989,7 +1064,7 @@ class _Estimator:
             sources = {_root(a) or id(a) for a, v in zip(e.args, vals, strict=True) if not v.const and not v.fresh}
             movs = max(len(sources) - 1, 0) + (1 if consts else 0)
             self.emit(movs, 0, e.span)
-        return _Val(False, depth, True)
+        return _runtime(depth, True)
 
     def e_call(self, e: ir.Call) -> _Val:
         fn = e.function
@@ -998,7 +1073,7 @@ class _Estimator:
             vals.append(None if p.direction is ir.Direction.OUT else self.expr(arg))
         depth = max((v.depth for v in vals if v is not None), default=0)
         if fn in self.calling or fn.body is None:
-            return _Val(False, depth, True)
+            return _runtime(depth, True)
         key = (fn, tuple(None if v is None else (v.const, v.depth) for v in vals))
         done = self.memo.get(key)
         if done is None:
@@ -1041,9 +1116,11 @@ class _Estimator:
                 t = target.base.type
                 self.emit(t.length if isinstance(t, ArrayType) else _components(t), 0, e.span)
             target = target.base
-        var = target.var if isinstance(target, ir.VarRef) else None
-        self.write(var, v, isinstance(e.target, ir.VarRef), e.span, is_literal_zero(e.value))
-        if var is not None and isinstance(e.target, ir.VarRef) and self._is_raw(e.value):
+        var = target.var if type(target) is ir.VarRef else None
+        whole = type(e.target) is ir.VarRef
+        # (a literal is a constant, and a raw input a variable or a part of one: the cheap tests first)
+        self.write(var, v, whole, e.span, v.const and is_literal_zero(e.value))
+        if var is not None and whole and type(e.value) in _RAW_SHAPES and self._is_raw(e.value):
             self.raw_vars.add(var)
         return v
 
@@ -1064,7 +1141,7 @@ class _Estimator:
         depth = max((v.depth for v in ins), default=0)
         if name == "clip":
             self.emit(0, 1, e.span)  # texkill
-            return _Val(False, depth, False)
+            return _runtime(depth, False)
         if all(v.const for v in ins):
             for i in e.out_args:
                 self.write(_root(e.args[i]), CONST, isinstance(e.args[i], ir.VarRef))
@@ -1074,9 +1151,9 @@ class _Estimator:
                 self.literal(a)
         n = self._intrinsic_slots(e, vals)
         self.emit(n, 0, e.span)
-        result = _Val(False, depth, n > 0 or (name == "saturate" and vals[0].fresh))
+        result = _runtime(depth, n > 0 or (name == "saturate" and vals[0].fresh))
         for i in e.out_args:
-            self.write(_root(e.args[i]), _Val(result.const, result.depth, True), isinstance(e.args[i], ir.VarRef))
+            self.write(_root(e.args[i]), _runtime(result.depth, True), isinstance(e.args[i], ir.VarRef))
         return result
 
     def _intrinsic_slots(self, e: ir.IntrinsicCall, vals: list[_Val]) -> int:
@@ -1128,7 +1205,7 @@ class _Estimator:
         elif e.name.endswith("grad"):
             arith += 2  # texldd takes 3 slots
         self.emit(arith, 1, e.span)
-        return _Val(False, depth, False)
+        return _runtime(depth, False)
 
     def _is_raw(self, e: ir.Expr) -> bool:
         """Whether `e` is an interpolated input as it comes (a t# register, at most truncated)."""
@@ -1186,7 +1263,6 @@ _KEY_PARTS: dict[type, Callable[[object], tuple[list[object], Iterable[ir.Expr]]
     ir.Member: lambda e: (["f", e.field], (e.base,)),
     ir.Index: lambda e: (["i"], (e.base, e.index)),
     ir.Unary: lambda e: (["u", e.op], (e.operand,)),
-    ir.Binary: lambda e: (["b", e.op], (e.left, e.right)),
     ir.Select: lambda e: (["?"], (e.condition, e.if_true, e.if_false)),
     ir.Convert: lambda e: (["x", e.mode, e.type], (e.operand,)),
     ir.Construct: lambda e: (["n", e.type], e.args),
@@ -1289,7 +1365,7 @@ def _is_integer(t: Type) -> bool:
 
 
 def _is_float_mul(e: ir.Expr) -> bool:
-    if not (isinstance(e, ir.Binary) and e.op == "*"):
+    if type(e) is not ir.Binary or e.op != "*":
         return False
     k = _kind(e.type)
     return k is not None and k.is_float
@@ -1311,6 +1387,8 @@ def _source_components(e: ir.Expr) -> int:
 
 def _register_rows(t: Type) -> int:
     """Registers (instructions) one vector operation on a value of type `t` needs."""
+    if type(t) is ScalarType or type(t) is VectorType:  # the commonest, answered first
+        return 1
     if isinstance(t, MatrixType):
         return t.rows
     if isinstance(t, ArrayType):
@@ -1376,25 +1454,30 @@ def _is_scalar_like(t: Type) -> bool:
 def _heaviest(spans: dict[int, int], span_of: dict[int, Span]) -> tuple[tuple[Span, int], ...]:
     """Slots per source line (macro uses stand for their expansions), costliest first.
     `spans`: id of a span -> slots; `span_of`: id -> the span."""
-    lines: dict[tuple[int, int], list] = {}
+    lines: dict[tuple[int, int], list] = {}  # (id of the file, the line's start) -> [slots, first span on it]
     for key, n in spans.items():
         if n <= 0:
             continue  # dead code given back
         span = span_of[key]
         while span.expanded_from is not None:
             span = span.expanded_from
-        file = span.file
         # the line's start from the file's table of line starts (its column says how far back):
         # a search back for the newline went through the whole line for every span on it (n**2
         # on a one-line megabyte)
-        start = span.start - file.line_col(span.start)[1] + 1
-        key = (id(file), start)
-        entry = lines.get(key)
+        line = (id(span.file), span.start - span.file.line_col(span.start)[1] + 1)
+        entry = lines.get(line)
         if entry is None:
-            text = file.text
-            end = text.find("\n", span.start)
-            lines[key] = [Span(span.file, start, len(text) if end < 0 else end), n]
+            lines[line] = [n, span]
         else:
-            entry[1] += n
-    ranked = sorted(lines.values(), key=lambda x: (-x[1], x[0].start))
-    return tuple((s, n) for s, n in ranked[:HEAVIEST_LINES])
+            entry[0] += n
+    # costliest first, then by position, then as met; the whole-line spans are made for those
+    # kept only (a Span and a search for the line's end per line was a tenth of the estimate of
+    # a megabyte of statements)
+    ranked = heapq.nsmallest(HEAVIEST_LINES, ((-n, line[1], i, span)
+                                              for i, (line, (n, span)) in enumerate(lines.items())))
+    out = []
+    for slots, start, _, span in ranked:
+        text = span.file.text
+        end = text.find("\n", span.start)
+        out.append((Span(span.file, start, len(text) if end < 0 else end), -slots))
+    return tuple(out)
