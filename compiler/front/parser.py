@@ -849,54 +849,51 @@ class _Parser:
         self.depth += 1  # `_enter`, inlined: once per statement
         if self.depth > MAX_NESTING:
             raise self._too_deep()
-        try:
-            return self._statement_inner()
+        try:  # one function, not two: this runs once per statement
+            t = self.toks[self.pos]
+            attrs: list[ast.Attribute] = []
+            if t.text == "[":
+                attrs = self._attributes()
+                t = self.toks[self.pos]
+            if t.kind is _PUNCT:
+                if t.text == "{":
+                    return self._block()
+                if t.text == ";":
+                    self.pos += 1
+                    return ast.Empty(t.span)
+            elif t.kind is _IDENT:
+                x = t.text
+                if x in _STATEMENT_KEYWORDS:  # (one test for the usual statement, which starts with none)
+                    if x == "if":
+                        return self._if(attrs)
+                    if x == "for":
+                        return self._for(attrs)
+                    if x == "while":
+                        return self._while(attrs)
+                    if x == "do":
+                        return self._do(attrs)
+                    if x == "switch":
+                        return self._switch(attrs)
+                    if x in ("break", "continue", "discard"):
+                        self.pos += 1
+                        end = self._expect(";")
+                        cls = ast.Break if x == "break" else ast.Continue if x == "continue" else ast.Discard
+                        return cls(_cover(t.span, end.span))
+                    if x == "return":
+                        self.pos += 1
+                        value = None if self._at(";") else self._expr()
+                        end = self._expect(";")
+                        return ast.Return(_cover(t.span, end.span), value)
+                if self._starts_decl():
+                    decl = self._local_decl()
+                    return ast.DeclStmt(decl.span, decl)
+                if x not in _RESERVED and self.toks[self.pos + 1].kind is _IDENT:  # an IDENT is no EOF: pos + 1 exists
+                    raise self._fail("X3000", f"unrecognized identifier '{x}'")
+            expr = self._expr()
+            end = self._expect(";")
+            return ast.ExprStmt(_cover(t.span, end.span), expr)
         finally:
             self.depth -= 1
-
-    def _statement_inner(self) -> ast.Stmt:
-        t = self.toks[self.pos]
-        attrs: list[ast.Attribute] = []
-        if t.text == "[":
-            attrs = self._attributes()
-            t = self.toks[self.pos]
-        if t.kind is _PUNCT:
-            if t.text == "{":
-                return self._block()
-            if t.text == ";":
-                self.pos += 1
-                return ast.Empty(t.span)
-        elif t.kind is _IDENT:
-            x = t.text
-            if x in _STATEMENT_KEYWORDS:  # (one test for the usual statement, which starts with none)
-                if x == "if":
-                    return self._if(attrs)
-                if x == "for":
-                    return self._for(attrs)
-                if x == "while":
-                    return self._while(attrs)
-                if x == "do":
-                    return self._do(attrs)
-                if x == "switch":
-                    return self._switch(attrs)
-                if x in ("break", "continue", "discard"):
-                    self.pos += 1
-                    end = self._expect(";")
-                    cls = ast.Break if x == "break" else ast.Continue if x == "continue" else ast.Discard
-                    return cls(_cover(t.span, end.span))
-                if x == "return":
-                    self.pos += 1
-                    value = None if self._at(";") else self._expr()
-                    end = self._expect(";")
-                    return ast.Return(_cover(t.span, end.span), value)
-            if self._starts_decl():
-                decl = self._local_decl()
-                return ast.DeclStmt(decl.span, decl)
-            if x not in _RESERVED and self._peek(1).kind is _IDENT:
-                raise self._fail("X3000", f"unrecognized identifier '{x}'")
-        expr = self._expr()
-        end = self._expect(";")
-        return ast.ExprStmt(_cover(t.span, end.span), expr)
 
     def _starts_decl(self) -> bool:
         t = self.toks[self.pos]
@@ -1045,11 +1042,13 @@ class _Parser:
         self.depth += 1
         if self.depth > MAX_NESTING:
             raise self._too_deep()
-        target = self._binary(1)
-        t = self.toks[self.pos]
+        toks = self.toks
+        first = self._primary() if toks[self.pos].kind is not _PUNCT else self._unary()  # as in _binary_rest
+        target = self._binary_rest(first, 1)
+        t = toks[self.pos]
         if t.text == "?":  # `_cond`, with one call less on the usual path
             target = self._cond_rest(target)
-            t = self.toks[self.pos]
+            t = toks[self.pos]
         if t.kind is _PUNCT and t.text in _ASSIGN_OPS:
             self.pos += 1
             value = self._assign()  # right-associative
@@ -1070,36 +1069,37 @@ class _Parser:
         return ast.Conditional(_cover(cond.span, if_false.span), cond, if_true, if_false)
 
     def _binary(self, min_prec: int) -> ast.Expr:
-        """Operator precedence with explicit stacks (no call per operator): left-associative,
-        every operator of precedence >= `min_prec`."""
+        """Every binary operator of precedence >= `min_prec`, left-associative."""
+        return self._binary_rest(self._unary(), min_prec)
+
+    def _binary_rest(self, left: ast.Expr, min_prec: int) -> ast.Expr:
+        """Precedence climbing from the operand `left`: a loop over operators of one level, and a
+        call only where the next operator binds tighter (at most one per precedence level, so the
+        recursion is bounded however long the expression), so `a + b + ... + z` costs no call
+        per operator and builds no operator stack."""
         toks = self.toks
-        left = self._unary()
         t = toks[self.pos]
         prec = _BINARY_PRECEDENCE.get(t.text)  # texts cannot collide across token kinds
-        if prec is None or prec < min_prec:
-            return left
-        operands = [left]
-        ops: list[tuple[int, str]] = []
         while prec is not None and prec >= min_prec:
-            while ops and ops[-1][0] >= prec:
-                _reduce(operands, ops.pop()[1])
-            ops.append((prec, t.text))
             self.pos += 1
-            operands.append(self._unary())
-            t = toks[self.pos]
-            prec = _BINARY_PRECEDENCE.get(t.text)
-        while ops:
-            _reduce(operands, ops.pop()[1])
-        return operands[0]
+            # `_unary`'s test, made here: the usual operand has no prefix, and costs one call less
+            right = self._primary() if toks[self.pos].kind is not _PUNCT else self._unary()
+            n = toks[self.pos]
+            next_prec = _BINARY_PRECEDENCE.get(n.text)
+            if next_prec is not None and next_prec > prec:
+                right = self._binary_rest(right, prec + 1)
+                n = toks[self.pos]
+                next_prec = _BINARY_PRECEDENCE.get(n.text)
+            left = ast.Binary(_cover(left.span, right.span), t.text, left, right)
+            t, prec = n, next_prec
+        return left
 
     def _unary(self) -> ast.Expr:
         # Prefix operators and casts are gathered in a loop (not by recursion) so that `- - - x`
         # or a chain of casts costs no stack.
         toks = self.toks
-        if toks[self.pos].kind is not _PUNCT:  # the usual operand, with one call less
-            expr = self._primary()
-            t = toks[self.pos]
-            return self._postfix_ops(expr) if t.kind is _PUNCT and t.text in _POSTFIX_OPS else expr
+        if toks[self.pos].kind is not _PUNCT:  # no prefix: the usual operand
+            return self._primary()
         prefixes: list[tuple[Token, ast.TypeName | None, list[ast.Expr | None]]] = []
         while True:
             t = toks[self.pos]
@@ -1118,7 +1118,7 @@ class _Parser:
                 prefixes.append((t, type_, dims))
             else:
                 break
-        expr = self._postfix()
+        expr = self._primary()
         for t, type_, dims in reversed(prefixes):
             span = _cover(t.span, expr.span)
             if type_ is None:
@@ -1145,9 +1145,6 @@ class _Parser:
                 i += 1
             i += 1
         return min(i, last)
-
-    def _postfix(self) -> ast.Expr:
-        return self._postfix_ops(self._primary())
 
     def _postfix_ops(self, expr: ast.Expr) -> ast.Expr:
         """`expr` with the member accesses, indexes, calls and `++`/`--` that follow it."""
@@ -1178,37 +1175,45 @@ class _Parser:
                 return expr
 
     def _primary(self) -> ast.Expr:
-        t = self.toks[self.pos]
+        """An operand (a literal, a name, a call, a constructor, a parenthesised expression) with
+        the postfix operators after it."""
+        toks = self.toks
+        t = toks[self.pos]
         kind = t.kind
+        expr: ast.Expr
         if kind is TokenKind.INT:
             self.pos += 1
-            return ast.IntLiteral(t.span, int(t.value or 0), t.suffix)
-        if kind is TokenKind.FLOAT:
+            expr = ast.IntLiteral(t.span, int(t.value or 0), t.suffix)
+        elif kind is TokenKind.FLOAT:
             self.pos += 1
-            return ast.FloatLiteral(t.span, float(t.value or 0.0), t.suffix)
-        if kind is _IDENT:
+            expr = ast.FloatLiteral(t.span, float(t.value or 0.0), t.suffix)
+        elif kind is _IDENT:
             x = t.text
             if x in self.types and x != "sampler_state" and x not in _SOFT_TYPES:
                 type_ = self._type()
                 args = self._call_args()
-                return ast.Construct(_cover(t.span, self._prev().span), type_, args)
-            if x == "true" or x == "false":
+                expr = ast.Construct(_cover(t.span, self._prev().span), type_, args)
+            elif x == "true" or x == "false":
                 self.pos += 1
-                return ast.BoolLiteral(t.span, x == "true")
-            if x in _RESERVED:
+                expr = ast.BoolLiteral(t.span, x == "true")
+            elif x in _RESERVED:
                 raise self._unexpected()
+            else:
+                self.pos += 1
+                if toks[self.pos].text == "(":
+                    args = self._call_args()
+                    expr = ast.Call(_cover(t.span, self._prev().span), x, t.span, args)
+                else:
+                    expr = ast.Name(t.span, x)
+        elif kind is _PUNCT and t.text == "(":
             self.pos += 1
-            if self.toks[self.pos].text == "(":
-                args = self._call_args()
-                return ast.Call(_cover(t.span, self._prev().span), x, t.span, args)
-            return ast.Name(t.span, x)
-        if kind is _PUNCT and t.text == "(":
-            self.pos += 1
-            inner = self._expr()
+            expr = self._expr()
             close = self._expect(")")
-            inner.span = _cover(t.span, close.span)  # so that enclosing spans cover the parentheses
-            return inner
-        raise self._unexpected()
+            expr.span = _cover(t.span, close.span)  # so that enclosing spans cover the parentheses
+        else:
+            raise self._unexpected()
+        # Only punctuators have these texts: no kind test needed.
+        return self._postfix_ops(expr) if toks[self.pos].text in _POSTFIX_OPS else expr
 
     def _call_args(self) -> list[ast.Expr]:
         self._expect("(")
@@ -1219,12 +1224,6 @@ class _Parser:
                 args.append(self._assign())
         self._expect(")")
         return args
-
-
-def _reduce(operands: list[ast.Expr], op: str) -> None:
-    right = operands.pop()
-    left = operands[-1]
-    operands[-1] = ast.Binary(_cover(left.span, right.span), op, left, right)
 
 
 def _cover(a: Span, b: Span) -> Span:
