@@ -20,16 +20,22 @@ from ..diagnostics import Diagnostics
 from ..source import SourceFile, Span
 from .tokens import PUNCTUATORS, Token, TokenKind
 
+# The first characters of the punctuators shaders write most, most frequent first: the regex
+# engine tries the alternatives of `_punctuator_pattern` in order.
+_COMMON_FIRST = ";(),=.*+-[]{}"
+
 
 def _punctuator_pattern() -> str:
     """PUNCTUATORS as a regex that tries them longest first, factored by first character (one
-    alternation of fifty literals would be tried one by one). A '/' that starts a comment is none,
-    nor a '.' that starts a number."""
+    alternation of fifty literals would be tried one by one), the common ones first. A '/' that
+    starts a comment is none, nor a '.' that starts a number."""
     by_first: dict[str, list[str]] = {}
     for p in PUNCTUATORS:  # longest first already: keep that order within each first character
         by_first.setdefault(p[0], []).append(p[1:])
+    order = sorted(by_first, key=lambda c: _COMMON_FIRST.find(c) % (len(_COMMON_FIRST) + 1))
     parts = []
-    for first, rests in by_first.items():
+    for first in order:
+        rests = by_first[first]
         longer = "|".join(re.escape(r) for r in rests if r)
         guard = {"/": "(?![/*])", ".": "(?![0-9])"}.get(first, "")
         parts.append(re.escape(first) + guard + (f"(?:{longer})?" if longer else ""))
