@@ -85,6 +85,8 @@ _RESERVED = _HARD_QUALIFIERS | frozenset(
         "discard", "struct", "typedef", "true", "false", "register", "sampler_state",
     }
 )
+# The words besides type names that may start a declaration statement (see _starts_decl).
+_DECL_WORDS = frozenset({"struct", "typedef"}) | _HARD_QUALIFIERS | _SOFT_QUALIFIERS
 _TECHNIQUE = frozenset({"technique", "technique10", "technique11"})
 _STATEMENT_KEYWORDS = frozenset(
     {"if", "else", "for", "while", "do", "switch", "case", "default", "break", "continue", "return", "discard"}
@@ -784,6 +786,9 @@ class _Parser:
         if t.kind is _EOF:
             self._unexpected()  # report only: the braces end with the file
             return True
+        x = t.text
+        if x not in self.types and x not in _DECL_QUALIFIERS and x[:1] not in "tT":
+            return False  # the usual statement start (`x = ...`, `return`): no definition starts so
         if self._at_definition():
             self._unclosed(open_)
             return True
@@ -884,7 +889,7 @@ class _Parser:
                         value = None if self._at(";") else self._expr()
                         end = self._expect(";")
                         return ast.Return(_cover(t.span, end.span), value)
-                if self._starts_decl():
+                if (x in self.types or x in _DECL_WORDS) and self._starts_decl():  # no call for `x = ...`
                     decl = self._local_decl()
                     return ast.DeclStmt(decl.span, decl)
                 if x not in _RESERVED and self.toks[self.pos + 1].kind is _IDENT:  # an IDENT is no EOF: pos + 1 exists
