@@ -120,6 +120,7 @@ class _Parser:
     def __init__(self, tokens: list[Token], diags: Diagnostics) -> None:
         self.diags = diags
         self.toks = self._clean(tokens)
+        self.toks_copied = self.toks is not tokens  # the caller's list is copied before it changes
         self.pos = 0
         self.types: set[str] = set(BUILTIN_TYPES)
         self.depth = 0
@@ -129,11 +130,12 @@ class _Parser:
     # ------------------------------------------------------------------ cursor and errors
     def _clean(self, tokens: list[Token]) -> list[Token]:
         """Drop NEWLINE tokens; a directive line left in (no preprocessor ran) is one error."""
-        # The preprocessor's output has nothing to drop: seen by scans in C, not a loop in Python.
+        # The preprocessor's output has nothing to drop: seen by scans in C, not a loop in Python,
+        # and used as it is (not copied: a megabyte's list is long).
         kinds = list(map(_KIND, tokens))
-        one_eof_last = _EOF in kinds and kinds.index(_EOF) == len(kinds) - 1
+        one_eof_last = bool(kinds) and kinds[-1] is _EOF and kinds.count(_EOF) == 1
         if one_eof_last and TokenKind.NEWLINE not in kinds and TokenKind.HASH not in kinds:
-            return list(tokens)  # a copy: _annotations splits tokens in place
+            return tokens
         out: list[Token] = []
         directive: Span | None = None  # the latest token of a directive line being dropped
         for t in tokens:
@@ -521,6 +523,8 @@ class _Parser:
             t = self.toks[self.pos]
             if t.text == ">=":  # `float v <...>= 0;` lexes `>=`: split it back into `>` and `=`
                 s = t.span
+                if not self.toks_copied:  # the caller's tokens stay as they were
+                    self.toks, self.toks_copied = list(self.toks), True
                 self.toks[self.pos : self.pos + 1] = [
                     Token(_PUNCT, ">", Span(s.file, s.start, s.start + 1, s.expanded_from), space_before=t.space_before),
                     Token(_PUNCT, "=", Span(s.file, s.start + 1, s.end, s.expanded_from)),

@@ -176,6 +176,15 @@ def test_empty_annotation_directly_followed_by_initializer() -> None:
     assert sexpr(stmt.decl.declarators[0].initializer) == "0"
 
 
+def test_splitting_an_annotations_closing_token_leaves_the_callers_tokens_alone() -> None:
+    tokens, _ = lex("float v <>= 0;")
+    before = list(tokens)
+    diags = Diagnostics()
+    parse(tokens, diags)
+    assert [d.format() for d in diags] == []
+    assert tokens == before and [t.text for t in tokens].count(">=") == 1
+
+
 def test_sampler_state_initializer_becomes_state_block() -> None:
     (tex, samp) = parse_ok(
         "texture tx;\nsampler2D s = sampler_state { Texture = <tx>; AddressU = Clamp; MipFilter = LINEAR; };"
