@@ -271,7 +271,8 @@ class _Preprocessor:
             i = cur.i
             while True:
                 if kind is _IDENT:
-                    if tok.text in macros:
+                    # (past the expansion budget, _expand would copy the name as it is)
+                    if tok.text in macros and self.expanded_tokens <= MAX_EXPANDED_TOKENS:
                         cur.i = i + 1
                         items: list[Item] = []
                         self._expand([(tok, _NO_NAMES)], cur, items)
