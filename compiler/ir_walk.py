@@ -21,17 +21,20 @@ _EXPR_LIST_FIELDS = ("args", "exprs")
 
 def child_statements(s: ir.Stmt) -> list[ir.Stmt]:
     """The statements directly inside `s` (a block's body, both branches, a loop's init and body...)."""
-    if isinstance(s, ir.Block):
-        return list(s.body)
-    if isinstance(s, ir.If):
-        return [s.then] + ([s.otherwise] if s.otherwise else [])
-    if isinstance(s, ir.For):
-        return [*s.init, s.body]
-    if isinstance(s, ir.While | ir.DoWhile):
-        return [s.body]
-    if isinstance(s, ir.Switch):
-        return [x for c in s.cases for x in c.body]
-    return []
+    inside = _CHILD_STATEMENTS.get(type(s))
+    return [] if inside is None else inside(s)
+
+
+# What each compound statement holds, by its class: found by one lookup (every walk of statements
+# asks it of every statement, most of which are leaves that hold none).
+_CHILD_STATEMENTS: dict[type, Callable[..., list[ir.Stmt]]] = {
+    ir.Block: lambda s: list(s.body),
+    ir.If: lambda s: [s.then] + ([s.otherwise] if s.otherwise else []),
+    ir.For: lambda s: [*s.init, s.body],
+    ir.While: lambda s: [s.body],
+    ir.DoWhile: lambda s: [s.body],
+    ir.Switch: lambda s: [x for c in s.cases for x in c.body],
+}
 
 
 def statements(s: ir.Stmt | None) -> Iterator[ir.Stmt]:
@@ -39,11 +42,13 @@ def statements(s: ir.Stmt | None) -> Iterator[ir.Stmt]:
     if s is None:
         return
     stack = [s]  # a stack, not nested generators: each level of those costs every statement below it
-    pop, extend = stack.pop, stack.extend
+    pop, extend, inside_of = stack.pop, stack.extend, _CHILD_STATEMENTS.get
     while stack:
         x = pop()
         yield x
-        extend(reversed(child_statements(x)))
+        inside = inside_of(type(x))
+        if inside is not None:
+            extend(reversed(inside(x)))
 
 
 def expressions(s: ir.Stmt) -> list[ir.Expr]:

@@ -274,11 +274,13 @@ class _Before:
 Siblings = Sequence[ir.Stmt] | _Before  # what stands before a loop in its block, read backwards
 
 
+# The statements `_walk` looks into; the others (declarations, expressions, returns...) hold no loop.
+_COMPOUND = (ir.Block, ir.For, ir.While, ir.DoWhile, ir.If, ir.Switch)
+
+
 def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) -> None:
     if isinstance(s, ir.Block):
-        writers = _Writers(s.body, known.written)
-        for i, inner in enumerate(s.body):
-            _walk(inner, env, known, found, _Before(s.body, i, writers))
+        _walk_list(s.body, env, known, found)
         return
     if isinstance(s, ir.For):
         trips, values = _for_bound(s, env, known, siblings)
@@ -297,9 +299,17 @@ def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) 
             _walk(s.otherwise, env, known, found, [])
     elif isinstance(s, ir.Switch):
         for case in s.cases:
-            writers = _Writers(case.body, known.written)
-            for i, inner in enumerate(case.body):
-                _walk(inner, env, known, found, _Before(case.body, i, writers))
+            _walk_list(case.body, env, known, found)
+
+
+def _walk_list(body: list[ir.Stmt], env: Env, known: _Known, found: dict) -> None:
+    """`_walk` of each statement of a block or a switch case, with what stands before it (only
+    compound statements are walked: a call and a `_Before` per declaration were most of the cost
+    of a long block)."""
+    writers = _Writers(body, known.written)
+    for i, inner in enumerate(body):
+        if isinstance(inner, _COMPOUND):
+            _walk(inner, env, known, found, _Before(body, i, writers))
 
 
 # --------------------------------------------------------------------------- for loops
@@ -372,9 +382,12 @@ def _simulate(
     if _through_definitions(exprs, known) & set(starts):  # a local set from a counter before the loop
         return None, {}
     used = [v for v in env if v in read]
-    combos = list(itertools.islice(itertools.product(*(env[v] for v in used)), MAX_COMBINATIONS + 1))
-    if len(combos) > MAX_COMBINATIONS:
-        return None, {}
+    if used:
+        combos = list(itertools.islice(itertools.product(*(env[v] for v in used)), MAX_COMBINATIONS + 1))
+        if len(combos) > MAX_COMBINATIONS:
+            return None, {}
+    else:
+        combos = [()]  # what the product of no counters gives: one state, built without it
     best = 0
     values: dict[ir.Variable, set[Value]] = {c: set() for c in starts}
     affine = _affine(starts, condition, steps, known)
@@ -469,20 +482,23 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
         b, d = _eval(a.bound, state, known), _eval(a.delta, state, known)
     except _NotConstant:
         return None  # the simulation says when (a step never taken is never evaluated)
-    if not all(type(x) in (int, float) and float(x).is_integer() for x in (c0, b, d)):
-        return None
+    for x in (c0, b, d):
+        if type(x) not in (int, float) or not float(x).is_integer():
+            return None
     low = 0 if a.kind is ScalarKind.UINT else -_EXACT
     last = c0 + a.sign * d * (MAX_TRIPS + 1)
     if not (low <= c0 <= _EXACT and low <= last <= _EXACT):
         return None
     step = a.sign * d
-
-    def value(k: int) -> Value:  # the counter after k steps, as the simulation holds it
-        return c0 if k == 0 else _cast(c0 + k * step, a.kind)
+    compare, counter_left = a.compare, a.counter_left
 
     def holds(k: int) -> bool:
-        c = _cast(value(k), a.read)
-        return a.compare(c, b) if a.counter_left else a.compare(b, c)
+        # The simulation's counter after k steps is `_cast(c0 + k * step, kind)`, read as
+        # `_cast(..., read)` (read is kind); every such value lies between c0 and `last`, so it is an
+        # integer that float32 and int32 (uint32: not negative) hold exactly and the casts leave it
+        # as it is. Python compares ints and floats exactly: no cast is needed to get the same answer.
+        c = c0 + k * step
+        return compare(c, b) if counter_left else compare(b, c)
 
     first = 1 if test_after else 0  # a do loop's first pass runs untested
     if holds(first):
@@ -519,11 +535,12 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
 
 # --------------------------------------------------------------------------- while loops
 def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Siblings) -> int | None:
-    try:
-        if not _truthy(_eval(s.condition, dict(known.values), known)):
-            return 1 if isinstance(s, ir.DoWhile) else 0
-    except _NotConstant:
-        pass
+    if not _reads_body_local_first(s, known):
+        try:
+            if not _truthy(_eval(s.condition, dict(known.values), known)):
+                return 1 if isinstance(s, ir.DoWhile) else 0
+        except _NotConstant:
+            pass
     body = s.body.body if isinstance(s.body, ir.Block) else [s.body]
     read = _reads([s.condition], known)
     written = known.written(s.condition)
@@ -548,6 +565,18 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
         if trips is not None:
             return trips
     return None
+
+
+def _reads_body_local_first(s: ir.While | ir.DoWhile, known: _Known) -> bool:
+    """Whether the condition is `k OP ...` with `k` a local the body writes (a counting loop):
+    `_eval` of it would fail at its first operand (a written local is no constant, no single
+    definition, nothing consteval folds), so the test of a constant condition is skipped: its
+    raised and caught exception was a tenth of a while loop's search."""
+    c = s.condition
+    if type(c) is not ir.Binary or type(c.left) is not ir.VarRef:
+        return False
+    var = c.left.var
+    return var.kind is ir.VarKind.LOCAL and not var.is_const and id(var) in known.written(s.body)
 
 
 def _last_definition(siblings: Siblings, var: ir.Variable) -> ir.Expr | None:

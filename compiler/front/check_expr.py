@@ -54,6 +54,7 @@ _ARITH = frozenset("+-*/%")
 _COMPARE = frozenset(("<", ">", "<=", ">=", "==", "!="))
 _BITS = frozenset(("&", "|", "^", "<<", ">>"))
 _LOGIC = frozenset(("&&", "||"))
+_BOOL = SCALARS[ScalarKind.BOOL]
 _LITERAL_KINDS = {"": ScalarKind.FLOAT, "f": ScalarKind.FLOAT, "h": ScalarKind.HALF, "l": ScalarKind.DOUBLE}
 
 
@@ -81,6 +82,8 @@ def const_int(ctx: Ctx, e: ast.Expr) -> int | None:
 
 def coerce(ctx: Ctx, x: ir.Expr, dst: Type) -> ir.Expr:
     """Implicit conversion of `x` to `dst`; X3017 if HLSL refuses it."""
+    if x.type is dst:
+        return x  # what convert gives, without the call: most values already have their type
     out = convert(x, dst, ctx.diags)
     if out is None:
         ctx.diags.error("X3017", f"cannot implicitly convert from '{x.type}' to '{dst}'", x.span)
@@ -147,14 +150,14 @@ def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
 
 def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> ir.Expr:
     lt, rt = left.type, right.type
-    if (type(lt) is ScalarType and type(rt) is ScalarType and op in _ARITH
+    if (type(lt) is ScalarType and type(rt) is ScalarType and (op in _ARITH or op in _COMPARE)
             and lt.kind is not ScalarKind.BOOL and rt.kind is not ScalarKind.BOOL):
-        # scalar arithmetic on numbers (not bools), most of what long generated code does: the
-        # higher rank, the other side converted, none of the general path's tests
+        # scalar arithmetic and comparisons of numbers (not bools), most of what long generated
+        # code does: the higher rank, the other side converted, none of the general path's tests
         ct = lt if lt.kind >= rt.kind else rt
         a = left if lt is ct else coerce(ctx, left, ct)
         b = right if rt is ct else coerce(ctx, right, ct)
-        return ir.Binary(ct, e.span, op, a, b)
+        return ir.Binary(_BOOL if op in _COMPARE else ct, e.span, op, a, b)
     if is_error(left.type) or is_error(right.type):
         return error_expr(e.span)
     if not (is_numeric(left.type) and is_numeric(right.type)):
@@ -371,6 +374,7 @@ def _member(ctx: Ctx, e: ast.Member) -> ir.Expr:
     return error_expr(e.span)
 
 
+@functools.lru_cache(maxsize=512)  # a handful of names, asked once per member expression
 def _swizzle(name: str, size: int) -> tuple[int, ...] | None:
     if not 1 <= len(name) <= 4:
         return None

@@ -118,7 +118,17 @@ def convert(
     Implicit truncation warns X3206 at `span` (the expression by default), as fxc does.
     """
     src = expr.type
-    if src is dst or src == dst or type(src) is ErrorType or type(dst) is ErrorType:
+    if src is dst:
+        return expr
+    if type(src) is ScalarType and type(dst) is ScalarType:
+        # scalar to scalar, what most conversions in long code are (`x * 0.5 + 1`'s int): equal, or
+        # a change of kind, without the general path's tests (`_mode` gives KIND for these)
+        if src.kind is dst.kind:
+            return expr
+        if type(expr) is ir.Const:
+            return ir.Const(dst, expr.span, _const_values(expr.value, src, dst, ir.ConvertMode.KIND))
+        return ir.Convert(dst, expr.span, expr, ir.ConvertMode.KIND, explicit)
+    if src == dst or type(src) is ErrorType or type(dst) is ErrorType:
         return expr
     span = span or expr.span
     if is_numeric(src) and is_numeric(dst):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 from .. import ir
@@ -55,7 +56,7 @@ class Ctx:
     texture_registers: dict[int, int] = field(default_factory=dict)  # id of a texture -> its `register(tN)`
     sample_states: dict[int, ir.Variable] = field(default_factory=dict)  # sampler states passed to Sample
 
-    @property
+    @functools.cached_property  # asked at every assignment (`dynamic.note_assignment`)
     def shader_model(self) -> int:
         return 3 if self.profile.startswith("ps_3") else 2
 
