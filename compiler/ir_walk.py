@@ -13,6 +13,11 @@ from collections.abc import Callable, Iterator
 
 from . import ir
 
+# Classes that isinstance tests ask about often, as tuples built once: an `A | B` union written in
+# the call is built anew each time, which was most of the cost of a cheap test on every statement.
+LOOPS = (ir.For, ir.While, ir.DoWhile)
+LVALUE_PARTS = (ir.Swizzle, ir.MatrixElements, ir.Index, ir.Member)  # around an l-value's variable
+
 # The fields that may hold an expression, on statements and on expressions (the rest hold other data).
 _STMT_EXPR_FIELDS = ("expr", "condition", "init", "value", "selector")
 _EXPR_FIELDS = ("base", "index", "operand", "left", "right", "condition", "if_true", "if_false", "target", "value")
@@ -103,7 +108,7 @@ def nodes(code: ir.Stmt | ir.Expr, prune: Callable[[object], bool] | None = None
 
 def root_variable(target: ir.Expr) -> ir.Variable | None:
     """The variable an l-value writes into, through swizzles, indexing and members (None: not one)."""
-    while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+    while isinstance(target, LVALUE_PARTS):
         target = target.base
     return target.var if isinstance(target, ir.VarRef) else None
 
@@ -157,12 +162,13 @@ def _node_fields(cls: type) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return _STMT_FIELDS.get(cls, ((), ()))
 
 
+_EFFECT_NODES = (ir.Assign, ir.Call)
 _EFFECT_INTRINSICS = {"clip", "sincos", "modf", "frexp"}
 
 
 def has_effects(e: ir.Expr) -> bool:
     """Whether evaluating `e` writes anything (or may discard the pixel)."""
-    if isinstance(e, ir.Assign | ir.Call):
+    if isinstance(e, _EFFECT_NODES):
         return True
     if isinstance(e, ir.IntrinsicCall) and (e.out_args or e.name in _EFFECT_INTRINSICS):
         return True

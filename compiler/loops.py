@@ -31,7 +31,7 @@ from typing import NamedTuple
 from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
-from .ir_walk import child_statements, children, expressions, statements, written_variables
+from .ir_walk import LOOPS, child_statements, children, expressions, statements, written_variables
 from .types import ScalarKind, ScalarType, VectorType
 
 MAX_TRIPS = 4096  # a counting loop running longer than this is treated as unbounded
@@ -39,6 +39,8 @@ UNROLL_LIMIT = 1024  # fxc gives up unrolling after this many iterations
 MAX_COMBINATIONS = 4096  # outer-counter value combinations tried for a nested bound
 
 Loop = ir.For | ir.While | ir.DoWhile
+_WHILES = (ir.While, ir.DoWhile)
+_NUMBERS = (bool, int, float)
 Value = bool | int | float
 
 
@@ -92,7 +94,7 @@ def check_loops(module: ir.Module, diags: Diagnostics) -> dict[Loop, int | None]
 def _has_loops(module: ir.Module) -> bool:
     """Whether any function has a loop: a walk of the statements alone, no expression (a
     megabyte expression costs seconds to walk, and most shaders have no loop)."""
-    return any(isinstance(s, ir.For | ir.While | ir.DoWhile) for fn in module.functions for s in statements(fn.body))
+    return any(isinstance(s, LOOPS) for fn in module.functions for s in statements(fn.body))
 
 
 def _reachable_loops(module: ir.Module) -> set[Loop]:
@@ -100,11 +102,11 @@ def _reachable_loops(module: ir.Module) -> set[Loop]:
     entry = module.entry
     if entry is None:
         return set()
-    if not any(isinstance(s, ir.For | ir.While | ir.DoWhile)
+    if not any(isinstance(s, LOOPS)
                for fn in module.functions if fn is not entry for s in statements(fn.body)):
         # only the entry point has loops: no call graph is needed (its walk of every expression
         # costs as much as the rest of the loop search)
-        return {s for s in statements(entry.body) if isinstance(s, ir.For | ir.While | ir.DoWhile)}
+        return {s for s in statements(entry.body) if isinstance(s, LOOPS)}
     seen: set[int] = set()
     loops: set[Loop] = set()
     pending = [entry]
@@ -116,7 +118,7 @@ def _reachable_loops(module: ir.Module) -> set[Loop]:
         stack: list[ir.Stmt] = [fn.body]
         while stack:
             s = stack.pop()
-            if isinstance(s, ir.For | ir.While | ir.DoWhile):
+            if isinstance(s, LOOPS):
                 loops.add(s)
             exprs = expressions(s)
             while exprs:
@@ -204,7 +206,7 @@ def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> di
             value = fold(var.initializer) if var.initializer is not None else None
             if value is None and var.kind is ir.VarKind.STATIC_GLOBAL and var.initializer is None:
                 value = _zero(var)
-            if value is not None and all(isinstance(v, bool | int | float) for v in value):
+            if value is not None and all(isinstance(v, _NUMBERS) for v in value):
                 consts[var] = value[0] if len(value) == 1 else value
     return consts
 
@@ -289,7 +291,7 @@ def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) 
             _walk(init, env, known, found, [])
         _walk(s.body, {**env, **values}, known, found, [])
         return
-    if isinstance(s, ir.While | ir.DoWhile):
+    if isinstance(s, _WHILES):
         found[s] = _while_bound(s, env, known, siblings)
         _walk(s.body, env, known, found, [])
         return
@@ -343,7 +345,7 @@ def _for_bound(s: ir.For, env: Env, known: _Known, siblings: Siblings) -> tuple[
     steps = [(c, v) for c, v in steps if c in starts]
     known = known.with_before(_definitions_before(siblings, s, [v for v in needed if v not in counters], known))
     # the values the counters take are the bounds of loops inside (thousands per loop: only for those)
-    nested = any(isinstance(x, ir.For | ir.While | ir.DoWhile) for x in statements(s.body))
+    nested = any(isinstance(x, LOOPS) for x in statements(s.body))
     return _simulate({c: starts[c] for c in counters if c in starts}, s.condition, steps, env, known, False, nested)
 
 
@@ -604,7 +606,7 @@ def _last_definition(siblings: Siblings, var: ir.Variable) -> ir.Expr | None:
 def _has_continue(s: ir.Stmt) -> bool:
     if isinstance(s, ir.Continue):
         return True
-    if isinstance(s, ir.For | ir.While | ir.DoWhile):
+    if isinstance(s, LOOPS):
         return False  # a continue there belongs to the inner loop
     return any(_has_continue(c) for c in child_statements(s))
 
@@ -621,9 +623,11 @@ def _variables(e: ir.Expr) -> list[ir.Variable]:
     stack = [e]
     while stack:
         x = stack.pop()
-        if isinstance(x, ir.VarRef):
+        t = type(x)
+        if t is ir.VarRef:
             found[x.var] = None
-        stack.extend(reversed(children(x)))
+        elif t is not ir.Const:  # the leaves: no operands to ask `children` for
+            stack.extend(reversed(children(x)))
     return list(found)
 
 
@@ -734,7 +738,7 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
         args = [_eval(a, state, known, depth + 1) for a in e.args]
         return _cast(_INTRINSICS[e.name](*args), kind)
     folded = fold(e)  # `const` locals, constant arrays and what else consteval folds
-    if folded is not None and len(folded) == 1 and isinstance(folded[0], bool | int | float):
+    if folded is not None and len(folded) == 1 and isinstance(folded[0], _NUMBERS):
         return _cast(folded[0], kind)
     raise _NotConstant
 
@@ -758,7 +762,7 @@ def _value(e: ir.Expr, state: dict, known: _Known, depth: int) -> tuple[Value, .
     elif isinstance(e, ir.Convert) and e.mode is ir.ConvertMode.SPLAT and isinstance(t, VectorType):
         return (_cast(_eval(e.operand, state, known, depth + 1), t.kind),) * t.size
     folded = fold(e)
-    if folded is None or not all(isinstance(v, bool | int | float) for v in folded):
+    if folded is None or not all(isinstance(v, _NUMBERS) for v in folded):
         raise _NotConstant
     return folded
 

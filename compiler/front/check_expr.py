@@ -12,7 +12,7 @@ import math
 import re
 
 from .. import consteval, ir
-from ..ir_walk import has_effects
+from ..ir_walk import LVALUE_PARTS, has_effects
 from ..types import (
     SCALARS,
     ArrayType,
@@ -55,6 +55,12 @@ _COMPARE = frozenset(("<", ">", "<=", ">=", "==", "!="))
 _BITS = frozenset(("&", "|", "^", "<<", ">>"))
 _LOGIC = frozenset(("&&", "||"))
 _BOOL = SCALARS[ScalarKind.BOOL]
+# isinstance tests' classes as tuples built once (a union written in the call is built at each call)
+_SELECTIONS = (ir.Swizzle, ir.MatrixElements)
+_ELEMENTS = (ir.Index, ir.Member)
+_SCALAR_OR_VECTOR = (ScalarType, VectorType)
+_CONVERTED = (ir.Convert, ir.Const, ir.Construct)
+_SIMPLE_ARGS = (ir.VarRef, ir.Const, *LVALUE_PARTS)
 _LITERAL_KINDS = {"": ScalarKind.FLOAT, "f": ScalarKind.FLOAT, "h": ScalarKind.HALF, "l": ScalarKind.DOUBLE}
 
 
@@ -316,12 +322,12 @@ def lvalue_problem(x: ir.Expr) -> tuple[str, str] | None:
         if isinstance(v.type, SamplerType):
             return "X3025", "l-value specifies const object"
         return None
-    if isinstance(x, ir.Swizzle | ir.MatrixElements):
+    if isinstance(x, _SELECTIONS):
         items = x.components if isinstance(x, ir.Swizzle) else x.elements
         if len(set(items)) != len(items):
             return "X3025", _REPEATED
         return lvalue_problem(x.base)
-    if isinstance(x, ir.Index | ir.Member):
+    if isinstance(x, _ELEMENTS):
         return lvalue_problem(x.base)
     return "X3025", "l-value specifies const object"
 
@@ -340,7 +346,7 @@ def require_lvalue(ctx: Ctx, x: ir.Expr) -> bool:
 
 
 def _why(x: ir.Expr) -> list[tuple[str, object]]:
-    while isinstance(x, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+    while isinstance(x, LVALUE_PARTS):
         items = x.components if isinstance(x, ir.Swizzle) else getattr(x, "elements", None)
         if items is not None and len(set(items)) != len(items):
             return [(_REPEATED_NOTE, x.span)]
@@ -366,7 +372,7 @@ def _member(ctx: Ctx, e: ast.Member) -> ir.Expr:
         elements = _matrix_elements(e.name, t)
         if elements is not None:
             return ir.MatrixElements(vector_or_scalar(t.kind, len(elements)), e.span, base, elements)
-    elif isinstance(t, ScalarType | VectorType):
+    elif isinstance(t, _SCALAR_OR_VECTOR):
         comps = _swizzle(e.name, shape(t)[1])
         if comps is not None:
             return ir.Swizzle(vector_or_scalar(t.kind, len(comps)), e.span, base, comps)
@@ -484,7 +490,7 @@ def _cast(ctx: Ctx, e: ast.Cast) -> ir.Expr:
         return error_expr(e.span)
     if out is x:
         return x
-    if isinstance(out, ir.Convert | ir.Const | ir.Construct):
+    if isinstance(out, _CONVERTED):
         out.span = e.span
     return out
 
@@ -658,7 +664,7 @@ def _require_out_arg(ctx: Ctx, a: ir.Expr) -> bool:
     problem = lvalue_problem(a)
     if problem is None:
         return True
-    if not isinstance(a, ir.VarRef | ir.Const | ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+    if not isinstance(a, _SIMPLE_ARGS):
         ctx.diags.error("X3025", "out parameters require l-value arguments", a.span)
     else:
         ctx.diags.error(problem[0], problem[1], a.span, *_why(a))

@@ -132,6 +132,10 @@ def _decl_stmt(ctx: Ctx, s: ast.DeclStmt) -> list[ir.Stmt]:
 
 
 # --------------------------------------------------------------------------- statements
+_LEAVES = (ir.Return, ir.Break, ir.Continue)  # what ends a block inside a loop or switch
+_FOR_OR_WHILE = (ir.For, ir.While)
+
+
 def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
     if scoped:
         ctx.push()
@@ -142,7 +146,7 @@ def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
         # Statements after a return, break or continue of the same block never run: checked (their
         # errors are errors, as in fxc) but not kept, so no back end emits them (fifty thousand
         # `return`s in a row crashed the GL driver's compiler).
-        leaves = ir.Return | ir.Break | ir.Continue if ctx.loop_depth or ctx.switch_depth else ir.Return
+        leaves = _LEAVES if ctx.loop_depth or ctx.switch_depth else ir.Return
         end = next((i for i, x in enumerate(body) if isinstance(x, leaves)), None)  # a stray break: X3000 of its own
         return ir.Block(b.span, body if end is None else body[:end + 1])
     finally:
@@ -356,7 +360,9 @@ def always_returns(s: ir.Stmt) -> bool:
     if isinstance(s, ir.Return):
         return True
     if isinstance(s, ir.Block):
-        return any(always_returns(x) for x in s.body)
+        # from the end: a function's return is its last statement (the answer is the same in any
+        # order; front to back asked every loop of a long function whether it never ends)
+        return any(always_returns(x) for x in reversed(s.body))
     if isinstance(s, ir.If):
         return s.otherwise is not None and always_returns(s.then) and always_returns(s.otherwise)
     if isinstance(s, ir.Switch):
@@ -364,7 +370,7 @@ def always_returns(s: ir.Stmt) -> bool:
         bodies = [c.body for c in s.cases if c.body]
         return has_default and bool(bodies) and all(
             any(always_returns(x) for x in b) and not any(isinstance(x, ir.Break) for x in b) for b in bodies)
-    if isinstance(s, ir.For | ir.While):  # a loop that never ends unless it returns
+    if isinstance(s, _FOR_OR_WHILE):  # a loop that never ends unless it returns
         return _always_true(s.condition) and not _breaks(s.body)
     if isinstance(s, ir.DoWhile):
         return always_returns(s.body) or (_always_true(s.condition) and not _breaks(s.body))

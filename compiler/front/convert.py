@@ -141,7 +141,7 @@ def convert(
                                                    ir.ConvertMode.RESHAPE):
             return ir.Const(dst, expr.span, _const_values(expr.value, src, dst, mode))
         return ir.Convert(dst, expr.span, expr, mode, explicit)
-    if explicit and is_scalar_like(src) and isinstance(dst, StructType | ArrayType):
+    if explicit and is_scalar_like(src) and isinstance(dst, (StructType, ArrayType)):
         return _zero_cast(expr, dst, diags)
     if explicit and is_numeric(src) and isinstance(dst, ArrayType):
         return _vector_to_array(expr, src, dst, diags)
@@ -187,10 +187,10 @@ def _vector_to_array(expr: ir.Expr, src: NumericType, dst: ArrayType, diags: Dia
     shaders use it). As for struct casts, only a value that reading twice cannot change is taken
     apart; else None (X3017)."""
     base = expr
-    while isinstance(base, ir.Member | ir.Swizzle):
+    while isinstance(base, (ir.Member, ir.Swizzle)):
         base = base.base
     element = dst.element
-    if not isinstance(base, ir.VarRef) or not isinstance(element, ScalarType | VectorType):
+    if not isinstance(base, ir.VarRef) or not isinstance(element, (ScalarType, VectorType)):
         return None
     per = component_count(element)
     if per * dst.length != component_count(src):

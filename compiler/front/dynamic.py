@@ -11,7 +11,7 @@ IR; this early check names the uniform, which is what the user has to change.
 from __future__ import annotations
 
 from .. import ir
-from ..ir_walk import children
+from ..ir_walk import LVALUE_PARTS, children
 from .scope import Ctx
 
 
@@ -40,6 +40,9 @@ def _source(ctx: Ctx, e: ir.Expr) -> str | None:
     return None
 
 
+_LOCALS = (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL)
+
+
 def note_assignment(ctx: Ctx, target: ir.Expr, value: ir.Expr | None) -> None:
     """After `target = value` (or a declaration), remember a local that may now hold a uniform's value.
 
@@ -48,9 +51,9 @@ def note_assignment(ctx: Ctx, target: ir.Expr, value: ir.Expr | None) -> None:
     without loops (most of it, and all of a long generated function) never pays for the walk."""
     if ctx.shader_model >= 3 or value is None:
         return
-    while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+    while isinstance(target, LVALUE_PARTS):
         target = target.base
-    if isinstance(target, ir.VarRef) and target.var.kind in (ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL):
+    if isinstance(target, ir.VarRef) and target.var.kind in _LOCALS:
         ctx.dynamic_pending.append((target.var, value))
 
 

@@ -19,7 +19,7 @@
 from __future__ import annotations
 
 from .. import ir
-from ..ir_walk import children, expressions, statements
+from ..ir_walk import LVALUE_PARTS, children, expressions, statements
 from ..source import Span
 from ..types import MatrixType, ScalarType, StructType, Type, VectorType, VoidType, component_count
 from .convert import is_error
@@ -193,7 +193,7 @@ def _reads(fn: ir.Function, var: ir.Variable, seen: frozenset[int]) -> tuple[boo
     while pending and not whole:  # (expression, read?): a loop, not recursion, so that long sums are fine
         e, read = pending.pop()
         if not read:  # an l-value is written, not read: only its indices are read
-            while isinstance(e, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+            while isinstance(e, LVALUE_PARTS):
                 if isinstance(e, ir.Index):
                     pending.append((e.index, True))
                 e = e.base
