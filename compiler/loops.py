@@ -250,10 +250,10 @@ class _Writers:
             at: dict[int, list[int]] = {}
             for i, stmt in enumerate(self.body):
                 ids = self.written(stmt)
-                if isinstance(stmt, ir.Declare):
-                    ids = ids | {id(stmt.var)}
                 for v in ids:
                     at.setdefault(v, []).append(i)
+                if type(stmt) is ir.Declare and id(stmt.var) not in ids:  # (no set made per declaration)
+                    at.setdefault(id(stmt.var), []).append(i)
             self._at = at
         positions = self._at.get(id(var), ())
         k = bisect.bisect_left(positions, end)
@@ -308,9 +308,11 @@ def _walk_list(body: list[ir.Stmt], env: Env, known: _Known, found: dict) -> Non
     """`_walk` of each statement of a block or a switch case, with what stands before it (only
     compound statements are walked: a call and a `_Before` per declaration were most of the cost
     of a long block)."""
-    writers = _Writers(body, known.written)
+    writers = None  # made for the first compound statement: most loop bodies have none
     for i, inner in enumerate(body):
         if isinstance(inner, _COMPOUND):
+            if writers is None:
+                writers = _Writers(body, known.written)
             _walk(inner, env, known, found, _Before(body, i, writers))
 
 
@@ -380,9 +382,11 @@ def _simulate(
     """Run the counters for every combination of enclosing-counter values; the largest count wins.
     Gives the values each counter takes, where `values_wanted` (else none: {})."""
     exprs = [condition, *starts.values(), *(v for _, v in steps)]
-    read = _reads(exprs, known)
-    if _through_definitions(exprs, known) & set(starts):  # a local set from a counter before the loop
+    direct = {v for e in exprs for v in known.variables(e)}
+    through = _through_definitions(direct, known)
+    if through & set(starts):  # a local set from a counter before the loop
         return None, {}
+    read = direct | through  # what `_reads(exprs)` holds (as a set: all that is asked of it here)
     used = [v for v in env if v in read]
     if used:
         combos = list(itertools.islice(itertools.product(*(env[v] for v in used)), MAX_COMBINATIONS + 1))
@@ -648,9 +652,9 @@ def _reads(exprs: list[ir.Expr], known: _Known) -> dict[ir.Variable, None]:
     return found
 
 
-def _through_definitions(exprs: list[ir.Expr], known: _Known) -> set[ir.Variable]:
-    """The variables read through the single definitions the expressions use."""
-    direct = {v for e in exprs for v in known.variables(e)}
+def _through_definitions(direct: set[ir.Variable], known: _Known) -> set[ir.Variable]:
+    """The variables read through the single definitions of the variables `direct` (those that
+    expressions read)."""
     inner = [found[0] for v in direct if (found := known.definition(v)) is not None]
     return set(_reads(inner, known)) if inner else set()
 
