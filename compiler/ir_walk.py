@@ -13,6 +13,11 @@ from collections.abc import Callable, Iterator
 
 from . import ir
 
+# Classes that isinstance tests ask about often, as tuples built once: an `A | B` union written in
+# the call is built anew each time, which was most of the cost of a cheap test on every statement.
+LOOPS = (ir.For, ir.While, ir.DoWhile)
+LVALUE_PARTS = (ir.Swizzle, ir.MatrixElements, ir.Index, ir.Member)  # around an l-value's variable
+
 # The fields that may hold an expression, on statements and on expressions (the rest hold other data).
 _STMT_EXPR_FIELDS = ("expr", "condition", "init", "value", "selector")
 _EXPR_FIELDS = ("base", "index", "operand", "left", "right", "condition", "if_true", "if_false", "target", "value")
@@ -21,17 +26,20 @@ _EXPR_LIST_FIELDS = ("args", "exprs")
 
 def child_statements(s: ir.Stmt) -> list[ir.Stmt]:
     """The statements directly inside `s` (a block's body, both branches, a loop's init and body...)."""
-    if isinstance(s, ir.Block):
-        return list(s.body)
-    if isinstance(s, ir.If):
-        return [s.then] + ([s.otherwise] if s.otherwise else [])
-    if isinstance(s, ir.For):
-        return [*s.init, s.body]
-    if isinstance(s, ir.While | ir.DoWhile):
-        return [s.body]
-    if isinstance(s, ir.Switch):
-        return [x for c in s.cases for x in c.body]
-    return []
+    inside = _CHILD_STATEMENTS.get(type(s))
+    return [] if inside is None else inside(s)
+
+
+# What each compound statement holds, by its class: found by one lookup (every walk of statements
+# asks it of every statement, most of which are leaves that hold none).
+_CHILD_STATEMENTS: dict[type, Callable[..., list[ir.Stmt]]] = {
+    ir.Block: lambda s: list(s.body),
+    ir.If: lambda s: [s.then] + ([s.otherwise] if s.otherwise else []),
+    ir.For: lambda s: [*s.init, s.body],
+    ir.While: lambda s: [s.body],
+    ir.DoWhile: lambda s: [s.body],
+    ir.Switch: lambda s: [x for c in s.cases for x in c.body],
+}
 
 
 def statements(s: ir.Stmt | None) -> Iterator[ir.Stmt]:
@@ -39,11 +47,13 @@ def statements(s: ir.Stmt | None) -> Iterator[ir.Stmt]:
     if s is None:
         return
     stack = [s]  # a stack, not nested generators: each level of those costs every statement below it
-    pop, extend = stack.pop, stack.extend
+    pop, extend, inside_of = stack.pop, stack.extend, _CHILD_STATEMENTS.get
     while stack:
         x = pop()
         yield x
-        extend(reversed(child_statements(x)))
+        inside = inside_of(type(x))
+        if inside is not None:
+            extend(reversed(inside(x)))
 
 
 def expressions(s: ir.Stmt) -> list[ir.Expr]:
@@ -98,7 +108,7 @@ def nodes(code: ir.Stmt | ir.Expr, prune: Callable[[object], bool] | None = None
 
 def root_variable(target: ir.Expr) -> ir.Variable | None:
     """The variable an l-value writes into, through swizzles, indexing and members (None: not one)."""
-    while isinstance(target, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+    while isinstance(target, LVALUE_PARTS):
         target = target.base
     return target.var if isinstance(target, ir.VarRef) else None
 
@@ -152,12 +162,13 @@ def _node_fields(cls: type) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return _STMT_FIELDS.get(cls, ((), ()))
 
 
+_EFFECT_NODES = (ir.Assign, ir.Call)
 _EFFECT_INTRINSICS = {"clip", "sincos", "modf", "frexp"}
 
 
 def has_effects(e: ir.Expr) -> bool:
     """Whether evaluating `e` writes anything (or may discard the pixel)."""
-    if isinstance(e, ir.Assign | ir.Call):
+    if isinstance(e, _EFFECT_NODES):
         return True
     if isinstance(e, ir.IntrinsicCall) and (e.out_args or e.name in _EFFECT_INTRINSICS):
         return True

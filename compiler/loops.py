@@ -31,7 +31,7 @@ from typing import NamedTuple
 from . import ir
 from .consteval import fold
 from .diagnostics import Diagnostics
-from .ir_walk import child_statements, children, expressions, statements, written_variables
+from .ir_walk import LOOPS, child_statements, children, expressions, statements, written_variables
 from .types import ScalarKind, ScalarType, VectorType
 
 MAX_TRIPS = 4096  # a counting loop running longer than this is treated as unbounded
@@ -39,6 +39,8 @@ UNROLL_LIMIT = 1024  # fxc gives up unrolling after this many iterations
 MAX_COMBINATIONS = 4096  # outer-counter value combinations tried for a nested bound
 
 Loop = ir.For | ir.While | ir.DoWhile
+_WHILES = (ir.While, ir.DoWhile)
+_NUMBERS = (bool, int, float)
 Value = bool | int | float
 
 
@@ -92,7 +94,7 @@ def check_loops(module: ir.Module, diags: Diagnostics) -> dict[Loop, int | None]
 def _has_loops(module: ir.Module) -> bool:
     """Whether any function has a loop: a walk of the statements alone, no expression (a
     megabyte expression costs seconds to walk, and most shaders have no loop)."""
-    return any(isinstance(s, ir.For | ir.While | ir.DoWhile) for fn in module.functions for s in statements(fn.body))
+    return any(isinstance(s, LOOPS) for fn in module.functions for s in statements(fn.body))
 
 
 def _reachable_loops(module: ir.Module) -> set[Loop]:
@@ -100,11 +102,11 @@ def _reachable_loops(module: ir.Module) -> set[Loop]:
     entry = module.entry
     if entry is None:
         return set()
-    if not any(isinstance(s, ir.For | ir.While | ir.DoWhile)
+    if not any(isinstance(s, LOOPS)
                for fn in module.functions if fn is not entry for s in statements(fn.body)):
         # only the entry point has loops: no call graph is needed (its walk of every expression
         # costs as much as the rest of the loop search)
-        return {s for s in statements(entry.body) if isinstance(s, ir.For | ir.While | ir.DoWhile)}
+        return {s for s in statements(entry.body) if isinstance(s, LOOPS)}
     seen: set[int] = set()
     loops: set[Loop] = set()
     pending = [entry]
@@ -116,7 +118,7 @@ def _reachable_loops(module: ir.Module) -> set[Loop]:
         stack: list[ir.Stmt] = [fn.body]
         while stack:
             s = stack.pop()
-            if isinstance(s, ir.For | ir.While | ir.DoWhile):
+            if isinstance(s, LOOPS):
                 loops.add(s)
             exprs = expressions(s)
             while exprs:
@@ -204,7 +206,7 @@ def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> di
             value = fold(var.initializer) if var.initializer is not None else None
             if value is None and var.kind is ir.VarKind.STATIC_GLOBAL and var.initializer is None:
                 value = _zero(var)
-            if value is not None and all(isinstance(v, bool | int | float) for v in value):
+            if value is not None and all(isinstance(v, _NUMBERS) for v in value):
                 consts[var] = value[0] if len(value) == 1 else value
     return consts
 
@@ -248,10 +250,10 @@ class _Writers:
             at: dict[int, list[int]] = {}
             for i, stmt in enumerate(self.body):
                 ids = self.written(stmt)
-                if isinstance(stmt, ir.Declare):
-                    ids = ids | {id(stmt.var)}
                 for v in ids:
                     at.setdefault(v, []).append(i)
+                if type(stmt) is ir.Declare and id(stmt.var) not in ids:  # (no set made per declaration)
+                    at.setdefault(id(stmt.var), []).append(i)
             self._at = at
         positions = self._at.get(id(var), ())
         k = bisect.bisect_left(positions, end)
@@ -274,11 +276,13 @@ class _Before:
 Siblings = Sequence[ir.Stmt] | _Before  # what stands before a loop in its block, read backwards
 
 
+# The statements `_walk` looks into; the others (declarations, expressions, returns...) hold no loop.
+_COMPOUND = (ir.Block, ir.For, ir.While, ir.DoWhile, ir.If, ir.Switch)
+
+
 def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) -> None:
     if isinstance(s, ir.Block):
-        writers = _Writers(s.body, known.written)
-        for i, inner in enumerate(s.body):
-            _walk(inner, env, known, found, _Before(s.body, i, writers))
+        _walk_list(s.body, env, known, found)
         return
     if isinstance(s, ir.For):
         trips, values = _for_bound(s, env, known, siblings)
@@ -287,7 +291,7 @@ def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) 
             _walk(init, env, known, found, [])
         _walk(s.body, {**env, **values}, known, found, [])
         return
-    if isinstance(s, ir.While | ir.DoWhile):
+    if isinstance(s, _WHILES):
         found[s] = _while_bound(s, env, known, siblings)
         _walk(s.body, env, known, found, [])
         return
@@ -297,9 +301,19 @@ def _walk(s: ir.Stmt, env: Env, known: _Known, found: dict, siblings: Siblings) 
             _walk(s.otherwise, env, known, found, [])
     elif isinstance(s, ir.Switch):
         for case in s.cases:
-            writers = _Writers(case.body, known.written)
-            for i, inner in enumerate(case.body):
-                _walk(inner, env, known, found, _Before(case.body, i, writers))
+            _walk_list(case.body, env, known, found)
+
+
+def _walk_list(body: list[ir.Stmt], env: Env, known: _Known, found: dict) -> None:
+    """`_walk` of each statement of a block or a switch case, with what stands before it (only
+    compound statements are walked: a call and a `_Before` per declaration were most of the cost
+    of a long block)."""
+    writers = None  # made for the first compound statement: most loop bodies have none
+    for i, inner in enumerate(body):
+        if isinstance(inner, _COMPOUND):
+            if writers is None:
+                writers = _Writers(body, known.written)
+            _walk(inner, env, known, found, _Before(body, i, writers))
 
 
 # --------------------------------------------------------------------------- for loops
@@ -333,7 +347,7 @@ def _for_bound(s: ir.For, env: Env, known: _Known, siblings: Siblings) -> tuple[
     steps = [(c, v) for c, v in steps if c in starts]
     known = known.with_before(_definitions_before(siblings, s, [v for v in needed if v not in counters], known))
     # the values the counters take are the bounds of loops inside (thousands per loop: only for those)
-    nested = any(isinstance(x, ir.For | ir.While | ir.DoWhile) for x in statements(s.body))
+    nested = any(isinstance(x, LOOPS) for x in statements(s.body))
     return _simulate({c: starts[c] for c in counters if c in starts}, s.condition, steps, env, known, False, nested)
 
 
@@ -368,13 +382,18 @@ def _simulate(
     """Run the counters for every combination of enclosing-counter values; the largest count wins.
     Gives the values each counter takes, where `values_wanted` (else none: {})."""
     exprs = [condition, *starts.values(), *(v for _, v in steps)]
-    read = _reads(exprs, known)
-    if _through_definitions(exprs, known) & set(starts):  # a local set from a counter before the loop
+    direct = {v for e in exprs for v in known.variables(e)}
+    through = _through_definitions(direct, known)
+    if through & set(starts):  # a local set from a counter before the loop
         return None, {}
+    read = direct | through  # what `_reads(exprs)` holds (as a set: all that is asked of it here)
     used = [v for v in env if v in read]
-    combos = list(itertools.islice(itertools.product(*(env[v] for v in used)), MAX_COMBINATIONS + 1))
-    if len(combos) > MAX_COMBINATIONS:
-        return None, {}
+    if used:
+        combos = list(itertools.islice(itertools.product(*(env[v] for v in used)), MAX_COMBINATIONS + 1))
+        if len(combos) > MAX_COMBINATIONS:
+            return None, {}
+    else:
+        combos = [()]  # what the product of no counters gives: one state, built without it
     best = 0
     values: dict[ir.Variable, set[Value]] = {c: set() for c in starts}
     affine = _affine(starts, condition, steps, known)
@@ -469,20 +488,23 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
         b, d = _eval(a.bound, state, known), _eval(a.delta, state, known)
     except _NotConstant:
         return None  # the simulation says when (a step never taken is never evaluated)
-    if not all(type(x) in (int, float) and float(x).is_integer() for x in (c0, b, d)):
-        return None
+    for x in (c0, b, d):
+        if type(x) not in (int, float) or not float(x).is_integer():
+            return None
     low = 0 if a.kind is ScalarKind.UINT else -_EXACT
     last = c0 + a.sign * d * (MAX_TRIPS + 1)
     if not (low <= c0 <= _EXACT and low <= last <= _EXACT):
         return None
     step = a.sign * d
-
-    def value(k: int) -> Value:  # the counter after k steps, as the simulation holds it
-        return c0 if k == 0 else _cast(c0 + k * step, a.kind)
+    compare, counter_left = a.compare, a.counter_left
 
     def holds(k: int) -> bool:
-        c = _cast(value(k), a.read)
-        return a.compare(c, b) if a.counter_left else a.compare(b, c)
+        # The simulation's counter after k steps is `_cast(c0 + k * step, kind)`, read as
+        # `_cast(..., read)` (read is kind); every such value lies between c0 and `last`, so it is an
+        # integer that float32 and int32 (uint32: not negative) hold exactly and the casts leave it
+        # as it is. Python compares ints and floats exactly: no cast is needed to get the same answer.
+        c = c0 + k * step
+        return compare(c, b) if counter_left else compare(b, c)
 
     first = 1 if test_after else 0  # a do loop's first pass runs untested
     if holds(first):
@@ -519,11 +541,12 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
 
 # --------------------------------------------------------------------------- while loops
 def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Siblings) -> int | None:
-    try:
-        if not _truthy(_eval(s.condition, dict(known.values), known)):
-            return 1 if isinstance(s, ir.DoWhile) else 0
-    except _NotConstant:
-        pass
+    if not _reads_body_local_first(s, known):
+        try:
+            if not _truthy(_eval(s.condition, dict(known.values), known)):
+                return 1 if isinstance(s, ir.DoWhile) else 0
+        except _NotConstant:
+            pass
     body = s.body.body if isinstance(s.body, ir.Block) else [s.body]
     read = _reads([s.condition], known)
     written = known.written(s.condition)
@@ -548,6 +571,18 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
         if trips is not None:
             return trips
     return None
+
+
+def _reads_body_local_first(s: ir.While | ir.DoWhile, known: _Known) -> bool:
+    """Whether the condition is `k OP ...` with `k` a local the body writes (a counting loop):
+    `_eval` of it would fail at its first operand (a written local is no constant, no single
+    definition, nothing consteval folds), so the test of a constant condition is skipped: its
+    raised and caught exception was a tenth of a while loop's search."""
+    c = s.condition
+    if type(c) is not ir.Binary or type(c.left) is not ir.VarRef:
+        return False
+    var = c.left.var
+    return var.kind is ir.VarKind.LOCAL and not var.is_const and id(var) in known.written(s.body)
 
 
 def _last_definition(siblings: Siblings, var: ir.Variable) -> ir.Expr | None:
@@ -575,7 +610,7 @@ def _last_definition(siblings: Siblings, var: ir.Variable) -> ir.Expr | None:
 def _has_continue(s: ir.Stmt) -> bool:
     if isinstance(s, ir.Continue):
         return True
-    if isinstance(s, ir.For | ir.While | ir.DoWhile):
+    if isinstance(s, LOOPS):
         return False  # a continue there belongs to the inner loop
     return any(_has_continue(c) for c in child_statements(s))
 
@@ -592,9 +627,11 @@ def _variables(e: ir.Expr) -> list[ir.Variable]:
     stack = [e]
     while stack:
         x = stack.pop()
-        if isinstance(x, ir.VarRef):
+        t = type(x)
+        if t is ir.VarRef:
             found[x.var] = None
-        stack.extend(reversed(children(x)))
+        elif t is not ir.Const:  # the leaves: no operands to ask `children` for
+            stack.extend(reversed(children(x)))
     return list(found)
 
 
@@ -615,9 +652,9 @@ def _reads(exprs: list[ir.Expr], known: _Known) -> dict[ir.Variable, None]:
     return found
 
 
-def _through_definitions(exprs: list[ir.Expr], known: _Known) -> set[ir.Variable]:
-    """The variables read through the single definitions the expressions use."""
-    direct = {v for e in exprs for v in known.variables(e)}
+def _through_definitions(direct: set[ir.Variable], known: _Known) -> set[ir.Variable]:
+    """The variables read through the single definitions of the variables `direct` (those that
+    expressions read)."""
     inner = [found[0] for v in direct if (found := known.definition(v)) is not None]
     return set(_reads(inner, known)) if inner else set()
 
@@ -705,7 +742,7 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
         args = [_eval(a, state, known, depth + 1) for a in e.args]
         return _cast(_INTRINSICS[e.name](*args), kind)
     folded = fold(e)  # `const` locals, constant arrays and what else consteval folds
-    if folded is not None and len(folded) == 1 and isinstance(folded[0], bool | int | float):
+    if folded is not None and len(folded) == 1 and isinstance(folded[0], _NUMBERS):
         return _cast(folded[0], kind)
     raise _NotConstant
 
@@ -729,7 +766,7 @@ def _value(e: ir.Expr, state: dict, known: _Known, depth: int) -> tuple[Value, .
     elif isinstance(e, ir.Convert) and e.mode is ir.ConvertMode.SPLAT and isinstance(t, VectorType):
         return (_cast(_eval(e.operand, state, known, depth + 1), t.kind),) * t.size
     folded = fold(e)
-    if folded is None or not all(isinstance(v, bool | int | float) for v in folded):
+    if folded is None or not all(isinstance(v, _NUMBERS) for v in folded):
         raise _NotConstant
     return folded
 

@@ -12,7 +12,7 @@ import math
 import re
 
 from .. import consteval, ir
-from ..ir_walk import has_effects
+from ..ir_walk import LVALUE_PARTS, has_effects
 from ..types import (
     SCALARS,
     ArrayType,
@@ -54,6 +54,13 @@ _ARITH = frozenset("+-*/%")
 _COMPARE = frozenset(("<", ">", "<=", ">=", "==", "!="))
 _BITS = frozenset(("&", "|", "^", "<<", ">>"))
 _LOGIC = frozenset(("&&", "||"))
+_BOOL = SCALARS[ScalarKind.BOOL]
+# isinstance tests' classes as tuples built once (a union written in the call is built at each call)
+_SELECTIONS = (ir.Swizzle, ir.MatrixElements)
+_ELEMENTS = (ir.Index, ir.Member)
+_SCALAR_OR_VECTOR = (ScalarType, VectorType)
+_CONVERTED = (ir.Convert, ir.Const, ir.Construct)
+_SIMPLE_ARGS = (ir.VarRef, ir.Const, *LVALUE_PARTS)
 _LITERAL_KINDS = {"": ScalarKind.FLOAT, "f": ScalarKind.FLOAT, "h": ScalarKind.HALF, "l": ScalarKind.DOUBLE}
 
 
@@ -81,6 +88,8 @@ def const_int(ctx: Ctx, e: ast.Expr) -> int | None:
 
 def coerce(ctx: Ctx, x: ir.Expr, dst: Type) -> ir.Expr:
     """Implicit conversion of `x` to `dst`; X3017 if HLSL refuses it."""
+    if x.type is dst:
+        return x  # what convert gives, without the call: most values already have their type
     out = convert(x, dst, ctx.diags)
     if out is None:
         ctx.diags.error("X3017", f"cannot implicitly convert from '{x.type}' to '{dst}'", x.span)
@@ -147,14 +156,14 @@ def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
 
 def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> ir.Expr:
     lt, rt = left.type, right.type
-    if (type(lt) is ScalarType and type(rt) is ScalarType and op in _ARITH
+    if (type(lt) is ScalarType and type(rt) is ScalarType and (op in _ARITH or op in _COMPARE)
             and lt.kind is not ScalarKind.BOOL and rt.kind is not ScalarKind.BOOL):
-        # scalar arithmetic on numbers (not bools), most of what long generated code does: the
-        # higher rank, the other side converted, none of the general path's tests
+        # scalar arithmetic and comparisons of numbers (not bools), most of what long generated
+        # code does: the higher rank, the other side converted, none of the general path's tests
         ct = lt if lt.kind >= rt.kind else rt
         a = left if lt is ct else coerce(ctx, left, ct)
         b = right if rt is ct else coerce(ctx, right, ct)
-        return ir.Binary(ct, e.span, op, a, b)
+        return ir.Binary(_BOOL if op in _COMPARE else ct, e.span, op, a, b)
     if is_error(left.type) or is_error(right.type):
         return error_expr(e.span)
     if not (is_numeric(left.type) and is_numeric(right.type)):
@@ -313,12 +322,12 @@ def lvalue_problem(x: ir.Expr) -> tuple[str, str] | None:
         if isinstance(v.type, SamplerType):
             return "X3025", "l-value specifies const object"
         return None
-    if isinstance(x, ir.Swizzle | ir.MatrixElements):
+    if isinstance(x, _SELECTIONS):
         items = x.components if isinstance(x, ir.Swizzle) else x.elements
         if len(set(items)) != len(items):
             return "X3025", _REPEATED
         return lvalue_problem(x.base)
-    if isinstance(x, ir.Index | ir.Member):
+    if isinstance(x, _ELEMENTS):
         return lvalue_problem(x.base)
     return "X3025", "l-value specifies const object"
 
@@ -337,7 +346,7 @@ def require_lvalue(ctx: Ctx, x: ir.Expr) -> bool:
 
 
 def _why(x: ir.Expr) -> list[tuple[str, object]]:
-    while isinstance(x, ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+    while isinstance(x, LVALUE_PARTS):
         items = x.components if isinstance(x, ir.Swizzle) else getattr(x, "elements", None)
         if items is not None and len(set(items)) != len(items):
             return [(_REPEATED_NOTE, x.span)]
@@ -363,7 +372,7 @@ def _member(ctx: Ctx, e: ast.Member) -> ir.Expr:
         elements = _matrix_elements(e.name, t)
         if elements is not None:
             return ir.MatrixElements(vector_or_scalar(t.kind, len(elements)), e.span, base, elements)
-    elif isinstance(t, ScalarType | VectorType):
+    elif isinstance(t, _SCALAR_OR_VECTOR):
         comps = _swizzle(e.name, shape(t)[1])
         if comps is not None:
             return ir.Swizzle(vector_or_scalar(t.kind, len(comps)), e.span, base, comps)
@@ -371,6 +380,7 @@ def _member(ctx: Ctx, e: ast.Member) -> ir.Expr:
     return error_expr(e.span)
 
 
+@functools.lru_cache(maxsize=512)  # a handful of names, asked once per member expression
 def _swizzle(name: str, size: int) -> tuple[int, ...] | None:
     if not 1 <= len(name) <= 4:
         return None
@@ -480,7 +490,7 @@ def _cast(ctx: Ctx, e: ast.Cast) -> ir.Expr:
         return error_expr(e.span)
     if out is x:
         return x
-    if isinstance(out, ir.Convert | ir.Const | ir.Construct):
+    if isinstance(out, _CONVERTED):
         out.span = e.span
     return out
 
@@ -654,7 +664,7 @@ def _require_out_arg(ctx: Ctx, a: ir.Expr) -> bool:
     problem = lvalue_problem(a)
     if problem is None:
         return True
-    if not isinstance(a, ir.VarRef | ir.Const | ir.Swizzle | ir.MatrixElements | ir.Index | ir.Member):
+    if not isinstance(a, _SIMPLE_ARGS):
         ctx.diags.error("X3025", "out parameters require l-value arguments", a.span)
     else:
         ctx.diags.error(problem[0], problem[1], a.span, *_why(a))

@@ -118,7 +118,17 @@ def convert(
     Implicit truncation warns X3206 at `span` (the expression by default), as fxc does.
     """
     src = expr.type
-    if src is dst or src == dst or type(src) is ErrorType or type(dst) is ErrorType:
+    if src is dst:
+        return expr
+    if type(src) is ScalarType and type(dst) is ScalarType:
+        # scalar to scalar, what most conversions in long code are (`x * 0.5 + 1`'s int): equal, or
+        # a change of kind, without the general path's tests (`_mode` gives KIND for these)
+        if src.kind is dst.kind:
+            return expr
+        if type(expr) is ir.Const:
+            return ir.Const(dst, expr.span, _const_values(expr.value, src, dst, ir.ConvertMode.KIND))
+        return ir.Convert(dst, expr.span, expr, ir.ConvertMode.KIND, explicit)
+    if src == dst or type(src) is ErrorType or type(dst) is ErrorType:
         return expr
     span = span or expr.span
     if is_numeric(src) and is_numeric(dst):
@@ -131,7 +141,7 @@ def convert(
                                                    ir.ConvertMode.RESHAPE):
             return ir.Const(dst, expr.span, _const_values(expr.value, src, dst, mode))
         return ir.Convert(dst, expr.span, expr, mode, explicit)
-    if explicit and is_scalar_like(src) and isinstance(dst, StructType | ArrayType):
+    if explicit and is_scalar_like(src) and isinstance(dst, (StructType, ArrayType)):
         return _zero_cast(expr, dst, diags)
     if explicit and is_numeric(src) and isinstance(dst, ArrayType):
         return _vector_to_array(expr, src, dst, diags)
@@ -177,10 +187,10 @@ def _vector_to_array(expr: ir.Expr, src: NumericType, dst: ArrayType, diags: Dia
     shaders use it). As for struct casts, only a value that reading twice cannot change is taken
     apart; else None (X3017)."""
     base = expr
-    while isinstance(base, ir.Member | ir.Swizzle):
+    while isinstance(base, (ir.Member, ir.Swizzle)):
         base = base.base
     element = dst.element
-    if not isinstance(base, ir.VarRef) or not isinstance(element, ScalarType | VectorType):
+    if not isinstance(base, ir.VarRef) or not isinstance(element, (ScalarType, VectorType)):
         return None
     per = component_count(element)
     if per * dst.length != component_count(src):
