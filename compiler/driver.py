@@ -30,6 +30,9 @@ class Compilation:
     module: ir.Module | None
     diagnostics: list[Diagnostic]
     slots: SlotEstimate | None = None  # the estimated instruction slots (compiler.limits)
+    # loops.loop_bounds(module), found once here for every later stage (the search walks every
+    # expression; the back ends would each run it again); None where no bounds were searched
+    bounds: dict | None = None
 
     @property
     def errors(self) -> list[Diagnostic]:
@@ -105,15 +108,16 @@ def _compile(text: str, filename: str, profile: str, entry: str, include_dirs: S
         if not diags.has_errors:
             module = check(unit, diags, profile=profile, entry=entry)
     slots = None
+    bounds = None
     if module is not None:
-        bounds = _check_unrolling(module, diags)
+        found = _check_unrolling(module, diags)
         if not diags.has_errors:  # fxc's optimiser warns (X4000) only about code that compiles
             # one search for the loop bounds serves every stage (it walks every expression)
-            bounds = loop_bounds(module) if bounds is None else bounds
+            bounds = loop_bounds(module) if found is None else found
             check_uninitialized(module, diags, bounds)
             if estimate:
                 slots = estimate_limits(module, diags, bounds)
-    return Compilation(source, module, list(diags), slots)
+    return Compilation(source, module, list(diags), slots, bounds)
 
 
 def estimate_limits(module: ir.Module, diags: Diagnostics, bounds: dict | None = None) -> SlotEstimate:

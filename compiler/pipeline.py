@@ -216,7 +216,7 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
         else:
             emitted = Diagnostics()
             try:
-                build.d3d9 = emit_d3d9(compilation.module, emitted)
+                build.d3d9 = emit_d3d9(compilation.module, emitted, bounds=_bounds(compilation))
             except Exception as e:
                 if not deferred:
                     raise
@@ -225,10 +225,10 @@ def _back_ends(compilation: Compilation, options: BuildOptions, bytecode: bytes 
                 # back end's recursion cannot follow) before any back end could fail on it
                 failed = e
             build.bytecode = build.d3d9.bytecode if build.d3d9 is not None else None
-    if deferred and (build.d3d9 is None or _may_execute_past_limit(compilation.module)):
+    if deferred and (build.d3d9 is None or _may_execute_past_limit(compilation.module, _bounds(compilation))):
         # the diagnostics compile_hlsl would have ended with, in their place
         estimated = Diagnostics()
-        compilation.slots = estimate_limits(compilation.module, estimated, loop_bounds(compilation.module))
+        compilation.slots = estimate_limits(compilation.module, estimated, _bounds(compilation))
         compilation.diagnostics.extend(estimated)
         build.diagnostics = list(compilation.diagnostics)
         if estimated.has_errors:  # refused before any back end, as compile_hlsl would have
@@ -264,12 +264,19 @@ def _add_emitted(emitted: Diagnostics, profile: str, diags: Diagnostics) -> None
                           f"count; {hint})", d.span)
 
 
-def _may_execute_past_limit(module: ir.Module) -> bool:
+def _bounds(compilation: Compilation) -> dict:
+    """The module's loop bounds: the driver's (searched once for every stage), else searched now."""
+    if compilation.bounds is None:
+        compilation.bounds = loop_bounds(compilation.module)
+    return compilation.bounds
+
+
+def _may_execute_past_limit(module: ir.Module, bounds: dict) -> bool:
     """Whether a .ps that fits its slots may still run past the profile's executed instructions
     (ps_3_0's 65535), which only the estimate counts (SZ5613): a loop of ps_3_0, which it may keep
     as a `rep`. Without loops the estimate executes what it lays out: past 65535, far past the
     slots (an error, for an estimate so far off the .ps that fits that no shader here comes near)."""
-    return limits_for(module.profile).executed is not None and bool(loop_bounds(module))
+    return limits_for(module.profile).executed is not None and bool(bounds)
 
 
 def _uncounted(profile: str) -> SlotEstimate:

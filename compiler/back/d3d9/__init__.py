@@ -72,28 +72,31 @@ class D3D9Shader:
         return self.report.temporaries
 
 
-def emit_d3d9(module: ir.Module, diags: Diagnostics | None = None, creator: str = CREATOR) -> D3D9Shader | None:
+def emit_d3d9(module: ir.Module, diags: Diagnostics | None = None, creator: str = CREATOR,
+              bounds: dict | None = None) -> D3D9Shader | None:
     """The module's pixel shader as D3D9 bytecode, or None (with the reason in `diags`) when the
     profile cannot express it: fxc's error where fxc has one (X5608 too many arithmetic slots,
     X5609 texture slots, X5426 dependent reads, X4505 temporaries, X5589 constants, X3535
-    bitwise operators, X3511 loops that cannot unroll, ...)."""
+    bitwise operators, X3511 loops that cannot unroll, ...). `bounds`: `loops.loop_bounds(module)`
+    where the caller has it (the driver's `Compilation.bounds`), else searched here."""
     diags = diags if diags is not None else Diagnostics()
+    bounds = loop_bounds(module) if bounds is None else bounds
     profile = "ps_3_0" if module.profile.startswith("ps_3") else "ps_2_0"
     sm3 = profile == "ps_3_0"
     span = module.entry.span if module.entry is not None else None
     if sm3:
         # Unrolled and flattened first (fxc's choice where it fits); past 512 slots, real loops.
         tried = Diagnostics()
-        shader = _emit(module, tried, creator, profile, span, real_loops=False)
+        shader = _emit(module, bounds, tried, creator, profile, span, real_loops=False)
         if shader is not None or not any(d.code == "X5608" for d in tried):
             for d in tried:
                 diags.add(d)
             return shader
-        return _emit(module, diags, creator, profile, span, real_loops=True)
-    return _emit(module, diags, creator, profile, span, real_loops=False)
+        return _emit(module, bounds, diags, creator, profile, span, real_loops=True)
+    return _emit(module, bounds, diags, creator, profile, span, real_loops=False)
 
 
-def _emit(module: ir.Module, diags: Diagnostics, creator: str, profile: str, span: object,
+def _emit(module: ir.Module, bounds: dict, diags: Diagnostics, creator: str, profile: str, span: object,
           real_loops: bool) -> D3D9Shader | None:
     sm3 = profile == "ps_3_0"
     try:
@@ -101,7 +104,7 @@ def _emit(module: ir.Module, diags: Diagnostics, creator: str, profile: str, spa
         # 1.7x of them over the library, so this far past 512 real loops are the only way to fit,
         # and the rest of the unrolling (hundreds of milliseconds) is wasted.
         max_code = UNROLLED_CODE if sm3 and not real_loops else MAX_CODE
-        lowering = Lowering(module, loop_bounds(module), UNROLL_LIMIT, real_loops, max_code)
+        lowering = Lowering(module, bounds, UNROLL_LIMIT, real_loops, max_code)
         try:
             lowering.run()
         except CodeTooLong:
