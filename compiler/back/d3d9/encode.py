@@ -10,6 +10,7 @@ fill), in ps_2_0 the first of the profile's swizzles that agrees with the lanes 
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 from ... import d3d9_bytecode as bc
@@ -70,26 +71,64 @@ def encode(profile: str, code: list[Inst], decls: Declarations, ctab: list[int])
     for number in sorted(decls.samplers):
         tokens += [bc.instruction_token(Op.DCL, 2), bc.sampler_decl_token(_TEXTURE_TYPES[decls.samplers[number]]),
                    bc.destination_token(bc.RegType.SAMPLER, number)]
+    memo = _Tokens()
     for inst in code:
-        tokens += instruction_tokens(inst, sm3)
+        tokens += instruction_tokens(inst, sm3, memo)
     tokens.append(bc.END_TOKEN)
     return tokens
 
 
-def instruction_tokens(inst: Inst, sm3: bool) -> list[int]:
+class _Tokens:
+    """The parameter tokens of one shader, each distinct one made once: a shader reads the same
+    few registers (c0.x, r0) over and over, and a token costs several calls to make."""
+
+    __slots__ = ("sources", "destinations")
+
+    def __init__(self) -> None:
+        self.sources: dict[tuple, int] = {}  # (kind, number, physical swizzle, neg, abs) -> token
+        self.destinations: dict[tuple, int] = {}  # (kind, number, physical mask, sat, pp) -> token
+
+
+_TEMP = bc.RegType.TEMP
+
+
+def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> list[int]:
+    memo = memo if memo is not None else _Tokens()
     params: list[int] = []
-    if inst.op is Op.TEXKILL:
+    op = inst.op
+    if op is Op.TEXKILL:
         reg, offset = _register(inst.srcs[0].reg)
         params.append(bc.destination_token(reg[0], reg[1], mask=0xF))
     else:
-        if inst.dst is not None:
-            params.append(_dst_token(inst))
+        dst = inst.dst
+        dst_offset = 0
+        if dst is not None:
+            (kind, number), offset = _register(dst.reg)
+            key = (kind, number, (dst.mask << offset) & 0xF, inst.sat, inst.pp)
+            token = memo.destinations.get(key)
+            if token is None:
+                token = memo.destinations[key] = _dst_token(inst)
+            params.append(token)
+            if op in COMPONENTWISE_OPS:  # lane k writes the register's component offset + k
+                dst_offset = offset
         srcs = inst.srcs
-        if inst.op is Op.SINCOS and sm3:
+        if op is Op.SINCOS and sm3:
             srcs = srcs[:1]
+        scalar = op in SCALAR_OPS
+        sources = memo.sources
         for i, src in enumerate(srcs):
-            params.append(_src_token(inst, i, src, sm3))
-    return [bc.instruction_token(inst.op, len(params), controls=inst.controls), *params]
+            (kind, number), src_offset = _register(src.reg)
+            lanes = src_lanes(inst, i)
+            if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
+                swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
+            else:
+                swizzle = _physical(src.swz, lanes, src_offset, dst_offset, scalar, sm3)
+            key = (kind, number, swizzle, src.neg, src.abs)
+            token = sources.get(key)
+            if token is None:
+                token = sources[key] = bc.source_token(kind, number, swizzle, _SOURCE_MODIFIER[(src.neg, src.abs)])
+            params.append(token)
+    return [bc.instruction_token(op, len(params), controls=inst.controls), *params]
 
 
 def _register(reg: VReg | Fixed | Lit) -> tuple[tuple[int, int], int]:
@@ -113,16 +152,24 @@ def physical_swizzle(inst: Inst, index: int, src: Src, sm3: bool) -> tuple[int, 
     """The token's swizzle: for each physical lane, the physical component it reads."""
     # the registers' offsets (callers have turned both registers into tokens: they are allocated)
     src_offset = src.reg.offset if isinstance(src.reg, VReg) else 0
-    lanes = src_lanes(inst, index)
     op = inst.op
     dst_offset = 0
     if op in COMPONENTWISE_OPS and inst.dst is not None and isinstance(inst.dst.reg, VReg):
         dst_offset = inst.dst.reg.offset
-    swz = src.swz
-    if len(lanes) == 4 and not src_offset and not dst_offset and op not in SCALAR_OPS:
-        return tuple(swz)  # every lane read, nothing moved: what the general case below gives
+    return _physical(src.swz, src_lanes(inst, index), src_offset, dst_offset, op in SCALAR_OPS, sm3)
+
+
+# A pure function of a small domain (a few hundred distinct questions over the library), asked
+# for every operand of every instruction: remembered.
+@functools.lru_cache(maxsize=4096)
+def _physical(swz: tuple[int, int, int, int], lanes: tuple[int, ...], src_offset: int, dst_offset: int,
+              scalar: bool, sm3: bool) -> tuple[int, int, int, int]:
+    """physical_swizzle of a source with virtual swizzle `swz` read in `lanes`; `scalar`: the
+    instruction is a scalar one (rcp, ...), which reads a replicate."""
+    if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
+        return tuple(swz)  # type: ignore[return-value]  # every lane read, nothing moved: what the general case below gives
     used = {k + dst_offset: src_offset + swz[k] for k in lanes}
-    if op in SCALAR_OPS or len(set(used.values())) == 1:
+    if scalar or len(set(used.values())) == 1:
         c = next(iter(used.values()))
         return (c, c, c, c)
     fill = tuple(used.get(p, p) for p in range(4))
@@ -132,12 +179,6 @@ def physical_swizzle(inst: Inst, index: int, src: Src, sm3: bool) -> tuple[int, 
         if all(pattern[p] == c for p, c in used.items()):
             return pattern
     return fill  # type: ignore[return-value]  # not expressible: the validator reports it
-
-
-def _src_token(inst: Inst, index: int, src: Src, sm3: bool) -> int:
-    (kind, number), _ = _register(src.reg)
-    swizzle = physical_swizzle(inst, index, src, sm3)
-    return bc.source_token(kind, number, swizzle, _SOURCE_MODIFIER[(src.neg, src.abs)])
 
 
 __all__ = ["Declarations", "encode", "instruction_tokens", "physical_swizzle", "mask_components"]
