@@ -27,11 +27,13 @@ class AllocationError(Exception):
 def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int]]]:
     """(components read, components written) of the virtual registers `inst` touches."""
     reads: list[tuple[VReg, int]] = []
+    texkill = inst.op is Op.TEXKILL
     for i, src in enumerate(inst.srcs):
         reg = src.reg
         if isinstance(reg, VReg):
             swz = src.swz
-            reads += [(reg, swz[k]) for k in (ALL_LANES if inst.op is Op.TEXKILL else src_lanes(inst, i))]
+            for k in ALL_LANES if texkill else src_lanes(inst, i):
+                reads.append((reg, swz[k]))
     dst = inst.dst
     if dst is not None and isinstance(dst.reg, VReg):
         return reads, [(dst.reg, k) for k in mask_components(dst.mask)]
@@ -45,15 +47,16 @@ def intervals(code: list[Inst]) -> dict[tuple[VReg, int], list[int]]:
     refs: dict[tuple[VReg, int], list[tuple[int, bool]]] = {}  # every reference: only loops need them
     for at, inst in enumerate(code):
         reads, writes = references(inst)
-        for keys, is_read in ((reads, True), (writes, False)):
-            for key in keys:
-                span = spans.get(key)
-                if span is None:
-                    spans[key] = [at, at]
-                else:  # references come in program order: the last one ends the span
-                    span[1] = at
-                if loops:
-                    refs.setdefault(key, []).append((at, is_read))
+        keys = reads + writes
+        for key in keys:
+            span = spans.get(key)
+            if span is None:
+                spans[key] = [at, at]
+            else:  # references come in program order: the last one ends the span
+                span[1] = at
+        if loops:
+            for j, key in enumerate(keys):
+                refs.setdefault(key, []).append((at, j < len(reads)))
     for start, end in loops:
         for key, rs in refs.items():
             inside = [(p, r) for p, r in rs if start < p < end]
@@ -124,35 +127,24 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
     for vid in sorted(vregs, key=lambda v: (start_of[v], v)):
         reg = vregs[vid]
         comps = sorted(comps_of[vid])
-        size = max(max(comps) + 1, reg.size)
-        offsets = [0] if reg.aligned else list(range(0, 4 - size + 1))
-        avoid = {vregs[o].phys for o in distinct.get(vid, ()) if o in vregs}
+        size = max(comps[-1] + 1, reg.size)
+        offsets = _ALIGNED if reg.aligned else _OFFSETS[size]
+        avoid = {vregs[o].phys for o in distinct[vid] if o in vregs} if vid in distinct else _NONE
         wanted = [(k, spans[(reg, k)]) for k in comps]
-
-        def fits(phys: int, wanted: list = wanted, offsets: list[int] = offsets, avoid: set[int] = avoid,
-                 start: int = start_of[vid]) -> int | None:
-            if phys in avoid:
-                return None
-            if phys == len(busy):
-                return offsets[0]
-            slots = busy[phys]
-            for off in offsets:
-                if all(_free(slots[off + k], span, start) for k, span in wanted):
-                    return off
-            return None
-
+        start = start_of[vid]
         phys = 0
         if vid in sensitive:
-            candidates = [p for p in range(min(len(busy) + 1, limit)) if fits(p) is not None]
+            candidates = [p for p in range(min(len(busy) + 1, limit)) if _fits(busy, p, wanted, offsets, avoid, start) is not None]
             if candidates:
                 phys = min(candidates, key=lambda p: (tainted[p] if p < len(tainted) else -1, p))
-        while (offset := fits(phys)) is None:
+        while (offset := _fits(busy, phys, wanted, offsets, avoid, start)) is None:
             phys += 1
         if phys == len(busy):
             busy.append([_Slot(), _Slot(), _Slot(), _Slot()])
             tainted.append(-1)
-        for k in comps:
-            busy[phys][offset + k].add(spans[(reg, k)])
+        slots = busy[phys]
+        for k, span in wanted:
+            slots[offset + k].add(span)
         reg.phys, reg.offset = phys, offset
         if texture_aware:  # the levels only steer where texture reads go
             level[vid] = _level(writers.get(vid, []), level, tainted[phys], len(comps) < 4)
@@ -197,14 +189,45 @@ class _Slot:
         self.starts.add(span[0])
 
 
-def _free(slot: _Slot, span: list[int], now: int) -> bool:
-    """Whether `span` fits the slot; `now`: the first write of the register being placed, which no
-    later placement starts before, so intervals that end by then can go."""
+_ALIGNED = (0,)
+_OFFSETS = {size: tuple(range(0, 4 - size + 1)) for size in range(1, 5)}  # where a vector of `size` may start
+_NONE: frozenset[int] = frozenset()
+
+
+def _fits(busy: list[list[_Slot]], phys: int, wanted: list[tuple[int, list[int]]], offsets: tuple[int, ...],
+          avoid: set[int] | frozenset[int], start: int) -> int | None:
+    """The first offset in register `phys` where every wanted (component, span) is free, or None.
+    `start`: the first write of the register being placed (see _clear). A span may not start
+    where another does; it fits at once where it starts after everything there ended (the
+    common answer, without a call: this runs for every register tried for every virtual
+    register); else it must overlap none of the intervals there."""
+    if phys in avoid:
+        return None
+    if phys == len(busy):
+        return offsets[0]
+    slots = busy[phys]
+    for off in offsets:
+        for k, span in wanted:
+            slot = slots[off + k]
+            s = span[0]
+            if s in slot.starts:
+                break
+            if slot.latest > s and not _clear(slot, span, start):
+                break
+        else:
+            return off
+    return None
+
+
+def _clear(slot: _Slot, span: list[int], now: int) -> bool:
+    """Whether `span` overlaps none of the slot's intervals (those that end by `now`, the first
+    write of the register being placed, go first: no later placement starts before it)."""
     s, e = span
-    if s in slot.starts:
-        return False
-    if slot.latest <= s:
-        return True
     if len(slot.intervals) > 8:
         slot.intervals = [iv for iv in slot.intervals if iv[1] > now]
-    return all(not (s < e2 and s2 < e) for s2, e2 in slot.intervals)
+    # a plain loop, not any() of a generator: this scan is the allocator's innermost loop, and the
+    # generator's frame makes the whole allocation a fifth slower
+    for s2, e2 in slot.intervals:  # noqa: SIM110
+        if s < e2 and s2 < e:
+            return False
+    return True
