@@ -18,7 +18,7 @@ from .front.preprocess import preprocess
 from .limits import SlotEstimate, check_limits
 from .loops import check_loops, loop_bounds
 from .source import SourceFile, Span
-from .tags import declared_entry, declared_profile
+from .tags import EarlyTags, declared_entry, declared_profile, early_tags
 from .uninit import check_uninitialized
 
 MAX_SOURCE_BYTES = 4 * 1024 * 1024
@@ -33,6 +33,9 @@ class Compilation:
     # loops.loop_bounds(module), found once here for every later stage (the search walks every
     # expression; the back ends would each run it again); None where no bounds were searched
     bounds: dict | None = None
+    # the main file's tags where the driver read them for <profile> / <entry> (compiler.effect
+    # reuses them rather than reading the file's `///` blocks again); None where it did not
+    tags: EarlyTags | None = None
 
     @property
     def errors(self) -> list[Diagnostic]:
@@ -99,8 +102,9 @@ def _compile(text: str, filename: str, profile: str, entry: str, include_dirs: S
              estimate: bool) -> Compilation:  # fmt: skip
     source = SourceFile(filename, text)
     diags = Diagnostics()
-    profile = declared_profile(source, profile, diags)
-    entry = declared_entry(source, entry, diags)
+    early = early_tags(source)  # one read of the tags for both (and for compiler.effect)
+    profile = declared_profile(source, profile, diags, early)
+    entry = declared_entry(source, entry, diags, early)
     tokens = preprocess(source, diags, include_dirs=include_dirs, defines=defines, read_file=read_file)
     module = None
     if not diags.has_errors:
@@ -117,7 +121,7 @@ def _compile(text: str, filename: str, profile: str, entry: str, include_dirs: S
             check_uninitialized(module, diags, bounds)
             if estimate:
                 slots = estimate_limits(module, diags, bounds)
-    return Compilation(source, module, list(diags), slots, bounds)
+    return Compilation(source, module, list(diags), slots, bounds, early)
 
 
 def estimate_limits(module: ir.Module, diags: Diagnostics, bounds: dict | None = None) -> SlotEstimate:

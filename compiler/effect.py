@@ -88,6 +88,10 @@ def effect_metadata(
     # Declarations the checker already warned about (WPF's register limits): not said twice.
     said = {(id(d.span.file), d.span.start) for d in getattr(compilation, "diagnostics", ()) if d.span}
     cache: dict[int, FileTags] = {}
+    early = getattr(compilation, "tags", None)  # the driver's reading of the main file's tags, if any
+    if early is not None and early.tags.source is source.origin:
+        cache[id(source.origin)] = early.tags
+        diags.extend(early.warnings)  # what read_tags would have said here
     header = _file_tags(source, cache, diags).class_tags
     profile = module.profile
 

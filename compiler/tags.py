@@ -23,7 +23,7 @@ import bisect
 import re
 from dataclasses import dataclass, field
 
-from .diagnostics import Diagnostics
+from .diagnostics import Diagnostic, Diagnostics
 from .source import SourceFile, Span
 
 CLASS_TAGS = ("class", "namespace", "description", "target", "profile", "entry")
@@ -59,9 +59,17 @@ class TagSet:
     """The tags of one block (or the class-level tags of a file), first of each name only."""
 
     tags: tuple[Tag, ...] = ()
+    # name -> the first tag of that name: compiler.effect asks for every tag name of every parameter
+    _by_name: dict[str, Tag] = field(init=False, repr=False, compare=False, hash=False)
+
+    def __post_init__(self) -> None:
+        by_name: dict[str, Tag] = {}
+        for t in self.tags:
+            by_name.setdefault(t.name, t)
+        object.__setattr__(self, "_by_name", by_name)
 
     def get(self, name: str) -> Tag | None:
-        return next((t for t in self.tags if t.name == name), None)
+        return self._by_name.get(name)
 
     def value(self, name: str) -> str | None:
         tag = self.get(name)
@@ -115,13 +123,33 @@ def _doc_blocks(source: SourceFile) -> list[tuple[int, list[tuple[int, str]]]]:
     return [(run[-1][0], [(offset, text) for _, offset, text in run]) for run in runs]
 
 
-def declared_profile(source: SourceFile, default: str, diags: Diagnostics) -> str:
+@dataclass(frozen=True)
+class EarlyTags:
+    """A file's tags read before type checking (for `<profile>` and `<entry>`), with the warnings
+    about their syntax: compiler.effect reports those when it needs the same tags, and reuses
+    this reading instead of parsing every `///` block again (compiler.driver keeps it)."""
+
+    tags: FileTags
+    warnings: tuple[Diagnostic, ...]
+
+
+def early_tags(source: SourceFile) -> EarlyTags | None:
+    """The file's tags where a `<profile>` or `<entry>` tag may be among them; None for the
+    other files (most: no read of the tags on every keystroke pause before type checking)."""
+    if "<profile" not in source.text and "<entry" not in source.text:
+        return None
+    warnings = Diagnostics()
+    return EarlyTags(read_tags(source, warnings), tuple(warnings))
+
+
+def declared_profile(source: SourceFile, default: str, diags: Diagnostics, early: EarlyTags | None = None) -> str:
     """The shader model the file's `<profile>` tag names, else `default` (the editor's setting,
     `--profile`). A value that is no profile warns at the tag and falls back to `default`.
+    `early`: `early_tags(source)` where the caller has it (else the tags are read here).
 
     Only that warning goes to `diags`: the tags' own syntax is reported once, by compiler.effect.
     """
-    tag = _class_tag(source, "profile")
+    tag = _class_tag(source, "profile", early)
     if tag is None:
         return default
     if tag.value in PROFILES:
@@ -132,10 +160,11 @@ def declared_profile(source: SourceFile, default: str, diags: Diagnostics) -> st
     return default
 
 
-def declared_entry(source: SourceFile, default: str, diags: Diagnostics) -> str:
+def declared_entry(source: SourceFile, default: str, diags: Diagnostics, early: EarlyTags | None = None) -> str:
     """The entry point the file's `<entry>` tag names (`/// <entry>PS</entry>`, as `fxc /E PS`),
-    else `default`. A value that is no identifier warns at the tag and falls back to `default`."""
-    tag = _class_tag(source, "entry")
+    else `default`. A value that is no identifier warns at the tag and falls back to `default`.
+    `early`: as for declared_profile."""
+    tag = _class_tag(source, "entry", early)
     if tag is None:
         return default
     if _IDENTIFIER.fullmatch(tag.value):
@@ -144,10 +173,12 @@ def declared_entry(source: SourceFile, default: str, diags: Diagnostics) -> str:
     return default
 
 
-def _class_tag(source: SourceFile, name: str) -> Tag | None:
+def _class_tag(source: SourceFile, name: str, early: EarlyTags | None) -> Tag | None:
     """One class-level tag, read before type checking (its syntax warnings are compiler.effect's)."""
     if f"<{name}" not in source.text:  # most files: no second read of the tags on every keystroke pause
         return None
+    if early is not None:
+        return early.tags.class_tags.get(name)
     return read_tags(source, Diagnostics()).class_tags.get(name)
 
 
@@ -163,7 +194,7 @@ def decode_entities(text: str) -> str:
             return m.group(0)
         return chr(code)
 
-    return _ENTITY.sub(one, text)
+    return _ENTITY.sub(one, text) if "&" in text else text  # most tag text has no entity
 
 
 def _is_skippable(text: str) -> bool:

@@ -100,6 +100,19 @@ def test_a_second_profile_tag_is_ignored_with_a_warning():
     assert [(d.code, d.span.line) for d in build.diagnostics] == [("SZ3004", 2)]
 
 
+def test_the_tags_read_for_the_profile_serve_the_metadata_with_their_warnings_once():
+    text = ("/// <profile>ps_3_0</profile>\n/// <summery>typo</summery>\n"
+            "/// <summary>How much</summary>\n/// <minValue>2</minValue>\nfloat Amount : register(c0);\n" + PLAIN)
+    build = build_effect(text, "Reused.fx", BuildOptions(profile="ps_2_0"))
+    assert build.compilation.tags is not None  # the driver's reading, which the metadata reused
+    assert [(d.code, d.span.line) for d in build.diagnostics] == [("SZ3001", 2)]
+    (amount,) = build.metadata.constants
+    assert (amount.summary, amount.minimum) == ("How much", (2.0,))
+    plain = build_effect(text.replace("/// <profile>ps_3_0</profile>\n", ""), "Plain.fx")
+    assert plain.compilation.tags is None  # no <profile> or <entry>: the metadata reads the tags
+    assert [(d.code, d.span.line) for d in plain.diagnostics] == [("SZ3001", 1)]
+
+
 def test_silverlight_with_a_ps_3_0_tag_still_warns_at_the_target_tag():
     text = "/// <target>Silverlight</target>\n/// <profile>ps_3_0</profile>\n" + PLAIN
     build = build_effect(text, "Sl.fx", BuildOptions(profile="ps_2_0"))

@@ -263,13 +263,16 @@ class Builder:
         """A component-wise instruction (add, mul, mad, min, max, frc, abs, cmp, dsx, dsy, mov) on
         values of equal length; lanes that fold or simplify cost nothing, equal lanes are shared."""
         n = len(args[0])
-        if op is Op.MAD and not sat and all(a == 0.0 and is_literal(a) for a in args[2]):
-                return self.componentwise(Op.MUL, args[:2])
+        if op is Op.MAD and not sat and all(isinstance(a, float) and a == 0.0 for a in args[2]):
+            return self.componentwise(Op.MUL, args[:2])
         results: list[Comp | None] = [None] * n
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
         homes = self._homes
+        # what _simplify needs of the opcode, looked up once for all lanes
+        fold = FOLD.get(op)
+        rule = None if sat else _RULES.get(op)
         for k, lane in enumerate(zip(*args, strict=False)):  # as args[i][k] for k < len(args[0])
-            r = _simplify(op, lane, sat)
+            r = _simplify(lane, fold, rule, sat)
             if r is not None:
                 results[k] = r
             else:
@@ -289,7 +292,8 @@ class Builder:
 
     def _instruction(self, op: Op, cols: list[list[Comp]], sat: bool = False, controls: int = 0,
                      size: int | None = None, aligned: bool = False) -> list[RegComp]:
-        key = (op, tuple(map(self._keys, cols)), sat, controls, size, self.partial)
+        keys = tuple(map(self._keys if self._homes else tuple, cols))  # (tuple: what _keys gives without homes)
+        key = (op, keys, sat, controls, size, self.partial)
         found = self._cse.get(key)
         if found is not None:
             return found
@@ -371,20 +375,20 @@ def _zero(c: Comp) -> bool:
     return is_literal(c) and c == 0.0
 
 
-def _simplify(op: Op, lane: tuple, sat: bool) -> Comp | None:
-    """The result of one lane when it needs no instruction, else None."""
+def _simplify(lane: tuple, fold: Callable[..., float] | None, rule: Callable[..., Comp | None] | None,
+              sat: bool) -> Comp | None:
+    """The result of one lane when it needs no instruction, else None. `fold`: the opcode's FOLD,
+    `rule`: its _RULES unless saturated (looked up by the caller, once for all lanes)."""
     for c in lane:
         if not isinstance(c, float):
             break
     else:  # all literals
-        fold = FOLD.get(op)
         if fold is not None:
             value = f32(fold(*lane))
             return min(max(value, 0.0), 1.0) if sat and not math.isnan(value) else (0.0 if sat else value)
-    if sat:
+    if rule is None:
         return None
-    rule = _RULES.get(op)  # one lookup instead of a chain of opcode tests per lane
-    return rule(*lane) if rule is not None else None
+    return rule(*lane)
 
 
 def _add_rule(a: Comp, b: Comp) -> Comp | None:
