@@ -20,8 +20,12 @@ class ConstantsExhausted(Exception):
     """The literals need more constant registers than the profile has left after the user's."""
 
 
+_FLOAT = struct.Struct("<f")
+_UINT = struct.Struct("<I")
+
+
 def _bits(v: float) -> int:
-    return struct.unpack("<I", struct.pack("<f", v))[0]
+    return _UINT.unpack(_FLOAT.pack(v))[0]
 
 
 class Pool:
@@ -37,8 +41,9 @@ class Pool:
         self.regs.append(entry)
         return entry
 
-    def place(self, needs: list[dict[int, float]], identity: list[bool]) -> list[tuple[int, tuple[int, ...], bool]]:
-        """Registers and swizzles for literal sources (lane -> value), all in one register if possible."""
+    def place(self, needs: list[dict[int, int]], identity: list[bool]) -> list[tuple[int, tuple[int, ...], bool]]:
+        """Registers and swizzles for literal sources (lane -> the value's float32 bits), all in one
+        register if possible."""
         for entry in self.regs:
             found = self._fit_all(entry, needs, identity)
             if found is not None:
@@ -59,7 +64,7 @@ class Pool:
         except ConstantsExhausted:
             return None
 
-    def _place_one(self, need: dict[int, float], identity: bool) -> tuple[int, tuple[int, ...], bool]:
+    def _place_one(self, need: dict[int, int], identity: bool) -> tuple[int, tuple[int, ...], bool]:
         for entry in self.regs:
             found = self._fit_all(entry, [need], [identity])
             if found is not None:
@@ -82,10 +87,10 @@ class Pool:
         slots[:] = trial
         return out
 
-    def _fit(self, slots: list[int | None], need: dict[int, float], identity: bool) -> tuple[tuple[int, ...], bool] | None:
-        """A swizzle reading `need` from these slots (filling free ones), or None."""
+    def _fit(self, slots: list[int | None], need: dict[int, int], identity: bool) -> tuple[tuple[int, ...], bool] | None:
+        """A swizzle reading `need` (lane -> bits) from these slots (filling free ones), or None."""
         lanes = sorted(need)
-        values = {lane: _bits(need[lane]) for lane in lanes}
+        values = need
         distinct = set(values.values())
         if len(distinct) == 1 and not identity:
             v = next(iter(distinct))
@@ -151,7 +156,9 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
             whole = _whole_register(inst, i, sm3)
             if whole:
                 lanes = [0, 1, 2, 3]
-            needs.append({lane: src.reg.values[lane] for lane in lanes})  # type: ignore[union-attr]
+            values = src.reg.values  # type: ignore[union-attr]
+            # as bits, once: each register tried compares them with its slots
+            needs.append({lane: _bits(values[lane]) for lane in lanes})
             identity.append(whole)
         placed = pool.place(needs, identity)
         for i, (number, swz, neg) in zip(literal, placed, strict=True):
