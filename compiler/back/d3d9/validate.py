@@ -223,6 +223,7 @@ class _Checker:
         outputs: dict[int, int] = {}
         deps: dict[tuple[int, int], int] = {}  # (temp, component) -> order of the texture reads it depends on
         profile = "ps_3_0" if self.sm3 else "ps_2_0"
+        report = self.r
         for inst in self.insts:
             op = inst.op
             info = bc.OPS[op]
@@ -235,7 +236,10 @@ class _Checker:
                 self.setup(inst)
                 continue
             setup_done = True
-            self.count(inst)
+            if info.texture:  # the slots it takes (inline: once per instruction of every shader)
+                report.texture += info.slots
+            else:
+                report.arithmetic += info.slots
             dynamic = bool(flow) and any(d for _, d in flow)
             if op in FLOW_OPS:
                 self.flow(inst, flow, dynamic)
@@ -253,7 +257,10 @@ class _Checker:
             rewrites = dst is not None and dst.kind == RT.TEMP and dst.number in self.written
             if dst is not None:
                 self.destination(inst, outputs, dynamic)
-            self.dependency(inst, deps, rewrites, lanes)
+            if op in TEXTURE_OPS or report.dependent_order >= 0:
+                # before the first texture read every value is of order -1, what `deps` holds for
+                # anything it has no entry for: nothing to track
+                self.dependency(inst, deps, rewrites, lanes)
         if flow:
             self.r.problems.append("flow control left open at the end")
         if not self.sm3:
@@ -273,13 +280,6 @@ class _Checker:
                                        "more than ps_2_0's third order")
         elif self.r.arithmetic + self.r.texture > 512:
             self.r.problems.append(f"{self.r.arithmetic + self.r.texture} instruction slots, more than ps_3_0's 512")
-
-    def count(self, inst: _Inst) -> None:
-        info = bc.OPS[inst.op]
-        if info.texture:
-            self.r.texture += info.slots
-        else:
-            self.r.arithmetic += info.slots
 
     # ------------------------------------------------------------------ setup
     def setup(self, inst: _Inst) -> None:
@@ -544,12 +544,10 @@ class _Checker:
                 for k in _mask_comps(dst.mask):
                     deps[(dst.number, k)] = order
             return
-        if dst is not None and dst.kind == RT.TEMP:
-            # before the first texture read every value is of order -1: no need to look
+        if dst is not None and dst.kind == RT.TEMP:  # (run calls this only after a texture read)
             value = -1
-            if self.r.dependent_order >= 0:
-                for src, reads in zip(inst.srcs, lanes, strict=True):
-                    value = max(value, _level(deps, src, reads))
+            for src, reads in zip(inst.srcs, lanes, strict=True):
+                value = max(value, _level(deps, src, reads))
             for k in _mask_comps(dst.mask):
                 deps[(dst.number, k)] = value
 
