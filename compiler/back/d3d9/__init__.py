@@ -140,12 +140,16 @@ def _emit(module: ir.Module, bounds: dict, diags: Diagnostics, creator: str, pro
         except AllocationError:
             raise BackendError("X4505", "maximum temp register index exceeded", span) from None
         code = [inst for inst in code if not is_noop(inst, sm3)]
-        inputs = _read_inputs(code, list(lowering.inputs.values()), sm3, span)
+        # the numbered registers the finished code reads, found once for the declarations, the
+        # constant table and the count of constants
+        read = {s.reg for inst in code for s in inst.srcs if isinstance(s.reg, Fixed)}
+        inputs = _read_inputs(read, list(lowering.inputs.values()), sm3, span)
     except BackendError as e:
         diags.error(e.code, e.message, e.span if e.span is not None else span)  # type: ignore[arg-type]
         return None
     decls = Declarations(defs=defs, defis=lowering.defis, inputs=inputs, samplers=dict(lowering.samplers))
-    ctab = constant_table(module, profile, code, creator, defined={number for number, _ in defs})
+    ctab = constant_table(module, profile, code, creator, defined={number for number, _ in defs},
+                          read={(r.file, r.number) for r in read})
     tokens = encode(profile, code, decls, ctab)
     data = bc.pack_tokens(tokens)
     report = validate(data)
@@ -154,17 +158,16 @@ def _emit(module: ir.Module, bounds: dict, diags: Diagnostics, creator: str, pro
         for code, message in refused:
             diags.error(code, message, span)  # type: ignore[arg-type]
         return None
-    constants = len({s.reg.number for inst in code for s in inst.srcs
-                     if isinstance(s.reg, Fixed) and s.reg.file is File.CONST} | {n for n, _ in defs})
+    constants = len({r.number for r in read if r.file is File.CONST} | {n for n, _ in defs})
     spans = tuple((inst.span, bc.OPS[inst.op].slots) for inst in code)
     return D3D9Shader(profile, data, report, constants, spans, tuple(code), tuple(defs))
 
 
-def _read_inputs(code: list[Inst], inputs: list, sm3: bool, span: object) -> list:
-    """The inputs the finished code reads, the ones to declare: an entry's input it never reads (a
-    vertex shader's POSITION beside the texture coordinate, which the front end leaves out with
-    SZ0503) gets no `dcl`, as in fxc's listings; ps_2_0 has no vPos or vFace to declare at all."""
-    read = {s.reg for inst in code for s in inst.srcs if isinstance(s.reg, Fixed)}
+def _read_inputs(read: set[Fixed], inputs: list, sm3: bool, span: object) -> list:
+    """The inputs the finished code reads (`read`: the numbered registers it reads), the ones to
+    declare: an entry's input it never reads (a vertex shader's POSITION beside the texture
+    coordinate, which the front end leaves out with SZ0503) gets no `dcl`, as in fxc's listings;
+    ps_2_0 has no vPos or vFace to declare at all."""
     kept = [i for i in inputs if i.reg in read]
     misc = next((i for i in kept if i.reg.file is File.MISC), None)
     if misc is not None and not sm3:  # the front end refuses such a read first (fxc's X4502)

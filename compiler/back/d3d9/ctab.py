@@ -59,11 +59,13 @@ def read_registers(code: list[Inst]) -> set[tuple[File, int]]:
 
 
 def constant_table(module: ir.Module, profile: str, code: list[Inst], creator: str,
-                   defined: set[int] | frozenset[int] = frozenset()) -> list[int]:
+                   defined: set[int] | frozenset[int] = frozenset(),
+                   read: set[tuple[File, int]] | None = None) -> list[int]:
     """The CTAB comment's tokens (comment token first), constants sorted by name as fxc sorts them,
     flagged D3DXSHADER_NO_PRESHADER as fxc flags a pixel shader without a preshader. `defined`:
-    the float registers the shader's `def`s fill (reading one reads a literal, not a uniform)."""
-    read = read_registers(code) - {(File.CONST, number) for number in defined}
+    the float registers the shader's `def`s fill (reading one reads a literal, not a uniform);
+    `read`: `read_registers(code)` where the caller has it."""
+    read = (read_registers(code) if read is None else read) - {(File.CONST, number) for number in defined}
     constants = []
     for var in module.uniforms:
         reg = var.register
