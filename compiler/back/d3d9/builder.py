@@ -371,8 +371,10 @@ class Builder:
         return self.emit(Inst(op, dst, srcs, **kwargs))  # type: ignore[arg-type]
 
 
+# The lane rules below test for literals with isinstance itself, not values.is_literal: they run
+# for every lane of every instruction, and the call costs more than the test.
 def _zero(c: Comp) -> bool:
-    return is_literal(c) and c == 0.0
+    return isinstance(c, float) and c == 0.0
 
 
 def _simplify(lane: tuple, fold: Callable[..., float] | None, rule: Callable[..., Comp | None] | None,
@@ -392,20 +394,20 @@ def _simplify(lane: tuple, fold: Callable[..., float] | None, rule: Callable[...
 
 
 def _add_rule(a: Comp, b: Comp) -> Comp | None:
-    if _zero(b):
+    if isinstance(b, float) and b == 0.0:
         return a
-    if _zero(a):
+    if isinstance(a, float) and a == 0.0:
         return b
     return None
 
 
 def _mul_rule(a: Comp, b: Comp) -> Comp | None:
     for x, y in ((a, b), (b, a)):
-        if is_literal(y):
+        if isinstance(y, float):
             if y == 1.0:
                 return x
             if y == -1.0:
-                return -x if is_literal(x) else x.negated()  # type: ignore[union-attr]
+                return -x if isinstance(x, float) else x.negated()
             if y == 0.0:
                 return 0.0
     return None
@@ -416,7 +418,7 @@ def _mad_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
 
 
 def _cmp_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
-    if is_literal(a):
+    if isinstance(a, float):
         return b if a >= 0 else c  # type: ignore[operator]
     if b == c:
         return b
