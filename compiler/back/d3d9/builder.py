@@ -178,6 +178,15 @@ class Builder:
         """One operand whose lane k reads comps[k] (k in `lanes`, default all): a literal vector, a
         swizzled register, or (when the components live apart) a gathered temporary.
         `identity`: the operand must read its register unswizzled (ps_2_0 texld coordinates)."""
+        if lanes is None and len(comps) == 1:
+            # most operands (three in five over the library): one component, read as a replicate,
+            # which every profile allows; what the general case below gives, without its loops
+            c = comps[0]
+            if isinstance(c, float):
+                return Src(Lit((c, 0.0, 0.0, 0.0)))
+            if not identity:
+                k = c.comp
+                return Src(c.reg, (k, k, k, k), c.neg, c.abs)
         lanes = range(len(comps)) if lanes is None else lanes
         # one pass over the lanes: all literals, or all of one register with the same modifiers?
         literals = False
@@ -265,12 +274,16 @@ class Builder:
         n = len(args[0])
         if op is Op.MAD and not sat and all(isinstance(a, float) and a == 0.0 for a in args[2]):
             return self.componentwise(Op.MUL, args[:2])
-        results: list[Comp | None] = [None] * n
-        pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
-        homes = self._homes
         # what _simplify needs of the opcode, looked up once for all lanes
         fold = FOLD.get(op)
         rule = None if sat else _RULES.get(op)
+        if n == 1:  # most calls (two in three over the library): one lane, nothing to share
+            lane = tuple(a[0] for a in args)
+            r = _simplify(lane, fold, rule, sat)
+            return (r if r is not None else self._instruction(op, [(c,) for c in lane], sat)[0],)
+        results: list[Comp | None] = [None] * n
+        pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
+        homes = self._homes
         for k, lane in enumerate(zip(*args, strict=False)):  # as args[i][k] for k < len(args[0])
             r = _simplify(lane, fold, rule, sat)
             if r is not None:
