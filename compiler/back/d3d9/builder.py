@@ -178,6 +178,15 @@ class Builder:
         """One operand whose lane k reads comps[k] (k in `lanes`, default all): a literal vector, a
         swizzled register, or (when the components live apart) a gathered temporary.
         `identity`: the operand must read its register unswizzled (ps_2_0 texld coordinates)."""
+        if lanes is None and len(comps) == 1:
+            # most operands (three in five over the library): one component, read as a replicate,
+            # which every profile allows; what the general case below gives, without its loops
+            c = comps[0]
+            if isinstance(c, float):
+                return Src(Lit((c, 0.0, 0.0, 0.0)))
+            if not identity:
+                k = c.comp
+                return Src(c.reg, (k, k, k, k), c.neg, c.abs)
         lanes = range(len(comps)) if lanes is None else lanes
         # one pass over the lanes: all literals, or all of one register with the same modifiers?
         literals = False
@@ -263,13 +272,20 @@ class Builder:
         """A component-wise instruction (add, mul, mad, min, max, frc, abs, cmp, dsx, dsy, mov) on
         values of equal length; lanes that fold or simplify cost nothing, equal lanes are shared."""
         n = len(args[0])
-        if op is Op.MAD and not sat and all(a == 0.0 and is_literal(a) for a in args[2]):
-                return self.componentwise(Op.MUL, args[:2])
+        if op is Op.MAD and not sat and all(isinstance(a, float) and a == 0.0 for a in args[2]):
+            return self.componentwise(Op.MUL, args[:2])
+        # what _simplify needs of the opcode, looked up once for all lanes
+        fold = FOLD.get(op)
+        rule = None if sat else _RULES.get(op)
+        if n == 1:  # most calls (two in three over the library): one lane, nothing to share
+            lane = tuple(a[0] for a in args)
+            r = _simplify(lane, fold, rule, sat)
+            return (r if r is not None else self._instruction(op, [(c,) for c in lane], sat)[0],)
         results: list[Comp | None] = [None] * n
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
         homes = self._homes
         for k, lane in enumerate(zip(*args, strict=False)):  # as args[i][k] for k < len(args[0])
-            r = _simplify(op, lane, sat)
+            r = _simplify(lane, fold, rule, sat)
             if r is not None:
                 results[k] = r
             else:
@@ -289,7 +305,8 @@ class Builder:
 
     def _instruction(self, op: Op, cols: list[list[Comp]], sat: bool = False, controls: int = 0,
                      size: int | None = None, aligned: bool = False) -> list[RegComp]:
-        key = (op, tuple(map(self._keys, cols)), sat, controls, size, self.partial)
+        keys = tuple(map(self._keys if self._homes else tuple, cols))  # (tuple: what _keys gives without homes)
+        key = (op, keys, sat, controls, size, self.partial)
         found = self._cse.get(key)
         if found is not None:
             return found
@@ -367,41 +384,43 @@ class Builder:
         return self.emit(Inst(op, dst, srcs, **kwargs))  # type: ignore[arg-type]
 
 
+# The lane rules below test for literals with isinstance itself, not values.is_literal: they run
+# for every lane of every instruction, and the call costs more than the test.
 def _zero(c: Comp) -> bool:
-    return is_literal(c) and c == 0.0
+    return isinstance(c, float) and c == 0.0
 
 
-def _simplify(op: Op, lane: tuple, sat: bool) -> Comp | None:
-    """The result of one lane when it needs no instruction, else None."""
+def _simplify(lane: tuple, fold: Callable[..., float] | None, rule: Callable[..., Comp | None] | None,
+              sat: bool) -> Comp | None:
+    """The result of one lane when it needs no instruction, else None. `fold`: the opcode's FOLD,
+    `rule`: its _RULES unless saturated (looked up by the caller, once for all lanes)."""
     for c in lane:
         if not isinstance(c, float):
             break
     else:  # all literals
-        fold = FOLD.get(op)
         if fold is not None:
             value = f32(fold(*lane))
             return min(max(value, 0.0), 1.0) if sat and not math.isnan(value) else (0.0 if sat else value)
-    if sat:
+    if rule is None:
         return None
-    rule = _RULES.get(op)  # one lookup instead of a chain of opcode tests per lane
-    return rule(*lane) if rule is not None else None
+    return rule(*lane)
 
 
 def _add_rule(a: Comp, b: Comp) -> Comp | None:
-    if _zero(b):
+    if isinstance(b, float) and b == 0.0:
         return a
-    if _zero(a):
+    if isinstance(a, float) and a == 0.0:
         return b
     return None
 
 
 def _mul_rule(a: Comp, b: Comp) -> Comp | None:
     for x, y in ((a, b), (b, a)):
-        if is_literal(y):
+        if isinstance(y, float):
             if y == 1.0:
                 return x
             if y == -1.0:
-                return -x if is_literal(x) else x.negated()  # type: ignore[union-attr]
+                return -x if isinstance(x, float) else x.negated()
             if y == 0.0:
                 return 0.0
     return None
@@ -412,7 +431,7 @@ def _mad_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
 
 
 def _cmp_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
-    if is_literal(a):
+    if isinstance(a, float):
         return b if a >= 0 else c  # type: ignore[operator]
     if b == c:
         return b
