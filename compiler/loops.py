@@ -37,6 +37,11 @@ from .types import ScalarKind, ScalarType, VectorType
 MAX_TRIPS = 4096  # a counting loop running longer than this is treated as unbounded
 UNROLL_LIMIT = 1024  # fxc gives up unrolling after this many iterations
 MAX_COMBINATIONS = 4096  # outer-counter value combinations tried for a nested bound
+# Steps of the simulation (and counter values collected for inner loops) one file's search may
+# take: a nest of two loops each about MAX_TRIPS long that arithmetic cannot count (a `!=` test,
+# mixed int/uint counters, a triangular bound) simulated every outer value, millions of steps
+# (minutes). Past the budget a loop has no static bound, as fxc gives up on such nests.
+MAX_WORK = 1 << 16
 
 Loop = ir.For | ir.While | ir.DoWhile
 _WHILES = (ir.While, ir.DoWhile)
@@ -46,6 +51,20 @@ Value = bool | int | float
 
 class _NotConstant(Exception):
     pass
+
+
+class _Work:
+    """What is left of MAX_WORK for one module's search (shared by all its `_Known`s)."""
+
+    __slots__ = ("left",)
+
+    def __init__(self) -> None:
+        self.left = MAX_WORK
+
+    def spend(self, steps: int) -> bool:
+        """Take `steps` from the budget; False once it is spent."""
+        self.left -= steps
+        return self.left >= 0
 
 
 def loop_bounds(module: ir.Module) -> dict[Loop, int | None]:
@@ -63,9 +82,10 @@ def _search(module: ir.Module) -> dict[Loop, int | None]:
     written = {id(fn): _written(fn.body, memo) for fn in module.functions if fn.body is not None}
     consts = _constant_globals(module, written)
     found: dict[Loop, int | None] = {}
+    work = _Work()
     for fn in module.functions:
         if fn.body is not None:
-            known = _Known(consts, _single_definitions(fn.body, written[id(fn)]), written_by=memo)
+            known = _Known(consts, _single_definitions(fn.body, written[id(fn)]), written_by=memo, work=work)
             _walk(fn.body, {}, known, found, [])
     return found
 
@@ -152,18 +172,19 @@ class _Known:
     read_by: dict[int, list[ir.Variable]] = field(default_factory=dict, compare=False)
     # id of a statement or expression -> `written_variables` of it, shared likewise (`written`)
     written_by: dict[int, set[int]] = field(default_factory=dict, compare=False)
+    work: _Work = field(default_factory=_Work, compare=False)  # the module's, shared likewise
 
     def with_before(self, before: dict[ir.Variable, ir.Expr]) -> _Known:
-        return _Known(self.values, self.definitions, before, self.read_by, self.written_by) if before else self
+        return _Known(self.values, self.definitions, before, self.read_by, self.written_by, self.work) if before else self
 
     def definition(self, var: ir.Variable) -> tuple[ir.Expr, _Known] | None:
         """The expression `var` holds, and what that expression may be evaluated with."""
         if var in self.before:
             return self.before[var], _Known(self.values, self.definitions, read_by=self.read_by,
-                                            written_by=self.written_by)
+                                            written_by=self.written_by, work=self.work)
         if var in self.definitions:
             return self.definitions[var], _Known(self.values, self.definitions, read_by=self.read_by,
-                                                 written_by=self.written_by)
+                                                 written_by=self.written_by, work=self.work)
         return None
 
     def variables(self, e: ir.Expr) -> list[ir.Variable]:
@@ -397,6 +418,7 @@ def _simulate(
     best = 0
     values: dict[ir.Variable, set[Value]] = {c: set() for c in starts}
     affine = _affine(starts, condition, steps, known)
+    work = known.work
     for combo in combos:
         state: dict[ir.Variable, Value | tuple[Value, ...]] = {**known.values, **dict(zip(used, combo, strict=True))}
         try:
@@ -405,11 +427,12 @@ def _simulate(
             kept = values if values_wanted else None
             counted = _count_affine(affine, state, known, test_after, kept) if affine is not None else None
             if counted is not None:
-                if counted > MAX_TRIPS:
+                if counted > MAX_TRIPS or not work.spend(1 + counted if values_wanted else 1):
                     return None, {}
                 best = max(best, counted)
                 continue
             trips = 0
+            cap = min(MAX_TRIPS, work.left - 1)  # past it: no static count, or the budget is spent
             first = test_after
             while first or _truthy(_eval(condition, state, known)):
                 first = False
@@ -417,10 +440,11 @@ def _simulate(
                     for counter in starts:
                         values[counter].add(state[counter])  # type: ignore[arg-type]
                 trips += 1
-                if trips > MAX_TRIPS:
+                if trips > cap:
                     return None, {}
                 for counter, step in steps:
                     state[counter] = _eval(step, state, known)
+            work.spend(1 + trips)
         except _NotConstant:
             return None, {}
         best = max(best, trips)

@@ -240,3 +240,41 @@ def test_a_loop_of_thousands_of_trips_is_counted_without_a_step_per_trip(monkeyp
     found = loop_bounds(m)
     assert sorted(found.values()) == [3999, 4000]
     assert calls < 200  # a binary search of the first failing value, not 8000 simulated steps
+
+
+@pytest.mark.parametrize(
+    "nest",
+    [
+        # a test arithmetic cannot count (`!=`) against every value of an outer counter
+        "for (int i = 0; i < 4000; i++) { for (int j = 0; j != i; j++) s += 1; }",
+        # a triangular bound read across int and uint (simulated), three deep
+        "for (uint i = 1; i <= 4096; ++i) { for (int j = 8; j <= i; j = 1 + j) {"
+        " uint k = 4097; while (k < j) { s += 1; k = 1 + k; } } }",
+    ],
+)
+def test_a_nest_of_millions_of_simulated_steps_stops_at_the_work_budget(nest, monkeypatch):
+    from shazzam.compiler import loops
+
+    m = module(nest)
+    steps = 0
+    real = loops._eval
+
+    def counted(*args, **kwargs):
+        nonlocal steps
+        steps += 1
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(loops, "_eval", counted)
+    found = loop_bounds(m)
+    outer, *inner = (found[loop] for loop in sorted(found, key=lambda s: s.span.start))
+    assert outer in (4000, 4096) and inner and all(t is None for t in inner)  # no static count: as fxc gives up
+    assert steps < 8 * loops.MAX_WORK  # millions without the budget (minutes)
+
+
+def test_the_work_budget_is_shared_by_every_loop_of_the_file(monkeypatch):
+    from shazzam.compiler import loops
+
+    nest = "for (int i = 0; i < 300; i++) { for (int j = 0; j != i; j++) s += 1; }"
+    assert bounds(nest) == [300, 299]  # 45,000 steps: within the budget
+    monkeypatch.setattr(loops, "MAX_WORK", 60_000)
+    assert bounds(nest + nest) == [300, 299, 300, None]  # the second nest finds the budget spent

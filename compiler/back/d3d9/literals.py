@@ -24,7 +24,7 @@ _FLOAT = struct.Struct("<f")
 _UINT = struct.Struct("<I")
 
 
-def _bits(v: float) -> int:
+def float32_bits(v: float) -> int:
     return _UINT.unpack(_FLOAT.pack(v))[0]
 
 
@@ -158,7 +158,7 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
                 lanes = [0, 1, 2, 3]
             values = src.reg.values  # type: ignore[union-attr]
             # as bits, once: each register tried compares them with its slots
-            needs.append({lane: _bits(values[lane]) for lane in lanes})
+            needs.append({lane: float32_bits(values[lane]) for lane in lanes})
             identity.append(whole)
         placed = pool.place(needs, identity)
         for i, (number, swz, neg) in zip(literal, placed, strict=True):

@@ -283,10 +283,10 @@ def _mad_swizzle(swz: tuple[int, ...], reg_lanes: tuple[int, ...], lanes: tuple[
 
 def _one_register(needs: list[dict[int, float]], sm3: bool) -> bool:
     """Whether the profile can read these literal sources from one constant register."""
-    from .literals import ConstantsExhausted, Pool
+    from .literals import ConstantsExhausted, Pool, float32_bits
 
     try:
-        Pool([0], sm3).place(needs, [False] * len(needs))
+        Pool([0], sm3).place([{k: float32_bits(v) for k, v in n.items()} for n in needs], [False] * len(needs))
     except ConstantsExhausted:
         return False
     return True
