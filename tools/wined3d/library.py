@@ -4,8 +4,10 @@ HLSL, with the same inputs and parameter defaults.
 
     .venv/bin/python tools/wined3d/library.py [--profile ps_2_0] [SAMPLE.fx ...]
 
-prints one line a sample and profile: `ok` (loaded, rendered within 1/255 everywhere), `differs`
-(by how much, how many pixels), `refused` (by our back end: fxc's error), `failed` (by
+prints one line a sample and profile: `ok` (loaded, rendered within 1/255 everywhere), `edges`
+(differs beyond 1/255 only at pixels where the float64 reference itself jumps beyond 1/255 under a
+float32-sized nudge: discontinuities of the effect, explain.py), `differs` (a real mismatch: by how
+much, how many pixels, which are not at discontinuities), `refused` (by our back end: fxc's error), `failed` (by
 CreatePixelShader or psrender), and a summary. Needs wine64, mingw-w64 and Xvfb (README.md);
 bench/d3d9_bench.py reports the same figures where they are installed.
 """
@@ -25,6 +27,7 @@ HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 sys.path.insert(0, str(HERE))
 
+from explain import explain  # noqa: E402
 from wined3d import Job, PsRender, available  # noqa: E402
 
 SIZE = (48, 32)
@@ -34,9 +37,11 @@ SIZE = (48, 32)
 class Outcome:
     sample: str
     profile: str
-    status: str  # 'ok', 'differs', 'refused', 'failed', 'other profile'
+    status: str  # 'ok', 'edges', 'differs', 'refused', 'failed', 'other profile'
     detail: str = ""
     worst: int = 0  # largest difference, in 1/255
+    differing: int = 0  # pixels beyond 1/255
+    at_discontinuities: int = 0  # of those, where the reference itself jumps (explain.py)
 
 
 def picture(w: int, h: int, seed: int) -> np.ndarray:
@@ -59,7 +64,7 @@ def compare(renderer, runner: PsRender, paths: Iterable[Path], profiles: Iterabl
 
     outcomes: list[Outcome | None] = []
     jobs: list[Job] = []
-    pending: list[tuple[int, str, str, np.ndarray]] = []
+    pending: list[tuple[int, str, str, np.ndarray, object, dict]] = []
     for path in paths:
         name = path.relative_to(REPO / "samples").as_posix() if path.is_relative_to(REPO / "samples") else path.name
         for profile in profiles:
@@ -86,20 +91,31 @@ def compare(renderer, runner: PsRender, paths: Iterable[Path], profiles: Iterabl
             for reg, image in inputs.items():
                 effect.set_input(reg, image)
             preview = effect.render(size)
-            pending.append((len(outcomes), name, profile, preview))
+            pending.append((len(outcomes), name, profile, preview, b, inputs))
             outcomes.append(None)
             jobs.append(Job(shader.bytecode, size, inputs, floats, ints, bools))
     results = runner.render(jobs) if jobs else []
-    for (at, name, profile, preview), result in zip(pending, results, strict=True):
+    for (at, name, profile, preview, b, inputs), result in zip(pending, results, strict=True):
         if isinstance(result, str):
             outcomes[at] = Outcome(name, profile, "failed", result)
             continue
-        diff = np.abs(result.astype(int) - preview.astype(int))
-        worst = int(diff.max())
-        off = int((diff > 1).any(axis=-1).sum())
-        outcomes[at] = Outcome(name, profile, "ok" if worst <= 1 else "differs",
-                               "" if worst <= 1 else f"{off} of {diff.shape[0] * diff.shape[1]} pixels", worst)
+        outcomes[at] = judge(name, profile, result, preview, b, inputs)
     return [o for o in outcomes if o is not None]
+
+
+def judge(name: str, profile: str, got: np.ndarray, preview: np.ndarray, b, inputs: dict) -> Outcome:
+    """One render's outcome; differing pixels are split by the reference (explain.py)."""
+    worst = int(np.abs(got.astype(int) - preview.astype(int)).max())
+    if worst <= 1:
+        return Outcome(name, profile, "ok")
+    s = explain(got, preview, b.compilation.module, b.metadata, inputs)
+    of = f"{s.differing} of {got.shape[0] * got.shape[1]} pixels"
+    if s.only_discontinuities:
+        return Outcome(name, profile, "edges", f"{of}, all at discontinuities of the effect", worst,
+                       s.differing, s.at_discontinuities)
+    where = " ".join(f"({x},{y})" for x, y in s.real[:8]) + (" ..." if len(s.real) > 8 else "")
+    return Outcome(name, profile, "differs", f"{of}, {s.at_discontinuities} at discontinuities, "
+                   f"{len(s.real)} not: {where}", worst, s.differing, s.at_discontinuities)
 
 
 def summary(outcomes: list[Outcome]) -> str:
@@ -107,8 +123,12 @@ def summary(outcomes: list[Outcome]) -> str:
     for profile in sorted({o.profile for o in outcomes}):
         mine = [o for o in outcomes if o.profile == profile and o.status != "other profile"]
         ok = sum(o.status == "ok" for o in mine)
-        emitted = sum(o.status in ("ok", "differs", "failed") for o in mine)
-        lines.append(f"{profile}: {ok} of {emitted} emitted .ps load and render within 1/255 in wined3d "
+        edges = [o for o in mine if o.status == "edges"]
+        real = sum(o.status == "differs" for o in mine)
+        emitted = sum(o.status in ("ok", "edges", "differs", "failed") for o in mine)
+        lines.append(f"{profile}: {ok} of {emitted} emitted .ps load and render within 1/255 in wined3d, "
+                     f"{len(edges)} more differ only at discontinuities of the effect "
+                     f"({sum(o.differing for o in edges)} pixels), {real} differ elsewhere "
                      f"({len(mine)} samples for this profile, {len(mine) - emitted} refused by the back end)")
     return "\n".join(lines)
 
@@ -137,7 +157,7 @@ def main(argv: list[str] | None = None) -> int:
         if o.status != "other profile":
             print(f"{o.status:8} {o.profile} {o.sample} {o.detail}".rstrip())
     print(summary(outcomes))
-    return 0 if all(o.status in ("ok", "refused", "other profile") for o in outcomes) else 1
+    return 0 if all(o.status in ("ok", "edges", "refused", "other profile") for o in outcomes) else 1
 
 
 if __name__ == "__main__":

@@ -1,0 +1,100 @@
+"""Which of a sample's differing pixels sit on a discontinuity of the effect itself.
+
+A pixel where wined3d and our preview disagree by more than 1/255 is *at a discontinuity* when the
+project's float64 numpy reference (compiler/back/reference.py) moves it by more than 1/255 under
+a perturbation no renderer is held to:
+
+- the same program computed in float32;
+- TEXCOORD0 moved a few float32 steps (1 and 16 steps, about 1e-6 near uv = 1, along each axis,
+  1 step along each diagonal): a GPU interpolates uv only to within about a step;
+- one input's sampled colour moved 1 or 16 float32 steps (a relative 1e-6), its rgb and its alpha
+  separately: the bytes are the same in both renderers, but a `c.rgb / c.a`, a `pow` (exp2 of
+  log2 on a GPU) or a sum of two inputs is computed to within a few steps, not exactly, so a
+  value that lands exactly on a `step`/`floor` edge (75/120 = 0.625, 60/120 = 0.5) may fall
+  either side of it.
+
+Where a `floor`, a posterize level or a threshold lands exactly on such an edge either side is
+right. A differing pixel that no perturbation moves is a real mismatch. The reference is the
+judge; its unperturbed inputs are the 8-bit pictures both renderers get, filtered as an RGBA8
+texture is (`unorm8_filtering`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+from shazzam.compiler import ir
+from shazzam.compiler.metadata import EffectMetadata
+from shazzam.runtime.oracle import render_reference
+from shazzam.runtime.precision_report import sensitive_pixels
+
+# TEXCOORD0 nudges in float32 steps of (u, v): one step each way on each axis and diagonal, and
+# 16 steps on each axis (16 ulps of a uv in 0.5..1 is about 1e-6).
+UV_STEPS = (
+    (1, 0), (-1, 0), (0, 1), (0, -1),
+    (1, 1), (-1, -1), (1, -1), (-1, 1),
+    (16, 0), (-16, 0), (0, 16), (0, -16),
+)  # fmt: skip
+INPUT_STEPS = (1, -1, 16, -16)  # float32 steps of one input's rgb, or of its alpha
+
+
+@dataclass(frozen=True)
+class Split:
+    differing: int  # pixels beyond 1/255 between the two renders
+    at_discontinuities: int  # of those, pixels the reference itself moves beyond 1/255
+    real: tuple[tuple[int, int], ...]  # (x, y) of the others: real mismatches
+
+    @property
+    def only_discontinuities(self) -> bool:
+        return self.differing > 0 and not self.real
+
+
+def differing_pixels(got: np.ndarray, want: np.ndarray) -> np.ndarray:
+    """(h, w) pixels of two RGBA8 renders more than 1/255 apart in some channel."""
+    return (np.abs(got.astype(int) - want.astype(int)) > 1).any(axis=-1)
+
+
+def split(differing: np.ndarray, discontinuous: np.ndarray) -> Split:
+    """Split the `differing` mask by the reference's `discontinuous` mask."""
+    ys, xs = np.nonzero(differing & ~discontinuous)
+    return Split(int(differing.sum()), int((differing & discontinuous).sum()),
+                 tuple(zip(xs.tolist(), ys.tolist(), strict=True)))
+
+
+def discontinuities(module: ir.Module, metadata: EffectMetadata, size: tuple[int, int],
+                    inputs: Mapping[int, np.ndarray], values: Mapping[str, object] | None = None) -> np.ndarray:
+    """(h, w) pixels whose reference output moves beyond 1/255 under float32 or a uv nudge."""
+    def reference(**kwargs) -> np.ndarray:
+        kwargs.setdefault("inputs", inputs)
+        return render_reference(module, metadata, size, values=values, unorm8_filtering=True, **kwargs)
+
+    exact = reference()
+    perturbed = [reference(dtype=np.float32)] + [reference(uv_ulps=step) for step in UV_STEPS]
+    for register in inputs:
+        for channels in (slice(0, 3), slice(3, 4)):
+            for steps in INPUT_STEPS:
+                moved = dict(inputs)
+                moved[register] = nudged(inputs[register], channels, steps)
+                perturbed.append(reference(inputs=moved))
+    return sensitive_pixels(exact, perturbed)
+
+
+def nudged(image: np.ndarray, channels: slice, steps: int) -> np.ndarray:
+    """An RGBA8 picture as float32 0..1 with `channels` moved `steps` float32 steps (down if < 0)."""
+    out = (image.astype(np.float64) / 255.0).astype(np.float32)
+    toward = np.float32(np.inf if steps > 0 else -np.inf)
+    for _ in range(abs(steps)):
+        out[..., channels] = np.nextafter(out[..., channels], toward)
+    return out
+
+
+def explain(got: np.ndarray, want: np.ndarray, module: ir.Module, metadata: EffectMetadata,
+            inputs: Mapping[int, np.ndarray], values: Mapping[str, object] | None = None) -> Split:
+    """The split of two RGBA8 renders' differing pixels (h, w, 4 each) for this effect."""
+    differing = differing_pixels(got, want)
+    if not differing.any():
+        return Split(0, 0, ())
+    size = (got.shape[1], got.shape[0])
+    return split(differing, discontinuities(module, metadata, size, inputs, values))
