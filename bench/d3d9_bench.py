@@ -110,13 +110,19 @@ def _wined3d(renderer) -> tuple[str, list] | None:
             outcomes = library.compare(renderer, runner, sorted((REPO / "samples").rglob("*.fx")), PROFILES)
         finally:
             runner.close()
+    edges = [f"{o.sample} {o.profile} ({o.differing} px, up to {o.worst}/255)" for o in outcomes
+             if o.status == "edges"]
     differs = [f"{o.sample} {o.profile} ({o.detail}, up to {o.worst}/255)" for o in outcomes
                if o.status == "differs"]
     failed = [f"{o.sample} {o.profile}: {o.detail}" for o in outcomes if o.status == "failed"]
     text = ["**In Wine's Direct3D 9** (wined3d on llvmpipe, `tools/wined3d/library.py`, "
             f"{library.SIZE[0]}x{library.SIZE[1]}, defaults): " + library.summary(outcomes).replace("\n", "; ") + "."]
+    if edges:
+        text.append("Beyond 1/255 only at discontinuities of the effect (pixels where the float64 reference "
+                    "itself jumps beyond 1/255 under a float32-sized nudge of uv or an input, "
+                    "tools/wined3d/explain.py): " + "; ".join(edges) + ".")
     if differs:
-        text.append("Beyond 1/255 somewhere: " + "; ".join(differs) + ".")
+        text.append("Beyond 1/255 elsewhere (real mismatches): " + "; ".join(differs) + ".")
     if failed:
         text.append("Not loaded or not rendered: " + "; ".join(failed) + ".")
     return " ".join(text), [o.__dict__ for o in outcomes]
