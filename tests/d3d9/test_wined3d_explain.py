@@ -68,6 +68,7 @@ def test_a_render_that_differs_on_a_floor_edge_is_explained_and_one_off_it_is_a_
     off_edge[1, 4, 0] += 32  # x = 4: between two steps
     s = explain(off_edge, want, module, metadata, {})
     assert (s.differing, s.at_discontinuities, s.real) == (2, 1, ((4, 1),))
+    assert (s.got_right, s.want_right) == (0, 1)  # the made-up render is the one off the reference
 
 
 def test_an_input_that_lands_exactly_on_a_threshold_is_a_discontinuity_and_its_neighbours_are_not():

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from shazzam.compiler import ir
 from shazzam.compiler.metadata import EffectMetadata
-from shazzam.runtime.oracle import render_reference
+from shazzam.runtime.oracle import quantize, render_reference
 from shazzam.runtime.precision_report import sensitive_pixels
 
 # TEXCOORD0 nudges in float32 steps of (u, v): one step each way on each axis and diagonal, and
@@ -45,6 +45,8 @@ class Split:
     differing: int  # pixels beyond 1/255 between the two renders
     at_discontinuities: int  # of those, pixels the reference itself moves beyond 1/255
     real: tuple[tuple[int, int], ...]  # (x, y) of the others: real mismatches
+    got_right: int = 0  # real mismatches where the first render is within 1/255 of the reference
+    want_right: int = 0  # ... and where the second one is (the other render is the one off)
 
     @property
     def only_discontinuities(self) -> bool:
@@ -56,16 +58,27 @@ def differing_pixels(got: np.ndarray, want: np.ndarray) -> np.ndarray:
     return (np.abs(got.astype(int) - want.astype(int)) > 1).any(axis=-1)
 
 
-def split(differing: np.ndarray, discontinuous: np.ndarray) -> Split:
-    """Split the `differing` mask by the reference's `discontinuous` mask."""
-    ys, xs = np.nonzero(differing & ~discontinuous)
+def split(differing: np.ndarray, discontinuous: np.ndarray, got_right: np.ndarray | None = None,
+          want_right: np.ndarray | None = None) -> Split:
+    """Split the `differing` mask by the reference's `discontinuous` mask; `got_right` and
+    `want_right` (masks: that render within 1/255 of the reference) say who is off at the rest."""
+    real = differing & ~discontinuous
+    ys, xs = np.nonzero(real)
     return Split(int(differing.sum()), int((differing & discontinuous).sum()),
-                 tuple(zip(xs.tolist(), ys.tolist(), strict=True)))
+                 tuple(zip(xs.tolist(), ys.tolist(), strict=True)),
+                 0 if got_right is None else int((real & got_right).sum()),
+                 0 if want_right is None else int((real & want_right).sum()))
 
 
 def discontinuities(module: ir.Module, metadata: EffectMetadata, size: tuple[int, int],
                     inputs: Mapping[int, np.ndarray], values: Mapping[str, object] | None = None) -> np.ndarray:
-    """(h, w) pixels whose reference output moves beyond 1/255 under float32 or a uv nudge."""
+    """(h, w) pixels whose reference output moves beyond 1/255 under float32 or a nudge."""
+    return _reference(module, metadata, size, inputs, values)[1]
+
+
+def _reference(module: ir.Module, metadata: EffectMetadata, size: tuple[int, int],
+               inputs: Mapping[int, np.ndarray], values: Mapping[str, object] | None) -> tuple[np.ndarray, np.ndarray]:
+    """The exact reference output (raw, h x w x 4) and its discontinuous pixels."""
     def reference(**kwargs) -> np.ndarray:
         kwargs.setdefault("inputs", inputs)
         return render_reference(module, metadata, size, values=values, unorm8_filtering=True, **kwargs)
@@ -78,7 +91,7 @@ def discontinuities(module: ir.Module, metadata: EffectMetadata, size: tuple[int
                 moved = dict(inputs)
                 moved[register] = nudged(inputs[register], channels, steps)
                 perturbed.append(reference(inputs=moved))
-    return sensitive_pixels(exact, perturbed)
+    return exact, sensitive_pixels(exact, perturbed)
 
 
 def nudged(image: np.ndarray, channels: slice, steps: int) -> np.ndarray:
@@ -97,4 +110,6 @@ def explain(got: np.ndarray, want: np.ndarray, module: ir.Module, metadata: Effe
     if not differing.any():
         return Split(0, 0, ())
     size = (got.shape[1], got.shape[0])
-    return split(differing, discontinuities(module, metadata, size, inputs, values))
+    exact, discontinuous = _reference(module, metadata, size, inputs, values)
+    reference = quantize(exact)
+    return split(differing, discontinuous, ~differing_pixels(got, reference), ~differing_pixels(want, reference))

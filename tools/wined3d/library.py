@@ -115,7 +115,8 @@ def judge(name: str, profile: str, got: np.ndarray, preview: np.ndarray, b, inpu
                        s.differing, s.at_discontinuities)
     where = " ".join(f"({x},{y})" for x, y in s.real[:8]) + (" ..." if len(s.real) > 8 else "")
     return Outcome(name, profile, "differs", f"{of}, {s.at_discontinuities} at discontinuities, "
-                   f"{len(s.real)} not: {where}", worst, s.differing, s.at_discontinuities)
+                   f"{len(s.real)} not: {where}; of those, wined3d within 1/255 of the float64 reference "
+                   f"at {s.got_right}, the preview at {s.want_right}", worst, s.differing, s.at_discontinuities)
 
 
 def summary(outcomes: list[Outcome]) -> str:
