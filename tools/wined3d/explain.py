@@ -2,7 +2,7 @@
 
 A pixel where wined3d and our preview disagree by more than 1/255 is *at a discontinuity* when the
 project's float64 numpy reference (compiler/back/reference.py) moves it by more than 1/255 under
-a perturbation no renderer is held to:
+a perturbation no renderer is held to (both compared as the RGBA8 bytes a target stores):
 
 - the same program computed in float32;
 - TEXCOORD0 moved a few float32 steps (1 and 16 steps, about 1e-6 near uv = 1, along each axis,
@@ -28,7 +28,6 @@ import numpy as np
 from shazzam.compiler import ir
 from shazzam.compiler.metadata import EffectMetadata
 from shazzam.runtime.oracle import quantize, render_reference
-from shazzam.runtime.precision_report import sensitive_pixels
 
 # TEXCOORD0 nudges in float32 steps of (u, v): one step each way on each axis and diagonal, and
 # 16 steps on each axis (16 ulps of a uv in 0.5..1 is about 1e-6).
@@ -91,7 +90,13 @@ def _reference(module: ir.Module, metadata: EffectMetadata, size: tuple[int, int
                 moved = dict(inputs)
                 moved[register] = nudged(inputs[register], channels, steps)
                 perturbed.append(reference(inputs=moved))
-    return exact, sensitive_pixels(exact, perturbed)
+    # Judged in bytes, as the renders are: a raw jump of exactly 1/255 from 89.5 to 88.5 is
+    # 90 against 88 once stored (FrostedGlass at 41x29 has one such pixel).
+    stored = quantize(exact)
+    mask = np.zeros(stored.shape[:2], bool)
+    for other in perturbed:
+        mask |= differing_pixels(quantize(other), stored)
+    return exact, mask
 
 
 def nudged(image: np.ndarray, channels: slice, steps: int) -> np.ndarray:
