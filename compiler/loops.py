@@ -466,12 +466,14 @@ class _Affine(NamedTuple):
 
 
 _MONOTONE = {"<": operator.lt, ">": operator.gt, "<=": operator.le, ">=": operator.ge}
+# `c != b` and `c == b` hold at all but one k (or at one only): counted by a division
+_TESTS = {**_MONOTONE, "!=": operator.ne, "==": operator.eq}
 _EXACT = 2**24  # integers up to this are exact in float32 (and far inside int32)
 
 
 def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps, known: _Known) -> _Affine | None:
     """The loop as an `_Affine`, when it is one (else None: it is simulated step by step)."""
-    if len(starts) != 1 or len(steps) != 1 or type(condition) is not ir.Binary or condition.op not in _MONOTONE:
+    if len(starts) != 1 or len(steps) != 1 or type(condition) is not ir.Binary or condition.op not in _TESTS:
         return None
     counter, step = steps[0]
     if type(step) is not ir.Binary or step.op not in ("+", "-"):
@@ -495,7 +497,7 @@ def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps
         return None
     if read is not kind or ref_kind is not kind or kind is ScalarKind.BOOL:
         return None
-    return _Affine(counter, read, _MONOTONE[condition.op], ref is condition.left, bound, 1 if step.op == "+" else -1,
+    return _Affine(counter, read, _TESTS[condition.op], ref is condition.left, bound, 1 if step.op == "+" else -1,
                    delta, kind)
 
 
@@ -531,7 +533,9 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
         return compare(c, b) if counter_left else compare(b, c)
 
     first = 1 if test_after else 0  # a do loop's first pass runs untested
-    if holds(first):
+    if compare is operator.ne or compare is operator.eq:
+        trips = _count_equality(compare is operator.ne, b - c0, step, first, holds)
+    elif holds(first):
         # the test is monotone in k: gallop (1, 2, 4... steps on) to a k where it fails, so a
         # loop of a few trips takes a few tests, then bisect
         lo, span = first, 1
@@ -551,6 +555,8 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
         trips = hi
     else:
         trips = first
+    if trips > MAX_TRIPS:
+        return MAX_TRIPS + 1
     if values is None:
         return trips
     taken = values[a.counter]
@@ -561,6 +567,20 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
         ints = range(start, stop, int(step)) if step else ()
         taken.update(ints if a.kind is not ScalarKind.FLOAT else map(float, ints))
     return trips
+
+
+def _count_equality(not_equal: bool, distance: int | float, step: int | float, first: int,
+                    holds: Callable[[int], bool]) -> int:
+    """The first k from `first` at which `c0 + k * step != b` (not_equal) or `== b` fails, where
+    `distance` is b - c0: the counter meets b at most once (at distance / step), so `!=` fails
+    there and nowhere else, `==` holds there only. MAX_TRIPS + 1 where it never fails."""
+    if not_equal:
+        if step == 0 or distance % step or distance / step < first:
+            return first if not holds(first) else MAX_TRIPS + 1
+        return int(distance // step)
+    if not holds(first):
+        return first
+    return MAX_TRIPS + 1 if step == 0 else first + 1
 
 
 # --------------------------------------------------------------------------- while loops

@@ -202,6 +202,10 @@ _AFFINE = [
     (3, "<", 3, "i += 0", True), (0, ">", 5, "i++", True), (7, ">", 2, "i = i - 2", True),
     (2, "<", 9, "i = 2 + i", True), (0, "<", 4096, "i++", False), (0, "<", 4097, "i++", False),
     (0, "<=", 4096, "i++", False), (0, "<", 100000, "i += 50", False), (16777000, "<", 16777300, "i += 1", False),
+    # equality tests: the counter meets the bound once, or never
+    (0, "!=", 10, "i++", True), (0, "!=", 10, "i += 3", True), (10, "!=", 0, "i -= 2", True), (3, "!=", 3, "i++", True),
+    (7, "!=", -3, "i = i - 2", True), (0, "!=", 4, "i += 0", True), (0, "!=", 4000, "i++", False),
+    (0, "!=", 5000, "i++", False), (0, "==", 0, "i++", True), (0, "==", 1, "i++", True), (5, "==", 5, "i += 0", True),
 ]
 AFFINE_LOOPS = [
     loop.format(kind=kind, start=start, test=f"i {op} {bound}", step=step, body=f"s += 1; {inner}")
@@ -245,8 +249,8 @@ def test_a_loop_of_thousands_of_trips_is_counted_without_a_step_per_trip(monkeyp
 @pytest.mark.parametrize(
     "nest",
     [
-        # a test arithmetic cannot count (`!=`) against every value of an outer counter
-        "for (int i = 0; i < 4000; i++) { for (int j = 0; j != i; j++) s += 1; }",
+        # a test arithmetic does not count (of `j * 2`) against every value of an outer counter
+        "for (int i = 0; i < 4000; i++) { for (int j = 0; j * 2 < i; j++) s += 1; }",
         # a triangular bound read across int and uint (simulated), three deep
         "for (uint i = 1; i <= 4096; ++i) { for (int j = 8; j <= i; j = 1 + j) {"
         " uint k = 4097; while (k < j) { s += 1; k = 1 + k; } } }",
@@ -274,7 +278,24 @@ def test_a_nest_of_millions_of_simulated_steps_stops_at_the_work_budget(nest, mo
 def test_the_work_budget_is_shared_by_every_loop_of_the_file(monkeypatch):
     from shazzam.compiler import loops
 
-    nest = "for (int i = 0; i < 300; i++) { for (int j = 0; j != i; j++) s += 1; }"
-    assert bounds(nest) == [300, 299]  # 45,000 steps: within the budget
+    nest = "for (int i = 0; i < 400; i++) { for (int j = 0; j * 2 < i; j++) s += 1; }"
+    assert bounds(nest) == [400, 200]  # about 40,000 steps: within the budget
     monkeypatch.setattr(loops, "MAX_WORK", 60_000)
-    assert bounds(nest + nest) == [300, 299, 300, None]  # the second nest finds the budget spent
+    assert bounds(nest + nest) == [400, 200, 400, None]  # the second nest finds the budget spent
+
+
+def test_an_equality_test_against_an_outer_counter_is_counted_by_arithmetic(monkeypatch):
+    from shazzam.compiler import loops
+
+    m = module("for (int i = 0; i < 4000; i++) { for (int j = 0; j != i; j++) s += 1; }")
+    calls = 0
+    real = loops._eval
+
+    def counted(*args, **kwargs):
+        nonlocal calls
+        calls += 1
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(loops, "_eval", counted)
+    assert sorted(loop_bounds(m).values()) == [3999, 4000]
+    assert calls < 20 * 4000  # a few per value of i, not the 8 million steps of a simulation
