@@ -55,6 +55,16 @@ def test_a_case_past_the_time_limit_is_a_hang_and_the_worker_is_replaced():
     assert p.restarts == 1
 
 
+def test_a_memory_finding_counts_only_when_a_fresh_worker_runs_out_too():
+    sys.path.insert(0, str(TOOLS.parent / "bench"))
+    from large_inputs import SHAPES, sized
+
+    small_cap = WorkerPool(1, memory_mb=150, glsl=False)  # (only its settings are used)
+    big = Case(sized(SHAPES["statements"], 1 << 20).encode())  # a few hundred MB to compile
+    assert fuzz.memory_confirmed(small_cap, big)
+    assert not fuzz.memory_confirmed(small_cap, Case(GOOD))  # what a grown worker's cap met: not the input's
+
+
 def test_the_worker_reports_unlocated_and_out_of_file_diagnostics():
     from fuzz_worker import _Checker
 
