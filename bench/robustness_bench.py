@@ -64,6 +64,8 @@ def fuzz_section() -> str:
         f"| largest input | {s['largest_input_bytes']} bytes |",
         f"| limits per input | {s['timeout_s']:g} s, {s['memory_mb']} MB; {s['worker_restarts']} worker restarts |",
         *([f"| findings, one line each | {'; '.join(s['finding_lines'])} |"] if s.get("finding_lines") else []),
+        *([f"| out of memory only in a grown worker (not counted) | {'; '.join(s['memory_unconfirmed'])} |"]
+          if s.get("memory_unconfirmed") else []),
     ])  # fmt: skip
 
 
