@@ -15,6 +15,21 @@ def module(body: str, prelude: str = "", profile: str = "ps_3_0") -> ir.Module:
     return comp.module
 
 
+def count_evals(monkeypatch) -> list[int]:
+    """Counts the loop search's evaluations of an expression from now on (in the list's one item)."""
+    from shazzam.compiler import loops
+
+    count = [0]
+    real = loops._eval
+
+    def counted(*args, **kwargs):
+        count[0] += 1
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(loops, "_eval", counted)
+    return count
+
+
 def bounds(body: str, prelude: str = "") -> list[int | None]:
     """Trip counts of the loops in source order (outer loops before the loops they contain)."""
     found = loop_bounds(module(body, prelude))
@@ -229,21 +244,12 @@ def test_an_affine_counter_gets_by_arithmetic_the_count_the_simulation_gives(loo
 
 
 def test_a_loop_of_thousands_of_trips_is_counted_without_a_step_per_trip(monkeypatch):
-    from shazzam.compiler import loops
-
-    calls = 0
-    real = loops._eval
-
-    def counted(*args, **kwargs):
-        nonlocal calls
-        calls += 1
-        return real(*args, **kwargs)
 
     m = module("for (int i = 0; i < 4000; i++) s += 1; float k = 0; while (k < 3999) { s += 2; k += 1; }")
-    monkeypatch.setattr(loops, "_eval", counted)
+    evals = count_evals(monkeypatch)
     found = loop_bounds(m)
     assert sorted(found.values()) == [3999, 4000]
-    assert calls < 200  # a binary search of the first failing value, not 8000 simulated steps
+    assert evals[0] < 200  # a binary search of the first failing value, not 8000 simulated steps
 
 
 @pytest.mark.parametrize(
@@ -260,19 +266,11 @@ def test_a_nest_of_millions_of_simulated_steps_stops_at_the_work_budget(nest, mo
     from shazzam.compiler import loops
 
     m = module(nest)
-    steps = 0
-    real = loops._eval
-
-    def counted(*args, **kwargs):
-        nonlocal steps
-        steps += 1
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(loops, "_eval", counted)
+    evals = count_evals(monkeypatch)
     found = loop_bounds(m)
     outer, *inner = (found[loop] for loop in sorted(found, key=lambda s: s.span.start))
     assert outer in (4000, 4096) and inner and all(t is None for t in inner)  # no static count: as fxc gives up
-    assert steps < 8 * loops.MAX_WORK  # millions without the budget (minutes)
+    assert evals[0] < 8 * loops.MAX_WORK  # millions without the budget (minutes)
 
 
 def test_the_work_budget_is_shared_by_every_loop_of_the_file(monkeypatch):
@@ -285,17 +283,8 @@ def test_the_work_budget_is_shared_by_every_loop_of_the_file(monkeypatch):
 
 
 def test_an_equality_test_against_an_outer_counter_is_counted_by_arithmetic(monkeypatch):
-    from shazzam.compiler import loops
 
     m = module("for (int i = 0; i < 4000; i++) { for (int j = 0; j != i; j++) s += 1; }")
-    calls = 0
-    real = loops._eval
-
-    def counted(*args, **kwargs):
-        nonlocal calls
-        calls += 1
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(loops, "_eval", counted)
+    evals = count_evals(monkeypatch)
     assert sorted(loop_bounds(m).values()) == [3999, 4000]
-    assert calls < 20 * 4000  # a few per value of i, not the 8 million steps of a simulation
+    assert evals[0] < 20 * 4000  # a few per value of i, not the 8 million steps of a simulation
