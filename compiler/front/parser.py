@@ -28,6 +28,8 @@ from .tokens import Token, TokenKind
 _IDENT = TokenKind.IDENT
 _PUNCT = TokenKind.PUNCT
 _EOF = TokenKind.EOF
+_INT = TokenKind.INT
+_FLOAT = TokenKind.FLOAT
 _KIND = operator.attrgetter("kind")
 
 _SCALARS = (
@@ -121,6 +123,9 @@ class _Abort(Exception):
 
 
 class _Parser:
+    # Slots: the cursor (`pos`) is read and written several times per token.
+    __slots__ = ("diags", "toks", "toks_copied", "pos", "types", "depth", "error_pos", "items")
+
     def __init__(self, tokens: list[Token], diags: Diagnostics, preprocessed: bool = False) -> None:
         self.diags = diags
         self.toks = tokens if preprocessed else self._clean(tokens)
@@ -1201,10 +1206,10 @@ class _Parser:
         t = toks[self.pos]
         kind = t.kind
         expr: ast.Expr
-        if kind is TokenKind.INT:
+        if kind is _INT:
             self.pos += 1
             expr = ast.IntLiteral(t.span, int(t.value or 0), t.suffix)
-        elif kind is TokenKind.FLOAT:
+        elif kind is _FLOAT:
             self.pos += 1
             expr = ast.FloatLiteral(t.span, float(t.value or 0.0), t.suffix)
         elif kind is _IDENT:
