@@ -172,6 +172,8 @@ def _capped(value: int) -> int:
 def _number(literal: str) -> NumberValue:
     """A numeric literal's kind, value and suffix (lower-cased), and how many of its last
     characters are no suffix (`1.0q`: the 'q' is an error; hex digits, as `0x1f`, are digits)."""
+    if literal.isdecimal() and len(literal) <= 19 and (literal[0] != "0" or len(literal) == 1):
+        return TokenKind.INT, int(literal), "", 0  # the usual `3`: no suffix, no octal, below 2**64
     m = _NUMBER.match(literal)
     assert m is not None  # _TOKEN matched a number here
     hex_digits, body = m.group(1, 2)

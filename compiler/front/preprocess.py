@@ -13,6 +13,7 @@ Diagnostic codes: fxc's X1507 (missing include) and X1501 (#error); our own SZ10
 
 from __future__ import annotations
 
+import operator
 import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -62,6 +63,7 @@ _PUNCT = TokenKind.PUNCT
 _NEWLINE = TokenKind.NEWLINE
 _HASH = TokenKind.HASH
 _EOF = TokenKind.EOF
+_KIND = operator.attrgetter("kind")
 _NO_NAMES: frozenset[str] = frozenset()
 # Directive lines whose operands are text rather than tokens: the lexer's complaints about
 # stray characters there (an apostrophe in an #error message, a backslash in <dir\file>) are moot.
@@ -71,7 +73,9 @@ _BUILTINS = ("__FILE__", "__LINE__")
 Item = tuple[Token, frozenset[str]]  # a token on its way through expansion, with its hide set
 
 
-@dataclass(frozen=True, slots=True)
+# Not frozen: a frozen dataclass's __init__ sets each field through object.__setattr__, and a
+# file of 50,000 `#define`s makes 50,000 of these. Nothing mutates one once it is made.
+@dataclass(eq=False, slots=True)
 class Macro:
     name: str
     params: tuple[str, ...] | None  # None: object-like
@@ -89,7 +93,7 @@ class Macro:
         else:
             params = self.params or ()
             plain = tuple(params.index(x) if x in params else -1 for x in texts) if params else (-1,) * len(texts)
-        object.__setattr__(self, "plain", plain)  # frozen: set once, here
+        self.plain = plain
 
     def same_definition(self, other: Macro) -> bool:
         """C's rule for a harmless redefinition: same parameters, same tokens, same spacing."""
@@ -231,8 +235,12 @@ class _Preprocessor:
             if kind is _HASH:
                 line_start = cur.i
                 j = cur.i + 1
+                stop = j + 32  # a directive line is short; a longer one is searched by _line_end
                 while toks[j].kind is not _NEWLINE and toks[j].kind is not _EOF:
                     j += 1
+                    if j == stop:
+                        j = _line_end(toks, j)
+                        break
                 cur.i = j
                 line = toks[line_start + 1 : j]
                 name = line[0].text if line and line[0].kind is _IDENT else ""
@@ -335,10 +343,11 @@ class _Preprocessor:
     def _directive(self, name: str, hash_tok: Token, line: list[Token], file: SourceFile) -> None:
         if not line:
             return  # the null directive: a lone '#'
+        if name == "define":  # (its `where` is made only for an error: a file may define thousands)
+            self._define(hash_tok, line)
+            return
         where = hash_tok.span.to(line[0].span)
-        if name == "define":
-            self._define(where, line[1:])
-        elif name == "undef":
+        if name == "undef":
             if len(line) < 2 or line[1].kind is not _IDENT:
                 self.diags.error(BAD_DEFINE, "macro name missing after #undef", where)
                 return
@@ -362,9 +371,10 @@ class _Preprocessor:
             return
         self.diags.note(PRAGMA_IGNORED, f"#pragma {_raw_text(operands)} ignored".replace("  ", " "), where)
 
-    def _define(self, where: Span, line: list[Token]) -> None:
+    def _define(self, hash_tok: Token, directive: list[Token]) -> None:
+        line = directive[1:]
         if not line or line[0].kind is not _IDENT:
-            self.diags.error(BAD_DEFINE, "macro name missing after #define", where)
+            self.diags.error(BAD_DEFINE, "macro name missing after #define", hash_tok.span.to(directive[0].span))
             return
         name_tok = line[0]
         name = name_tok.text
@@ -434,9 +444,10 @@ class _Preprocessor:
         return True
 
     def _conditional(self, name: str, hash_tok: Token, line: list[Token], conds: list[_Cond], active: bool) -> bool:
-        """Run #if/#ifdef/#ifndef/#elif/#else/#endif; returns whether the text after it is live."""
-        where = hash_tok.span.to(line[0].span)
+        """Run #if/#ifdef/#ifndef/#elif/#else/#endif; returns whether the text after it is live.
+        (The directive's span is made where it is used: an #else or #endif needs it only for an error.)"""
         if name in ("if", "ifdef", "ifndef"):
+            where = hash_tok.span.to(line[0].span)
             taken = False
             if active:
                 if name == "if":
@@ -446,7 +457,7 @@ class _Preprocessor:
             conds.append(_Cond(active, taken, False, where))
             return taken
         if not conds:
-            self.diags.error(UNMATCHED_CONDITIONAL, f"#{name} without #if", where)
+            self.diags.error(UNMATCHED_CONDITIONAL, f"#{name} without #if", hash_tok.span.to(line[0].span))
             return active
         c = conds[-1]
         if name == "endif":
@@ -455,6 +466,7 @@ class _Preprocessor:
             conds.pop()
             return c.outer_active
         if c.seen_else:
+            where = hash_tok.span.to(line[0].span)
             self.diags.error(ELSE_AFTER_ELSE, f"#{name} after #else", where, ("#if is here", c.span))
             return False
         if name == "else":
@@ -463,7 +475,7 @@ class _Preprocessor:
                 self._no_extra(line, 1, "#else")
             live = c.outer_active and not c.taken
         else:  # elif: not evaluated once a group has been taken, as C23 says
-            live = c.outer_active and not c.taken and self._evaluate(line[1:], where)
+            live = c.outer_active and not c.taken and self._evaluate(line[1:], hash_tok.span.to(line[0].span))
         c.taken = c.taken or live
         return live
 
@@ -547,6 +559,8 @@ class _Preprocessor:
 
     # ------------------------------------------------------------------ #if expressions
     def _evaluate(self, operands: list[Token], where: Span) -> bool:
+        if len(operands) == 1 and operands[0].kind is TokenKind.INT and isinstance(operands[0].value, int):
+            return operands[0].value != 0  # `#if 0`, `#if 1`: nothing to expand, nothing to parse
         items: list[Item] = []
         pending: list[Item] = []
         k = 0
@@ -950,6 +964,21 @@ def _apply_exact(op: Token, a: int, b: int) -> int:
 
 
 # ---------------------------------------------------------------------- small token helpers
+def _line_end(toks: list[Token], i: int) -> int:
+    """The index of the NEWLINE or EOF token that ends the line through toks[i]. Searched in C,
+    a chunk at a time, each twice the last (linear in the line): a `#define` of a megabyte is
+    one line of half a million tokens, a Python step each."""
+    n = 64
+    while True:
+        kinds = list(map(_KIND, toks[i : i + n]))
+        if _NEWLINE in kinds:
+            return i + kinds.index(_NEWLINE)
+        if _EOF in kinds:  # (only the last token is one)
+            return i + kinds.index(_EOF)
+        i += n
+        n *= 2
+
+
 def _file_key(file: SourceFile) -> str:
     return os.path.normpath(file.origin.name)
 
