@@ -1068,9 +1068,11 @@ class _Parser:
         if self.depth > MAX_NESTING:
             raise self._too_deep()
         toks = self.toks
-        first = self._primary() if toks[self.pos].kind is not _PUNCT else self._unary()  # as in _binary_rest
-        target = self._binary_rest(first, 1)
+        target = self._primary() if toks[self.pos].kind is not _PUNCT else self._unary()  # as in _binary_rest
         t = toks[self.pos]
+        if t.text in _BINARY_PRECEDENCE:  # (no call where none follows: `x = 1`, `f(a, b)`)
+            target = self._binary_rest(target, 1)
+            t = toks[self.pos]
         if t.text == "?":  # `_cond`, with one call less on the usual path
             target = self._cond_rest(target)
             t = toks[self.pos]
@@ -1206,23 +1208,23 @@ class _Parser:
         t = toks[self.pos]
         kind = t.kind
         expr: ast.Expr
-        if kind is _INT:
+        if kind is _INT:  # (the lexer gives an INT token its int value, a FLOAT its float)
             self.pos += 1
-            expr = ast.IntLiteral(t.span, int(t.value or 0), t.suffix)
+            expr = ast.IntLiteral(t.span, t.value, t.suffix)  # type: ignore[arg-type]
         elif kind is _FLOAT:
             self.pos += 1
-            expr = ast.FloatLiteral(t.span, float(t.value or 0.0), t.suffix)
+            expr = ast.FloatLiteral(t.span, t.value, t.suffix)  # type: ignore[arg-type]
         elif kind is _IDENT:
             x = t.text
             if x in self.types and x != "sampler_state" and x not in _SOFT_TYPES:
                 type_ = self._type()
                 args = self._call_args()
                 expr = ast.Construct(_cover(t.span, self._prev().span), type_, args)
-            elif x == "true" or x == "false":
+            elif x in _RESERVED:  # ("true" and "false" are reserved: one test for the usual name)
+                if x != "true" and x != "false":
+                    raise self._unexpected()
                 self.pos += 1
                 expr = ast.BoolLiteral(t.span, x == "true")
-            elif x in _RESERVED:
-                raise self._unexpected()
             else:
                 self.pos += 1
                 if toks[self.pos].text == "(":
