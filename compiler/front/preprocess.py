@@ -204,7 +204,10 @@ class _Preprocessor:
             # the lexer leaves the line ends out and its tokens and diagnostics go on as they are.
             toks = tokenize(file, lex_diags, newlines=False)
             eof = toks.pop()  # the lexer's one EOF, last
-            self.out.extend(toks)
+            if depth == 0 and not self.out:
+                self.out = toks  # the main file's tokens are the output: not copied (a megabyte's are a million)
+            else:
+                self.out.extend(toks)
             self.diags.extend(lex_diags)
             return eof
         toks = tokenize(file, lex_diags)
@@ -807,9 +810,7 @@ class _Preprocessor:
                     res.extend([(a, hide) for a, _ in raw] or [None])
                 else:
                     if p not in expanded:
-                        items: list[Item] = []
-                        self._expand(list(reversed(args[p])), None, items)
-                        expanded[p] = items
+                        expanded[p] = self._expanded_argument(args[p])
                     if len(res) + self.expanded_tokens > MAX_EXPANDED_TOKENS:
                         break  # `F(x) x x x ...` of a huge argument: _invoke reports it
                     res.extend((a, h | hide if h else hide) for a, h in expanded[p])
@@ -833,12 +834,22 @@ class _Preprocessor:
                 continue
             items = expanded.get(p)
             if items is None:
-                items = expanded[p] = []
-                self._expand(list(reversed(args[p])), None, items)
+                items = expanded[p] = self._expanded_argument(args[p])
             if len(res) + self.expanded_tokens > MAX_EXPANDED_TOKENS:
                 break  # `F(x) x x x ...` of a huge argument: _invoke reports it
             res.extend([(a, h | hide if h else hide) for a, h in items])
         return _placed(res, name)
+
+    def _expanded_argument(self, arg: list[Item]) -> list[Item]:
+        """A macro argument fully expanded, as C substitutes it where no `#` or `##` applies.
+        One without a macro's name (most: `x`, `0.5`) expands to itself, and is not copied."""
+        macros = self.macros
+        for t, _ in arg:
+            if t.kind is _IDENT and t.text in macros:
+                items: list[Item] = []
+                self._expand(list(reversed(arg)), None, items)
+                return items
+        return arg
 
     def _paste(self, left: Token, right: Token, span: Span) -> Token:
         text = left.text + right.text
