@@ -13,6 +13,7 @@ Diagnostic codes: fxc's X1507 (missing include) and X1501 (#error); our own SZ10
 
 from __future__ import annotations
 
+import itertools
 import operator
 import os
 from collections.abc import Callable, Mapping, Sequence
@@ -374,27 +375,29 @@ class _Preprocessor:
             return
         self.diags.note(PRAGMA_IGNORED, f"#pragma {_raw_text(operands)} ignored".replace("  ", " "), where)
 
-    def _define(self, hash_tok: Token, directive: list[Token]) -> None:
-        line = directive[1:]
-        if not line or line[0].kind is not _IDENT:
-            self.diags.error(BAD_DEFINE, "macro name missing after #define", hash_tok.span.to(directive[0].span))
+    def _define(self, hash_tok: Token, line: list[Token]) -> None:
+        """`#define NAME body` or `#define NAME(params) body`; `line` is the directive after its
+        '#' ('define' first). Read by index and copied once: a body of a megabyte is half a
+        million tokens, and each copy touches every one of them."""
+        if len(line) < 2 or line[1].kind is not _IDENT:
+            self.diags.error(BAD_DEFINE, "macro name missing after #define", hash_tok.span.to(line[0].span))
             return
-        name_tok = line[0]
+        name_tok = line[1]
         name = name_tok.text
         if name == "defined":
             self.diags.error(BAD_DEFINE, "'defined' cannot be used as a macro name", name_tok.span)
             return
         params: tuple[str, ...] | None = None
         variadic = False
-        k = 1
-        if len(line) > 1 and line[1].is_punct("(") and not line[1].space_before:
+        k = 2
+        if len(line) > 2 and line[2].is_punct("(") and not line[2].space_before:
             parsed = self._params(line, name_tok)
             if parsed is None:
                 return
             params, variadic, k = parsed
-        body = tuple(line[k:])
-        if body:
-            body = (_with_space(body[0], False), *body[1:])
+        body: tuple[Token, ...] = ()
+        if k < len(line):  # the body, its first token without the space before it
+            body = tuple(itertools.chain((_with_space(line[k], False),), itertools.islice(line, k + 1, None)))
         if not self._valid_body(body, params, name_tok):
             return
         macro = Macro(name, params, variadic, body, name_tok.span)
@@ -405,9 +408,10 @@ class _Preprocessor:
         self.macros[name] = macro
 
     def _params(self, line: list[Token], name_tok: Token) -> tuple[tuple[str, ...], bool, int] | None:
-        """Parse `(a, b, ...)` after a function-like macro's name; None after an error."""
+        """Parse `(a, b, ...)` after a function-like macro's name (line[1], the '(' line[2]);
+        the parameters, whether variadic, and the index of the body. None after an error."""
         params: list[str] = []
-        k = 2
+        k = 3
         if k < len(line) and line[k].is_punct(")"):
             return (), False, k + 1
         while k < len(line):
