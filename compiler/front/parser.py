@@ -194,6 +194,7 @@ class _Parser:
         return self.toks[min(self.pos + k, len(self.toks) - 1)]
 
     def _prev(self) -> Token:
+        # (the usual callers, which have just consumed a token, read `self.toks[self.pos - 1]`)
         return self.toks[self.pos - 1] if self.pos > 0 else self.toks[0]
 
     def _accept(self, text: str) -> Token | None:
@@ -488,7 +489,7 @@ class _Parser:
         while self._accept(","):
             declarators.append(self._declarator(type_, self._name()))
         self._expect(";")
-        return ast.VarDecl(quals, type_, declarators, _cover(start.span, self._prev().span))
+        return ast.VarDecl(quals, type_, declarators, _cover(start.span, self.toks[self.pos - 1].span))
 
     def _declarator(self, type_: ast.TypeName, name: Token) -> ast.Declarator:
         toks = self.toks
@@ -511,7 +512,7 @@ class _Parser:
             initializer = self._state_block(self.toks[self.pos])
         return ast.Declarator(
             name.text, name.span, dims, semantic, semantic_span, register, initializer,
-            _cover(name.span, self._prev().span),
+            _cover(name.span, self.toks[self.pos - 1].span),
         )
 
     def _register(self) -> ast.RegisterBinding:
@@ -730,7 +731,7 @@ class _Parser:
             body = self._block_rest(t)
         return ast.FunctionDecl(
             attrs, modifiers, return_type, name.text, name.span, params, semantic, semantic_span, body,
-            _cover(start.span, self._prev().span),
+            _cover(start.span, self.toks[self.pos - 1].span),
         )
 
     def _param(self) -> ast.Param:
@@ -758,7 +759,7 @@ class _Parser:
         default = self._initializer() if self._accept("=") else None
         return ast.Param(
             modifiers, type_, name, name_span, dims, semantic, semantic_span, default,
-            _cover(start.span, self._prev().span), register,
+            _cover(start.span, self.toks[self.pos - 1].span), register,
         )
 
     def _attributes(self) -> list[ast.Attribute]:
@@ -794,7 +795,7 @@ class _Parser:
             stmt = self._recovering_statement()
             if stmt is not None:
                 body.append(stmt)
-        return ast.Block(_cover(open_.span, self._prev().span), body)
+        return ast.Block(_cover(open_.span, self.toks[self.pos - 1].span), body)
 
     def _braces_end(self, open_: Token) -> bool:
         """Whether the statements inside the `{` `open_` end here: at their `}` (consumed), or,
@@ -984,7 +985,7 @@ class _Parser:
         cond = self._paren_condition()
         then = self._substatement()
         otherwise = self._substatement() if self._accept("else") else None
-        return ast.If(_cover(kw.span, self._prev().span), cond, then, otherwise, attrs)
+        return ast.If(_cover(kw.span, self.toks[self.pos - 1].span), cond, then, otherwise, attrs)
 
     def _for(self, attrs: list[ast.Attribute]) -> ast.For:
         kw = self._next()
@@ -1004,13 +1005,13 @@ class _Parser:
         step = None if self._at(")") else self._expr()
         self._expect(")")
         body = self._substatement()
-        return ast.For(_cover(kw.span, self._prev().span), init, cond, step, body, attrs)
+        return ast.For(_cover(kw.span, self.toks[self.pos - 1].span), init, cond, step, body, attrs)
 
     def _while(self, attrs: list[ast.Attribute]) -> ast.While:
         kw = self._next()
         cond = self._paren_condition()
         body = self._substatement()
-        return ast.While(_cover(kw.span, self._prev().span), cond, body, attrs)
+        return ast.While(_cover(kw.span, self.toks[self.pos - 1].span), cond, body, attrs)
 
     def _do(self, attrs: list[ast.Attribute]) -> ast.DoWhile:
         kw = self._next()
@@ -1187,7 +1188,7 @@ class _Parser:
                 member = toks[self.pos - 1]
                 if toks[self.pos].text == "(":  # `tex.Sample(s, uv)`
                     args = self._call_args()
-                    expr = ast.MethodCall(_cover(expr.span, self._prev().span), expr, name, member.span, args)
+                    expr = ast.MethodCall(_cover(expr.span, self.toks[self.pos - 1].span), expr, name, member.span, args)
                     continue
                 expr = ast.Member(_cover(expr.span, member.span), expr, name, member.span)
             elif x == "[":
@@ -1219,7 +1220,7 @@ class _Parser:
             if x in self.types and x != "sampler_state" and x not in _SOFT_TYPES:
                 type_ = self._type()
                 args = self._call_args()
-                expr = ast.Construct(_cover(t.span, self._prev().span), type_, args)
+                expr = ast.Construct(_cover(t.span, self.toks[self.pos - 1].span), type_, args)
             elif x in _RESERVED:  # ("true" and "false" are reserved: one test for the usual name)
                 if x != "true" and x != "false":
                     raise self._unexpected()
@@ -1229,7 +1230,7 @@ class _Parser:
                 self.pos += 1
                 if toks[self.pos].text == "(":
                     args = self._call_args()
-                    expr = ast.Call(_cover(t.span, self._prev().span), x, t.span, args)
+                    expr = ast.Call(_cover(t.span, self.toks[self.pos - 1].span), x, t.span, args)
                 else:
                     expr = ast.Name(t.span, x)
         elif kind is _PUNCT and t.text == "(":
