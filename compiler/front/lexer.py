@@ -64,10 +64,13 @@ _NUMBER = re.compile(rf"(0[xX][0-9a-fA-F]+)|([0-9]+(?:\.[0-9]*)?{_EXPONENT}|\.[0
 NumberValue = tuple[TokenKind, "int | float", str, int]  # kind, value, suffix, length of a bad suffix
 
 
-def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool = True) -> list[Token]:
+def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = True) -> list[Token]:
     """Every token of `file`, with NEWLINE tokens and a final EOF. `newlines=False` leaves the
     NEWLINE tokens out, for a reader that has no use for lines (the preprocessor, for a text
-    without directives): a shader has one per five tokens, each an object made for nothing."""
+    without directives): a shader has one per five tokens, each an object made for nothing.
+    `newlines="directives"` keeps those the preprocessor reads: the one that ends each directive
+    line, and every one after the first diagnostic (it passes the lexer's diagnostics on line by
+    line, dropping those in skipped text); before that, a line end in ordinary text tells it nothing."""
     text = file.text
     n = len(text)
     out: list[Token] = []
@@ -77,6 +80,10 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool = True) -> 
     # Two facts per token, kept so that the usual token costs no bookkeeping statement:
     at = 0  # where the previous token ended; -1 after a comment (the next token has space before it)
     line_begin = 0  # len(out) when the line began ('#' there starts a directive); -1 after an error
+    every_line = newlines is True
+    directive_lines = newlines == "directives"
+    keep_line_end = every_line  # whether the next line end becomes a NEWLINE token
+    reported = len(diags)
     for m in _TOKEN.finditer(text):
         g = m.lastindex
         start, end = m.span(g)
@@ -86,11 +93,17 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool = True) -> 
             append(Token(ident, text[start:end], Span(file, start, end), None, "", space_before))
         elif g == _PUN:
             p = text[start:end]
-            kind = hash_ if p == "#" and len(out) == line_begin else punct
-            append(Token(kind, p, Span(file, start, end), None, "", space_before))
+            if p == "#" and len(out) == line_begin:
+                append(Token(hash_, p, Span(file, start, end), None, "", space_before))
+                keep_line_end = keep_line_end or directive_lines
+            else:
+                append(Token(punct, p, Span(file, start, end), None, "", space_before))
         elif g == _NL:
-            if newlines:
+            if not keep_line_end and directive_lines and len(diags) != reported:
+                every_line = keep_line_end = True  # from the first diagnostic on, every line end
+            if keep_line_end:
                 append(Token(newline, "\n", Span(file, start, end)))
+                keep_line_end = every_line
             line_begin = len(out)
         elif g == _NUM:
             literal = text[start:end]
@@ -111,8 +124,11 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool = True) -> 
                 # A block comment spanning lines still ends those lines for the preprocessor.
                 j = text.find("\n", start, end)
                 while j >= 0:
-                    if newlines:
+                    if not keep_line_end and directive_lines and len(diags) != reported:
+                        every_line = keep_line_end = True  # (as at a line end of its own)
+                    if keep_line_end:
                         append(Token(newline, "\n", Span(file, j, j + 1)))
+                        keep_line_end = every_line
                     line_begin = len(out)  # a '#' after it may start a directive
                     j = text.find("\n", j + 1, end)
             at = -1

@@ -211,7 +211,7 @@ class _Preprocessor:
                 self.out.extend(toks)
             self.diags.extend(lex_diags)
             return eof
-        toks = tokenize(file, lex_diags)
+        toks = tokenize(file, lex_diags, newlines="directives")  # (the line ends this loop reads)
         lexed: list[Diagnostic] = list(lex_diags)
         lex_k = 0  # lexer diagnostics before this index have been passed on or dropped
         self.active_files.append(_file_key(file))
