@@ -198,3 +198,26 @@ def test_without_newlines_the_tokens_and_diagnostics_are_the_same_less_the_line_
     bare = tokenize(source, without_lines, newlines=False)
     assert bare == [t for t in full if t.kind is not TokenKind.NEWLINE]
     assert list(without_lines) == list(with_lines)
+
+
+@pytest.mark.parametrize("text", [
+    "float a = 1;\nfloat b;\n", "#define X 1\nx\ny\n# if 0 /* two\nlines */\nz\n", "a\n#error it's\nb\nc\n",
+    "a\nb @\nc\n#x\nd\n", "x /* two\nlines */ y\n#define Z /* a\nb */ w\nv\n", "#if 1\n", "#",
+])
+def test_directive_newlines_are_the_line_ends_of_directives_and_all_after_the_first_diagnostic(text):
+    source = SourceFile("t.fx", text)
+    with_lines, directive_lines = Diagnostics(), Diagnostics()
+    full = tokenize(source, with_lines)
+    kept = tokenize(source, directive_lines, newlines="directives")
+    first_error = min((d.span.start for d in with_lines), default=len(text) + 1)
+    expected = []
+    in_directive = False
+    for t in full:
+        if t.kind is TokenKind.HASH:
+            in_directive = True
+        if t.kind is not TokenKind.NEWLINE or in_directive or t.span.start > first_error:
+            expected.append(t)
+        if t.kind is TokenKind.NEWLINE:
+            in_directive = False
+    assert kept == expected
+    assert list(directive_lines) == list(with_lines)
