@@ -17,6 +17,7 @@ from . import ir
 # the call is built anew each time, which was most of the cost of a cheap test on every statement.
 LOOPS = (ir.For, ir.While, ir.DoWhile)
 LVALUE_PARTS = (ir.Swizzle, ir.MatrixElements, ir.Index, ir.Member)  # around an l-value's variable
+_IN = ir.Direction.IN  # a module name: an enum member looked up on its class costs a call
 
 # The fields that may hold an expression, on statements and on expressions (the rest hold other data).
 _STMT_EXPR_FIELDS = ("expr", "condition", "init", "value", "selector")
@@ -118,23 +119,30 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
     arguments (of user functions and intrinsics), anywhere inside it."""
     found: set[int] = set()
     # the walk of `nodes`, written out: the loop search asks this of every statement of a
-    # function, and a generator's resumption per node was a fifth of its cost
+    # function, and a generator's resumption per node was a fifth of its cost. Leaves (variables
+    # and literals, half of all nodes) are never pushed: they write nothing and hold nothing.
+    if type(code) in _LEAVES:
+        return found
     stack: list[object] = [code]
-    pop, push, extend, fields = stack.pop, stack.append, stack.extend, _node_fields
+    pop, push, extend, fields, leaves = stack.pop, stack.append, stack.extend, _node_fields, _LEAVES
     while stack:
         x = pop()
         t = type(x)
-        if t is ir.VarRef or t is ir.Const:
-            continue  # the commonest nodes, leaves: no table lookup for their (no) operands
         if t is ir.Binary:
-            push(x.left)
-            push(x.right)
+            if type(x.left) not in leaves:
+                push(x.left)
+            if type(x.right) not in leaves:
+                push(x.right)
             continue
         if t is ir.Assign:
-            _add_root(x.target, found)
+            target = x.target
+            if type(target) is ir.VarRef:  # the commonest target: its variable without a walk
+                found.add(id(target.var))
+            else:
+                _add_root(target, found)
         elif t is ir.Call:
             for a, p in zip(x.args, x.function.params, strict=False):
-                if p.direction is not ir.Direction.IN:
+                if p.direction is not _IN:
                     _add_root(a, found)
         elif t is ir.IntrinsicCall:
             for i in x.out_args:
@@ -142,11 +150,14 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
         single, lists = fields(t)
         for name in single:
             child = getattr(x, name)
-            if child is not None:
+            if child is not None and type(child) not in leaves:
                 push(child)
         for name in lists:
             extend(getattr(x, name) or ())
     return found
+
+
+_LEAVES = frozenset((ir.VarRef, ir.Const))
 
 
 def _add_root(target: ir.Expr, found: set[int]) -> None:

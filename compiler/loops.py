@@ -203,6 +203,15 @@ class _Known:
             return ()
         if t is ir.VarRef:
             return (e.var,)
+        if t is ir.Binary:  # `i < n`, `i + 1`: most conditions and steps, read without a walk or a memo entry
+            left, right = e.left, e.right
+            a, b = type(left), type(right)
+            if a is ir.VarRef and b is ir.Const:
+                return (left.var,)
+            if a is ir.Const and b is ir.VarRef:
+                return (right.var,)
+            if a is ir.VarRef and b is ir.VarRef:
+                return (left.var,) if left.var is right.var else (left.var, right.var)
         found = self.read_by.get(id(e))
         if found is None:
             found = self.read_by[id(e)] = _variables(e)
@@ -790,7 +799,10 @@ _FLOAT = ScalarKind.FLOAT  # a module name: an enum member looked up on its clas
 
 def _cast(v: Value, kind: ScalarKind) -> Value:
     if kind is _FLOAT:  # the commonest, tested first
-        return _f32(float(v))
+        f = float(v)
+        # an integer float32 holds exactly (every literal counter, bound and step of a counting
+        # loop) is its own float32: no round trip through bytes
+        return f if f.is_integer() and -_EXACT <= f <= _EXACT else _f32(f)
     if kind is ScalarKind.BOOL:
         return bool(v)
     if kind is ScalarKind.INT:
@@ -811,7 +823,12 @@ def _truthy(v: Value) -> bool:
 def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
     """A scalar expression over constants, the simulated counters and the single definitions of
     `known`; else _NotConstant."""
-    kind = _kind(e)
+    ty = e.type  # `_kind(e)`, written out: asked of every operand of every step of a simulation
+    c = type(ty)
+    if c is ScalarType or (c is VectorType and ty.size == 1):
+        kind = ty.kind
+    else:
+        raise _NotConstant
     if depth > 64:  # definitions of definitions: far deeper than any real shader's
         raise _NotConstant
     t = type(e)  # compared by identity below: cheaper than a chain of isinstance calls

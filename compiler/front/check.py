@@ -49,6 +49,9 @@ _LIMITS = {2: {"c": 32, "s": 4}, 3: {"c": 224, "s": 8, "i": 16, "b": 16}}
 # The D3D9 register files themselves (fxc's limits): a uniform that does not fit is an error (X4507).
 _REGISTER_FILES = {2: {"c": 32, "s": 16}, 3: {"c": 224, "s": 16, "i": 16, "b": 16}}
 _BANK_NAMES = {"c": "constant", "s": "sampler", "i": "integer constant", "b": "bool constant"}
+# enum members as module names, for what runs per function and parameter (an enum class lookup costs a call)
+_PARAM = ir.VarKind.PARAM
+_IN, _OUT, _INOUT = ir.Direction.IN, ir.Direction.OUT, ir.Direction.INOUT
 
 
 def check(unit: ast.TranslationUnit, diags: Diagnostics, *, profile: str = "ps_2_0",
@@ -372,13 +375,13 @@ def _function(ctx: Ctx, d: ast.FunctionDecl) -> None:
     uniforms: list[tuple[ir.Variable, ast.RegisterBinding | None]] = []
     for p in d.params:
         t = resolve_type(ctx, p.type, p.array_dims)
-        direction = ir.Direction.INOUT if "inout" in p.modifiers or ("in" in p.modifiers and "out" in p.modifiers) \
-            else ir.Direction.OUT if "out" in p.modifiers else ir.Direction.IN
+        mods = p.modifiers
+        direction = _INOUT if "inout" in mods or ("in" in mods and "out" in mods) else _OUT if "out" in mods else _IN
         if isinstance(t, VoidType):
             ctx.diags.error("SZ0203", f"'{p.name}': function parameters cannot be void", p.name_span)
             t = ERROR
-        params.append(ir.Variable(p.name, t, ir.VarKind.PARAM, p.name_span, direction,
-                                  p.semantic.upper() if p.semantic else None, is_const="const" in p.modifiers))
+        params.append(ir.Variable(p.name, t, _PARAM, p.name_span, direction,
+                                  p.semantic.upper() if p.semantic else None, is_const="const" in mods))
         defaults.append(_default(ctx, p, t) if p.default is not None else None)
         if "uniform" in p.modifiers:
             uniforms.append((params[-1], p.register))
@@ -407,7 +410,7 @@ def _function(ctx: Ctx, d: ast.FunctionDecl) -> None:
         ctx.current = None
     if not isinstance(ret, VoidType) and not is_error(ret) and not always_returns(fn.body):
         ctx.diags.error("X3507", f"'{d.name}': Not all control paths return a value", d.name_span)
-    outs = [p for p in params if p.direction is ir.Direction.OUT and not is_error(p.type)]
+    outs = [p for p in params if p.direction is _OUT and not is_error(p.type)]
     if outs:
         written = written_variables(fn.body)
         for p in outs:

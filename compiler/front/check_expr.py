@@ -68,14 +68,32 @@ _SCALAR_OR_VECTOR = (ScalarType, VectorType)
 _CONVERTED = (ir.Convert, ir.Const, ir.Construct)
 _SIMPLE_ARGS = (ir.VarRef, ir.Const, *LVALUE_PARTS)
 _LITERAL_KINDS = {"": ScalarKind.FLOAT, "f": ScalarKind.FLOAT, "h": ScalarKind.HALF, "l": ScalarKind.DOUBLE}
+# a literal's type by its suffix, looked up once per literal (no kind, then type, lookup)
+_LITERAL_TYPES = {suffix: SCALARS[kind] for suffix, kind in _LITERAL_KINDS.items()}
+_FLOAT_TYPE = SCALARS[ScalarKind.FLOAT]
+# Enum members as module names: `ir.VarKind.UNIFORM` is a lookup on the enum class that costs a
+# call (about 80 ns in Python 3.11), and these are asked at every name and assignment.
+_UNIFORM = ir.VarKind.UNIFORM
+_CONST_GLOBAL = ir.VarKind.CONST_GLOBAL
+_IN = ir.Direction.IN
 
 
 def check_expr(ctx: Ctx, e: ast.Expr) -> ir.Expr:
-    fn = _DISPATCH.get(type(e))
-    if fn is None:
-        ctx.diags.error("X3000", "syntax error: this expression is not allowed here", e.span)
-        return error_expr(e.span)
-    return fn(ctx, e)
+    return _DISPATCH[type(e)](ctx, e)
+
+
+def _not_an_expression(ctx: Ctx, e: ast.Expr) -> ir.Expr:
+    ctx.diags.error("X3000", "syntax error: this expression is not allowed here", e.span)
+    return error_expr(e.span)
+
+
+class _Dispatch(dict):
+    """Class of AST expression -> its checker; a class without one is X3000 (`__missing__`), so
+    the operators below call the table directly: a frame of `check_expr` less per operand of
+    long generated expressions, with no test for the missing case."""
+
+    def __missing__(self, key: type) -> object:
+        return _not_an_expression
 
 
 def const_int(ctx: Ctx, e: ast.Expr) -> int | None:
@@ -121,11 +139,11 @@ def _int(ctx: Ctx, e: ast.IntLiteral) -> ir.Expr:
 
 
 def _float(ctx: Ctx, e: ast.FloatLiteral) -> ir.Expr:
-    return ir.Const(SCALARS[_LITERAL_KINDS.get(e.suffix, ScalarKind.FLOAT)], e.span, (float(e.value),))
+    return ir.Const(_LITERAL_TYPES.get(e.suffix, _FLOAT_TYPE), e.span, (float(e.value),))
 
 
 def _bool(ctx: Ctx, e: ast.BoolLiteral) -> ir.Expr:
-    return ir.Const(SCALARS[ScalarKind.BOOL], e.span, (bool(e.value),))
+    return ir.Const(_BOOL, e.span, (bool(e.value),))
 
 
 def _name(ctx: Ctx, e: ast.Name) -> ir.Expr:
@@ -138,11 +156,12 @@ def _name(ctx: Ctx, e: ast.Name) -> ir.Expr:
         else:
             ctx.diags.error("X3004", f"undeclared identifier '{e.name}'", e.span)
         return error_expr(e.span)
-    if is_error(var.type):
+    t = var.type
+    if type(t) is ErrorType:
         return error_expr(e.span)
-    if var.kind is ir.VarKind.UNIFORM:
+    if var.kind is _UNIFORM:
         ctx.uniform_read = True  # compiler.front.dynamic asks
-    return ir.VarRef(var.type, e.span, var)
+    return ir.VarRef(t, e.span, var)
 
 
 # --------------------------------------------------------------------------- operators
@@ -154,9 +173,11 @@ def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
     while isinstance(node, ast.Binary):
         spine.append(node)
         node = node.left
-    left = check_expr(ctx, node)
+    table = _DISPATCH
+    left = table[type(node)](ctx, node)
     for b in reversed(spine):
-        left = binary_op(ctx, b.op, left, check_expr(ctx, b.right), b)
+        right = b.right
+        left = binary_op(ctx, b.op, left, table[type(right)](ctx, right), b)
     return left
 
 
@@ -238,24 +259,27 @@ def _one(kind: ScalarKind) -> int | float:
 
 
 def _assign(ctx: Ctx, e: ast.Assign) -> ir.Expr:
-    target = check_expr(ctx, e.target)
-    value = check_expr(ctx, e.value)
-    if is_error(target.type) or is_error(value.type):
+    table = _DISPATCH  # (as `_binary` calls it)
+    target = table[type(e.target)](ctx, e.target)
+    value = table[type(e.value)](ctx, e.value)
+    t = target.type
+    if type(t) is ErrorType or type(value.type) is ErrorType:
         return error_expr(e.span)
-    if isinstance(target, ir.Construct) and e.op == "=" and _assignable_parts(target, value):
+    op = e.op
+    if type(target) is ir.Construct and op == "=" and _assignable_parts(target, value):
         return _assign_parts(ctx, target, value, e)
     if not require_lvalue(ctx, target):
         return error_expr(e.span)
-    if e.op != "=":
-        value = binary_op(ctx, e.op[:-1], target, value, e)
-        if is_error(value.type):
+    if op != "=":
+        value = binary_op(ctx, op[:-1], target, value, e)
+        if type(value.type) is ErrorType:
             return error_expr(e.span)
-    structs = isinstance(target.type, StructType) and isinstance(value.type, StructType)  # coerce decides
-    if not is_numeric(target.type) and target.type != value.type and not structs:
-        ctx.diags.error("X3017", f"cannot convert from '{value.type}' to '{target.type}'", value.span)
+    if not is_numeric(t) and t != value.type and not (isinstance(t, StructType) and isinstance(value.type, StructType)):
+        # (a struct meets a struct: coerce decides)
+        ctx.diags.error("X3017", f"cannot convert from '{value.type}' to '{t}'", value.span)
         return error_expr(e.span)
     note_assignment(ctx, target, value)
-    return ir.Assign(target.type, e.span, target, coerce(ctx, value, target.type))
+    return ir.Assign(t, e.span, target, value if value.type is t else coerce(ctx, value, t))
 
 
 def _assignable_parts(target: ir.Construct, value: ir.Expr) -> bool:
@@ -320,13 +344,14 @@ def _comma(ctx: Ctx, e: ast.Comma) -> ir.Expr:
 # --------------------------------------------------------------------------- l-values
 def lvalue_problem(x: ir.Expr) -> tuple[str, str] | None:
     """Why `x` cannot be assigned to (fxc's code and message), or None if it can."""
-    if isinstance(x, ir.VarRef):
+    if type(x) is ir.VarRef:
         v = x.var
-        if v.kind is ir.VarKind.UNIFORM and not v.is_const:
+        kind = v.kind
+        if kind is _UNIFORM and not v.is_const:
             return "X3025", "global variables are implicitly constant, enable compatibility mode to allow modification"
-        if v.is_const or v.kind is ir.VarKind.CONST_GLOBAL:
+        if v.is_const or kind is _CONST_GLOBAL:
             return "X3025", "l-value specifies const object"
-        if isinstance(v.type, SamplerType):
+        if type(v.type) is SamplerType:
             return "X3025", "l-value specifies const object"
         return None
     if isinstance(x, _SELECTIONS):
@@ -577,7 +602,7 @@ def _user_cost(f: FunctionInfo, args: list[ir.Expr]) -> int | None:
         c = conversion_cost(a.type, p.type)
         if c is None:
             return None
-        if p.direction is not ir.Direction.IN and c != 0:
+        if p.direction is not _IN and c != 0:
             return None
         cost += c
     return cost
@@ -587,7 +612,7 @@ def _user_call(ctx: Ctx, f: FunctionInfo, args: list[ir.Expr], e: ast.Call) -> i
     fn = f.function
     out: list[ir.Expr] = []
     for i, p in enumerate(fn.params):
-        if i < len(args) and p.direction is not ir.Direction.IN:
+        if i < len(args) and p.direction is not _IN:
             if not _require_out_arg(ctx, args[i]):
                 return error_expr(e.span)
             out.append(args[i])
@@ -600,7 +625,7 @@ def _user_call(ctx: Ctx, f: FunctionInfo, args: list[ir.Expr], e: ast.Call) -> i
     (ctx.current.calls if ctx.current is not None else ctx.global_calls).append(f)
     call = ir.Call(fn.return_type, e.span, fn, out)
     for a, p in zip(args, fn.params, strict=False):
-        if p.direction is not ir.Direction.IN:
+        if p.direction is not _IN:
             note_assignment(ctx, a, call)
     return call
 
@@ -687,7 +712,7 @@ def _misplaced(ctx: Ctx, e: ast.Expr) -> ir.Expr:
     return error_expr(e.span)
 
 
-_DISPATCH = {
+_DISPATCH = _Dispatch({
     ast.IntLiteral: _int,
     ast.FloatLiteral: _float,
     ast.BoolLiteral: _bool,
@@ -705,6 +730,6 @@ _DISPATCH = {
     ast.Index: _index,
     ast.InitList: _misplaced,
     ast.StateBlock: _misplaced,
-}
+})
 
 __all__ = ["ERROR", "check_expr", "coerce", "const_int", "kind_only", "require_lvalue", "resolve_type"]

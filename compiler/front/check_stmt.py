@@ -5,10 +5,10 @@ from __future__ import annotations
 from .. import consteval, ir
 from ..source import Span
 from ..types import (
+    SCALARS,
     ArrayType,
     SamplerType,
     ScalarKind,
-    ScalarType,
     StructField,
     StructType,
     Type,
@@ -28,8 +28,10 @@ from .initializers import check_initializer, init_list_length
 from .scope import Ctx
 from .typenames import with_dims
 
-_BOOL = ScalarType(ScalarKind.BOOL)
-_INT = ScalarType(ScalarKind.INT)
+# the checker's one instance of each (SCALARS): a condition of that type is coerced by identity
+_BOOL = SCALARS[ScalarKind.BOOL]
+_INT = SCALARS[ScalarKind.INT]
+_LOCAL, _STATIC_LOCAL = ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL  # (an enum class lookup costs a call)
 
 
 # --------------------------------------------------------------------------- type declarations
@@ -108,7 +110,7 @@ def _local_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[i
             init = check_initializer(ctx, d.initializer, t)
         elif const:
             ctx.diags.error("X3012", f"'{d.name}': missing initial value", d.name_span)
-        var = ir.Variable(d.name, t, ir.VarKind.STATIC_LOCAL if static else ir.VarKind.LOCAL, d.name_span,
+        var = ir.Variable(d.name, t, _STATIC_LOCAL if static else _LOCAL, d.name_span,
                           semantic=d.semantic.upper() if d.semantic else None, is_const=const)
         if const and init is not None and not is_error(init.type):
             var.initializer = init  # lets consteval fold `const int N = 4; float w[N];`

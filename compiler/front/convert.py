@@ -130,7 +130,7 @@ def convert(
             kind = dst.kind
             return ir.Const(dst, expr.span, (cast_scalar(values[0], kind),) if len(values) == 1
                             else tuple(cast_scalar(v, kind) for v in values))
-        return ir.Convert(dst, expr.span, expr, ir.ConvertMode.KIND, explicit)
+        return ir.Convert(dst, expr.span, expr, _KIND, explicit)
     if src == dst or type(src) is ErrorType or type(dst) is ErrorType:
         return expr
     span = span or expr.span
@@ -215,11 +215,15 @@ def _const_values(values: tuple, src: Type, dst: Type, mode: ir.ConvertMode) -> 
     return vals
 
 
+_HALF, _BOOL = ScalarKind.HALF, ScalarKind.BOOL  # module names: an enum class lookup costs a call
+_KIND = ir.ConvertMode.KIND
+
+
 def cast_scalar(v: bool | int | float, kind: ScalarKind) -> bool | int | float:
     """One component converted to `kind` the way HLSL does (float -> int truncates toward zero)."""
-    if kind >= ScalarKind.HALF:  # half, float, double: the usual case, first
+    if kind >= _HALF:  # half, float, double: the usual case, first
         return float(v)
-    if kind is ScalarKind.BOOL:
+    if kind is _BOOL:
         return bool(v)
     # int and uint
     if isinstance(v, float):
