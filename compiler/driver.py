@@ -155,7 +155,10 @@ def _check_unrolling(module: ir.Module, diags: Diagnostics) -> dict | None:
     said = {(d.span.file.origin, d.span.start) for d in diags if d.code == "X3511" and d.span}
     found = Diagnostics()
     bounds = check_loops(module, found)
-    diags.extend(d for d in found if d.span is None or (d.span.file.origin, d.span.start) not in said)
+    if said:
+        diags.extend(d for d in found if d.span is None or (d.span.file.origin, d.span.start) not in said)
+    else:  # (most compiles: nothing to leave out, no test per loop)
+        diags.extend(found)
     return bounds
 
 

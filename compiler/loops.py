@@ -31,7 +31,7 @@ from typing import NamedTuple
 
 from . import ir
 from .consteval import fold
-from .diagnostics import Diagnostics
+from .diagnostics import Diagnostic, Diagnostics, Severity
 from .ir_walk import LOOPS, child_statements, children, expressions, statements, written_variables
 from .types import ScalarKind, ScalarType, VectorType
 
@@ -102,9 +102,10 @@ def check_loops(module: ir.Module, diags: Diagnostics) -> dict[Loop, int | None]
     bounds = _search(module)
     message = ("unable to unroll loop, loop does not appear to terminate in a timely manner "
                f"({UNROLL_LIMIT} iterations); ps_2_0 needs loops with a constant trip count")
-    for loop, trips in bounds.items():
-        if (trips is None or trips > UNROLL_LIMIT) and (live is None or loop in live):
-            diags.error("X3511", message, loop.span)
+    # built here and added at once: what `diags.error` makes, without its call and notes tuple
+    # per loop (a megabyte of loops that don't unroll is thousands of these)
+    diags.extend([Diagnostic(Severity.ERROR, "X3511", message, loop.span) for loop, trips in bounds.items()
+                  if (trips is None or trips > UNROLL_LIMIT) and (live is None or loop in live)])
     return bounds
 
 

@@ -37,7 +37,7 @@ from .check_stmt import (
     declare_typedef,
     variable_type,
 )
-from .convert import ERROR, is_error
+from .convert import ERROR, ErrorType, is_error
 from .entry import check_entry, find_entry, take_uniform_parameters
 from .initializers import check_initializer
 from .scope import Ctx, FunctionInfo
@@ -428,8 +428,9 @@ def _declare_function(ctx: Ctx, d: ast.FunctionDecl, ret: Type, params: list[ir.
                       defaults: list[ir.Expr | None]) -> FunctionInfo | None:
     """The FunctionInfo for this declaration: an earlier prototype of the same signature, or new."""
     overloads = ctx.functions.setdefault(d.name, [])
-    sig = tuple(p.type for p in params)
-    if any(x is not None for x in defaults) or any(is_error(t) for t in sig):
+    sig = tuple([p.type for p in params])
+    # (a default, or an erroneous type: the tests in C, no generator per declaration)
+    if defaults.count(None) != len(defaults) or ErrorType in map(type, sig):
         ctx.loose.add(d.name)
     info = ctx.signatures.get((d.name, sig))
     if info is not None:

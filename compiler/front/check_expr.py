@@ -184,11 +184,15 @@ def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
 def binary_op(ctx: Ctx, op: str, left: ir.Expr, right: ir.Expr, e: ast.Expr) -> ir.Expr:
     lt, rt = left.type, right.type
     if (type(lt) is ScalarType and type(rt) is ScalarType and op in _NUMBER_OPS
-            and lt.kind is not _BOOL_KIND and rt.kind is not _BOOL_KIND):
+            and (lk := lt.kind) is not _BOOL_KIND and (rk := rt.kind) is not _BOOL_KIND):
         # scalar arithmetic and comparisons of numbers (not bools), most of what long generated
         # code does: the higher rank, the other side converted (convert, not coerce: one scalar
-        # kind always converts to another), none of the general path's tests
-        ct = lt if lt.kind >= rt.kind else rt
+        # kind always converts to another), none of the general path's tests. Operands of one
+        # kind need no conversion (convert would give them back: a declared `float` and a literal's
+        # are equal types, not always one object)
+        if lk is rk:
+            return ir.Binary(_BOOL if op in _COMPARE else lt, e.span, op, left, right)
+        ct = lt if lk > rk else rt
         a = left if lt is ct else convert(left, ct, ctx.diags)
         b = right if rt is ct else convert(right, ct, ctx.diags)
         return ir.Binary(_BOOL if op in _COMPARE else ct, e.span, op, a, b)

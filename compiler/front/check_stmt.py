@@ -143,8 +143,9 @@ def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
         ctx.push()
     try:
         body: list[ir.Stmt] = []
+        table = _STMTS  # `check_stmt`'s table, called directly: a frame less per statement
         for s in b.body:
-            body.extend(check_stmt(ctx, s))
+            body.extend(table[type(s)](ctx, s))
         # Statements after a return, break or continue of the same block never run: checked (their
         # errors are errors, as in fxc) but not kept, so no back end emits them (fifty thousand
         # `return`s in a row crashed the GL driver's compiler).
@@ -157,8 +158,7 @@ def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
 
 
 def check_stmt(ctx: Ctx, s: ast.Stmt) -> list[ir.Stmt]:
-    fn = _STMTS.get(type(s))
-    return fn(ctx, s) if fn is not None else []
+    return _STMTS[type(s)](ctx, s)
 
 
 def _sub(ctx: Ctx, s: ast.Stmt) -> ir.Stmt:
@@ -336,7 +336,14 @@ def _empty(ctx: Ctx, s: ast.Empty) -> list[ir.Stmt]:
     return []
 
 
-_STMTS = {
+class _Statements(dict):
+    """Class of AST statement -> its checker; a class without one gives no statement (`__missing__`)."""
+
+    def __missing__(self, key: type) -> object:
+        return _empty
+
+
+_STMTS = _Statements({
     ast.Block: _block,
     ast.DeclStmt: _decl_stmt,
     ast.ExprStmt: _expr_stmt,
@@ -350,7 +357,7 @@ _STMTS = {
     ast.Continue: _continue,
     ast.Return: _return,
     ast.Discard: _discard,
-}
+})
 
 
 # --------------------------------------------------------------------------- control paths
@@ -364,7 +371,10 @@ def always_returns(s: ir.Stmt) -> bool:
     if isinstance(s, ir.Block):
         # from the end: a function's return is its last statement (the answer is the same in any
         # order; front to back asked every loop of a long function whether it never ends)
-        return any(always_returns(x) for x in reversed(s.body))
+        body = s.body
+        if body and type(body[-1]) is ir.Return:  # the commonest answer, without a generator
+            return True
+        return any(always_returns(x) for x in reversed(body))
     if isinstance(s, ir.If):
         return s.otherwise is not None and always_returns(s.then) and always_returns(s.otherwise)
     if isinstance(s, ir.Switch):
