@@ -145,9 +145,11 @@ HALF = ScalarType(ScalarKind.HALF)
 FLOAT = ScalarType(ScalarKind.FLOAT)
 DOUBLE = ScalarType(ScalarKind.DOUBLE)
 SAMPLER2D = SamplerType(SamplerDim.D2)
-# one value per kind: building a frozen dataclass costs more than looking one up, and the
-# checker asks for scalar types of a kind on every operator
-SCALARS = {kind: ScalarType(kind) for kind in ScalarKind}
+# one value per kind (the names above): building a frozen dataclass costs more than looking one
+# up, and the checker asks for scalar types of a kind on every operator
+SCALARS = {t.kind: t for t in (BOOL, INT, UINT, HALF, FLOAT, DOUBLE)}
+# likewise for vectors, which every swizzle and constructor asks for
+_VECTORS = {(kind, n): VectorType(kind, n) for kind in ScalarKind for n in range(1, 5)}
 
 NumericType = ScalarType | VectorType | MatrixType
 
@@ -194,7 +196,7 @@ def with_kind(t: Type, kind: ScalarKind) -> Type:
     if isinstance(t, ScalarType):
         return SCALARS[kind]
     if isinstance(t, VectorType):
-        return VectorType(kind, t.size)
+        return _VECTORS.get((kind, t.size)) or VectorType(kind, t.size)
     if isinstance(t, MatrixType):
         return MatrixType(kind, t.rows, t.cols)
     raise TypeError(f"{t} is not numeric")
@@ -202,7 +204,7 @@ def with_kind(t: Type, kind: ScalarKind) -> Type:
 
 def vector_or_scalar(kind: ScalarKind, size: int) -> ScalarType | VectorType:
     """A scalar for size 1 (what a one-component swizzle gives), else a vector."""
-    return ScalarType(kind) if size == 1 else VectorType(kind, size)
+    return SCALARS[kind] if size == 1 else _VECTORS.get((kind, size)) or VectorType(kind, size)
 
 
 def from_shape(kind: ScalarKind, rows: int, cols: int, prefer_vector: bool = True) -> NumericType:

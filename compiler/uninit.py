@@ -42,7 +42,7 @@ evaluation order (source order, except that a `for` loop's step is visited after
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from . import ir
 from .consteval import fold
@@ -152,13 +152,17 @@ def _select(sel: ir.Expr, comps: tuple[int, ...], p: _Path) -> tuple[int, ...] |
     return None
 
 
-@dataclass
 class _Target:
-    """Where `break` (and, for loops, `continue`) states of the innermost construct collect."""
+    """Where `break` (and, for loops, `continue`) states of the innermost construct collect.
+    (A plain class with slots: one is made per loop and switch, and a dataclass's default
+    factories cost a call each.)"""
 
-    is_loop: bool
-    breaks: list[State] = field(default_factory=list)
-    continues: list[State] = field(default_factory=list)
+    __slots__ = ("is_loop", "breaks", "continues")
+
+    def __init__(self, is_loop: bool) -> None:
+        self.is_loop = is_loop
+        self.breaks: list[State] = []
+        self.continues: list[State] = []
 
 
 def _merge(*states: State | None) -> State | None:
@@ -370,7 +374,8 @@ class _Flow:
         return _merge(then, otherwise)
 
     def _loop(self, s: Loop, state: State) -> State | None:
-        if isinstance(s, ir.For):
+        t = type(s)  # (the loop classes have no subclasses)
+        if t is ir.For:
             for init in s.init:
                 state = self._stmt(init, state)  # type: ignore[assignment]
                 if state is None:
@@ -378,7 +383,7 @@ class _Flow:
         condition = s.condition
         truth = None if condition is None else _constant_truth(condition)
         forever = condition is None or truth is True
-        if condition is not None and not isinstance(s, ir.DoWhile):
+        if condition is not None and t is not ir.DoWhile:
             self._expr(condition, state)
             if truth is False:
                 return state  # the body never runs: fxc drops it, and so nothing in it is checked
@@ -388,16 +393,17 @@ class _Flow:
             end = self._stmt(s.body, dict(state))
         finally:
             self.targets.pop()
-        end = _merge(end, *target.continues)
+        if target.continues:  # (without any, the merge is `end` itself)
+            end = _merge(end, *target.continues)
         if end is not None:
-            if isinstance(s, ir.For):
+            if t is ir.For:
                 for step in s.step:
                     self._expr(step, end)
-            elif isinstance(s, ir.DoWhile):
+            elif t is ir.DoWhile:
                 self._expr(s.condition, end)
         if forever:
             return _merge(*target.breaks)
-        once = _merge(end, *target.breaks)  # the exit if the body runs at least once
+        once = _merge(end, *target.breaks) if target.breaks else end  # the exit if the body runs at least once
         if once is not None and _gains(state, once) and self._runs_once(s):  # the trip count only when it matters
             return once
         return _merge(state, end, *target.breaks)

@@ -167,7 +167,7 @@ def _sub(ctx: Ctx, s: ast.Stmt) -> ir.Stmt:
         return check_block(ctx, s)
     ctx.push()
     try:
-        body = check_stmt(ctx, s)
+        body = _STMTS[type(s)](ctx, s)
     finally:
         ctx.pop()
     return body[0] if len(body) == 1 else ir.Block(s.span, body)
@@ -184,6 +184,8 @@ def condition(ctx: Ctx, e: ast.Expr, what: str) -> ir.Expr:
 
 
 def _attributes(ctx: Ctx, attrs: list[ast.Attribute]) -> tuple[tuple[str, ...], int | None]:
+    if not attrs:
+        return (), None  # most statements have none: no list built per if and loop
     names = []
     count = None
     for a in attrs:
