@@ -121,8 +121,9 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
     # the walk of `nodes`, written out: the loop search asks this of every statement of a
     # function, and a generator's resumption per node was a fifth of its cost. Leaves (variables
     # and literals, half of all nodes) are never pushed: they write nothing and hold nothing.
-    if type(code) in _LEAVES:
-        return found
+    t = type(code)
+    if t in _LEAVES or (t is ir.Binary and type(code.left) in _LEAVES and type(code.right) in _LEAVES):
+        return found  # (`i < n`: most loop conditions, no stack for them)
     stack: list[object] = [code]
     pop, push, extend, fields, leaves = stack.pop, stack.append, stack.extend, _node_fields, _LEAVES
     while stack:

@@ -240,8 +240,12 @@ def _written(code: ir.Stmt | ir.Expr, memo: dict[object, set[int]]) -> set[int]:
                     u = type(x)  # a leaf statement walked here: no call of this per declaration
                     if u is ir.Block or u is ir.While or u is ir.DoWhile:
                         inner = _written(x, memo)
+                    elif u is ir.Declare and (x.init is None or type(x.init) in _LEAVES):
+                        inner = memo[x] = _NOTHING  # `float k = 0;`: most declarations write nothing
                     else:
                         inner = memo[x] = written_variables(x)
+                    if not inner:
+                        continue
                 found |= inner
         elif t is ir.While or t is ir.DoWhile:
             found = _written(code.condition, memo) | _written(code.body, memo)
@@ -249,6 +253,10 @@ def _written(code: ir.Stmt | ir.Expr, memo: dict[object, set[int]]) -> set[int]:
             found = written_variables(code)
         memo[code] = found
     return found
+
+
+_LEAVES = frozenset((ir.VarRef, ir.Const))  # expressions that hold no other
+_NOTHING: frozenset[int] = frozenset()  # what a statement that writes nothing writes (shared: never changed)
 
 
 def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> dict[ir.Variable, Value | tuple[Value, ...]]:
