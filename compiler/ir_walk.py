@@ -107,6 +107,32 @@ def nodes(code: ir.Stmt | ir.Expr, prune: Callable[[object], bool] | None = None
             extend(getattr(x, name) or ())
 
 
+def node_list(code: ir.Stmt | ir.Expr) -> list[object]:
+    """What `nodes(code)` yields, in the same order, as a list built in one loop: a generator's
+    resumption per node was most of the cost of the walks that count over megabyte expressions."""
+    out: list[object] = []
+    stack: list[object] = [code]
+    pop, push, extend, keep, fields = stack.pop, stack.append, stack.extend, out.append, _node_fields
+    while stack:
+        x = pop()
+        keep(x)
+        t = type(x)
+        if t in _LEAVES:
+            continue  # the commonest nodes hold nothing
+        if t is ir.Binary:  # the commonest inner node: its operands as `_node_fields` orders them
+            push(x.left)
+            push(x.right)
+            continue
+        single, lists = fields(t)
+        for name in single:
+            child = getattr(x, name)
+            if child is not None:
+                push(child)
+        for name in lists:
+            extend(getattr(x, name) or ())
+    return out
+
+
 def root_variable(target: ir.Expr) -> ir.Variable | None:
     """The variable an l-value writes into, through swizzles, indexing and members (None: not one)."""
     while isinstance(target, LVALUE_PARTS):

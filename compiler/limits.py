@@ -34,7 +34,7 @@ from . import ir
 from .consteval import fold, is_literal_one, is_literal_zero
 from .diagnostics import Diagnostics
 from .front.check import register_count
-from .ir_walk import nodes
+from .ir_walk import node_list, nodes
 from .limits_costs import (
     VECTOR_INTRINSICS,
     determinant_slots,
@@ -1387,7 +1387,7 @@ def _rough(module: ir.Module) -> SlotEstimate:
     pending = [module.entry.body] if module.entry is not None and module.entry.body else []
     counted = _ROUGH_ARITH
     while pending:
-        for node in nodes(pending.pop()):
+        for node in node_list(pending.pop()):
             t = type(node)
             if t is ir.Call:
                 fn = node.function

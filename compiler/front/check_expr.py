@@ -27,7 +27,6 @@ from ..types import (
     VectorType,
     component_count,
     is_numeric,
-    shape,
     vector_or_scalar,
     with_kind,
 )
@@ -64,7 +63,6 @@ _UINT = SCALARS[ScalarKind.UINT]
 # isinstance tests' classes as tuples built once (a union written in the call is built at each call)
 _SELECTIONS = (ir.Swizzle, ir.MatrixElements)
 _ELEMENTS = (ir.Index, ir.Member)
-_SCALAR_OR_VECTOR = (ScalarType, VectorType)
 _CONVERTED = (ir.Convert, ir.Const, ir.Construct)
 _SIMPLE_ARGS = (ir.VarRef, ir.Const, *LVALUE_PARTS)
 _LITERAL_KINDS = {"": ScalarKind.FLOAT, "f": ScalarKind.FLOAT, "h": ScalarKind.HALF, "l": ScalarKind.DOUBLE}
@@ -396,22 +394,23 @@ _MATRIX_ELEMENT = re.compile(r"_m([0-3])([0-3])|_([1-4])([1-4])")
 
 
 def _member(ctx: Ctx, e: ast.Member) -> ir.Expr:
-    base = check_expr(ctx, e.base)
+    base = _DISPATCH[type(e.base)](ctx, e.base)
     t = base.type
-    if is_error(t):
+    cls = type(t)  # (the type classes have no subclasses)
+    if cls is ScalarType or cls is VectorType:  # a swizzle, the commonest member, tested first
+        comps = _swizzle(e.name, 1 if cls is ScalarType else t.size)
+        if comps is not None:
+            return ir.Swizzle(vector_or_scalar(t.kind, len(comps)), e.span, base, comps)
+    elif cls is ErrorType:
         return error_expr(e.span)
-    if isinstance(t, StructType):
+    elif cls is StructType:
         f = t.field(e.name)
         if f is not None:
             return ir.Member(f.type, e.span, base, e.name)
-    elif isinstance(t, MatrixType):
+    elif cls is MatrixType:
         elements = _matrix_elements(e.name, t)
         if elements is not None:
             return ir.MatrixElements(vector_or_scalar(t.kind, len(elements)), e.span, base, elements)
-    elif isinstance(t, _SCALAR_OR_VECTOR):
-        comps = _swizzle(e.name, shape(t)[1])
-        if comps is not None:
-            return ir.Swizzle(vector_or_scalar(t.kind, len(comps)), e.span, base, comps)
     ctx.diags.error("X3018", f"invalid subscript '{e.name}'", e.name_span)
     return error_expr(e.span)
 
