@@ -45,6 +45,11 @@ MAX_COMBINATIONS = 4096  # outer-counter value combinations tried for a nested b
 MAX_WORK = 1 << 16
 
 Loop = ir.For | ir.While | ir.DoWhile
+# Enum members as module names: a lookup on the enum class costs a call (~80 ns in Python 3.11),
+# and these are asked per declaration, per loop and per evaluated operand.
+_LOCAL, _CONST_GLOBAL, _STATIC_GLOBAL = ir.VarKind.LOCAL, ir.VarKind.CONST_GLOBAL, ir.VarKind.STATIC_GLOBAL
+_BOOL, _INT, _UINT = ScalarKind.BOOL, ScalarKind.INT, ScalarKind.UINT
+_SPLAT, _KIND = ir.ConvertMode.SPLAT, ir.ConvertMode.KIND
 _NUMBERS = (bool, int, float)
 Value = bool | int | float
 
@@ -265,9 +270,9 @@ def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> di
     written: set[int] = set().union(*by_function.values())
     consts: dict[ir.Variable, Value | tuple[Value, ...]] = {}
     for var in module.globals:
-        if var.kind is ir.VarKind.CONST_GLOBAL or (var.kind is ir.VarKind.STATIC_GLOBAL and id(var) not in written):
+        if var.kind is _CONST_GLOBAL or (var.kind is _STATIC_GLOBAL and id(var) not in written):
             value = fold(var.initializer) if var.initializer is not None else None
-            if value is None and var.kind is ir.VarKind.STATIC_GLOBAL and var.initializer is None:
+            if value is None and var.kind is _STATIC_GLOBAL and var.initializer is None:
                 value = _zero(var)
             if value is not None and all(isinstance(v, _NUMBERS) for v in value):
                 consts[var] = value[0] if len(value) == 1 else value
@@ -289,7 +294,7 @@ def _single_definitions(body: ir.Block, written: set[int]) -> dict[ir.Variable, 
     return {
         s.var: s.init
         for s in statements(body)
-        if type(s) is ir.Declare and s.init is not None and s.var.kind is ir.VarKind.LOCAL
+        if type(s) is ir.Declare and s.init is not None and s.var.kind is _LOCAL
         and id(s.var) not in written
     }
 
@@ -432,7 +437,7 @@ def _definitions_before(siblings: Siblings, loop: ir.Stmt, variables: Iterable[i
     writes neither the local nor anything its value reads."""
     out = {}
     for var in variables:
-        if var in known.values or var in known.definitions or var.kind is not ir.VarKind.LOCAL or _writes(loop, var):
+        if var in known.values or var in known.definitions or var.kind is not _LOCAL or _writes(loop, var):
             continue
         value = _last_definition(siblings, var)
         if value is not None and not any(_writes(loop, v) for v in _reads([value], known)):
@@ -547,7 +552,7 @@ def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps
         read, kind, ref_kind = _kind(ref), _kind(step), _kind(step.left if left_is else step.right)
     except _NotConstant:
         return None
-    if read is not kind or ref_kind is not kind or kind is ScalarKind.BOOL:
+    if read is not kind or ref_kind is not kind or kind is _BOOL:
         return None
     return _Affine(counter, read, _TESTS[condition.op], ref is condition.left, bound, 1 if step.op == "+" else -1,
                    delta, kind)
@@ -569,7 +574,7 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
     for x in (c0, b, d):
         if type(x) is not int and not (type(x) is float and x.is_integer()):  # (ints are int32s)
             return None
-    low = 0 if a.kind is ScalarKind.UINT else -_EXACT
+    low = 0 if a.kind is _UINT else -_EXACT
     last = c0 + a.sign * d * (MAX_TRIPS + 1)
     if not (low <= c0 <= _EXACT and low <= last <= _EXACT):
         return None
@@ -601,7 +606,7 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
     if trips > 1:
         start, stop = int(c0) + int(step), int(c0) + int(step) * trips
         ints = range(start, stop, int(step)) if step else ()
-        taken.update(ints if a.kind is not ScalarKind.FLOAT else map(float, ints))
+        taken.update(ints if a.kind is not _FLOAT else map(float, ints))
     return trips
 
 
@@ -672,7 +677,8 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
                 and type(step.expr.target) is ir.VarRef and step.expr.target.var is counter):
             continue
         start = _last_definition(siblings, counter)
-        if start is None or any(_has_continue(x) for x in body[: writes[0]]):  # a continue would skip the step
+        at = writes[0]
+        if start is None or (at and any(_has_continue(x) for x in body[:at])):  # a continue would skip the step
             continue
         # what `_reads([s.condition, step.expr.value])` holds, the condition's part reused
         needed = [v for v in {**read, **_reads([step.expr.value], known)} if v is not counter]
@@ -693,7 +699,7 @@ def _reads_body_local_first(s: ir.While | ir.DoWhile, known: _Known) -> bool:
     if type(c) is not ir.Binary or type(c.left) is not ir.VarRef:
         return False
     var = c.left.var
-    return var.kind is ir.VarKind.LOCAL and not var.is_const and id(var) in known.written(s.body)
+    return var.kind is _LOCAL and not var.is_const and id(var) in known.written(s.body)
 
 
 def _last_definition(siblings: Siblings, var: ir.Variable) -> ir.Expr | None:
@@ -812,13 +818,13 @@ def _cast(v: Value, kind: ScalarKind) -> Value:
         # an integer float32 holds exactly (every literal counter, bound and step of a counting
         # loop) is its own float32: no round trip through bytes
         return f if f.is_integer() and -_EXACT <= f <= _EXACT else _f32(f)
-    if kind is ScalarKind.BOOL:
+    if kind is _BOOL:
         return bool(v)
-    if kind is ScalarKind.INT:
+    if kind is _INT:
         if isinstance(v, float) and not math.isfinite(v):
             raise _NotConstant
         return _i32(int(v))
-    if kind is ScalarKind.UINT:
+    if kind is _UINT:
         if isinstance(v, float) and not math.isfinite(v):
             raise _NotConstant
         return int(v) % 2**32
@@ -851,8 +857,8 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
             value = value[0]
         if value is not None and not isinstance(value, tuple):
             return _cast(value, kind)
-    elif t is ir.Convert and e.mode is not ir.ConvertMode.SPLAT:
-        if e.mode is ir.ConvertMode.KIND or isinstance(e.operand.type, ScalarType):
+    elif t is ir.Convert and e.mode is not _SPLAT:
+        if e.mode is _KIND or isinstance(e.operand.type, ScalarType):
             return _cast(_eval(e.operand, state, known, depth + 1), kind)
         return _cast(_value(e.operand, state, known, depth + 1)[0], kind)  # float4 -> float: the first
     elif t is ir.Swizzle and len(e.components) == 1:
@@ -898,7 +904,7 @@ def _value(e: ir.Expr, state: dict, known: _Known, depth: int) -> tuple[Value, .
     elif isinstance(e, ir.Construct) and isinstance(t, VectorType):
         parts = [c for a in e.args for c in _value(a, state, known, depth + 1)]
         return tuple(_cast(c, t.kind) for c in parts)
-    elif isinstance(e, ir.Convert) and e.mode is ir.ConvertMode.SPLAT and isinstance(t, VectorType):
+    elif isinstance(e, ir.Convert) and e.mode is _SPLAT and isinstance(t, VectorType):
         return (_cast(_eval(e.operand, state, known, depth + 1), t.kind),) * t.size
     folded = fold(e)
     if folded is None or not all(isinstance(v, _NUMBERS) for v in folded):

@@ -114,7 +114,8 @@ def _local_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[i
                           semantic=d.semantic.upper() if d.semantic else None, is_const=const)
         if const and init is not None and not is_error(init.type):
             var.initializer = init  # lets consteval fold `const int N = 4; float w[N];`
-        note_assignment(ctx, ir.VarRef(var.type, d.name_span, var), init)
+        if init is not None:  # (a declaration without a value assigns nothing: no reference built for it)
+            note_assignment(ctx, ir.VarRef(var.type, d.name_span, var), init)
         prev = ctx.declare(var)
         if prev is not None:
             ctx.diags.error("X3003", f"redefinition of '{d.name}'", d.name_span, ("previous declaration", prev.span))
@@ -319,8 +320,9 @@ def _return(ctx: Ctx, s: ast.Return) -> list[ir.Stmt]:
         if not is_error(x.type):
             ctx.diags.error("X3079", f"'{fn.name}': void functions cannot return a value", s.value.span)
         return [ir.Return(s.span, None)]
-    struct_to_struct = isinstance(x.type, StructType) and isinstance(fn.return_type, StructType)
-    if not is_error(x.type) and not is_numeric(fn.return_type) and x.type != fn.return_type and not struct_to_struct:
+    rt = fn.return_type
+    if (not is_numeric(rt) and not is_error(x.type) and x.type != rt
+            and not (isinstance(x.type, StructType) and isinstance(rt, StructType))):  # (struct to struct: coerce decides)
         ctx.diags.error("X3017", f"cannot implicitly convert from '{x.type}' to '{fn.return_type}'", x.span)
         return [ir.Return(s.span, error_expr(x.span))]
     return [ir.Return(s.span, coerce(ctx, x, fn.return_type))]
