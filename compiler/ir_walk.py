@@ -148,6 +148,11 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
     # function, and a generator's resumption per node was a fifth of its cost. Leaves (variables
     # and literals, half of all nodes) are never pushed: they write nothing and hold nothing.
     t = type(code)
+    if t is ir.ExprStmt or t is ir.Declare:  # a statement of one expression: that expression's writes
+        code = code.expr if t is ir.ExprStmt else code.init
+        if code is None:
+            return found
+        t = type(code)
     if t in _LEAVES or (t is ir.Binary and type(code.left) in _LEAVES and type(code.right) in _LEAVES):
         return found  # (`i < n`: most loop conditions, no stack for them)
     stack: list[object] = [code]
