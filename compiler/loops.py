@@ -31,7 +31,7 @@ from typing import NamedTuple
 
 from . import ir
 from .consteval import fold
-from .diagnostics import Diagnostics
+from .diagnostics import Diagnostic, Diagnostics, Severity
 from .ir_walk import LOOPS, child_statements, children, expressions, statements, written_variables
 from .types import ScalarKind, ScalarType, VectorType
 
@@ -45,6 +45,11 @@ MAX_COMBINATIONS = 4096  # outer-counter value combinations tried for a nested b
 MAX_WORK = 1 << 16
 
 Loop = ir.For | ir.While | ir.DoWhile
+# Enum members as module names: a lookup on the enum class costs a call (~80 ns in Python 3.11),
+# and these are asked per declaration, per loop and per evaluated operand.
+_LOCAL, _CONST_GLOBAL, _STATIC_GLOBAL = ir.VarKind.LOCAL, ir.VarKind.CONST_GLOBAL, ir.VarKind.STATIC_GLOBAL
+_BOOL, _INT, _UINT = ScalarKind.BOOL, ScalarKind.INT, ScalarKind.UINT
+_SPLAT, _KIND = ir.ConvertMode.SPLAT, ir.ConvertMode.KIND
 _NUMBERS = (bool, int, float)
 Value = bool | int | float
 
@@ -102,9 +107,10 @@ def check_loops(module: ir.Module, diags: Diagnostics) -> dict[Loop, int | None]
     bounds = _search(module)
     message = ("unable to unroll loop, loop does not appear to terminate in a timely manner "
                f"({UNROLL_LIMIT} iterations); ps_2_0 needs loops with a constant trip count")
-    for loop, trips in bounds.items():
-        if (trips is None or trips > UNROLL_LIMIT) and (live is None or loop in live):
-            diags.error("X3511", message, loop.span)
+    # built here and added at once: what `diags.error` makes, without its call and notes tuple
+    # per loop (a megabyte of loops that don't unroll is thousands of these)
+    diags.extend([Diagnostic(Severity.ERROR, "X3511", message, loop.span) for loop, trips in bounds.items()
+                  if (trips is None or trips > UNROLL_LIMIT) and (live is None or loop in live)])
     return bounds
 
 
@@ -203,6 +209,15 @@ class _Known:
             return ()
         if t is ir.VarRef:
             return (e.var,)
+        if t is ir.Binary:  # `i < n`, `i + 1`: most conditions and steps, read without a walk or a memo entry
+            left, right = e.left, e.right
+            a, b = type(left), type(right)
+            if a is ir.VarRef and b is ir.Const:
+                return (left.var,)
+            if a is ir.Const and b is ir.VarRef:
+                return (right.var,)
+            if a is ir.VarRef and b is ir.VarRef:
+                return (left.var,) if left.var is right.var else (left.var, right.var)
         found = self.read_by.get(id(e))
         if found is None:
             found = self.read_by[id(e)] = _variables(e)
@@ -230,8 +245,12 @@ def _written(code: ir.Stmt | ir.Expr, memo: dict[object, set[int]]) -> set[int]:
                     u = type(x)  # a leaf statement walked here: no call of this per declaration
                     if u is ir.Block or u is ir.While or u is ir.DoWhile:
                         inner = _written(x, memo)
+                    elif u is ir.Declare and (x.init is None or type(x.init) in _LEAVES):
+                        inner = memo[x] = _NOTHING  # `float k = 0;`: most declarations write nothing
                     else:
                         inner = memo[x] = written_variables(x)
+                    if not inner:
+                        continue
                 found |= inner
         elif t is ir.While or t is ir.DoWhile:
             found = _written(code.condition, memo) | _written(code.body, memo)
@@ -241,15 +260,19 @@ def _written(code: ir.Stmt | ir.Expr, memo: dict[object, set[int]]) -> set[int]:
     return found
 
 
+_LEAVES = frozenset((ir.VarRef, ir.Const))  # expressions that hold no other
+_NOTHING: frozenset[int] = frozenset()  # what a statement that writes nothing writes (shared: never changed)
+
+
 def _constant_globals(module: ir.Module, by_function: dict[int, set[int]]) -> dict[ir.Variable, Value | tuple[Value, ...]]:
     """`static const` / `const` globals, and `static` globals no function writes, that fold.
     `by_function`: id of each function with a body -> `written_variables` of its body."""
     written: set[int] = set().union(*by_function.values())
     consts: dict[ir.Variable, Value | tuple[Value, ...]] = {}
     for var in module.globals:
-        if var.kind is ir.VarKind.CONST_GLOBAL or (var.kind is ir.VarKind.STATIC_GLOBAL and id(var) not in written):
+        if var.kind is _CONST_GLOBAL or (var.kind is _STATIC_GLOBAL and id(var) not in written):
             value = fold(var.initializer) if var.initializer is not None else None
-            if value is None and var.kind is ir.VarKind.STATIC_GLOBAL and var.initializer is None:
+            if value is None and var.kind is _STATIC_GLOBAL and var.initializer is None:
                 value = _zero(var)
             if value is not None and all(isinstance(v, _NUMBERS) for v in value):
                 consts[var] = value[0] if len(value) == 1 else value
@@ -271,7 +294,7 @@ def _single_definitions(body: ir.Block, written: set[int]) -> dict[ir.Variable, 
     return {
         s.var: s.init
         for s in statements(body)
-        if type(s) is ir.Declare and s.init is not None and s.var.kind is ir.VarKind.LOCAL
+        if type(s) is ir.Declare and s.init is not None and s.var.kind is _LOCAL
         and id(s.var) not in written
     }
 
@@ -414,7 +437,7 @@ def _definitions_before(siblings: Siblings, loop: ir.Stmt, variables: Iterable[i
     writes neither the local nor anything its value reads."""
     out = {}
     for var in variables:
-        if var in known.values or var in known.definitions or var.kind is not ir.VarKind.LOCAL or _writes(loop, var):
+        if var in known.values or var in known.definitions or var.kind is not _LOCAL or _writes(loop, var):
             continue
         value = _last_definition(siblings, var)
         if value is not None and not any(_writes(loop, v) for v in _reads([value], known)):
@@ -529,7 +552,7 @@ def _affine(starts: dict[ir.Variable, ir.Expr], condition: ir.Expr, steps: Steps
         read, kind, ref_kind = _kind(ref), _kind(step), _kind(step.left if left_is else step.right)
     except _NotConstant:
         return None
-    if read is not kind or ref_kind is not kind or kind is ScalarKind.BOOL:
+    if read is not kind or ref_kind is not kind or kind is _BOOL:
         return None
     return _Affine(counter, read, _TESTS[condition.op], ref is condition.left, bound, 1 if step.op == "+" else -1,
                    delta, kind)
@@ -551,7 +574,7 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
     for x in (c0, b, d):
         if type(x) is not int and not (type(x) is float and x.is_integer()):  # (ints are int32s)
             return None
-    low = 0 if a.kind is ScalarKind.UINT else -_EXACT
+    low = 0 if a.kind is _UINT else -_EXACT
     last = c0 + a.sign * d * (MAX_TRIPS + 1)
     if not (low <= c0 <= _EXACT and low <= last <= _EXACT):
         return None
@@ -583,7 +606,7 @@ def _count_affine(a: _Affine, state: dict, known: _Known, test_after: bool,
     if trips > 1:
         start, stop = int(c0) + int(step), int(c0) + int(step) * trips
         ints = range(start, stop, int(step)) if step else ()
-        taken.update(ints if a.kind is not ScalarKind.FLOAT else map(float, ints))
+        taken.update(ints if a.kind is not _FLOAT else map(float, ints))
     return trips
 
 
@@ -654,7 +677,8 @@ def _while_bound(s: ir.While | ir.DoWhile, env: Env, known: _Known, siblings: Si
                 and type(step.expr.target) is ir.VarRef and step.expr.target.var is counter):
             continue
         start = _last_definition(siblings, counter)
-        if start is None or any(_has_continue(x) for x in body[: writes[0]]):  # a continue would skip the step
+        at = writes[0]
+        if start is None or (at and any(_has_continue(x) for x in body[:at])):  # a continue would skip the step
             continue
         # what `_reads([s.condition, step.expr.value])` holds, the condition's part reused
         needed = [v for v in {**read, **_reads([step.expr.value], known)} if v is not counter]
@@ -675,7 +699,7 @@ def _reads_body_local_first(s: ir.While | ir.DoWhile, known: _Known) -> bool:
     if type(c) is not ir.Binary or type(c.left) is not ir.VarRef:
         return False
     var = c.left.var
-    return var.kind is ir.VarKind.LOCAL and not var.is_const and id(var) in known.written(s.body)
+    return var.kind is _LOCAL and not var.is_const and id(var) in known.written(s.body)
 
 
 def _last_definition(siblings: Siblings, var: ir.Variable) -> ir.Expr | None:
@@ -790,14 +814,17 @@ _FLOAT = ScalarKind.FLOAT  # a module name: an enum member looked up on its clas
 
 def _cast(v: Value, kind: ScalarKind) -> Value:
     if kind is _FLOAT:  # the commonest, tested first
-        return _f32(float(v))
-    if kind is ScalarKind.BOOL:
+        f = float(v)
+        # an integer float32 holds exactly (every literal counter, bound and step of a counting
+        # loop) is its own float32: no round trip through bytes
+        return f if f.is_integer() and -_EXACT <= f <= _EXACT else _f32(f)
+    if kind is _BOOL:
         return bool(v)
-    if kind is ScalarKind.INT:
+    if kind is _INT:
         if isinstance(v, float) and not math.isfinite(v):
             raise _NotConstant
         return _i32(int(v))
-    if kind is ScalarKind.UINT:
+    if kind is _UINT:
         if isinstance(v, float) and not math.isfinite(v):
             raise _NotConstant
         return int(v) % 2**32
@@ -811,7 +838,12 @@ def _truthy(v: Value) -> bool:
 def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
     """A scalar expression over constants, the simulated counters and the single definitions of
     `known`; else _NotConstant."""
-    kind = _kind(e)
+    ty = e.type  # `_kind(e)`, written out: asked of every operand of every step of a simulation
+    c = type(ty)
+    if c is ScalarType or (c is VectorType and ty.size == 1):
+        kind = ty.kind
+    else:
+        raise _NotConstant
     if depth > 64:  # definitions of definitions: far deeper than any real shader's
         raise _NotConstant
     t = type(e)  # compared by identity below: cheaper than a chain of isinstance calls
@@ -825,8 +857,8 @@ def _eval(e: ir.Expr, state: dict, known: _Known, depth: int = 0) -> Value:
             value = value[0]
         if value is not None and not isinstance(value, tuple):
             return _cast(value, kind)
-    elif t is ir.Convert and e.mode is not ir.ConvertMode.SPLAT:
-        if e.mode is ir.ConvertMode.KIND or isinstance(e.operand.type, ScalarType):
+    elif t is ir.Convert and e.mode is not _SPLAT:
+        if e.mode is _KIND or isinstance(e.operand.type, ScalarType):
             return _cast(_eval(e.operand, state, known, depth + 1), kind)
         return _cast(_value(e.operand, state, known, depth + 1)[0], kind)  # float4 -> float: the first
     elif t is ir.Swizzle and len(e.components) == 1:
@@ -872,7 +904,7 @@ def _value(e: ir.Expr, state: dict, known: _Known, depth: int) -> tuple[Value, .
     elif isinstance(e, ir.Construct) and isinstance(t, VectorType):
         parts = [c for a in e.args for c in _value(a, state, known, depth + 1)]
         return tuple(_cast(c, t.kind) for c in parts)
-    elif isinstance(e, ir.Convert) and e.mode is ir.ConvertMode.SPLAT and isinstance(t, VectorType):
+    elif isinstance(e, ir.Convert) and e.mode is _SPLAT and isinstance(t, VectorType):
         return (_cast(_eval(e.operand, state, known, depth + 1), t.kind),) * t.size
     folded = fold(e)
     if folded is None or not all(isinstance(v, _NUMBERS) for v in folded):

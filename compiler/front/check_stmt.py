@@ -5,10 +5,10 @@ from __future__ import annotations
 from .. import consteval, ir
 from ..source import Span
 from ..types import (
+    SCALARS,
     ArrayType,
     SamplerType,
     ScalarKind,
-    ScalarType,
     StructField,
     StructType,
     Type,
@@ -28,8 +28,10 @@ from .initializers import check_initializer, init_list_length
 from .scope import Ctx
 from .typenames import with_dims
 
-_BOOL = ScalarType(ScalarKind.BOOL)
-_INT = ScalarType(ScalarKind.INT)
+# the checker's one instance of each (SCALARS): a condition of that type is coerced by identity
+_BOOL = SCALARS[ScalarKind.BOOL]
+_INT = SCALARS[ScalarKind.INT]
+_LOCAL, _STATIC_LOCAL = ir.VarKind.LOCAL, ir.VarKind.STATIC_LOCAL  # (an enum class lookup costs a call)
 
 
 # --------------------------------------------------------------------------- type declarations
@@ -108,11 +110,12 @@ def _local_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[i
             init = check_initializer(ctx, d.initializer, t)
         elif const:
             ctx.diags.error("X3012", f"'{d.name}': missing initial value", d.name_span)
-        var = ir.Variable(d.name, t, ir.VarKind.STATIC_LOCAL if static else ir.VarKind.LOCAL, d.name_span,
+        var = ir.Variable(d.name, t, _STATIC_LOCAL if static else _LOCAL, d.name_span,
                           semantic=d.semantic.upper() if d.semantic else None, is_const=const)
         if const and init is not None and not is_error(init.type):
             var.initializer = init  # lets consteval fold `const int N = 4; float w[N];`
-        note_assignment(ctx, ir.VarRef(var.type, d.name_span, var), init)
+        if init is not None:  # (a declaration without a value assigns nothing: no reference built for it)
+            note_assignment(ctx, ir.VarRef(var.type, d.name_span, var), init)
         prev = ctx.declare(var)
         if prev is not None:
             ctx.diags.error("X3003", f"redefinition of '{d.name}'", d.name_span, ("previous declaration", prev.span))
@@ -141,8 +144,9 @@ def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
         ctx.push()
     try:
         body: list[ir.Stmt] = []
+        table = _STMTS  # `check_stmt`'s table, called directly: a frame less per statement
         for s in b.body:
-            body.extend(check_stmt(ctx, s))
+            body.extend(table[type(s)](ctx, s))
         # Statements after a return, break or continue of the same block never run: checked (their
         # errors are errors, as in fxc) but not kept, so no back end emits them (fifty thousand
         # `return`s in a row crashed the GL driver's compiler).
@@ -155,8 +159,7 @@ def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
 
 
 def check_stmt(ctx: Ctx, s: ast.Stmt) -> list[ir.Stmt]:
-    fn = _STMTS.get(type(s))
-    return fn(ctx, s) if fn is not None else []
+    return _STMTS[type(s)](ctx, s)
 
 
 def _sub(ctx: Ctx, s: ast.Stmt) -> ir.Stmt:
@@ -165,7 +168,7 @@ def _sub(ctx: Ctx, s: ast.Stmt) -> ir.Stmt:
         return check_block(ctx, s)
     ctx.push()
     try:
-        body = check_stmt(ctx, s)
+        body = _STMTS[type(s)](ctx, s)
     finally:
         ctx.pop()
     return body[0] if len(body) == 1 else ir.Block(s.span, body)
@@ -182,6 +185,8 @@ def condition(ctx: Ctx, e: ast.Expr, what: str) -> ir.Expr:
 
 
 def _attributes(ctx: Ctx, attrs: list[ast.Attribute]) -> tuple[tuple[str, ...], int | None]:
+    if not attrs:
+        return (), None  # most statements have none: no list built per if and loop
     names = []
     count = None
     for a in attrs:
@@ -315,8 +320,9 @@ def _return(ctx: Ctx, s: ast.Return) -> list[ir.Stmt]:
         if not is_error(x.type):
             ctx.diags.error("X3079", f"'{fn.name}': void functions cannot return a value", s.value.span)
         return [ir.Return(s.span, None)]
-    struct_to_struct = isinstance(x.type, StructType) and isinstance(fn.return_type, StructType)
-    if not is_error(x.type) and not is_numeric(fn.return_type) and x.type != fn.return_type and not struct_to_struct:
+    rt = fn.return_type
+    if (not is_numeric(rt) and not is_error(x.type) and x.type != rt
+            and not (isinstance(x.type, StructType) and isinstance(rt, StructType))):  # (struct to struct: coerce decides)
         ctx.diags.error("X3017", f"cannot implicitly convert from '{x.type}' to '{fn.return_type}'", x.span)
         return [ir.Return(s.span, error_expr(x.span))]
     return [ir.Return(s.span, coerce(ctx, x, fn.return_type))]
@@ -334,7 +340,14 @@ def _empty(ctx: Ctx, s: ast.Empty) -> list[ir.Stmt]:
     return []
 
 
-_STMTS = {
+class _Statements(dict):
+    """Class of AST statement -> its checker; a class without one gives no statement (`__missing__`)."""
+
+    def __missing__(self, key: type) -> object:
+        return _empty
+
+
+_STMTS = _Statements({
     ast.Block: _block,
     ast.DeclStmt: _decl_stmt,
     ast.ExprStmt: _expr_stmt,
@@ -348,7 +361,7 @@ _STMTS = {
     ast.Continue: _continue,
     ast.Return: _return,
     ast.Discard: _discard,
-}
+})
 
 
 # --------------------------------------------------------------------------- control paths
@@ -362,7 +375,10 @@ def always_returns(s: ir.Stmt) -> bool:
     if isinstance(s, ir.Block):
         # from the end: a function's return is its last statement (the answer is the same in any
         # order; front to back asked every loop of a long function whether it never ends)
-        return any(always_returns(x) for x in reversed(s.body))
+        body = s.body
+        if body and type(body[-1]) is ir.Return:  # the commonest answer, without a generator
+            return True
+        return any(always_returns(x) for x in reversed(body))
     if isinstance(s, ir.If):
         return s.otherwise is not None and always_returns(s.then) and always_returns(s.otherwise)
     if isinstance(s, ir.Switch):
