@@ -278,9 +278,9 @@ class Builder:
         fold = FOLD.get(op)
         rule = None if sat else _RULES.get(op)
         if n == 1:  # most calls (two in three over the library): one lane, nothing to share
-            lane = tuple(a[0] for a in args)
+            lane = tuple([a[0] for a in args])
             r = _simplify(lane, fold, rule, sat)
-            return (r if r is not None else self._instruction(op, [(c,) for c in lane], sat)[0],)
+            return (r if r is not None else self._lane(op, lane, sat),)
         results: list[Comp | None] = [None] * n
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
         homes = self._homes
@@ -295,15 +295,40 @@ class Builder:
                     pending[key] = (lane, [k])
                 else:
                     found[1].append(k)
-        if pending:
-            groups = list(pending.values())
-            out = self._instruction(op, list(zip(*(lane for lane, _ in groups), strict=True)), sat)
-            for comp, (_, ks) in zip(out, groups, strict=True):
-                for k in ks:
-                    results[k] = comp
+        if not pending:
+            return tuple(results)  # type: ignore[arg-type]
+        if len(pending) == 1:  # every lane that computes computes the same: one replicated lane
+            ((lane, ks),) = pending.values()
+            comp = self._lane(op, lane, sat)
+            for k in ks:
+                results[k] = comp
+            return tuple(results)  # type: ignore[arg-type]
+        groups = list(pending.values())
+        out = self._instruction(op, list(zip(*(lane for lane, _ in groups), strict=True)), sat)
+        for comp, (_, ks) in zip(out, groups, strict=True):
+            for k in ks:
+                results[k] = comp
         return tuple(results)  # type: ignore[arg-type]
 
-    def _instruction(self, op: Op, cols: list[list[Comp]], sat: bool = False, controls: int = 0,
+    def _lane(self, op: Op, lane: tuple, sat: bool) -> RegComp:
+        """`_instruction` of one lane (source i reads lane[i]), the shape of most instructions: the
+        same CSE key, with each operand a replicate or a literal made here (what `source` gives
+        one component) instead of through the general paths."""
+        homes = self._homes
+        key = (op, tuple([(self._key(c),) if homes else (c,) for c in lane]), sat, 0, None, self.partial)
+        cse = self._cse
+        found = cse.get(key)
+        if found is not None:
+            return found[0]
+        dst = self.vreg(1)
+        srcs = [Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, (c.comp,) * 4, c.neg, c.abs)
+                for c in lane]
+        self.emit(Inst(op, Dst(dst, 1), srcs, sat=sat, pp=self.partial and op in SATURABLE_OPS))
+        comp = RegComp(dst, 0)
+        cse[key] = [comp]
+        return comp
+
+    def _instruction(self, op: Op, cols: list[Sequence[Comp]], sat: bool = False, controls: int = 0,
                      size: int | None = None, aligned: bool = False) -> list[RegComp]:
         keys = tuple(map(self._keys if self._homes else tuple, cols))  # (tuple: what _keys gives without homes)
         key = (op, keys, sat, controls, size, self.partial)
