@@ -31,6 +31,9 @@ def legal_swizzle(swz: Sequence[int], lanes: Sequence[int], sm3: bool) -> bool:
     return _ps2_legal(tuple(swz[lane] for lane in lanes), tuple(lanes))
 
 
+_LANES = ((), (0,), (0, 1), (0, 1, 2), (0, 1, 2, 3))  # the lanes of an operand read in full, by its length
+
+
 @functools.cache  # a few hundred distinct questions over the library, asked for every operand
 def _ps2_legal(components: tuple[int, ...], lanes: tuple[int, ...]) -> bool:
     if len(set(components)) <= 1:
@@ -187,6 +190,12 @@ class Builder:
             if not identity:
                 k = c.comp
                 return Src(c.reg, (k, k, k, k), c.neg, c.abs)
+        elif lanes is None and not identity and not isinstance(comps[0], float):
+            # most other operands: every lane of one register, with the same modifiers
+            swz = self._one_register_swizzle(comps)
+            if swz is not None:
+                first = comps[0]
+                return Src(first.reg, swz, first.neg, first.abs)  # type: ignore[union-attr]
         lanes = range(len(comps)) if lanes is None else lanes
         # one pass over the lanes: all literals, or all of one register with the same modifiers?
         literals = False
@@ -219,6 +228,23 @@ class Builder:
         full = [comps[k] if k in lanes else comps[lanes[0]] for k in range(max(lanes) + 1)]
         reg = self.gather(full, aligned=True)
         return Src(reg)
+
+    def _one_register_swizzle(self, comps: Sequence[Comp]) -> tuple[int, int, int, int] | None:
+        """The swizzle reading comps[k] into lane k (every lane), the lanes past them replicating
+        comps[0], where all are components of one register with the same modifiers and the profile
+        has that swizzle; else None (the general path of `source` decides)."""
+        first = comps[0]
+        reg, neg, ab = first.reg, first.neg, first.abs  # type: ignore[union-attr]
+        swz = []
+        for c in comps:
+            if isinstance(c, float) or c.neg != neg or c.abs != ab or (c.reg is not reg and c.reg != reg):
+                return None
+            swz.append(c.comp)
+        n = len(swz)
+        swz += [first.comp] * (4 - n)  # type: ignore[union-attr]
+        if self.sm3 or _ps2_legal(tuple(swz[:n]), _LANES[n]):
+            return tuple(swz)  # type: ignore[return-value]
+        return None
 
     def gather(self, comps: Sequence[Comp], aligned: bool = False) -> VReg:
         """A temporary holding `comps` at its components 0, 1, ... (movs, one per source register)."""

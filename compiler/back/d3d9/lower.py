@@ -67,7 +67,7 @@ from .builder import MAX_CODE, Builder
 from .lower_expr import Exprs
 from .lower_intrinsics import Intrinsics
 from .lower_ops import Ops
-from .values import Comp, Cond, CondComp, Num, RegComp, Value, cond_literal, negate
+from .values import Agg, Comp, Cond, CondComp, Num, RegComp, Value, cond_literal, negate
 
 MAX_REP = 255  # the largest rep count ps_3_0 takes
 MAX_IF_DEPTH = 24  # how deep ps_3_0 nests if blocks
@@ -95,13 +95,6 @@ class BackendError(Exception):
         self.code = code
         self.message = message
         self.span = span
-
-
-@dataclass(slots=True, unsafe_hash=True)  # immutable: see values.VALUE_CLASSES
-class Agg:
-    """A struct or array value: one value per field or element."""
-
-    items: tuple
 
 
 @dataclass

@@ -13,7 +13,7 @@ import math
 from ... import ir
 from ...types import ArrayType, MatrixType, ScalarKind, StructType, Type, component_count, shape
 from .asm import Op
-from .values import Comp, Cond, CondComp, Num, RegComp, f32, is_literal, negate
+from .values import Agg, Comp, Cond, CondComp, Num, RegComp, f32, is_literal, negate
 
 _BITWISE = {"&", "|", "^", "<<", ">>"}
 _COMPARISONS = {"<", ">", "<=", ">=", "==", "!="}
@@ -75,8 +75,6 @@ class Exprs:
         return value
 
     def unflatten(self, t: Type, values: list):
-        from .lower import Agg
-
         if isinstance(t, ArrayType):
             n = component_count(t.element)
             return Agg(tuple(self.unflatten(t.element, values[i * n:(i + 1) * n]) for i in range(t.length)))
@@ -150,15 +148,15 @@ class Exprs:
             a, b = self.cond(e.left), self.cond(e.right)
             return self.cond_and(a, b) if op == "&&" else self.cond_or(a, b)
         a, b = self.num(e.left), self.num(e.right)
+        if op == "+":
+            return self.b.componentwise(Op.ADD, [a, b])
+        if op == "*":
+            return self.b.componentwise(Op.MUL, [a, b])
+        if op == "-":
+            return self.b.componentwise(Op.ADD, [a, tuple([negate(c) for c in b])])
         if op in _COMPARISONS:
             return self.compare(op, a, b)
         ints = _is_int(e.left.type)
-        if op == "+":
-            return self.b.componentwise(Op.ADD, [a, b])
-        if op == "-":
-            return self.b.componentwise(Op.ADD, [a, tuple(negate(c) for c in b)])
-        if op == "*":
-            return self.b.componentwise(Op.MUL, [a, b])
         if op == "/":
             if ints:
                 if all(is_literal(c) and c != 0 for c in a + b):
@@ -207,8 +205,6 @@ class Exprs:
         return v
 
     def _Construct(self, e: ir.Construct):
-        from .lower import Agg
-
         if isinstance(e.type, ArrayType | StructType):
             return Agg(tuple(self.ex(a) for a in e.args))
         parts = [self.ex(a) for a in e.args]
@@ -294,8 +290,6 @@ def _element(base, t: Type, i: int):
 
 def _replace(lw, old, steps: list, value):
     """`old` with the part the steps lead to replaced by `value`."""
-    from .lower import Agg
-
     if not steps:
         return value
     kind, arg = steps[0]

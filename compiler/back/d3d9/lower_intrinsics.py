@@ -8,7 +8,9 @@ functions. Texture functions become texld (texldp, texldb), texldl, texldd; clip
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Callable
 
 from ... import d3d9_bytecode as bc
 from ... import ir
@@ -35,10 +37,10 @@ class Intrinsics:
         name = e.name
         if name.startswith("tex"):
             return self.texture(e)
-        handler = getattr(self, "_i_" + name, None)
+        handler = _intrinsic_methods(type(self)).get(name)
         if handler is None:
             raise self.error("X4532", f"cannot map expression to pixel shader instruction set ('{name}')", e.span)
-        return handler(e)
+        return handler(self, e)
 
     def _args(self, e: ir.IntrinsicCall) -> list[Num]:
         return [self.num(a) for a in e.args]
@@ -502,6 +504,13 @@ class Intrinsics:
             reg = self.b.gather(comps, aligned=True)
             return [RegComp(reg, k) for k in range(len(comps))]
         return comps
+
+
+@functools.cache
+def _intrinsic_methods(cls: type) -> dict[str, Callable]:
+    """Intrinsic name -> the (unbound) method `_i_<name>` that lowers it: found once per class, not
+    by building and looking up the name at every call."""
+    return {name[3:]: getattr(cls, name) for name in dir(cls) if name.startswith("_i_")}
 
 
 def _gathers(vectors: list[Num]) -> int:

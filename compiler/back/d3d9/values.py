@@ -9,7 +9,7 @@ components from several.
 
 Booleans from comparisons stay symbolic (`Cond`: "value >= 0", "value < 0", "== 0", "!= 0") until
 something needs them as numbers, so `a > b ? x : y` is one subtraction and one `cmp`.
-Structs and arrays are tuples of their fields' or elements' values.
+Structs and arrays are `Agg`s: a tuple of their fields' or elements' values.
 """
 
 from __future__ import annotations
@@ -71,7 +71,14 @@ class Cond:
     comps: tuple[CondComp | bool, ...]
 
 
-Value = Num | Cond | tuple  # a struct or array: a tuple of its members' values
+@dataclass(slots=True, unsafe_hash=True)  # immutable: see VALUE_CLASSES
+class Agg:
+    """A struct or array value: one value per field or element."""
+
+    items: tuple
+
+
+Value = Num | Cond | Agg
 
 
 def is_literal(c: Comp) -> bool:
