@@ -47,6 +47,7 @@ from dataclasses import dataclass, field
 
 from ... import d3d9_bytecode as bc
 from ... import ir
+from ...front.check import register_count
 from ...types import (
     ArrayType,
     MatrixType,
@@ -136,6 +137,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.env: dict[object, Value] = {}
         self.known_bool: dict[RegComp, CondComp] = {}
         self.frames: list[ir.Function] = []
+        self._frame_ids: list[int] = []  # the frame number of each call in `frames`
         self.loop_depth = 0
         self.if_depth = 0  # real ifs open around the code being lowered
         self.guard: Cond | None = None  # the enclosing flattened branches' conditions
@@ -151,6 +153,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.handlers: dict[type, Callable] = _handlers(type(self))
         self.consts: dict[int, Value] = {}  # id of an ir.Const -> its value
         self.uniforms: dict[int, Value] = {}  # id of a uniform variable -> its registers' value
+        self._bool_registers = False  # whether a uniform in b registers was read (_bools_as_numbers)
 
     # ------------------------------------------------------------------ the whole shader
     def run(self) -> None:
@@ -170,7 +173,8 @@ class Lowering(Ops, Exprs, Intrinsics):
             if p.direction is not ir.Direction.IN:
                 self.collect_outputs(p.semantic, p.type, self.env.get(id(p), self.zero(p.type)))
         self.write_outputs()
-        self.b.code = _bools_as_numbers(self.b.code, self.b.vreg)
+        if self._bool_registers:
+            self.b.code = _bools_as_numbers(self.b.code, self.b.vreg)
 
     # ------------------------------------------------------------------ values of variables
     def zero(self, t: Type) -> Value:
@@ -203,6 +207,8 @@ class Lowering(Ops, Exprs, Intrinsics):
         reg = var.register
         if reg is None:
             raise BackendError("X4500", f"'{var.name}' has no register", span)
+        if reg.kind == "b":
+            self._bool_registers = True
         if reg.kind == "s":
             if not isinstance(var.type, ArrayType):
                 return Fixed(File.SAMPLER, reg.index)
@@ -228,8 +234,16 @@ class Lowering(Ops, Exprs, Intrinsics):
     def running(self, keys: list | None = None) -> Cond | None:
         """The condition under which code here runs (None: every pixel that got here), from the
         return/break/continue flags set so far."""
+        if keys is None:
+            env = self.env
+            for key in self._flags:  # (a superset of the flags in env: see dead)
+                if env.get(key, False) is not False:
+                    break
+            else:  # no flag is set (most assignments): no need to find them in env, in its order
+                return None
+            keys = self.flag_keys()
         mask: Cond | None = None
-        for key in self.flag_keys() if keys is None else keys:
+        for key in keys:
             flag = self.env[key]
             if flag is False:
                 continue
@@ -629,7 +643,10 @@ class Lowering(Ops, Exprs, Intrinsics):
         self._set_flag(returned_key)
 
     def _frame_keys(self) -> tuple:
-        frame = max(k[1] for k in self.env if isinstance(k, tuple) and k[0] == "frame")
+        # the innermost call's frame: the newest, so the largest number of those in env
+        frame = self._frame_ids[-1] if self._frame_ids else None
+        if ("frame", frame) not in self.env:  # (a lowering tried and undone left the stack behind)
+            frame = max(k[1] for k in self.env if isinstance(k, tuple) and k[0] == "frame")
         return ("ret", frame), ("returned", frame)
 
     def _Discard(self, s: ir.Discard) -> None:
@@ -845,6 +862,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.frames.append(fn)
         self._flag_ids += 1
         frame = self._flag_ids
+        self._frame_ids.append(frame)
         outer_flags = {k: self.env.pop(k) for k in self.flag_keys()}
         outer_guard = self.guard
         self.guard = self._side_effect_guard(outer_guard, outer_flags)
@@ -860,6 +878,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.env.update(outer_flags)
         self.guard = outer_guard
         self.frames.pop()
+        self._frame_ids.pop()
         return result
 
     def _side_effect_guard(self, guard: Cond | None, flags: dict) -> Cond | None:
@@ -1198,8 +1217,6 @@ def _converted(comps: Num, t: Type) -> Value:
 
 def _registers(t: Type, bank: str, index: int, name: str, span: object) -> Value:
     """A uniform's value: the components of its registers (column k of a matrix in register k)."""
-    from ...front.check import register_count
-
     if isinstance(t, ArrayType):
         step = register_count(t.element, bank)
         return Agg(tuple(_registers(t.element, bank, index + i * step, name, span) for i in range(t.length)))
