@@ -307,14 +307,16 @@ class Builder:
             lane = tuple([a[0] for a in args])
             r = _simplify(lane, fold, rule, sat)
             return (r if r is not None else self._lane(op, lane, sat),)
-        results: list[Comp | None] = [None] * n
+        lanes = list(zip(*args, strict=False))  # as args[i][k] for k < len(args[0])
+        results = [_simplify(lane, fold, rule, sat) for lane in lanes]
+        if results.count(None) == n and any(len(set(a if len(a) == n else a[:n])) == n for a in args):
+            # every lane computes, and differs from the others (an operand's components do): the
+            # instruction's sources are the operands as they are, its result the value
+            return tuple(self._instruction(op, [a if len(a) == n else a[:n] for a in args], sat))
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
         homes = self._homes
-        for k, lane in enumerate(zip(*args, strict=False)):  # as args[i][k] for k < len(args[0])
-            r = _simplify(lane, fold, rule, sat)
-            if r is not None:
-                results[k] = r
-            else:
+        for k, lane in enumerate(lanes):
+            if results[k] is None:
                 key = self._keys(lane) if homes else lane  # (what _keys gives without homes)
                 found = pending.get(key)
                 if found is None:

@@ -254,7 +254,8 @@ class Lowering(Ops, Exprs, Intrinsics):
     def dead(self) -> bool:
         """Every pixel that reached this point has returned, broken or continued."""
         env = self.env
-        return any(env.get(k) is True for k in self._flags)
+        # a list, not a generator: this runs twice per statement over a few flags
+        return any([env.get(k) is True for k in self._flags])
 
     def set_var(self, var_key: object, value: Value) -> None:
         """An assignment: pixels a flag has stopped keep the old value."""

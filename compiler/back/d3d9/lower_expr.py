@@ -87,7 +87,7 @@ class Exprs:
             return Agg(tuple(items))
         if _kind(t) is ScalarKind.BOOL:
             return Cond(tuple(bool(v) for v in values))
-        return tuple(f32(float(v)) for v in values)
+        return tuple([f32(float(v)) for v in values])
 
     def _VarRef(self, e: ir.VarRef):
         return self.var_value(e.var, e.span)
@@ -96,8 +96,8 @@ class Exprs:
     def _Swizzle(self, e: ir.Swizzle):
         base = self.ex(e.base)
         if isinstance(base, Cond):
-            return Cond(tuple(base.comps[i] for i in e.components))
-        return tuple(base[i] for i in e.components)
+            return Cond(tuple([base.comps[i] for i in e.components]))
+        return tuple([base[i] for i in e.components])
 
     def _MatrixElements(self, e: ir.MatrixElements):
         base = self.ex(e.base)
@@ -137,7 +137,7 @@ class Exprs:
             return self.cond_not(self.cond(e.operand))
         v = self.num(e.operand)
         if e.op == "-":
-            return tuple(negate(c) for c in v)
+            return tuple([negate(c) for c in v])
         return v
 
     def _Binary(self, e: ir.Binary):

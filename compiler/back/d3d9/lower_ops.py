@@ -115,16 +115,16 @@ class Ops:
 
     def compare(self, op: str, a: Num, b: Num) -> Cond:
         """a < b, a >= b, ... as tests of a - b (or b - a) against zero."""
-        d = self.b.componentwise(Op.ADD, [a, tuple(negate(c) for c in b)])
+        d = self.b.componentwise(Op.ADD, [a, tuple([negate(c) for c in b])])
         if op == ">=":
-            return Cond(tuple(CondComp(c, "ge") for c in d))
+            return Cond(tuple([CondComp(c, "ge") for c in d]))
         if op == "<":
-            return Cond(tuple(CondComp(c, "lt") for c in d))
+            return Cond(tuple([CondComp(c, "lt") for c in d]))
         if op == ">":
-            return Cond(tuple(CondComp(negate(c), "lt") for c in d))
+            return Cond(tuple([CondComp(negate(c), "lt") for c in d]))
         if op == "<=":
-            return Cond(tuple(CondComp(negate(c), "ge") for c in d))
-        return Cond(tuple(CondComp(c, "eq" if op == "==" else "ne") for c in d))
+            return Cond(tuple([CondComp(negate(c), "ge") for c in d]))
+        return Cond(tuple([CondComp(c, "eq" if op == "==" else "ne") for c in d]))
 
     # ------------------------------------------------------------------ rounding
     def frac(self, v: Num) -> Num:
