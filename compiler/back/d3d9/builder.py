@@ -344,31 +344,35 @@ class Builder:
         one component) instead of through the general paths."""
         homes = self._homes
         key = (op, tuple([(self._key(c),) if homes else (c,) for c in lane]), sat, 0, None, self.partial)
-        cse = self._cse
-        found = cse.get(key)
-        if found is not None:
+        out: list[RegComp] = []  # filed now, filled below: the key is hashed once (see _instruction)
+        found = self._cse.setdefault(key, out)
+        if found is not out:
             return found[0]
         dst = self.vreg(1)
         srcs = [Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, (c.comp,) * 4, c.neg, c.abs)
                 for c in lane]
         self.emit(Inst(op, Dst(dst, 1), srcs, sat=sat, pp=self.partial and op in SATURABLE_OPS))
         comp = RegComp(dst, 0)
-        cse[key] = [comp]
+        out.append(comp)
         return comp
 
     def _instruction(self, op: Op, cols: list[Sequence[Comp]], sat: bool = False, controls: int = 0,
                      size: int | None = None, aligned: bool = False) -> list[RegComp]:
         keys = tuple(map(self._keys if self._homes else tuple, cols))  # (tuple: what _keys gives without homes)
         key = (op, keys, sat, controls, size, self.partial)
-        found = self._cse.get(key)
-        if found is not None:
+        # The result's list is filed under the key at once and filled below, so that a new key (most
+        # are) is hashed once, not for a lookup and again to store it. Nothing reads the key before
+        # the list is filled (the sources' gathers file keys of another shape), and an exception on
+        # the way (CodeTooLong) abandons the whole lowering.
+        out: list[RegComp] = []
+        found = self._cse.setdefault(key, out)
+        if found is not out:
             return found
         m = size if size is not None else len(cols[0])
         dst = self.vreg(m, aligned=aligned)
         srcs = list(map(self.source, cols))
         self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat=sat, pp=self._pp(op), controls=controls))
-        out = [RegComp(dst, k) for k in range(m)]
-        self._cse[key] = out
+        out += [RegComp(dst, k) for k in range(m)]
         return out
 
     def scalar(self, op: Op, args: Sequence[Comp]) -> Comp:

@@ -1227,10 +1227,15 @@ def _registers(t: Type, bank: str, index: int, name: str, span: object) -> Value
             items.append(_registers(f.type, bank, index, name, span))
             index += register_count(f.type, bank)
         return Agg(tuple(items))
-    file = {"c": File.CONST, "i": File.CONSTINT, "b": File.CONSTBOOL}[bank]
+    file = _BANKS[bank]
     if isinstance(t, MatrixType):
         rows, cols = shape(t)
-        comps: Num = tuple(RegComp(Fixed(file, index + c), r) for r in range(rows) for c in range(cols))
+        columns = [Fixed(file, index + c) for c in range(cols)]
+        comps: Num = tuple([RegComp(columns[c], r) for r in range(rows) for c in range(cols)])
     else:
-        comps = tuple(RegComp(Fixed(file, index), k) for k in range(component_count(t)))
+        reg = Fixed(file, index)  # one register object for its components (equal keys, found by identity)
+        comps = tuple([RegComp(reg, k) for k in range(component_count(t))])
     return _converted(comps, t)
+
+
+_BANKS = {"c": File.CONST, "i": File.CONSTINT, "b": File.CONSTBOOL}
