@@ -110,6 +110,8 @@ FOLD: dict[Op, Callable[..., float]] = {
 }
 
 
+_MAD = Op.MAD  # (read at every component-wise call: a module global costs less than an enum member)
+
 # Far past what either profile runs (ps_3_0: 512 slots): a lowering that gets here is unrolling
 # a loop the profile cannot hold, so it stops before the flattening grows without bound.
 MAX_CODE = 8192
@@ -298,7 +300,7 @@ class Builder:
         """A component-wise instruction (add, mul, mad, min, max, frc, abs, cmp, dsx, dsy, mov) on
         values of equal length; lanes that fold or simplify cost nothing, equal lanes are shared."""
         n = len(args[0])
-        if op is Op.MAD and not sat and all(isinstance(a, float) and a == 0.0 for a in args[2]):
+        if op is _MAD and not sat and all(isinstance(a, float) and a == 0.0 for a in args[2]):
             return self.componentwise(Op.MUL, args[:2])
         # what _simplify needs of the opcode, looked up once for all lanes
         fold = FOLD.get(op)
@@ -309,10 +311,13 @@ class Builder:
             return (r if r is not None else self._lane(op, lane, sat),)
         lanes = list(zip(*args, strict=False))  # as args[i][k] for k < len(args[0])
         results = [_simplify(lane, fold, rule, sat) for lane in lanes]
-        if results.count(None) == n and any(len(set(a if len(a) == n else a[:n])) == n for a in args):
-            # every lane computes, and differs from the others (an operand's components do): the
-            # instruction's sources are the operands as they are, its result the value
-            return tuple(self._instruction(op, [a if len(a) == n else a[:n] for a in args], sat))
+        if results.count(None) == n:
+            cols = [a if len(a) == n else a[:n] for a in args]
+            for col in cols:
+                if len(set(col)) == n:
+                    # every lane computes, and differs from the others (this operand's components
+                    # do): the instruction's sources are the operands as they are, its result the value
+                    return tuple(self._instruction(op, cols, sat))
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
         homes = self._homes
         for k, lane in enumerate(lanes):

@@ -16,6 +16,7 @@ from .asm import Op
 from .values import Agg, Comp, Cond, CondComp, Num, RegComp, f32, is_literal, negate
 
 _BITWISE = {"&", "|", "^", "<<", ">>"}
+_HALF = ScalarKind.HALF  # (an enum member read from its class costs a lookup more, at every node)
 _COMPARISONS = {"<", ">", "<=", ">=", "==", "!="}
 
 
@@ -41,7 +42,7 @@ class Exprs:
         # fxc computes `half` values at partial precision (_pp): each expression sets the builder's
         # precision for its own instructions, its operands theirs as they are lowered
         b = self.b  # type: ignore[attr-defined]
-        partial = getattr(e.type, "kind", None) is ScalarKind.HALF
+        partial = getattr(e.type, "kind", None) is _HALF
         if partial is b.partial:
             return handler(self, e)
         outer, b.partial = b.partial, partial
@@ -90,7 +91,9 @@ class Exprs:
         return tuple([f32(float(v)) for v in values])
 
     def _VarRef(self, e: ir.VarRef):
-        return self.var_value(e.var, e.span)
+        # a variable assigned already (most reads): its value, without var_value's checks
+        value = self.env.get(id(e.var))  # type: ignore[attr-defined]
+        return value if value is not None else self.var_value(e.var, e.span)  # type: ignore[attr-defined]
 
     # ------------------------------------------------------------------ selections
     def _Swizzle(self, e: ir.Swizzle):

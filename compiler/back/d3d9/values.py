@@ -90,12 +90,11 @@ _FLOAT32 = struct.Struct("<f")
 
 def f32(x: float) -> float:
     """`x` rounded to float32, as the GPU holds it (overflow to infinity, NaN kept)."""
-    if math.isnan(x) or math.isinf(x):
-        return x
     try:
-        return _FLOAT32.unpack(_FLOAT32.pack(x))[0]
+        y = _FLOAT32.unpack(_FLOAT32.pack(x))[0]  # (infinities pass through unchanged)
     except OverflowError:
         return math.copysign(math.inf, x)
+    return x if y != y else y  # NaN: the very object, so that keys holding it still match
 
 
 def test_literal(value: float, test: str) -> bool:
