@@ -81,7 +81,7 @@ _FLAG_KINDS = frozenset({"returned", "broken", "continued"})  # env keys (kind, 
 
 
 def _is_num(v: object) -> bool:
-    return isinstance(v, tuple) and len(v) > 0 and all(isinstance(c, float | RegComp) for c in v)
+    return isinstance(v, tuple) and len(v) > 0 and all(isinstance(c, (float, RegComp)) for c in v)
 
 
 class _Unrollable(Exception):
@@ -182,7 +182,7 @@ class Lowering(Ops, Exprs, Intrinsics):
             return Agg(tuple(self.zero(t.element) for _ in range(t.length)))
         if isinstance(t, StructType):
             return Agg(tuple(self.zero(f.type) for f in t.fields))
-        if isinstance(t, SamplerType | TextureType | VoidType):
+        if isinstance(t, (SamplerType, TextureType, VoidType)):
             return ()
         return (0.0,) * component_count(t)
 
@@ -925,7 +925,7 @@ class Lowering(Ops, Exprs, Intrinsics):
 
     def input_value(self, semantic: str | None, t: Type, span: object) -> Value:
         sem = (semantic or "").upper()
-        n = component_count(t) if not isinstance(t, ArrayType | StructType) else 0
+        n = component_count(t) if not isinstance(t, (ArrayType, StructType)) else 0
         if n == 0 or n > 4:
             raise BackendError("X4502", f"an input of type {t} cannot be read from one register", span)
         base = sem.rstrip("0123456789")
@@ -1208,7 +1208,7 @@ def _array_length(t: Type) -> int:
 
 
 def _converted(comps: Num, t: Type) -> Value:
-    if isinstance(t, ScalarType | VectorType) and t.kind is ScalarKind.BOOL:
+    if isinstance(t, (ScalarType, VectorType)) and t.kind is ScalarKind.BOOL:
         # a bool in a float register holds 0 or 1, so "true" is "-b < 0": `cmp d, -c0.x, ...`
         # with no `abs` for ps_2_0's missing modifier, as fxc writes it (the DirectX SDK's MeshFromOBJ)
         return Cond(tuple(CondComp(negate(c), "lt") if isinstance(c, RegComp) and c.reg.file is File.CONST

@@ -17,6 +17,8 @@ from .values import Agg, Comp, Cond, CondComp, Num, RegComp, f32, is_literal, ne
 
 _BITWISE = {"&", "|", "^", "<<", ">>"}
 _HALF = ScalarKind.HALF  # (an enum member read from its class costs a lookup more, at every node)
+_SPLAT, _TRUNCATE = ir.ConvertMode.SPLAT, ir.ConvertMode.TRUNCATE
+_AGGREGATES = (ArrayType, StructType)  # (a tuple: `ArrayType | StructType` builds a union at every test)
 _COMPARISONS = {"<", ">", "<=", ">=", "==", "!="}
 
 
@@ -181,15 +183,15 @@ class Exprs:
     def _Convert(self, e: ir.Convert):
         v = self.ex(e.operand)
         src, dst = e.operand.type, e.type
-        if isinstance(dst, ArrayType | StructType):
+        if isinstance(dst, _AGGREGATES):
             return v
         v = self.convert_kind(v, _kind(src), _kind(dst))
         mode = e.mode
         n = component_count(dst)
         comps = v.comps if isinstance(v, Cond) else v
-        if mode is ir.ConvertMode.SPLAT:
+        if mode is _SPLAT:
             comps = comps[:1] * n
-        elif mode is ir.ConvertMode.TRUNCATE:
+        elif mode is _TRUNCATE:
             if isinstance(src, MatrixType) and isinstance(dst, MatrixType):
                 comps = tuple(comps[r * src.cols + c] for r in range(dst.rows) for c in range(dst.cols))
             else:
@@ -208,8 +210,8 @@ class Exprs:
         return v
 
     def _Construct(self, e: ir.Construct):
-        if isinstance(e.type, ArrayType | StructType):
-            return Agg(tuple(self.ex(a) for a in e.args))
+        if isinstance(e.type, _AGGREGATES):
+            return Agg(tuple([self.ex(a) for a in e.args]))
         parts = [self.ex(a) for a in e.args]
         if _kind(e.type) is ScalarKind.BOOL and all(isinstance(p, Cond) for p in parts):
             return Cond(tuple(c for p in parts for c in p.comps))

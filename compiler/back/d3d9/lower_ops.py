@@ -52,13 +52,11 @@ class Ops:
         s2: list[Comp] = []
         for k in range(n):
             cc = comps[k]
-            known = cond_literal(cc)
-            if known is not None:
-                s0.append(0.0 if known else -1.0)
+            if isinstance(cc, bool) or isinstance(cc.value, float):  # known: what cond_literal knows
+                s0.append(0.0 if cond_literal(cc) else -1.0)
                 s1.append(a[k])
                 s2.append(b[k])
                 continue
-            assert isinstance(cc, CondComp)
             if cc.test == "ge":
                 s0.append(cc.value), s1.append(a[k]), s2.append(b[k])
             elif cc.test == "lt":
