@@ -192,12 +192,20 @@ class Builder:
             if not identity:
                 k = c.comp
                 return Src(c.reg, (k, k, k, k), c.neg, c.abs)
-        elif lanes is None and not identity and not isinstance(comps[0], float):
-            # most other operands: every lane of one register, with the same modifiers
-            swz = self._one_register_swizzle(comps)
-            if swz is not None:
-                first = comps[0]
-                return Src(first.reg, swz, first.neg, first.abs)  # type: ignore[union-attr]
+        elif lanes is None:
+            first = comps[0]
+            if isinstance(first, float):
+                # a vector of literals (the lanes past it read 0)
+                for c in comps:
+                    if not isinstance(c, float):
+                        break
+                else:
+                    return Src(Lit(tuple(comps) + (0.0,) * (4 - len(comps))))  # type: ignore[arg-type]
+            elif not identity:
+                # most other operands: every lane of one register, with the same modifiers
+                swz = self._one_register_swizzle(comps)
+                if swz is not None:
+                    return Src(first.reg, swz, first.neg, first.abs)
         lanes = range(len(comps)) if lanes is None else lanes
         # one pass over the lanes: all literals, or all of one register with the same modifiers?
         literals = False
@@ -382,9 +390,10 @@ class Builder:
 
     def scalar(self, op: Op, args: Sequence[Comp]) -> Comp:
         """rcp, rsq, exp, log of one component (the instruction replicates its result)."""
-        if all(is_literal(a) for a in args):
-            return f32(FOLD[op](*args))
-        return self._instruction(op, [[a] for a in args])[0]
+        for a in args:
+            if not isinstance(a, float):
+                return self._lane(op, tuple(args), False)  # (what _instruction gives one lane)
+        return f32(FOLD[op](*args))
 
     def scalars(self, op: Op, value: Num) -> Num:
         """A scalar instruction on each distinct component of a value, the results side by side in
@@ -399,7 +408,7 @@ class Builder:
             for key, (k, c) in new.items():
                 self.emit(Inst(op, Dst(reg, 1 << k), [self.source([c])], pp=self._pp(op)))
                 self._cse[key] = [RegComp(reg, k)]
-        return tuple(self.scalar(op, [c]) for c in value)
+        return tuple([self.scalar(op, (c,)) for c in value])
 
     def _scalar_key(self, op: Op, c: Comp) -> tuple:
         """The key `_instruction` files a scalar instruction of `c` under."""
