@@ -122,7 +122,11 @@ class CodeTooLong(Exception):
 
 
 class Builder:
-    """Instructions in program order, over virtual registers (see the module docstring)."""
+    """Instructions in program order, over virtual registers (see the module docstring).
+
+    The instructions it makes most often are built with positional arguments, in the order of
+    Inst's fields (op, dst, srcs, sat, pp, controls, span, read): keywords cost Inst's generated
+    __init__ half as much again, once per instruction."""
 
     def __init__(self, sm3: bool, max_code: int = MAX_CODE) -> None:
         self.sm3 = sm3
@@ -364,7 +368,7 @@ class Builder:
         dst = self.vreg(1)
         srcs = [Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, (c.comp,) * 4, c.neg, c.abs)
                 for c in lane]
-        self.emit(Inst(op, Dst(dst, 1), srcs, sat=sat, pp=self.partial and op in SATURABLE_OPS))
+        self.emit(Inst(op, Dst(dst, 1), srcs, sat, self.partial and op in SATURABLE_OPS, 0, self.span))
         comp = RegComp(dst, 0)
         out.append(comp)
         return comp
@@ -384,7 +388,7 @@ class Builder:
         m = size if size is not None else len(cols[0])
         dst = self.vreg(m, aligned=aligned)
         srcs = list(map(self.source, cols))
-        self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat=sat, pp=self._pp(op), controls=controls))
+        self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat, self._pp(op), controls, self.span))
         out += [RegComp(dst, k) for k in range(m)]
         return out
 
@@ -445,7 +449,7 @@ class Builder:
         dst = self.vreg(size, aligned=aligned)
         srcs = [self.source(col, lanes=read if read and i != 1 else None, identity=i in identity)
                 for i, col in enumerate(cols)]
-        self.emit(Inst(op, Dst(dst, (1 << size) - 1), srcs, pp=self._pp(op), controls=controls, read=read))
+        self.emit(Inst(op, Dst(dst, (1 << size) - 1), srcs, False, self._pp(op), controls, self.span, read))
         out = [RegComp(dst, k) for k in range(size)]
         self._cse[key] = out
         return out
