@@ -162,8 +162,9 @@ class Lowering(Ops, Exprs, Intrinsics):
         if entry is None or entry.body is None:
             raise BackendError("X3501", "entrypoint not found")
         self.b.span = entry.span
+        initialised = (ir.VarKind.STATIC_GLOBAL, ir.VarKind.CONST_GLOBAL)
         for var in module.globals:
-            if var.kind in (ir.VarKind.STATIC_GLOBAL, ir.VarKind.CONST_GLOBAL):
+            if var.kind in initialised:
                 self.env[id(var)] = self.ex(var.initializer) if var.initializer is not None else self.zero(var.type)
         args = [self.entry_input(p) for p in entry.params]
         result = self.call(entry, args)
@@ -313,6 +314,10 @@ class Lowering(Ops, Exprs, Intrinsics):
     def stmt(self, s: ir.Stmt) -> None:
         if self.dead():
             return
+        self._live_stmt(s)
+
+    def _live_stmt(self, s: ir.Stmt) -> None:
+        """A statement where some pixel still runs (stmt's test made)."""
         if s.span is not None:
             self.b.span = s.span
         handler: Callable | None = self.handlers.get(type(s))
@@ -329,7 +334,9 @@ class Lowering(Ops, Exprs, Intrinsics):
                     self._early_ifs[id(early)] = early
                     self.stmt(early)
                     break
-            self.stmt(inner)
+            # live: the block was entered live (through stmt), and the test below leaves it once
+            # every pixel has stopped, so stmt's test of each statement would repeat it
+            self._live_stmt(inner)
             if self.dead():
                 break
 
