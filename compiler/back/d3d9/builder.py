@@ -322,7 +322,10 @@ class Builder:
             r = _simplify(lane, fold, rule, sat)
             return (r if r is not None else self._lane(op, lane, sat),)
         lanes = list(zip(*args, strict=False))  # as args[i][k] for k < len(args[0])
-        results = [_simplify(lane, fold, rule, sat) for lane in lanes]
+        if (rule is None or op in _LITERAL_RULES) and not _has_literal(args):
+            results: list = [None] * n  # a lane folds or simplifies only with a literal operand
+        else:
+            results = [_simplify(lane, fold, rule, sat) for lane in lanes]
         if results.count(None) == n:
             cols = [a if len(a) == n else a[:n] for a in args]
             for col in cols:
@@ -481,6 +484,14 @@ def _simplify(lane: tuple, fold: Callable[..., float] | None, rule: Callable[...
     return rule(*lane)
 
 
+def _has_literal(args: Sequence[Num]) -> bool:
+    for a in args:
+        for c in a:
+            if isinstance(c, float):
+                return True
+    return False
+
+
 def _add_rule(a: Comp, b: Comp) -> Comp | None:
     if isinstance(b, float) and b == 0.0:
         return a
@@ -513,6 +524,8 @@ def _cmp_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
     return None
 
 
-# Lanes that simplify to an operand (x + 0, x * 1, x * 0, ...), by opcode.
+# Lanes that simplify to an operand (x + 0, x * 1, x * 0, ...), by opcode; those whose rule needs a
+# literal operand (a mov simplifies always, a cmp of equal choices too).
+_LITERAL_RULES = frozenset({Op.ADD, Op.MUL, Op.MAD})
 _RULES: dict[Op, Callable[..., Comp | None]] = {Op.MOV: lambda a: a, Op.ADD: _add_rule, Op.MUL: _mul_rule,
                                                  Op.MAD: _mad_rule, Op.CMP: _cmp_rule}
