@@ -160,6 +160,14 @@ class Builder:
             self.touch(inst.dst.reg)
         return inst
 
+    def _computed(self, inst: Inst) -> None:
+        """`emit` of an instruction made here, its span given, writing a new temporary (no home to
+        touch): what emit does to it, without the tests (this runs once per instruction computed)."""
+        code = self.code
+        code.append(inst)
+        if len(code) > self.max_code:
+            raise CodeTooLong
+
     def touch(self, home: VReg) -> None:
         """A home register changes (written, or about to change in a loop): forget what read it."""
         self._generation[home.id] = self._generation.get(home.id, 0) + 1
@@ -371,7 +379,7 @@ class Builder:
         dst = self.vreg(1)
         srcs = [Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, (c.comp,) * 4, c.neg, c.abs)
                 for c in lane]
-        self.emit(Inst(op, Dst(dst, 1), srcs, sat, self.partial and op in SATURABLE_OPS, 0, self.span))
+        self._computed(Inst(op, Dst(dst, 1), srcs, sat, self.partial and op in SATURABLE_OPS, 0, self.span))
         comp = RegComp(dst, 0)
         out.append(comp)
         return comp
@@ -391,7 +399,7 @@ class Builder:
         m = size if size is not None else len(cols[0])
         dst = self.vreg(m, aligned=aligned)
         srcs = list(map(self.source, cols))
-        self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat, self._pp(op), controls, self.span))
+        self._computed(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat, self._pp(op), controls, self.span))
         out += [RegComp(dst, k) for k in range(m)]
         return out
 
@@ -452,7 +460,7 @@ class Builder:
         dst = self.vreg(size, aligned=aligned)
         srcs = [self.source(col, lanes=read if read and i != 1 else None, identity=i in identity)
                 for i, col in enumerate(cols)]
-        self.emit(Inst(op, Dst(dst, (1 << size) - 1), srcs, False, self._pp(op), controls, self.span, read))
+        self._computed(Inst(op, Dst(dst, (1 << size) - 1), srcs, False, self._pp(op), controls, self.span, read))
         out = [RegComp(dst, k) for k in range(size)]
         self._cse[key] = out
         return out
