@@ -78,6 +78,8 @@ _IFC_COMPARISONS = {">": bc.Comparison.GT, "==": bc.Comparison.EQ, ">=": bc.Comp
 _TEST_COMPARISONS = {"ge": bc.Comparison.GE, "lt": bc.Comparison.LT, "eq": bc.Comparison.EQ, "ne": bc.Comparison.NE}
 _GRADIENT_OPS = frozenset({Op.TEX, Op.DSX, Op.DSY})  # need derivatives: not under a per-pixel condition
 _FLAG_KINDS = frozenset({"returned", "broken", "continued"})  # env keys (kind, id) of the flags
+# read for every variable and declaration: a module global costs less than the enum member
+_UNIFORM, _CONST_GLOBAL, _STATIC_LOCAL = ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL, ir.VarKind.STATIC_LOCAL
 
 
 def _is_num(v: object) -> bool:
@@ -189,11 +191,11 @@ class Lowering(Ops, Exprs, Intrinsics):
         return (0.0,) * component_count(t)
 
     def var_value(self, var: ir.Variable, span: object) -> Value:
-        if var.kind is ir.VarKind.UNIFORM:
+        if var.kind is _UNIFORM:
             return self.uniform_value(var, span)
         key = id(var)
         if key not in self.env:
-            if var.kind is ir.VarKind.CONST_GLOBAL and var.initializer is not None:
+            if var.kind is _CONST_GLOBAL and var.initializer is not None:
                 self.env[key] = self.ex(var.initializer)
             else:  # read before any write (fxc's X4000 warns): zero, as fxc's registers start
                 self.env[key] = self.zero(var.type)
@@ -343,7 +345,7 @@ class Lowering(Ops, Exprs, Intrinsics):
 
     def _Declare(self, s: ir.Declare) -> None:
         var = s.var
-        if var.kind is ir.VarKind.STATIC_LOCAL:
+        if var.kind is _STATIC_LOCAL:
             if id(var) not in self.env:  # initialised once, keeps its value across calls
                 self.env[id(var)] = self.ex(s.init) if s.init is not None else self.zero(var.type)
             return

@@ -9,6 +9,7 @@ their quotient, bools are conditions (values.Cond) or 0/1. D3D9 has no bitwise i
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from ... import ir
 from ...types import ArrayType, MatrixType, ScalarKind, StructType, Type, component_count, shape
@@ -16,7 +17,7 @@ from .asm import Op
 from .values import Agg, Comp, Cond, CondComp, Num, RegComp, f32, is_literal, negate
 
 _BITWISE = {"&", "|", "^", "<<", ">>"}
-_HALF = ScalarKind.HALF  # (an enum member read from its class costs a lookup more, at every node)
+_HALF, _BOOL = ScalarKind.HALF, ScalarKind.BOOL  # (an enum member read from its class costs a lookup more)
 _SPLAT, _TRUNCATE = ir.ConvertMode.SPLAT, ir.ConvertMode.TRUNCATE
 _AGGREGATES = (ArrayType, StructType)  # (a tuple: `ArrayType | StructType` builds a union at every test)
 _COMPARISONS = {"<", ">", "<=", ">=", "==", "!="}
@@ -74,10 +75,10 @@ class Exprs:
         # a literal's value is the same every time (unrolled loops read the same literals again)
         value = self.consts.get(id(e))  # type: ignore[attr-defined]
         if value is None:
-            value = self.consts[id(e)] = self.unflatten(e.type, list(e.value))  # type: ignore[attr-defined]
+            value = self.consts[id(e)] = self.unflatten(e.type, e.value)  # type: ignore[attr-defined]
         return value
 
-    def unflatten(self, t: Type, values: list):
+    def unflatten(self, t: Type, values: Sequence):
         if isinstance(t, ArrayType):
             n = component_count(t.element)
             return Agg(tuple(self.unflatten(t.element, values[i * n:(i + 1) * n]) for i in range(t.length)))
@@ -88,7 +89,7 @@ class Exprs:
                 items.append(self.unflatten(f.type, values[at:at + n]))
                 at += n
             return Agg(tuple(items))
-        if _kind(t) is ScalarKind.BOOL:
+        if _kind(t) is _BOOL:
             return Cond(tuple(bool(v) for v in values))
         return tuple([f32(float(v)) for v in values])
 
@@ -201,7 +202,7 @@ class Exprs:
     def convert_kind(self, v, src: ScalarKind | None, dst: ScalarKind | None):
         if src is None or dst is None or src == dst:
             return v
-        if dst is ScalarKind.BOOL:
+        if dst is _BOOL:
             return v if isinstance(v, Cond) else self.number_bool(v)
         if isinstance(v, Cond):
             return self.bool_number(v)
