@@ -188,15 +188,15 @@ class Exprs:
             return v
         v = self.convert_kind(v, _kind(src), _kind(dst))
         mode = e.mode
-        n = component_count(dst)
+        if mode is not _SPLAT and mode is not _TRUNCATE:  # a kind or a shape: the components as they are
+            return v
         comps = v.comps if isinstance(v, Cond) else v
         if mode is _SPLAT:
-            comps = comps[:1] * n
-        elif mode is _TRUNCATE:
-            if isinstance(src, MatrixType) and isinstance(dst, MatrixType):
-                comps = tuple(comps[r * src.cols + c] for r in range(dst.rows) for c in range(dst.cols))
-            else:
-                comps = comps[:n]
+            comps = comps[:1] * component_count(dst)
+        elif isinstance(src, MatrixType) and isinstance(dst, MatrixType):
+            comps = tuple(comps[r * src.cols + c] for r in range(dst.rows) for c in range(dst.cols))
+        else:
+            comps = comps[:component_count(dst)]
         return Cond(comps) if isinstance(v, Cond) else comps
 
     def convert_kind(self, v, src: ScalarKind | None, dst: ScalarKind | None):
@@ -214,11 +214,11 @@ class Exprs:
         if isinstance(e.type, _AGGREGATES):
             return Agg(tuple([self.ex(a) for a in e.args]))
         parts = [self.ex(a) for a in e.args]
-        if _kind(e.type) is ScalarKind.BOOL and all(isinstance(p, Cond) for p in parts):
+        if _kind(e.type) is _BOOL and all(isinstance(p, Cond) for p in parts):
             return Cond(tuple(c for p in parts for c in p.comps))
         out: list[Comp] = []
         for p in parts:
-            out.extend(self.as_num(p))
+            out.extend(self.bool_number(p) if isinstance(p, Cond) else p)  # (as_num, without the call)
         return tuple(out)
 
     # ------------------------------------------------------------------ calls and assignments
