@@ -32,6 +32,7 @@ def legal_swizzle(swz: Sequence[int], lanes: Sequence[int], sm3: bool) -> bool:
 
 
 _LANES = ((), (0,), (0, 1), (0, 1, 2), (0, 1, 2, 3))  # the lanes of an operand read in full, by its length
+REPLICATE = ((0, 0, 0, 0), (1, 1, 1, 1), (2, 2, 2, 2), (3, 3, 3, 3))  # the swizzle reading component k in every lane
 
 
 @functools.cache  # a few hundred distinct questions over the library, asked for every operand
@@ -202,8 +203,7 @@ class Builder:
             if isinstance(c, float):
                 return Src(Lit((c, 0.0, 0.0, 0.0)))
             if not identity:
-                k = c.comp
-                return Src(c.reg, (k, k, k, k), c.neg, c.abs)
+                return Src(c.reg, REPLICATE[c.comp], c.neg, c.abs)
         elif lanes is None:
             first = comps[0]
             if isinstance(first, float):
@@ -377,7 +377,7 @@ class Builder:
         if found is not out:
             return found[0]
         dst = self.vreg(1)
-        srcs = [Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, (c.comp,) * 4, c.neg, c.abs)
+        srcs = [Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, REPLICATE[c.comp], c.neg, c.abs)
                 for c in lane]
         self._computed(Inst(op, Dst(dst, 1), srcs, sat, self.partial and op in SATURABLE_OPS, 0, self.span))
         comp = RegComp(dst, 0)

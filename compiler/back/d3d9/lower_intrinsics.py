@@ -51,8 +51,8 @@ class Intrinsics:
     # ------------------------------------------------------------------ component-wise
     def _cw(self, op: Op, e: ir.IntrinsicCall, sat: bool = False) -> Num:
         args = self._args(e)
-        n = max(len(a) for a in args)
-        return self.b.componentwise(op, [self._splat(a, n) for a in args], sat=sat)
+        n = max(map(len, args))
+        return self.b.componentwise(op, [a if len(a) == n else a[:1] * n for a in args], sat=sat)  # (_splat)
 
     def _i_abs(self, e):
         return self.absolute(self.num(e.args[0]))
