@@ -413,6 +413,8 @@ class Builder:
     def scalars(self, op: Op, value: Num) -> Num:
         """A scalar instruction on each distinct component of a value, the results side by side in
         one temporary (as fxc writes `rcp r0.x; rcp r0.y`), so the vector reads as one operand."""
+        if len(value) == 1:  # (most calls) nothing to put side by side
+            return (self.scalar(op, value),)
         new: dict[object, tuple[int, Comp]] = {}
         for k, c in enumerate(value):
             key = self._scalar_key(op, c)
@@ -454,15 +456,15 @@ class Builder:
         components (a replicated scalar: 1). `identity` lists sources that must be unswizzled;
         `read` (texture reads) the lanes of the coordinates (and gradients) that matter."""
         key = (op, tuple(map(self._keys, cols)), controls, size, identity, read, self.partial)
-        found = self._cse.get(key)
-        if found is not None:
+        out: list[RegComp] = []  # filed at once, filled below (see _instruction)
+        found = self._cse.setdefault(key, out)
+        if found is not out:
             return found
         dst = self.vreg(size, aligned=aligned)
         srcs = [self.source(col, lanes=read if read and i != 1 else None, identity=i in identity)
                 for i, col in enumerate(cols)]
         self._computed(Inst(op, Dst(dst, (1 << size) - 1), srcs, False, self._pp(op), controls, self.span, read))
-        out = [RegComp(dst, k) for k in range(size)]
-        self._cse[key] = out
+        out += [RegComp(dst, k) for k in range(size)]
         return out
 
     def raw(self, op: Op, dst: Dst | None, srcs: list[Src], **kwargs: object) -> Inst:
