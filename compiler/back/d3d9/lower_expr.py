@@ -19,6 +19,7 @@ from .values import Agg, Comp, Cond, CondComp, Num, RegComp, f32, is_literal, ne
 _BITWISE = {"&", "|", "^", "<<", ">>"}
 _HALF, _BOOL = ScalarKind.HALF, ScalarKind.BOOL  # (an enum member read from its class costs a lookup more)
 _SPLAT, _TRUNCATE = ir.ConvertMode.SPLAT, ir.ConvertMode.TRUNCATE
+_UNIFORM = ir.VarKind.UNIFORM
 _AGGREGATES = (ArrayType, StructType)  # (a tuple: `ArrayType | StructType` builds a union at every test)
 _COMPARISONS = {"<", ">", "<=", ">=", "==", "!="}
 
@@ -94,9 +95,13 @@ class Exprs:
         return tuple([f32(float(v)) for v in values])
 
     def _VarRef(self, e: ir.VarRef):
-        # a variable assigned already (most reads): its value, without var_value's checks
-        value = self.env.get(id(e.var))  # type: ignore[attr-defined]
-        return value if value is not None else self.var_value(e.var, e.span)  # type: ignore[attr-defined]
+        # a variable assigned already (most reads): its value, without var_value's other checks
+        var = e.var
+        if var.kind is not _UNIFORM:  # (a uniform's value is its registers, whatever env holds)
+            value = self.env.get(id(var))  # type: ignore[attr-defined]
+            if value is not None:
+                return value
+        return self.var_value(var, e.span)  # type: ignore[attr-defined]
 
     # ------------------------------------------------------------------ selections
     def _Swizzle(self, e: ir.Swizzle):
