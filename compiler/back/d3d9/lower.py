@@ -144,7 +144,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.if_depth = 0  # real ifs open around the code being lowered
         self.guard: Cond | None = None  # the enclosing flattened branches' conditions
         self.samplers: dict[int, SamplerDim] = {}
-        self.sampler_comps: dict[int, Num] = {}  # s# -> its components (texture reads)
+        self.sampler_comps: dict[Fixed, Num] = {}  # s# -> its components (texture reads)
         self.inputs: dict[tuple[str, int], Input] = {}
         self.outputs = Outputs()
         self._flag_ids = 0

@@ -492,9 +492,9 @@ class Intrinsics:
         c = self._plain(c)
         # a sampler's four components, made once: every read of it files them in its CSE key, and
         # new ones would hash their register (a Python call) again each time
-        sampler_comps = self.sampler_comps.get(sampler.number)
+        sampler_comps = self.sampler_comps.get(sampler)
         if sampler_comps is None:
-            sampler_comps = self.sampler_comps[sampler.number] = tuple([RegComp(sampler, k) for k in range(4)])
+            sampler_comps = self.sampler_comps[sampler] = tuple([RegComp(sampler, k) for k in range(4)])
         cols: list = [c, sampler_comps]
         if variant == "grad" or (variant == "" and len(coords) == 3):
             op = Op.TEXLDD
