@@ -31,6 +31,10 @@ def legal_swizzle(swz: Sequence[int], lanes: Sequence[int], sm3: bool) -> bool:
     return _ps2_legal(tuple(swz[lane] for lane in lanes), tuple(lanes))
 
 
+_LANES = ((), (0,), (0, 1), (0, 1, 2), (0, 1, 2, 3))  # the lanes of an operand read in full, by its length
+REPLICATE = ((0, 0, 0, 0), (1, 1, 1, 1), (2, 2, 2, 2), (3, 3, 3, 3))  # the swizzle reading component k in every lane
+
+
 @functools.cache  # a few hundred distinct questions over the library, asked for every operand
 def _ps2_legal(components: tuple[int, ...], lanes: tuple[int, ...]) -> bool:
     if len(set(components)) <= 1:
@@ -107,6 +111,8 @@ FOLD: dict[Op, Callable[..., float]] = {
 }
 
 
+_MAD = Op.MAD  # (read at every component-wise call: a module global costs less than an enum member)
+
 # Far past what either profile runs (ps_3_0: 512 slots): a lowering that gets here is unrolling
 # a loop the profile cannot hold, so it stops before the flattening grows without bound.
 MAX_CODE = 8192
@@ -117,7 +123,11 @@ class CodeTooLong(Exception):
 
 
 class Builder:
-    """Instructions in program order, over virtual registers (see the module docstring)."""
+    """Instructions in program order, over virtual registers (see the module docstring).
+
+    The instructions it makes most often are built with positional arguments, in the order of
+    Inst's fields (op, dst, srcs, sat, pp, controls, span, read): keywords cost Inst's generated
+    __init__ half as much again, once per instruction."""
 
     def __init__(self, sm3: bool, max_code: int = MAX_CODE) -> None:
         self.sm3 = sm3
@@ -150,6 +160,14 @@ class Builder:
         if inst.dst is not None and isinstance(inst.dst.reg, VReg) and inst.dst.reg.home:
             self.touch(inst.dst.reg)
         return inst
+
+    def _computed(self, inst: Inst) -> None:
+        """`emit` of an instruction made here, its span given, writing a new temporary (no home to
+        touch): what emit does to it, without the tests (this runs once per instruction computed)."""
+        code = self.code
+        code.append(inst)
+        if len(code) > self.max_code:
+            raise CodeTooLong
 
     def touch(self, home: VReg) -> None:
         """A home register changes (written, or about to change in a loop): forget what read it."""
@@ -185,8 +203,21 @@ class Builder:
             if isinstance(c, float):
                 return Src(Lit((c, 0.0, 0.0, 0.0)))
             if not identity:
-                k = c.comp
-                return Src(c.reg, (k, k, k, k), c.neg, c.abs)
+                return Src(c.reg, REPLICATE[c.comp], c.neg, c.abs)
+        elif lanes is None:
+            first = comps[0]
+            if isinstance(first, float):
+                # a vector of literals (the lanes past it read 0)
+                for c in comps:
+                    if not isinstance(c, float):
+                        break
+                else:
+                    return Src(Lit(tuple(comps) + (0.0,) * (4 - len(comps))))  # type: ignore[arg-type]
+            elif not identity:
+                # most other operands: every lane of one register, with the same modifiers
+                swz = self._one_register_swizzle(comps)
+                if swz is not None:
+                    return Src(first.reg, swz, first.neg, first.abs)
         lanes = range(len(comps)) if lanes is None else lanes
         # one pass over the lanes: all literals, or all of one register with the same modifiers?
         literals = False
@@ -219,6 +250,23 @@ class Builder:
         full = [comps[k] if k in lanes else comps[lanes[0]] for k in range(max(lanes) + 1)]
         reg = self.gather(full, aligned=True)
         return Src(reg)
+
+    def _one_register_swizzle(self, comps: Sequence[Comp]) -> tuple[int, int, int, int] | None:
+        """The swizzle reading comps[k] into lane k (every lane), the lanes past them replicating
+        comps[0], where all are components of one register with the same modifiers and the profile
+        has that swizzle; else None (the general path of `source` decides)."""
+        first = comps[0]
+        reg, neg, ab = first.reg, first.neg, first.abs  # type: ignore[union-attr]
+        swz = []
+        for c in comps:
+            if isinstance(c, float) or c.neg != neg or c.abs != ab or (c.reg is not reg and c.reg != reg):
+                return None
+            swz.append(c.comp)
+        n = len(swz)
+        swz += [first.comp] * (4 - n)  # type: ignore[union-attr]
+        if self.sm3 or _ps2_legal(tuple(swz[:n]), _LANES[n]):
+            return tuple(swz)  # type: ignore[return-value]
+        return None
 
     def gather(self, comps: Sequence[Comp], aligned: bool = False) -> VReg:
         """A temporary holding `comps` at its components 0, 1, ... (movs, one per source register)."""
@@ -272,61 +320,101 @@ class Builder:
         """A component-wise instruction (add, mul, mad, min, max, frc, abs, cmp, dsx, dsy, mov) on
         values of equal length; lanes that fold or simplify cost nothing, equal lanes are shared."""
         n = len(args[0])
-        if op is Op.MAD and not sat and all(isinstance(a, float) and a == 0.0 for a in args[2]):
+        if op is _MAD and not sat and all(isinstance(a, float) and a == 0.0 for a in args[2]):
             return self.componentwise(Op.MUL, args[:2])
         # what _simplify needs of the opcode, looked up once for all lanes
         fold = FOLD.get(op)
         rule = None if sat else _RULES.get(op)
         if n == 1:  # most calls (two in three over the library): one lane, nothing to share
-            lane = tuple(a[0] for a in args)
+            lane = tuple([a[0] for a in args])
             r = _simplify(lane, fold, rule, sat)
-            return (r if r is not None else self._instruction(op, [(c,) for c in lane], sat)[0],)
-        results: list[Comp | None] = [None] * n
+            return (r if r is not None else self._lane(op, lane, sat),)
+        lanes = list(zip(*args, strict=False))  # as args[i][k] for k < len(args[0])
+        if (rule is None or op in _LITERAL_RULES) and not _has_literal(args):
+            results: list = [None] * n  # a lane folds or simplifies only with a literal operand
+        else:
+            results = [_simplify(lane, fold, rule, sat) for lane in lanes]
+        if results.count(None) == n:
+            cols = [a if len(a) == n else a[:n] for a in args]
+            for col in cols:
+                if len(set(col)) == n:
+                    # every lane computes, and differs from the others (this operand's components
+                    # do): the instruction's sources are the operands as they are, its result the value
+                    return tuple(self._instruction(op, cols, sat))
         pending: dict[tuple, tuple[tuple, list[int]]] = {}  # key of a distinct lane -> (lane, where)
         homes = self._homes
-        for k, lane in enumerate(zip(*args, strict=False)):  # as args[i][k] for k < len(args[0])
-            r = _simplify(lane, fold, rule, sat)
-            if r is not None:
-                results[k] = r
-            else:
+        for k, lane in enumerate(lanes):
+            if results[k] is None:
                 key = self._keys(lane) if homes else lane  # (what _keys gives without homes)
                 found = pending.get(key)
                 if found is None:
                     pending[key] = (lane, [k])
                 else:
                     found[1].append(k)
-        if pending:
-            groups = list(pending.values())
-            out = self._instruction(op, list(zip(*(lane for lane, _ in groups), strict=True)), sat)
-            for comp, (_, ks) in zip(out, groups, strict=True):
-                for k in ks:
-                    results[k] = comp
+        if not pending:
+            return tuple(results)  # type: ignore[arg-type]
+        if len(pending) == 1:  # every lane that computes computes the same: one replicated lane
+            ((lane, ks),) = pending.values()
+            comp = self._lane(op, lane, sat)
+            for k in ks:
+                results[k] = comp
+            return tuple(results)  # type: ignore[arg-type]
+        groups = list(pending.values())
+        out = self._instruction(op, list(zip(*(lane for lane, _ in groups), strict=True)), sat)
+        for comp, (_, ks) in zip(out, groups, strict=True):
+            for k in ks:
+                results[k] = comp
         return tuple(results)  # type: ignore[arg-type]
 
-    def _instruction(self, op: Op, cols: list[list[Comp]], sat: bool = False, controls: int = 0,
+    def _lane(self, op: Op, lane: tuple, sat: bool) -> RegComp:
+        """`_instruction` of one lane (source i reads lane[i]), the shape of most instructions: the
+        same CSE key, with each operand a replicate or a literal made here (what `source` gives
+        one component) instead of through the general paths."""
+        homes = self._homes
+        key = (op, tuple([(self._key(c),) if homes else (c,) for c in lane]), sat, 0, None, self.partial)
+        out: list[RegComp] = []  # filed now, filled below: the key is hashed once (see _instruction)
+        found = self._cse.setdefault(key, out)
+        if found is not out:
+            return found[0]
+        dst = self.vreg(1)
+        srcs = [Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, REPLICATE[c.comp], c.neg, c.abs)
+                for c in lane]
+        self._computed(Inst(op, Dst(dst, 1), srcs, sat, self.partial and op in SATURABLE_OPS, 0, self.span))
+        comp = RegComp(dst, 0)
+        out.append(comp)
+        return comp
+
+    def _instruction(self, op: Op, cols: list[Sequence[Comp]], sat: bool = False, controls: int = 0,
                      size: int | None = None, aligned: bool = False) -> list[RegComp]:
         keys = tuple(map(self._keys if self._homes else tuple, cols))  # (tuple: what _keys gives without homes)
         key = (op, keys, sat, controls, size, self.partial)
-        found = self._cse.get(key)
-        if found is not None:
+        # The result's list is filed under the key at once and filled below, so that a new key (most
+        # are) is hashed once, not for a lookup and again to store it. Nothing reads the key before
+        # the list is filled (the sources' gathers file keys of another shape), and an exception on
+        # the way (CodeTooLong) abandons the whole lowering.
+        out: list[RegComp] = []
+        found = self._cse.setdefault(key, out)
+        if found is not out:
             return found
         m = size if size is not None else len(cols[0])
         dst = self.vreg(m, aligned=aligned)
         srcs = list(map(self.source, cols))
-        self.emit(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat=sat, pp=self._pp(op), controls=controls))
-        out = [RegComp(dst, k) for k in range(m)]
-        self._cse[key] = out
+        self._computed(Inst(op, Dst(dst, (1 << m) - 1), srcs, sat, self._pp(op), controls, self.span))
+        out += [RegComp(dst, k) for k in range(m)]
         return out
 
     def scalar(self, op: Op, args: Sequence[Comp]) -> Comp:
         """rcp, rsq, exp, log of one component (the instruction replicates its result)."""
-        if all(is_literal(a) for a in args):
-            return f32(FOLD[op](*args))
-        return self._instruction(op, [[a] for a in args])[0]
+        for a in args:
+            if not isinstance(a, float):
+                return self._lane(op, tuple(args), False)  # (what _instruction gives one lane)
+        return f32(FOLD[op](*args))
 
     def scalars(self, op: Op, value: Num) -> Num:
         """A scalar instruction on each distinct component of a value, the results side by side in
         one temporary (as fxc writes `rcp r0.x; rcp r0.y`), so the vector reads as one operand."""
+        if len(value) == 1:  # (most calls) nothing to put side by side
+            return (self.scalar(op, value),)
         new: dict[object, tuple[int, Comp]] = {}
         for k, c in enumerate(value):
             key = self._scalar_key(op, c)
@@ -337,7 +425,7 @@ class Builder:
             for key, (k, c) in new.items():
                 self.emit(Inst(op, Dst(reg, 1 << k), [self.source([c])], pp=self._pp(op)))
                 self._cse[key] = [RegComp(reg, k)]
-        return tuple(self.scalar(op, [c]) for c in value)
+        return tuple([self.scalar(op, (c,)) for c in value])
 
     def _scalar_key(self, op: Op, c: Comp) -> tuple:
         """The key `_instruction` files a scalar instruction of `c` under."""
@@ -368,15 +456,15 @@ class Builder:
         components (a replicated scalar: 1). `identity` lists sources that must be unswizzled;
         `read` (texture reads) the lanes of the coordinates (and gradients) that matter."""
         key = (op, tuple(map(self._keys, cols)), controls, size, identity, read, self.partial)
-        found = self._cse.get(key)
-        if found is not None:
+        out: list[RegComp] = []  # filed at once, filled below (see _instruction)
+        found = self._cse.setdefault(key, out)
+        if found is not out:
             return found
         dst = self.vreg(size, aligned=aligned)
         srcs = [self.source(col, lanes=read if read and i != 1 else None, identity=i in identity)
                 for i, col in enumerate(cols)]
-        self.emit(Inst(op, Dst(dst, (1 << size) - 1), srcs, pp=self._pp(op), controls=controls, read=read))
-        out = [RegComp(dst, k) for k in range(size)]
-        self._cse[key] = out
+        self._computed(Inst(op, Dst(dst, (1 << size) - 1), srcs, False, self._pp(op), controls, self.span, read))
+        out += [RegComp(dst, k) for k in range(size)]
         return out
 
     def raw(self, op: Op, dst: Dst | None, srcs: list[Src], **kwargs: object) -> Inst:
@@ -404,6 +492,14 @@ def _simplify(lane: tuple, fold: Callable[..., float] | None, rule: Callable[...
     if rule is None:
         return None
     return rule(*lane)
+
+
+def _has_literal(args: Sequence[Num]) -> bool:
+    for a in args:
+        for c in a:
+            if isinstance(c, float):
+                return True
+    return False
 
 
 def _add_rule(a: Comp, b: Comp) -> Comp | None:
@@ -438,6 +534,8 @@ def _cmp_rule(a: Comp, b: Comp, c: Comp) -> Comp | None:
     return None
 
 
-# Lanes that simplify to an operand (x + 0, x * 1, x * 0, ...), by opcode.
+# Lanes that simplify to an operand (x + 0, x * 1, x * 0, ...), by opcode; those whose rule needs a
+# literal operand (a mov simplifies always, a cmp of equal choices too).
+_LITERAL_RULES = frozenset({Op.ADD, Op.MUL, Op.MAD})
 _RULES: dict[Op, Callable[..., Comp | None]] = {Op.MOV: lambda a: a, Op.ADD: _add_rule, Op.MUL: _mul_rule,
                                                  Op.MAD: _mad_rule, Op.CMP: _cmp_rule}

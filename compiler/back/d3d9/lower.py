@@ -47,6 +47,7 @@ from dataclasses import dataclass, field
 
 from ... import d3d9_bytecode as bc
 from ... import ir
+from ...front.check import register_count
 from ...types import (
     ArrayType,
     MatrixType,
@@ -67,7 +68,7 @@ from .builder import MAX_CODE, Builder
 from .lower_expr import Exprs
 from .lower_intrinsics import Intrinsics
 from .lower_ops import Ops
-from .values import Comp, Cond, CondComp, Num, RegComp, Value, cond_literal, negate
+from .values import Agg, Comp, Cond, CondComp, Num, RegComp, Value, cond_literal, negate
 
 MAX_REP = 255  # the largest rep count ps_3_0 takes
 MAX_IF_DEPTH = 24  # how deep ps_3_0 nests if blocks
@@ -77,10 +78,12 @@ _IFC_COMPARISONS = {">": bc.Comparison.GT, "==": bc.Comparison.EQ, ">=": bc.Comp
 _TEST_COMPARISONS = {"ge": bc.Comparison.GE, "lt": bc.Comparison.LT, "eq": bc.Comparison.EQ, "ne": bc.Comparison.NE}
 _GRADIENT_OPS = frozenset({Op.TEX, Op.DSX, Op.DSY})  # need derivatives: not under a per-pixel condition
 _FLAG_KINDS = frozenset({"returned", "broken", "continued"})  # env keys (kind, id) of the flags
+# read for every variable and declaration: a module global costs less than the enum member
+_UNIFORM, _CONST_GLOBAL, _STATIC_LOCAL = ir.VarKind.UNIFORM, ir.VarKind.CONST_GLOBAL, ir.VarKind.STATIC_LOCAL
 
 
 def _is_num(v: object) -> bool:
-    return isinstance(v, tuple) and len(v) > 0 and all(isinstance(c, float | RegComp) for c in v)
+    return isinstance(v, tuple) and len(v) > 0 and all(isinstance(c, (float, RegComp)) for c in v)
 
 
 class _Unrollable(Exception):
@@ -95,13 +98,6 @@ class BackendError(Exception):
         self.code = code
         self.message = message
         self.span = span
-
-
-@dataclass(slots=True, unsafe_hash=True)  # immutable: see values.VALUE_CLASSES
-class Agg:
-    """A struct or array value: one value per field or element."""
-
-    items: tuple
 
 
 @dataclass
@@ -143,10 +139,12 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.env: dict[object, Value] = {}
         self.known_bool: dict[RegComp, CondComp] = {}
         self.frames: list[ir.Function] = []
+        self._frame_ids: list[int] = []  # the frame number of each call in `frames`
         self.loop_depth = 0
         self.if_depth = 0  # real ifs open around the code being lowered
         self.guard: Cond | None = None  # the enclosing flattened branches' conditions
         self.samplers: dict[int, SamplerDim] = {}
+        self.sampler_comps: dict[Fixed, Num] = {}  # s# -> its components (texture reads)
         self.inputs: dict[tuple[str, int], Input] = {}
         self.outputs = Outputs()
         self._flag_ids = 0
@@ -158,6 +156,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.handlers: dict[type, Callable] = _handlers(type(self))
         self.consts: dict[int, Value] = {}  # id of an ir.Const -> its value
         self.uniforms: dict[int, Value] = {}  # id of a uniform variable -> its registers' value
+        self._bool_registers = False  # whether a uniform in b registers was read (_bools_as_numbers)
 
     # ------------------------------------------------------------------ the whole shader
     def run(self) -> None:
@@ -166,8 +165,9 @@ class Lowering(Ops, Exprs, Intrinsics):
         if entry is None or entry.body is None:
             raise BackendError("X3501", "entrypoint not found")
         self.b.span = entry.span
+        initialised = (ir.VarKind.STATIC_GLOBAL, ir.VarKind.CONST_GLOBAL)
         for var in module.globals:
-            if var.kind in (ir.VarKind.STATIC_GLOBAL, ir.VarKind.CONST_GLOBAL):
+            if var.kind in initialised:
                 self.env[id(var)] = self.ex(var.initializer) if var.initializer is not None else self.zero(var.type)
         args = [self.entry_input(p) for p in entry.params]
         result = self.call(entry, args)
@@ -177,7 +177,8 @@ class Lowering(Ops, Exprs, Intrinsics):
             if p.direction is not ir.Direction.IN:
                 self.collect_outputs(p.semantic, p.type, self.env.get(id(p), self.zero(p.type)))
         self.write_outputs()
-        self.b.code = _bools_as_numbers(self.b.code, self.b.vreg)
+        if self._bool_registers:
+            self.b.code = _bools_as_numbers(self.b.code, self.b.vreg)
 
     # ------------------------------------------------------------------ values of variables
     def zero(self, t: Type) -> Value:
@@ -185,16 +186,16 @@ class Lowering(Ops, Exprs, Intrinsics):
             return Agg(tuple(self.zero(t.element) for _ in range(t.length)))
         if isinstance(t, StructType):
             return Agg(tuple(self.zero(f.type) for f in t.fields))
-        if isinstance(t, SamplerType | TextureType | VoidType):
+        if isinstance(t, (SamplerType, TextureType, VoidType)):
             return ()
         return (0.0,) * component_count(t)
 
     def var_value(self, var: ir.Variable, span: object) -> Value:
-        if var.kind is ir.VarKind.UNIFORM:
+        if var.kind is _UNIFORM:
             return self.uniform_value(var, span)
         key = id(var)
         if key not in self.env:
-            if var.kind is ir.VarKind.CONST_GLOBAL and var.initializer is not None:
+            if var.kind is _CONST_GLOBAL and var.initializer is not None:
                 self.env[key] = self.ex(var.initializer)
             else:  # read before any write (fxc's X4000 warns): zero, as fxc's registers start
                 self.env[key] = self.zero(var.type)
@@ -210,6 +211,8 @@ class Lowering(Ops, Exprs, Intrinsics):
         reg = var.register
         if reg is None:
             raise BackendError("X4500", f"'{var.name}' has no register", span)
+        if reg.kind == "b":
+            self._bool_registers = True
         if reg.kind == "s":
             if not isinstance(var.type, ArrayType):
                 return Fixed(File.SAMPLER, reg.index)
@@ -235,8 +238,16 @@ class Lowering(Ops, Exprs, Intrinsics):
     def running(self, keys: list | None = None) -> Cond | None:
         """The condition under which code here runs (None: every pixel that got here), from the
         return/break/continue flags set so far."""
+        if keys is None:
+            env = self.env
+            for key in self._flags:  # (a superset of the flags in env: see dead)
+                if env.get(key, False) is not False:
+                    break
+            else:  # no flag is set (most assignments): no need to find them in env, in its order
+                return None
+            keys = self.flag_keys()
         mask: Cond | None = None
-        for key in self.flag_keys() if keys is None else keys:
+        for key in keys:
             flag = self.env[key]
             if flag is False:
                 continue
@@ -247,7 +258,8 @@ class Lowering(Ops, Exprs, Intrinsics):
     def dead(self) -> bool:
         """Every pixel that reached this point has returned, broken or continued."""
         env = self.env
-        return any(env.get(k) is True for k in self._flags)
+        # a list, not a generator: this runs twice per statement over a few flags
+        return any([env.get(k) is True for k in self._flags])
 
     def set_var(self, var_key: object, value: Value) -> None:
         """An assignment: pixels a flag has stopped keep the old value."""
@@ -305,6 +317,10 @@ class Lowering(Ops, Exprs, Intrinsics):
     def stmt(self, s: ir.Stmt) -> None:
         if self.dead():
             return
+        self._live_stmt(s)
+
+    def _live_stmt(self, s: ir.Stmt) -> None:
+        """A statement where some pixel still runs (stmt's test made)."""
         if s.span is not None:
             self.b.span = s.span
         handler: Callable | None = self.handlers.get(type(s))
@@ -321,13 +337,15 @@ class Lowering(Ops, Exprs, Intrinsics):
                     self._early_ifs[id(early)] = early
                     self.stmt(early)
                     break
-            self.stmt(inner)
+            # live: the block was entered live (through stmt), and the test below leaves it once
+            # every pixel has stopped, so stmt's test of each statement would repeat it
+            self._live_stmt(inner)
             if self.dead():
                 break
 
     def _Declare(self, s: ir.Declare) -> None:
         var = s.var
-        if var.kind is ir.VarKind.STATIC_LOCAL:
+        if var.kind is _STATIC_LOCAL:
             if id(var) not in self.env:  # initialised once, keeps its value across calls
                 self.env[id(var)] = self.ex(s.init) if s.init is not None else self.zero(var.type)
             return
@@ -636,7 +654,10 @@ class Lowering(Ops, Exprs, Intrinsics):
         self._set_flag(returned_key)
 
     def _frame_keys(self) -> tuple:
-        frame = max(k[1] for k in self.env if isinstance(k, tuple) and k[0] == "frame")
+        # the innermost call's frame: the newest, so the largest number of those in env
+        frame = self._frame_ids[-1] if self._frame_ids else None
+        if ("frame", frame) not in self.env:  # (a lowering tried and undone left the stack behind)
+            frame = max(k[1] for k in self.env if isinstance(k, tuple) and k[0] == "frame")
         return ("ret", frame), ("returned", frame)
 
     def _Discard(self, s: ir.Discard) -> None:
@@ -852,6 +873,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.frames.append(fn)
         self._flag_ids += 1
         frame = self._flag_ids
+        self._frame_ids.append(frame)
         outer_flags = {k: self.env.pop(k) for k in self.flag_keys()}
         outer_guard = self.guard
         self.guard = self._side_effect_guard(outer_guard, outer_flags)
@@ -867,6 +889,7 @@ class Lowering(Ops, Exprs, Intrinsics):
         self.env.update(outer_flags)
         self.guard = outer_guard
         self.frames.pop()
+        self._frame_ids.pop()
         return result
 
     def _side_effect_guard(self, guard: Cond | None, flags: dict) -> Cond | None:
@@ -912,7 +935,7 @@ class Lowering(Ops, Exprs, Intrinsics):
 
     def input_value(self, semantic: str | None, t: Type, span: object) -> Value:
         sem = (semantic or "").upper()
-        n = component_count(t) if not isinstance(t, ArrayType | StructType) else 0
+        n = component_count(t) if not isinstance(t, (ArrayType, StructType)) else 0
         if n == 0 or n > 4:
             raise BackendError("X4502", f"an input of type {t} cannot be read from one register", span)
         base = sem.rstrip("0123456789")
@@ -1195,7 +1218,7 @@ def _array_length(t: Type) -> int:
 
 
 def _converted(comps: Num, t: Type) -> Value:
-    if isinstance(t, ScalarType | VectorType) and t.kind is ScalarKind.BOOL:
+    if isinstance(t, (ScalarType, VectorType)) and t.kind is ScalarKind.BOOL:
         # a bool in a float register holds 0 or 1, so "true" is "-b < 0": `cmp d, -c0.x, ...`
         # with no `abs` for ps_2_0's missing modifier, as fxc writes it (the DirectX SDK's MeshFromOBJ)
         return Cond(tuple(CondComp(negate(c), "lt") if isinstance(c, RegComp) and c.reg.file is File.CONST
@@ -1205,8 +1228,6 @@ def _converted(comps: Num, t: Type) -> Value:
 
 def _registers(t: Type, bank: str, index: int, name: str, span: object) -> Value:
     """A uniform's value: the components of its registers (column k of a matrix in register k)."""
-    from ...front.check import register_count
-
     if isinstance(t, ArrayType):
         step = register_count(t.element, bank)
         return Agg(tuple(_registers(t.element, bank, index + i * step, name, span) for i in range(t.length)))
@@ -1216,10 +1237,15 @@ def _registers(t: Type, bank: str, index: int, name: str, span: object) -> Value
             items.append(_registers(f.type, bank, index, name, span))
             index += register_count(f.type, bank)
         return Agg(tuple(items))
-    file = {"c": File.CONST, "i": File.CONSTINT, "b": File.CONSTBOOL}[bank]
+    file = _BANKS[bank]
     if isinstance(t, MatrixType):
         rows, cols = shape(t)
-        comps: Num = tuple(RegComp(Fixed(file, index + c), r) for r in range(rows) for c in range(cols))
+        columns = [Fixed(file, index + c) for c in range(cols)]
+        comps: Num = tuple([RegComp(columns[c], r) for r in range(rows) for c in range(cols)])
     else:
-        comps = tuple(RegComp(Fixed(file, index), k) for k in range(component_count(t)))
+        reg = Fixed(file, index)  # one register object for its components (equal keys, found by identity)
+        comps = tuple([RegComp(reg, k) for k in range(component_count(t))])
     return _converted(comps, t)
+
+
+_BANKS = {"c": File.CONST, "i": File.CONSTINT, "b": File.CONSTBOOL}

@@ -9,13 +9,18 @@ their quotient, bools are conditions (values.Cond) or 0/1. D3D9 has no bitwise i
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from ... import ir
 from ...types import ArrayType, MatrixType, ScalarKind, StructType, Type, component_count, shape
 from .asm import Op
-from .values import Comp, Cond, CondComp, Num, RegComp, f32, is_literal, negate
+from .values import Agg, Comp, Cond, CondComp, Num, RegComp, f32, is_literal, negate
 
 _BITWISE = {"&", "|", "^", "<<", ">>"}
+_HALF, _BOOL = ScalarKind.HALF, ScalarKind.BOOL  # (an enum member read from its class costs a lookup more)
+_SPLAT, _TRUNCATE = ir.ConvertMode.SPLAT, ir.ConvertMode.TRUNCATE
+_UNIFORM = ir.VarKind.UNIFORM
+_AGGREGATES = (ArrayType, StructType)  # (a tuple: `ArrayType | StructType` builds a union at every test)
 _COMPARISONS = {"<", ">", "<=", ">=", "==", "!="}
 
 
@@ -41,7 +46,7 @@ class Exprs:
         # fxc computes `half` values at partial precision (_pp): each expression sets the builder's
         # precision for its own instructions, its operands theirs as they are lowered
         b = self.b  # type: ignore[attr-defined]
-        partial = getattr(e.type, "kind", None) is ScalarKind.HALF
+        partial = getattr(e.type, "kind", None) is _HALF
         if partial is b.partial:
             return handler(self, e)
         outer, b.partial = b.partial, partial
@@ -71,12 +76,10 @@ class Exprs:
         # a literal's value is the same every time (unrolled loops read the same literals again)
         value = self.consts.get(id(e))  # type: ignore[attr-defined]
         if value is None:
-            value = self.consts[id(e)] = self.unflatten(e.type, list(e.value))  # type: ignore[attr-defined]
+            value = self.consts[id(e)] = self.unflatten(e.type, e.value)  # type: ignore[attr-defined]
         return value
 
-    def unflatten(self, t: Type, values: list):
-        from .lower import Agg
-
+    def unflatten(self, t: Type, values: Sequence):
         if isinstance(t, ArrayType):
             n = component_count(t.element)
             return Agg(tuple(self.unflatten(t.element, values[i * n:(i + 1) * n]) for i in range(t.length)))
@@ -87,19 +90,25 @@ class Exprs:
                 items.append(self.unflatten(f.type, values[at:at + n]))
                 at += n
             return Agg(tuple(items))
-        if _kind(t) is ScalarKind.BOOL:
+        if _kind(t) is _BOOL:
             return Cond(tuple(bool(v) for v in values))
-        return tuple(f32(float(v)) for v in values)
+        return tuple([f32(float(v)) for v in values])
 
     def _VarRef(self, e: ir.VarRef):
-        return self.var_value(e.var, e.span)
+        # a variable assigned already (most reads): its value, without var_value's other checks
+        var = e.var
+        if var.kind is not _UNIFORM:  # (a uniform's value is its registers, whatever env holds)
+            value = self.env.get(id(var))  # type: ignore[attr-defined]
+            if value is not None:
+                return value
+        return self.var_value(var, e.span)  # type: ignore[attr-defined]
 
     # ------------------------------------------------------------------ selections
     def _Swizzle(self, e: ir.Swizzle):
         base = self.ex(e.base)
         if isinstance(base, Cond):
-            return Cond(tuple(base.comps[i] for i in e.components))
-        return tuple(base[i] for i in e.components)
+            return Cond(tuple([base.comps[i] for i in e.components]))
+        return tuple([base[i] for i in e.components])
 
     def _MatrixElements(self, e: ir.MatrixElements):
         base = self.ex(e.base)
@@ -139,7 +148,7 @@ class Exprs:
             return self.cond_not(self.cond(e.operand))
         v = self.num(e.operand)
         if e.op == "-":
-            return tuple(negate(c) for c in v)
+            return tuple([negate(c) for c in v])
         return v
 
     def _Binary(self, e: ir.Binary):
@@ -150,15 +159,15 @@ class Exprs:
             a, b = self.cond(e.left), self.cond(e.right)
             return self.cond_and(a, b) if op == "&&" else self.cond_or(a, b)
         a, b = self.num(e.left), self.num(e.right)
+        if op == "+":
+            return self.b.componentwise(Op.ADD, [a, b])
+        if op == "*":
+            return self.b.componentwise(Op.MUL, [a, b])
+        if op == "-":
+            return self.b.componentwise(Op.ADD, [a, tuple([negate(c) for c in b])])
         if op in _COMPARISONS:
             return self.compare(op, a, b)
         ints = _is_int(e.left.type)
-        if op == "+":
-            return self.b.componentwise(Op.ADD, [a, b])
-        if op == "-":
-            return self.b.componentwise(Op.ADD, [a, tuple(negate(c) for c in b)])
-        if op == "*":
-            return self.b.componentwise(Op.MUL, [a, b])
         if op == "/":
             if ints:
                 if all(is_literal(c) and c != 0 for c in a + b):
@@ -180,25 +189,25 @@ class Exprs:
     def _Convert(self, e: ir.Convert):
         v = self.ex(e.operand)
         src, dst = e.operand.type, e.type
-        if isinstance(dst, ArrayType | StructType):
+        if isinstance(dst, _AGGREGATES):
             return v
         v = self.convert_kind(v, _kind(src), _kind(dst))
         mode = e.mode
-        n = component_count(dst)
+        if mode is not _SPLAT and mode is not _TRUNCATE:  # a kind or a shape: the components as they are
+            return v
         comps = v.comps if isinstance(v, Cond) else v
-        if mode is ir.ConvertMode.SPLAT:
-            comps = comps[:1] * n
-        elif mode is ir.ConvertMode.TRUNCATE:
-            if isinstance(src, MatrixType) and isinstance(dst, MatrixType):
-                comps = tuple(comps[r * src.cols + c] for r in range(dst.rows) for c in range(dst.cols))
-            else:
-                comps = comps[:n]
+        if mode is _SPLAT:
+            comps = comps[:1] * component_count(dst)
+        elif isinstance(src, MatrixType) and isinstance(dst, MatrixType):
+            comps = tuple(comps[r * src.cols + c] for r in range(dst.rows) for c in range(dst.cols))
+        else:
+            comps = comps[:component_count(dst)]
         return Cond(comps) if isinstance(v, Cond) else comps
 
     def convert_kind(self, v, src: ScalarKind | None, dst: ScalarKind | None):
         if src is None or dst is None or src == dst:
             return v
-        if dst is ScalarKind.BOOL:
+        if dst is _BOOL:
             return v if isinstance(v, Cond) else self.number_bool(v)
         if isinstance(v, Cond):
             return self.bool_number(v)
@@ -207,16 +216,14 @@ class Exprs:
         return v
 
     def _Construct(self, e: ir.Construct):
-        from .lower import Agg
-
-        if isinstance(e.type, ArrayType | StructType):
-            return Agg(tuple(self.ex(a) for a in e.args))
+        if isinstance(e.type, _AGGREGATES):
+            return Agg(tuple([self.ex(a) for a in e.args]))
         parts = [self.ex(a) for a in e.args]
-        if _kind(e.type) is ScalarKind.BOOL and all(isinstance(p, Cond) for p in parts):
+        if _kind(e.type) is _BOOL and all(isinstance(p, Cond) for p in parts):
             return Cond(tuple(c for p in parts for c in p.comps))
         out: list[Comp] = []
         for p in parts:
-            out.extend(self.as_num(p))
+            out.extend(self.bool_number(p) if isinstance(p, Cond) else p)  # (as_num, without the call)
         return tuple(out)
 
     # ------------------------------------------------------------------ calls and assignments
@@ -294,8 +301,6 @@ def _element(base, t: Type, i: int):
 
 def _replace(lw, old, steps: list, value):
     """`old` with the part the steps lead to replaced by `value`."""
-    from .lower import Agg
-
     if not steps:
         return value
     kind, arg = steps[0]

@@ -8,7 +8,9 @@ functions. Texture functions become texld (texldp, texldb), texldl, texldd; clip
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Callable
 
 from ... import d3d9_bytecode as bc
 from ... import ir
@@ -35,10 +37,10 @@ class Intrinsics:
         name = e.name
         if name.startswith("tex"):
             return self.texture(e)
-        handler = getattr(self, "_i_" + name, None)
+        handler = _intrinsic_methods(type(self)).get(name)
         if handler is None:
             raise self.error("X4532", f"cannot map expression to pixel shader instruction set ('{name}')", e.span)
-        return handler(e)
+        return handler(self, e)
 
     def _args(self, e: ir.IntrinsicCall) -> list[Num]:
         return [self.num(a) for a in e.args]
@@ -49,8 +51,8 @@ class Intrinsics:
     # ------------------------------------------------------------------ component-wise
     def _cw(self, op: Op, e: ir.IntrinsicCall, sat: bool = False) -> Num:
         args = self._args(e)
-        n = max(len(a) for a in args)
-        return self.b.componentwise(op, [self._splat(a, n) for a in args], sat=sat)
+        n = max(map(len, args))
+        return self.b.componentwise(op, [a if len(a) == n else a[:1] * n for a in args], sat=sat)  # (_splat)
 
     def _i_abs(self, e):
         return self.absolute(self.num(e.args[0]))
@@ -488,7 +490,11 @@ class Intrinsics:
         else:
             c = c[:n]
         c = self._plain(c)
-        sampler_comps = [RegComp(sampler, k) for k in range(4)]
+        # a sampler's four components, made once: every read of it files them in its CSE key, and
+        # new ones would hash their register (a Python call) again each time
+        sampler_comps = self.sampler_comps.get(sampler)
+        if sampler_comps is None:
+            sampler_comps = self.sampler_comps[sampler] = tuple([RegComp(sampler, k) for k in range(4)])
         cols: list = [c, sampler_comps]
         if variant == "grad" or (variant == "" and len(coords) == 3):
             op = Op.TEXLDD
@@ -502,6 +508,13 @@ class Intrinsics:
             reg = self.b.gather(comps, aligned=True)
             return [RegComp(reg, k) for k in range(len(comps))]
         return comps
+
+
+@functools.cache
+def _intrinsic_methods(cls: type) -> dict[str, Callable]:
+    """Intrinsic name -> the (unbound) method `_i_<name>` that lowers it: found once per class, not
+    by building and looking up the name at every call."""
+    return {name[3:]: getattr(cls, name) for name in dir(cls) if name.startswith("_i_")}
 
 
 def _gathers(vectors: list[Num]) -> int:
