@@ -42,35 +42,49 @@ from .asm import (
     read_components,
 )
 from .builder import PS2_SWIZZLES, legal_swizzle
-from .regalloc import references
+from .regalloc import reads
 
 _SHRINKABLE = COMPONENTWISE_OPS | SCALAR_OPS | {Op.DP3, Op.DP4, Op.DP2ADD, Op.SINCOS}
+
+
+# What fuse_mad and retarget leave where they removed an instruction: positions stay put, so that
+# one _index serves every round (see optimize); no pass sees it as anything (no operands, no flow).
+_GONE = Inst(Op.NOP)
 
 
 def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
     code, trimmed = _dead_code(code)
     if sm3:  # only ps_3_0 has homes (its real loops and ifs, its bools)
         code = dead_homes(code)
+    index = None
     for _ in range(3):
-        before = len(code)
-        index = _index(code)
-        code = fuse_mad(code, sm3, index)
-        # a fusion removes its mul: the same length is the same code, and its index still holds
-        # (the last round of most shaders finds nothing to fuse, then nothing to retarget)
-        code = retarget(code, sm3, index if len(code) == before else None)
-        # fuse_mad and retarget only merge an instruction into the single reader of its result:
-        # every component read stays read, every one written stays written. So dead code finds
+        # fuse_mad and retarget merge an instruction into the single reader of its result, leaving
+        # _GONE in its place: every other register keeps its writer's position and its readers'
+        # count, and flow control stays where it was, so the index holds through both passes and
+        # the next round (the registers it is stale for are read nowhere any more).
+        if index is None:
+            index = _index(code)
+        changed = fuse_mad(code, sm3, index) + retarget(code, sm3, index)
+        # Every component read stays read, every one written stays written. So dead code finds
         # something again only where its last pass trimmed a mask (a trimmed component-wise
         # instruction reads fewer lanes, which that pass's counts do not know yet); most shaders
         # skip this pass after the first.
         if trimmed:
-            code, trimmed = _dead_code(code)
-        if len(code) == before:
+            live = _present(code)
+            code, trimmed = _dead_code(live)
+            changed += len(live) - len(code)
+            index = None  # positions moved
+        if not changed:
             break
+    code = _present(code)
     emptied = empty_blocks(code)
     if len(emptied) != len(code):  # what fed a removed ifc's comparison is dead now
         code = dead_code(emptied)
     return literal_mads(merge_lanes(shared_dp3(code), sm3), sm3)
+
+
+def _present(code: list[Inst]) -> list[Inst]:
+    return [inst for inst in code if inst is not _GONE]
 
 
 def empty_blocks(code: list[Inst]) -> list[Inst]:
@@ -325,7 +339,7 @@ def _one_register(needs: list[dict[int, float]], sm3: bool) -> bool:
 def _uses(code: list[Inst]) -> Counter:
     every: list = []
     for inst in code:
-        every += references(inst)[0]
+        every += reads(inst)
     return Counter(every)  # counted in one C loop, not an update per instruction
 
 
@@ -343,11 +357,15 @@ def _dead_code(code: list[Inst]) -> tuple[list[Inst], bool]:
     # across flow control, read in later iterations: it stays whole). Trimming never changes this.
     candidates = [at for at, inst in enumerate(code)
                   if inst.dst is not None and not has_side_effect(inst) and not inst.dst.reg.home][::-1]  # type: ignore[union-attr]
-    changed = True
     trimmed = False
-    while changed:
-        changed = False
-        for at in candidates:
+    visit = candidates
+    while visit:
+        # A visit depends only on the read counts of what the instruction writes: after the first
+        # pass, only the writers of registers whose counts fell since are visited again (the others'
+        # visits would change nothing), in the same order; the passes end as before, after the
+        # first that removes nothing.
+        fell: set[VReg] = set()
+        for at in visit:
             if not keep[at]:
                 continue
             inst = code[at]
@@ -363,9 +381,10 @@ def _dead_code(code: list[Inst]) -> tuple[list[Inst], bool]:
                         trimmed = True
                 continue
             keep[at] = False
-            changed = True
-            for key in references(inst)[0]:
+            for key in reads(inst):
                 uses[key] -= 1
+                fell.add(key[0])
+        visit = [at for at in candidates if keep[at] and code[at].dst.reg in fell] if fell else []  # type: ignore[union-attr]
     return [inst for inst, k in zip(code, keep, strict=True) if k], trimmed
 
 
@@ -417,11 +436,11 @@ def _between_flow(counts: list[int], a: int, b: int) -> bool:
     return b > a + 1 and counts[b] - counts[a + 1] > 0
 
 
-def retarget(code: list[Inst], sm3: bool, index: tuple | None = None) -> list[Inst]:
+def retarget(code: list[Inst], sm3: bool, index: tuple) -> int:
     """`op t; ...; mov d.m, t.s` (t read only by the mov) becomes `op d.m` with remapped sources;
     a `mov_sat` puts _sat on the op (saturate() after the instruction that computes its argument).
-    `index`: `_index(code)` where the caller has it."""
-    defs, readers, flow = index if index is not None else _index(code)
+    In place (_GONE where an instruction went); returns how many went. `index`: `_index(code)`."""
+    defs, readers, flow = index
     removed: set[int] = set()
     for at, mov in enumerate(code):
         if mov.op is not Op.MOV or mov.dst is None:
@@ -459,7 +478,9 @@ def retarget(code: list[Inst], sm3: bool, index: tuple | None = None) -> list[In
         code[d_at] = new
         code[at] = new
         removed.add(d_at)
-    return [inst for at, inst in enumerate(code) if at not in removed]
+    for at in removed:
+        code[at] = _GONE
+    return len(removed)
 
 
 def _output_pieces(code: list[Inst], at: int, flow: list[int], removed: set[int]) -> list[tuple[int, Inst]] | None:
@@ -569,10 +590,10 @@ def _legal(src: Src, lanes: list[int], sm3: bool) -> bool:
     return legal_swizzle(src.swz, lanes, sm3)
 
 
-def fuse_mad(code: list[Inst], sm3: bool, index: tuple | None = None) -> list[Inst]:
-    """mul t, a, b + add d, t, c (t read only by the add) -> mad d, a, b, c.
-    `index`: `_index(code)` where the caller has it."""
-    defs, readers, flow = index if index is not None else _index(code)
+def fuse_mad(code: list[Inst], sm3: bool, index: tuple) -> int:
+    """mul t, a, b + add d, t, c (t read only by the add) -> mad d, a, b, c, in place (_GONE where
+    the mul was); returns how many it fused. `index`: `_index(code)`."""
+    defs, readers, flow = index
     removed: set[int] = set()
     for at, add in enumerate(code):
         if add.op is not Op.ADD or add.dst is None:
@@ -601,7 +622,9 @@ def fuse_mad(code: list[Inst], sm3: bool, index: tuple | None = None) -> list[In
                             span=add.span)
             removed.add(d_at)
             break
-    return [inst for at, inst in enumerate(code) if at not in removed]
+    for at in removed:
+        code[at] = _GONE
+    return len(removed)
 
 
 def _compose(inner: Src, outer: Src, lanes: list[int], negate: bool = False) -> Src | None:

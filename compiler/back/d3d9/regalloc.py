@@ -12,7 +12,7 @@ temporaries this is fxc's X4505.
 
 from __future__ import annotations
 
-from .asm import ALL_LANES, Inst, Op, VReg, mask_components, src_lanes
+from .asm import ALL_LANES, COMPONENTWISE_OPS, Inst, Op, VReg, mask_components, src_lanes
 
 DISTINCT_DST_OPS = frozenset({Op.NRM, Op.CRS, Op.SINCOS})  # dst may not be a source's register
 TEXTURE_OPS = frozenset({Op.TEX, Op.TEXLDD, Op.TEXLDL})
@@ -24,20 +24,39 @@ class AllocationError(Exception):
         self.needed = needed
 
 
-def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int]]]:
-    """(components read, components written) of the virtual registers `inst` touches."""
-    reads: list[tuple[VReg, int]] = []
-    texkill = inst.op is Op.TEXKILL
+def reads(inst: Inst) -> list[tuple[VReg, int]]:
+    """The components of virtual registers `inst` reads, one entry per lane that reads one.
+    Component-wise instructions (most of the code) read every source in the destination's lanes:
+    looked up once for the instruction, not once per source (dead-code elimination counts these
+    for every instruction of every pass, allocation for every instruction)."""
+    out: list[tuple[VReg, int]] = []
+    op = inst.op
+    if op in COMPONENTWISE_OPS:
+        dst = inst.dst
+        lanes = mask_components(dst.mask) if dst is not None else ALL_LANES
+        for src in inst.srcs:
+            reg = src.reg
+            if reg.__class__ is VReg:
+                swz = src.swz
+                for k in lanes:
+                    out.append((reg, swz[k]))  # type: ignore[arg-type]
+        return out
+    texkill = op is Op.TEXKILL
     for i, src in enumerate(inst.srcs):
         reg = src.reg
-        if isinstance(reg, VReg):
+        if reg.__class__ is VReg:
             swz = src.swz
             for k in ALL_LANES if texkill else src_lanes(inst, i):
-                reads.append((reg, swz[k]))
+                out.append((reg, swz[k]))  # type: ignore[arg-type]
+    return out
+
+
+def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int]]]:
+    """(components read, components written) of the virtual registers `inst` touches."""
     dst = inst.dst
-    if dst is not None and isinstance(dst.reg, VReg):
-        return reads, [(dst.reg, k) for k in mask_components(dst.mask)]
-    return reads, []
+    if dst is not None and dst.reg.__class__ is VReg:
+        return reads(inst), [(dst.reg, k) for k in mask_components(dst.mask)]  # type: ignore[misc]
+    return reads(inst), []
 
 
 def intervals(code: list[Inst]) -> dict[tuple[VReg, int], list[int]]:
