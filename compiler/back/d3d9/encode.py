@@ -79,14 +79,15 @@ def encode(profile: str, code: list[Inst], decls: Declarations, ctab: list[int])
 
 
 class _Tokens:
-    """The parameter tokens of one shader, each distinct one made once: a shader reads the same
-    few registers (c0.x, r0) over and over, and a token costs several calls to make."""
+    """The tokens of one shader, each distinct one made once: a shader reads the same few
+    registers (c0.x, r0) over and over, and a token costs several calls to make."""
 
-    __slots__ = ("sources", "destinations")
+    __slots__ = ("sources", "destinations", "instructions")
 
     def __init__(self) -> None:
         self.sources: dict[tuple, int] = {}  # (kind, number, physical swizzle, neg, abs) -> token
         self.destinations: dict[tuple, int] = {}  # (kind, number, physical mask, sat, pp) -> token
+        self.instructions: dict[tuple, int] = {}  # (opcode, parameter tokens, controls) -> token
 
 
 _TEMP = bc.RegType.TEMP
@@ -94,21 +95,27 @@ _TEMP = bc.RegType.TEMP
 
 def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> list[int]:
     memo = memo if memo is not None else _Tokens()
-    params: list[int] = []
+    out = [0]  # the instruction token, once its parameters are counted
     op = inst.op
     if op is Op.TEXKILL:
         reg, offset = _register(inst.srcs[0].reg)
-        params.append(bc.destination_token(reg[0], reg[1], mask=0xF))
+        out.append(bc.destination_token(reg[0], reg[1], mask=0xF))
     else:
         dst = inst.dst
         dst_offset = 0
         if dst is not None:
-            (kind, number), offset = _register(dst.reg)
+            # registers read inline, not through _register: this runs for every operand
+            reg = dst.reg
+            if reg.__class__ is VReg:
+                assert reg.phys >= 0, f"{reg!r} was not allocated"
+                kind, number, offset = _TEMP, reg.phys, reg.offset  # type: ignore[union-attr]
+            else:
+                kind, number, offset = REGTYPE[reg.file], reg.number, 0  # type: ignore[union-attr]
             key = (kind, number, (dst.mask << offset) & 0xF, inst.sat, inst.pp)
             token = memo.destinations.get(key)
             if token is None:
                 token = memo.destinations[key] = _dst_token(inst)
-            params.append(token)
+            out.append(token)
             if op in COMPONENTWISE_OPS:  # lane k writes the register's component offset + k
                 dst_offset = offset
         srcs = inst.srcs
@@ -117,7 +124,14 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
         scalar = op in SCALAR_OPS
         sources = memo.sources
         for i, src in enumerate(srcs):
-            (kind, number), src_offset = _register(src.reg)
+            reg = src.reg
+            if reg.__class__ is VReg:
+                assert reg.phys >= 0, f"{reg!r} was not allocated"
+                kind, number, src_offset = _TEMP, reg.phys, reg.offset  # type: ignore[union-attr]
+            elif reg.__class__ is Lit:
+                raise AssertionError("a literal was not placed in a constant register")
+            else:
+                kind, number, src_offset = REGTYPE[reg.file], reg.number, 0  # type: ignore[union-attr]
             lanes = src_lanes(inst, i)
             if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
                 swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
@@ -127,8 +141,13 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
             token = sources.get(key)
             if token is None:
                 token = sources[key] = bc.source_token(kind, number, swizzle, _SOURCE_MODIFIER[(src.neg, src.abs)])
-            params.append(token)
-    return [bc.instruction_token(op, len(params), controls=inst.controls), *params]
+            out.append(token)
+    key = (op, len(out), inst.controls)
+    token = memo.instructions.get(key)
+    if token is None:
+        token = memo.instructions[key] = bc.instruction_token(op, len(out) - 1, controls=inst.controls)
+    out[0] = token
+    return out
 
 
 def _register(reg: VReg | Fixed | Lit) -> tuple[tuple[int, int], int]:

@@ -12,6 +12,8 @@ temporaries this is fxc's X4505.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from .asm import ALL_LANES, COMPONENTWISE_OPS, Inst, Op, VReg, mask_components, src_lanes
 
 DISTINCT_DST_OPS = frozenset({Op.NRM, Op.CRS, Op.SINCOS})  # dst may not be a source's register
@@ -24,29 +26,28 @@ class AllocationError(Exception):
         self.needed = needed
 
 
-def reads(inst: Inst) -> list[tuple[VReg, int]]:
-    """The components of virtual registers `inst` reads, one entry per lane that reads one.
+def source_lanes(inst: Inst) -> Sequence[tuple[int, ...]]:
+    """The lanes each source of `inst` is read in (src_lanes of each; texkill reads all four).
     Component-wise instructions (most of the code) read every source in the destination's lanes:
-    looked up once for the instruction, not once per source (dead-code elimination counts these
-    for every instruction of every pass, allocation for every instruction)."""
-    out: list[tuple[VReg, int]] = []
+    looked up once for the instruction, not once per source."""
     op = inst.op
     if op in COMPONENTWISE_OPS:
         dst = inst.dst
-        lanes = mask_components(dst.mask) if dst is not None else ALL_LANES
-        for src in inst.srcs:
-            reg = src.reg
-            if reg.__class__ is VReg:
-                swz = src.swz
-                for k in lanes:
-                    out.append((reg, swz[k]))  # type: ignore[arg-type]
-        return out
-    texkill = op is Op.TEXKILL
-    for i, src in enumerate(inst.srcs):
+        return (mask_components(dst.mask) if dst is not None else ALL_LANES,) * len(inst.srcs)
+    if op is Op.TEXKILL:
+        return (ALL_LANES,) * len(inst.srcs)
+    return [src_lanes(inst, i) for i in range(len(inst.srcs))]
+
+
+def reads(inst: Inst) -> list[tuple[VReg, int]]:
+    """The components of virtual registers `inst` reads, one entry per lane that reads one
+    (dead-code elimination counts these for every instruction of each of its passes)."""
+    out: list[tuple[VReg, int]] = []
+    for src, lanes in zip(inst.srcs, source_lanes(inst), strict=True):
         reg = src.reg
         if reg.__class__ is VReg:
             swz = src.swz
-            for k in ALL_LANES if texkill else src_lanes(inst, i):
+            for k in lanes:
                 out.append((reg, swz[k]))  # type: ignore[arg-type]
     return out
 
@@ -59,32 +60,55 @@ def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int
     return reads(inst), []
 
 
-def intervals(code: list[Inst]) -> dict[tuple[VReg, int], list[int]]:
-    """(register, component) -> [first reference, last reference], loops accounted for."""
-    spans: dict[tuple[VReg, int], list[int]] = {}
+Spans = list  # per component of a register: [first reference, last reference], or None if never referenced
+
+
+def intervals(code: list[Inst]) -> dict[VReg, Spans]:
+    """register -> its components' spans ([first reference, last reference]), loops accounted for.
+    Gathered by register, which is what allocation places: one lookup per operand, not one per
+    (register, component) pair."""
+    spans: dict[VReg, Spans] = {}
     loops = _loops(code)
     refs: dict[tuple[VReg, int], list[tuple[int, bool]]] = {}  # every reference: only loops need them
     for at, inst in enumerate(code):
-        reads, writes = references(inst)
-        keys = reads + writes
-        for key in keys:
-            span = spans.get(key)
-            if span is None:
-                spans[key] = [at, at]
-            else:  # references come in program order: the last one ends the span
-                span[1] = at
-        if loops:
-            for j, key in enumerate(keys):
-                refs.setdefault(key, []).append((at, j < len(reads)))
+        for src, lanes in zip(inst.srcs, source_lanes(inst), strict=True):
+            reg = src.reg
+            if reg.__class__ is VReg:
+                comps = spans.get(reg)  # type: ignore[call-overload]
+                if comps is None:
+                    comps = spans[reg] = [None, None, None, None]  # type: ignore[index]
+                swz = src.swz
+                for k in lanes:
+                    c = swz[k]
+                    span = comps[c]
+                    if span is None:
+                        comps[c] = [at, at]
+                    else:  # references come in program order: the last one ends the span
+                        span[1] = at
+                    if loops:
+                        refs.setdefault((reg, c), []).append((at, True))  # type: ignore[arg-type]
+        dst = inst.dst
+        if dst is not None and (reg := dst.reg).__class__ is VReg:
+            comps = spans.get(reg)  # type: ignore[call-overload]
+            if comps is None:
+                comps = spans[reg] = [None, None, None, None]  # type: ignore[index]
+            for c in mask_components(dst.mask):
+                span = comps[c]
+                if span is None:
+                    comps[c] = [at, at]
+                else:
+                    span[1] = at
+                if loops:
+                    refs.setdefault((reg, c), []).append((at, False))  # type: ignore[arg-type]
     for start, end in loops:
-        for key, rs in refs.items():
+        for (reg, c), rs in refs.items():
             inside = [(p, r) for p, r in rs if start < p < end]
             if not inside:
                 continue
             outside = any(not start <= p <= end for p, _ in rs)
             read_first = min(inside)[1]
             if outside or read_first:
-                span = spans[key]
+                span = spans[reg][c]
                 span[0] = min(span[0], start)
                 span[1] = max(span[1], end)
     return spans
@@ -112,28 +136,25 @@ def allocate(code: list[Inst], sm3: bool, limit: int) -> int:
     the coordinates and results of texture reads go to the register whose earlier contents depend
     on texture reads least (a fresh one while the profile has some), as fxc's blurs keep their taps
     in separate registers; should that run out of registers, the plain first-fit placement is used."""
+    spans = intervals(code)  # both tries place the same spans (placement reads them only)
     if not sm3:
         try:
-            return _allocate(code, limit, texture_aware=True)
+            return _allocate(code, spans, limit, texture_aware=True)
         except AllocationError:
             pass
-    return _allocate(code, limit, texture_aware=False)
+    return _allocate(code, spans, limit, texture_aware=False)
 
 
-def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
+def _allocate(code: list[Inst], spans: dict[VReg, Spans], limit: int, texture_aware: bool) -> int:
     vregs: dict[int, VReg] = {}
     start_of: dict[int, int] = {}
-    wanted_of: dict[int, list[tuple[int, list[int]]]] = {}  # vreg id -> (component, span) of each
-    for (reg, k), span in intervals(code).items():
+    wanted_of: dict[int, list[tuple[int, list[int]]]] = {}  # vreg id -> (component, span) of each, by component
+    for reg, comps in spans.items():
         vid = reg.id
-        if vid in vregs:
-            if span[0] < start_of[vid]:
-                start_of[vid] = span[0]
-            wanted_of[vid].append((k, span))
-        else:
-            vregs[vid] = reg
-            start_of[vid] = span[0]
-            wanted_of[vid] = [(k, span)]
+        wanted = [(k, span) for k, span in enumerate(comps) if span is not None]
+        vregs[vid] = reg
+        start_of[vid] = min(span[0] for _, span in wanted)
+        wanted_of[vid] = wanted
     distinct: dict[int, set[int]] = {}  # vreg id -> vreg ids it must not share a register with
     writers: dict[int, list[Inst]] = {}
     sensitive: set[int] = set()  # coordinates and results of texture reads
@@ -150,7 +171,7 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
     used = 0
     for start, vid in sorted((start, vid) for vid, start in start_of.items()):
         reg = vregs[vid]
-        wanted = sorted(wanted_of[vid])  # by component (each is there once)
+        wanted = wanted_of[vid]
         size = max(wanted[-1][0] + 1, reg.size)
         offsets = _ALIGNED if reg.aligned else _OFFSETS[size]
         avoid = {vregs[o].phys for o in distinct[vid] if o in vregs} if vid in distinct else _NONE

@@ -83,15 +83,10 @@ class Report:
         return not self.problems
 
 
-@dataclass(slots=True)
-class _Inst:
-    at: int
-    op: bc.Op
-    controls: int
-    dst: bc.Parameter | None
-    srcs: list[bc.Parameter] | tuple[bc.Parameter, ...]
-    extra: list[int]  # dcl usage token, def values
-    key: tuple[int, ...] = ()  # other than setup: its tokens, decoded with its plan (_plan)
+# An instruction as _decode finds it: (its index, counted from 0; its opcode; its tokens, instruction
+# token first). A plain tuple, not an object: the tokens are all the checks need (the plans,
+# _plan, decode and check them once for any shader), and one is made for every instruction.
+_Inst = tuple  # tuple[int, bc.Op, tuple[int, ...]]
 
 
 def validate(data: bytes) -> Report:
@@ -125,7 +120,6 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
             continue
         # the instruction token's fields (bc.decode_instruction's), without an object per instruction
         length = (token >> 24) & 0xF
-        controls = (token >> 16) & 0xFF
         end = at + 1 + length
         if end > len(tokens):
             report.problems.append(f"instruction at token {at} runs past the end")
@@ -139,14 +133,7 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
             report.problems.append(f"#{len(out)}: opcode {code.name} is not a pixel shader 2/3 instruction")
             return None
         index = len(out)
-        if code in (bc.Op.DEF, bc.Op.DEFI, bc.Op.DEFB):
-            params = tokens[at + 1:end]
-            out.append(_Inst(index, code, 0, bc.decode_destination(params[0]), [], params[1:]))
-        elif code is bc.Op.DCL:
-            params = tokens[at + 1:end]
-            out.append(_Inst(index, code, 0, bc.decode_destination(params[1]), [], params[:1]))
-        else:  # decoded by its plan (_plan), which the same tokens in any shader share
-            out.append(_Inst(index, code, controls, None, (), [], tuple(tokens[at:end])))
+        out.append((index, code, tuple(tokens[at:end])))
         if token & bc.INSTRUCTION_PREDICATED:
             report.problems.append(f"#{index}: predication is not used by this writer")
         at += 1 + length
@@ -197,7 +184,7 @@ class _Checker:
         self.limits = _LIMITS[self.sm3]
 
     def problem(self, inst: _Inst, text: str) -> None:
-        self.r.problems.append(f"#{inst.at} {bc.OPS[inst.op].mnemonic}: {text}")
+        self.r.problems.append(f"#{inst[0]} {bc.OPS[inst[1]].mnemonic}: {text}")
 
     # ------------------------------------------------------------------ limits per profile
     def limit(self, kind: int) -> int:
@@ -211,7 +198,7 @@ class _Checker:
         profile = "ps_3_0" if self.sm3 else "ps_2_0"
         report = self.r
         for inst in self.insts:
-            op = inst.op
+            op = inst[1]
             info = bc.OPS[op]
             if profile not in info.profiles:
                 self.problem(inst, f"not available in {profile}")
@@ -226,24 +213,23 @@ class _Checker:
                 report.texture += info.slots
             else:
                 report.arithmetic += info.slots
-            key = inst.key
+            key = inst[2]
             # a texture read's lanes depend on its sampler's declared type: part of what its plan is for
             texture = (self.declared.get((RT.SAMPLER, bc.decode_source(key[3]).number), 2)
                        if op in TEXTURE_OPS and len(key) > 3 else 2)
             plan = _plan(key, self.sm3, texture)
-            inst.dst, inst.srcs = plan.dst, plan.srcs
             dynamic = bool(flow) and any(d for _, d in flow)
             if op in FLOW_OPS:
-                self.flow(inst, flow, dynamic)
+                self.flow(inst, plan.srcs, flow, dynamic)
             if op in GRADIENT_OPS and dynamic:
                 self.problem(inst, "a gradient instruction inside dynamic flow control")
-            dst = inst.dst
+            dst = plan.dst
             rewrites = dst is not None and dst.kind == RT.TEMP and dst.number in self.written
-            self.steps(inst, plan.steps, outputs, dynamic)
+            self.steps(inst, plan, outputs, dynamic)
             if op in TEXTURE_OPS or report.dependent_order >= 0:
                 # before the first texture read every value is of order -1, what `deps` holds for
                 # anything it has no entry for: nothing to track
-                self.dependency(inst, deps, rewrites, plan.lanes)
+                self.dependency(op, plan, deps, rewrites)
         if flow:
             self.r.problems.append("flow control left open at the end")
         if not self.sm3:
@@ -266,22 +252,25 @@ class _Checker:
 
     # ------------------------------------------------------------------ setup
     def setup(self, inst: _Inst) -> None:
-        reg = inst.dst
-        assert reg is not None
+        params = inst[2][1:]
+        if inst[1] is bc.Op.DCL:  # dcl usage-or-texture, register
+            reg, extra = bc.decode_destination(params[1]), params[:1]
+        else:  # def register, values
+            reg, extra = bc.decode_destination(params[0]), params[1:]
         key = (reg.kind, reg.number)
-        if inst.op is bc.Op.DCL:
+        if inst[1] is bc.Op.DCL:
             if key in self.declared:
                 self.problem(inst, f"{bc.register_name(*key)} declared twice")
             if reg.number >= self.limit(reg.kind):
                 self.problem(inst, f"{bc.register_name(*key)} does not exist in this profile")
             if reg.kind == RT.SAMPLER:
-                texture = bc.decode_sampler_texture(inst.extra[0])
+                texture = bc.decode_sampler_texture(extra[0])
                 if texture not in (2, 3, 4):
                     self.problem(inst, f"sampler texture type {texture}")
                 self.declared[key] = texture
             elif reg.kind in (RT.TEXTURE, RT.INPUT, RT.MISCTYPE):
                 self.declared[key] = reg.mask
-                usage, _ = bc.decode_usage(inst.extra[0])
+                usage, _ = bc.decode_usage(extra[0])
                 if not self.sm3 and usage != 0:
                     self.problem(inst, "ps_2_0 declarations carry no usage")
                 if reg.kind == RT.MISCTYPE and reg.number == bc.MISC_VPOS and reg.mask not in (1, 2, 3):
@@ -295,15 +284,15 @@ class _Checker:
         if reg.number >= self.limit(reg.kind):
             self.problem(inst, f"{bc.register_name(*key)} does not exist in this profile")
         if reg.kind == RT.CONST:
-            self.const_values[reg.number] = tuple(inst.extra)
+            self.const_values[reg.number] = tuple(extra)
 
     # ------------------------------------------------------------------ flow control
-    def flow(self, inst: _Inst, flow: list, dynamic: bool) -> None:
-        op = inst.op
+    def flow(self, inst: _Inst, srcs: tuple[bc.Parameter, ...], flow: list, dynamic: bool) -> None:
+        op = inst[1]
         if op in (bc.Op.IF, bc.Op.IFC):
             if sum(1 for o, _ in flow if o in (bc.Op.IF, bc.Op.IFC)) >= MAX_IF_DEPTH:
                 self.problem(inst, f"if blocks nested deeper than {MAX_IF_DEPTH}")
-            flow.append((op, op is bc.Op.IFC or (inst.srcs and inst.srcs[0].kind != RT.CONSTBOOL)))
+            flow.append((op, op is bc.Op.IFC or (bool(srcs) and srcs[0].kind != RT.CONSTBOOL)))
         elif op is bc.Op.ELSE:
             if not flow or flow[-1][0] not in (bc.Op.IF, bc.Op.IFC):
                 self.problem(inst, "else without if")
@@ -331,16 +320,16 @@ class _Checker:
                 flow[index] = (flow[index][0], True)  # a data-dependent break makes the loop dynamic
 
     # ------------------------------------------------------------------ operands
-    def steps(self, inst: _Inst, steps: tuple, outputs: dict[int, int], dynamic: bool) -> None:
+    def steps(self, inst: _Inst, plan: _Plan, outputs: dict[int, int], dynamic: bool) -> None:
         """An instruction's plan (_plan): its problems found from its tokens alone, in their order
         among the checks of what came before (declarations, writes, outputs), which run here."""
-        for step in steps:
+        for step in plan.steps:
             if step.__class__ is str:
                 self.problem(inst, step)
                 continue
             what = step[0]
             if what is _READ:
-                self.source(inst, step[1], step[2])
+                self.source(inst, plan.srcs, step[1], step[2])
             elif what is _WRITE_TEMP:
                 number = step[1]
                 if number > self.max_temp:
@@ -355,10 +344,10 @@ class _Checker:
                     self.problem(inst, f"{name} written twice")
                 outputs[number] = outputs.get(number, 0) | mask
 
-    def source(self, inst: _Inst, index: int, comps: int) -> None:
+    def source(self, inst: _Inst, srcs: tuple[bc.Parameter, ...], index: int, comps: int) -> None:
         """The rules of a source operand that depend on what came before it (`comps`: the
         components it reads, as a mask); _operand_rules has the others."""
-        src = inst.srcs[index]
+        src = srcs[index]
         kind = src.kind
         number = src.number
         if kind == RT.SAMPLER:
@@ -382,19 +371,17 @@ class _Checker:
                     bc.token_float(bc.float_token(v)) for v in want) or src.swizzle != _IDENTITY:
                 self.problem(inst, f"{bc.register_name(kind, number)} does not hold D3DSINCOSCONST{index}")
 
-    def dependency(self, inst: _Inst, deps: dict[tuple[int, int], int], rewrites: bool,
-                   lanes: list[tuple[int, ...]]) -> None:
+    def dependency(self, op: bc.Op, plan: _Plan, deps: dict[tuple[int, int], int], rewrites: bool) -> None:
         """Dependent texture read orders, by texld's definition in the D3D9 reference, tracked per
         component of each temporary: a read's order comes from the components its coordinate
         lanes read, and a destination register written before counts whole."""
-        op = inst.op
         if op is bc.Op.TEXKILL:
             return
-        dst = inst.dst
+        dst, srcs, lanes = plan.dst, plan.srcs, plan.lanes
         if op in TEXTURE_OPS:
             order = 0
-            if inst.srcs[0].kind == RT.TEMP:
-                order = max(1, _level(deps, inst.srcs[0], lanes[0]) + 1)
+            if srcs[0].kind == RT.TEMP:
+                order = max(1, _level(deps, srcs[0], lanes[0]) + 1)
             if rewrites:  # the texld writes a temporary written before
                 order = max(order, 1, max(deps.get((dst.number, k), -1) for k in range(4)) + 1)
             self.r.dependent_order = max(self.r.dependent_order, order)
@@ -404,7 +391,7 @@ class _Checker:
             return
         if dst is not None and dst.kind == RT.TEMP:  # (run calls this only after a texture read)
             value = -1
-            for src, reads in zip(inst.srcs, lanes, strict=True):
+            for src, reads in zip(srcs, lanes, strict=True):
                 value = max(value, _level(deps, src, reads))
             for k in _mask_comps(dst.mask):
                 deps[(dst.number, k)] = value
