@@ -136,35 +136,59 @@ def allocate(code: list[Inst], sm3: bool, limit: int) -> int:
     the coordinates and results of texture reads go to the register whose earlier contents depend
     on texture reads least (a fresh one while the profile has some), as fxc's blurs keep their taps
     in separate registers; should that run out of registers, the plain first-fit placement is used."""
-    spans = intervals(code)  # both tries place the same spans (placement reads them only)
+    # what both tries place, found once (placement only reads it)
+    facts = _Facts(code, sm3)
     if not sm3:
         try:
-            return _allocate(code, spans, limit, texture_aware=True)
+            return _allocate(facts, limit, texture_aware=True)
         except AllocationError:
             pass
-    return _allocate(code, spans, limit, texture_aware=False)
+    return _allocate(facts, limit, texture_aware=False)
 
 
-def _allocate(code: list[Inst], spans: dict[VReg, Spans], limit: int, texture_aware: bool) -> int:
-    vregs: dict[int, VReg] = {}
-    start_of: dict[int, int] = {}
-    wanted_of: dict[int, list[tuple[int, list[int]]]] = {}  # vreg id -> (component, span) of each, by component
-    for reg, comps in spans.items():
-        vid = reg.id
-        wanted = [(k, span) for k, span in enumerate(comps) if span is not None]
-        vregs[vid] = reg
-        start_of[vid] = min(span[0] for _, span in wanted)
-        wanted_of[vid] = wanted
-    distinct: dict[int, set[int]] = {}  # vreg id -> vreg ids it must not share a register with
-    writers: dict[int, list[Inst]] = {}
-    sensitive: set[int] = set()  # coordinates and results of texture reads
-    for inst in code:
-        if inst.op in DISTINCT_DST_OPS and inst.dst is not None and isinstance(inst.dst.reg, VReg):
-            distinct.setdefault(inst.dst.reg.id, set()).update(s.reg.id for s in inst.srcs if isinstance(s.reg, VReg))
-        if texture_aware and inst.dst is not None and isinstance(inst.dst.reg, VReg):
-            writers.setdefault(inst.dst.reg.id, []).append(inst)
-        if texture_aware and inst.op in TEXTURE_OPS:
-            sensitive.update(r.id for r in [inst.srcs[0].reg, inst.dst.reg if inst.dst else None] if isinstance(r, VReg))
+class _Facts:
+    """What placement needs to know of the code, gathered in one walk after the intervals:
+    each register's components' spans and first reference, the registers an instruction's
+    result must not share a register with, and (ps_2_0) the writers of each register and the
+    coordinates and results of texture reads."""
+
+    def __init__(self, code: list[Inst], sm3: bool) -> None:
+        self.vregs: dict[int, VReg] = {}
+        self.start_of: dict[int, int] = {}
+        self.wanted_of: dict[int, list[tuple[int, list[int]]]] = {}  # vreg id -> (component, span) of each, by component
+        for reg, comps in intervals(code).items():
+            vid = reg.id
+            wanted = []
+            start = None
+            for k in ALL_LANES:
+                span = comps[k]
+                if span is not None:
+                    wanted.append((k, span))
+                    if start is None or span[0] < start:
+                        start = span[0]
+            self.vregs[vid] = reg
+            self.start_of[vid] = start  # type: ignore[assignment]
+            self.wanted_of[vid] = wanted
+        self.distinct: dict[int, set[int]] = {}  # vreg id -> vreg ids it must not share a register with
+        self.writers: dict[int, list[Inst]] = {}
+        self.sensitive: set[int] = set()  # coordinates and results of texture reads
+        for inst in code:
+            op = inst.op
+            dst = inst.dst
+            if not sm3 and op in TEXTURE_OPS:
+                self.sensitive.update(r.id for r in (inst.srcs[0].reg, dst.reg if dst else None) if isinstance(r, VReg))
+            if dst is None or dst.reg.__class__ is not VReg:
+                continue
+            if op in DISTINCT_DST_OPS:
+                self.distinct.setdefault(dst.reg.id, set()).update(  # type: ignore[union-attr]
+                    s.reg.id for s in inst.srcs if isinstance(s.reg, VReg))
+            if not sm3:
+                self.writers.setdefault(dst.reg.id, []).append(inst)  # type: ignore[union-attr]
+
+
+def _allocate(facts: _Facts, limit: int, texture_aware: bool) -> int:
+    vregs, start_of, wanted_of, distinct = facts.vregs, facts.start_of, facts.wanted_of, facts.distinct
+    writers, sensitive = facts.writers, (facts.sensitive if texture_aware else _NONE)
     busy: list[list[_Slot]] = []  # register -> component -> what occupies it
     level: dict[int, int] = {}  # vreg id -> highest order of the texture reads its value depends on
     tainted: list[int] = []  # register -> highest level of the values it held (-1: none from textures)
@@ -176,11 +200,13 @@ def _allocate(code: list[Inst], spans: dict[VReg, Spans], limit: int, texture_aw
         offsets = _ALIGNED if reg.aligned else _OFFSETS[size]
         avoid = {vregs[o].phys for o in distinct[vid] if o in vregs} if vid in distinct else _NONE
         phys = 0
+        offset = None
         if vid in sensitive:
-            candidates = [p for p in range(min(len(busy) + 1, limit)) if _fits(busy, p, wanted, offsets, avoid, start) is not None]
+            candidates = [(p, o) for p in range(min(len(busy) + 1, limit))
+                          if (o := _fits(busy, p, wanted, offsets, avoid, start)) is not None]
             if candidates:
-                phys = min(candidates, key=lambda p: (tainted[p] if p < len(tainted) else -1, p))
-        while (offset := _fits(busy, phys, wanted, offsets, avoid, start)) is None:
+                phys, offset = min(candidates, key=lambda c: (tainted[c[0]] if c[0] < len(tainted) else -1, c[0]))
+        while offset is None and (offset := _fits(busy, phys, wanted, offsets, avoid, start)) is None:
             phys += 1
         if phys == len(busy):
             busy.append([_Slot(), _Slot(), _Slot(), _Slot()])
