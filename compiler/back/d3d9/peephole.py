@@ -42,7 +42,7 @@ from .asm import (
     read_components,
 )
 from .builder import PS2_SWIZZLES, legal_swizzle
-from .regalloc import reads
+from .regalloc import reads, source_lanes
 
 _SHRINKABLE = COMPONENTWISE_OPS | SCALAR_OPS | {Op.DP3, Op.DP4, Op.DP2ADD, Op.SINCOS}
 
@@ -343,6 +343,29 @@ def _uses(code: list[Inst]) -> Counter:
     return Counter(every)  # counted in one C loop, not an update per instruction
 
 
+def _all_read(code: list[Inst]) -> bool:
+    """Whether every component that a candidate of dead-code elimination writes is read somewhere:
+    then it removes and trims nothing. Most of its runs find that (over the library, four in
+    five), and components read, as a mask per register, are cheaper to gather than the read
+    counts it needs to remove instructions."""
+    read: dict[VReg, int] = {}
+    for inst in code:
+        for src, lanes in zip(inst.srcs, source_lanes(inst), strict=True):
+            reg = src.reg
+            if reg.__class__ is VReg:
+                swz = src.swz
+                mask = 0
+                for k in lanes:
+                    mask |= 1 << swz[k]
+                read[reg] = read.get(reg, 0) | mask  # type: ignore[index, call-overload]
+    for inst in code:
+        dst = inst.dst
+        if (dst is not None and dst.mask & ~read.get(dst.reg, 0)  # type: ignore[call-overload]
+                and not has_side_effect(inst) and not dst.reg.home):  # type: ignore[union-attr]
+            return False
+    return True
+
+
 def dead_code(code: list[Inst]) -> list[Inst]:
     """Drop instructions nothing reads; trim write masks to what is read."""
     return _dead_code(code)[0]
@@ -351,6 +374,8 @@ def dead_code(code: list[Inst]) -> list[Inst]:
 def _dead_code(code: list[Inst]) -> tuple[list[Inst], bool]:
     """dead_code, and whether it trimmed a write mask (the read counts it worked from do not
     follow a trim: another pass may find more)."""
+    if _all_read(code):
+        return list(code), False
     uses = _uses(code)
     keep = [True] * len(code)
     # What may go: results in virtual registers that are not homes (a home is a variable's register
