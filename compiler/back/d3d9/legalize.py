@@ -24,9 +24,13 @@ def legalize(code: list[Inst], sm3: bool, new_vreg: Callable[[int, bool], VReg])
         op = inst.op
         if op in FLOW_OPS:
             copies.clear()
-        if op not in TEXTURE_READ_OPS and len(inst.srcs) < 2:
-            out.append(inst)  # one source breaks no read-port rule (_operands_to_copy, without its call)
-            continue
+        if op not in TEXTURE_READ_OPS:
+            # one source, or fewer than two of constant or input registers, breaks no read-port
+            # rule (_operands_to_copy's first answers, without its call: most instructions)
+            srcs = inst.srcs
+            if len(srcs) < 2 or sum(s.reg.__class__ is Fixed for s in srcs) < 2:
+                out.append(inst)
+                continue
         for index in _operands_to_copy(inst, sm3):
             src = inst.srcs[index]
             lanes = src_lanes(inst, index)

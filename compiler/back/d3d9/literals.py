@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import struct
 
-from .asm import Dst, File, Fixed, Inst, Lit, Op, Src, src_lanes
+from .asm import ALL_LANES, Dst, File, Fixed, Inst, Lit, Op, Src, src_lanes
 from .builder import PS2_SWIZZLES, legal_swizzle
 
 
@@ -146,26 +146,24 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
     Raises ConstantsExhausted when the free registers run out."""
     pool = Pool(free, sm3)
     for inst in code:
-        literal = [i for i, s in enumerate(inst.srcs) if isinstance(s.reg, Lit)]
+        srcs = inst.srcs
+        literal = [i for i, s in enumerate(srcs) if s.reg.__class__ is Lit]
         if not literal:
             continue
-        needs, identity = [], []
+        needs, identity, read = [], [], []
         for i in literal:
-            src = inst.srcs[i]
-            lanes = src_lanes(inst, i)
+            lanes = src_lanes(inst, i)  # once: the rewrite below reads the same lanes
+            read.append(lanes)
             whole = _whole_register(inst, i, sm3)
-            if whole:
-                lanes = [0, 1, 2, 3]
-            values = src.reg.values  # type: ignore[union-attr]
+            values = srcs[i].reg.values  # type: ignore[union-attr]
             # as bits, once: each register tried compares them with its slots
-            needs.append({lane: float32_bits(values[lane]) for lane in lanes})
+            needs.append({lane: float32_bits(values[lane]) for lane in (ALL_LANES if whole else lanes)})
             identity.append(whole)
         placed = pool.place(needs, identity)
-        for i, (number, swz, neg) in zip(literal, placed, strict=True):
-            src = inst.srcs[i]
-            lanes = src_lanes(inst, i)
+        for i, lanes, (number, swz, neg) in zip(literal, read, placed, strict=True):
+            src = srcs[i]
             assert legal_swizzle(swz, lanes, sm3)
-            inst.srcs[i] = Src(Fixed(File.CONST, number), swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
+            srcs[i] = Src(Fixed(File.CONST, number), swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
     return pool.defs()
 
 
