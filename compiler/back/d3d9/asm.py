@@ -17,6 +17,7 @@ destination component (lane k computes destination component k), the others read
 from __future__ import annotations
 
 import enum
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from ... import d3d9_bytecode as bc
@@ -242,6 +243,19 @@ def src_lanes(inst: Inst, index: int) -> tuple[int, ...]:
     if op in TEXTURE_READ_OPS:
         return ALL_LANES if index == 1 else tuple(inst.read or (0, 1))
     return ALL_LANES
+
+
+def source_lanes(inst: Inst) -> Sequence[tuple[int, ...]]:
+    """The lanes each source of `inst` is read in (src_lanes of each; texkill reads all four).
+    Component-wise instructions (most of the code) read every source in the destination's lanes:
+    looked up once for the instruction, not once per source."""
+    op = inst.op
+    if op in COMPONENTWISE_OPS:
+        dst = inst.dst
+        return (mask_components(dst.mask) if dst is not None else ALL_LANES,) * len(inst.srcs)
+    if op is Op.TEXKILL:
+        return (ALL_LANES,) * len(inst.srcs)
+    return [src_lanes(inst, i) for i in range(len(inst.srcs))]
 
 
 def read_components(inst: Inst, index: int) -> set[int]:

@@ -26,6 +26,7 @@ from .asm import (
     Src,
     VReg,
     mask_components,
+    source_lanes,
     src_lanes,
 )
 from .builder import PS2_SWIZZLES
@@ -123,7 +124,7 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
             srcs = srcs[:1]
         scalar = op in SCALAR_OPS
         sources = memo.sources
-        for i, src in enumerate(srcs):
+        for src, lanes in zip(srcs, source_lanes(inst), strict=False):  # (sincos: its first only)
             reg = src.reg
             if reg.__class__ is VReg:
                 assert reg.phys >= 0, f"{reg!r} was not allocated"
@@ -132,7 +133,6 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
                 raise AssertionError("a literal was not placed in a constant register")
             else:
                 kind, number, src_offset = REGTYPE[reg.file], reg.number, 0  # type: ignore[union-attr]
-            lanes = src_lanes(inst, i)
             if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
                 swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
             else:

@@ -40,9 +40,10 @@ from .asm import (
     lanes_of,
     mask_components,
     read_components,
+    source_lanes,
 )
 from .builder import PS2_SWIZZLES, legal_swizzle
-from .regalloc import reads, source_lanes
+from .regalloc import reads
 
 _SHRINKABLE = COMPONENTWISE_OPS | SCALAR_OPS | {Op.DP3, Op.DP4, Op.DP2ADD, Op.SINCOS}
 

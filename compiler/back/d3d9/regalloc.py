@@ -12,9 +12,7 @@ temporaries this is fxc's X4505.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
-from .asm import ALL_LANES, COMPONENTWISE_OPS, Inst, Op, VReg, mask_components, src_lanes
+from .asm import ALL_LANES, Inst, Op, VReg, mask_components, source_lanes
 
 DISTINCT_DST_OPS = frozenset({Op.NRM, Op.CRS, Op.SINCOS})  # dst may not be a source's register
 TEXTURE_OPS = frozenset({Op.TEX, Op.TEXLDD, Op.TEXLDL})
@@ -24,19 +22,6 @@ class AllocationError(Exception):
     def __init__(self, needed: int) -> None:
         super().__init__(f"{needed} temporaries")
         self.needed = needed
-
-
-def source_lanes(inst: Inst) -> Sequence[tuple[int, ...]]:
-    """The lanes each source of `inst` is read in (src_lanes of each; texkill reads all four).
-    Component-wise instructions (most of the code) read every source in the destination's lanes:
-    looked up once for the instruction, not once per source."""
-    op = inst.op
-    if op in COMPONENTWISE_OPS:
-        dst = inst.dst
-        return (mask_components(dst.mask) if dst is not None else ALL_LANES,) * len(inst.srcs)
-    if op is Op.TEXKILL:
-        return (ALL_LANES,) * len(inst.srcs)
-    return [src_lanes(inst, i) for i in range(len(inst.srcs))]
 
 
 def reads(inst: Inst) -> list[tuple[VReg, int]]:
@@ -193,6 +178,8 @@ def _allocate(facts: _Facts, limit: int, texture_aware: bool) -> int:
     level: dict[int, int] = {}  # vreg id -> highest order of the texture reads its value depends on
     tainted: list[int] = []  # register -> highest level of the values it held (-1: none from textures)
     used = 0
+    # the levels steer only where texture operands go: none need computing after the last is placed
+    steering = len(sensitive)
     for start, vid in sorted((start, vid) for vid, start in start_of.items()):
         reg = vregs[vid]
         wanted = wanted_of[vid]
@@ -202,6 +189,7 @@ def _allocate(facts: _Facts, limit: int, texture_aware: bool) -> int:
         phys = 0
         offset = None
         if vid in sensitive:
+            steering -= 1
             candidates = [(p, o) for p in range(min(len(busy) + 1, limit))
                           if (o := _fits(busy, p, wanted, offsets, avoid, start)) is not None]
             if candidates:
@@ -215,7 +203,7 @@ def _allocate(facts: _Facts, limit: int, texture_aware: bool) -> int:
         for k, span in wanted:
             slots[offset + k].add(span)
         reg.phys, reg.offset = phys, offset
-        if texture_aware:  # the levels only steer where texture reads go
+        if texture_aware and steering:  # the levels only steer where texture reads go
             level[vid] = _level(writers.get(vid, []), level, tainted[phys], len(wanted) < 4)
             tainted[phys] = max(tainted[phys], level[vid])
         if phys >= used:

@@ -97,13 +97,13 @@ def validate(data: bytes) -> Report:
     if report.profile not in ("ps_2_0", "ps_3_0"):
         report.problems.append(f"version token {tokens[0]:#010x} is not ps_2_0 or ps_3_0" if tokens else "empty")
         return report
-    insts = _decode(tokens, report)
+    insts = _decode(tuple(tokens), report)  # a tuple: its slices, each instruction's key, are tuples
     if insts is not None:
         _Checker(report, insts).run()
     return report
 
 
-def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
+def _decode(tokens: tuple[int, ...], report: Report) -> list[_Inst] | None:
     out: list[_Inst] = []
     at = 1
     ended = False
@@ -133,7 +133,7 @@ def _decode(tokens: list[int], report: Report) -> list[_Inst] | None:
             report.problems.append(f"#{len(out)}: opcode {code.name} is not a pixel shader 2/3 instruction")
             return None
         index = len(out)
-        out.append((index, code, tuple(tokens[at:end])))
+        out.append((index, code, tokens[at:end]))
         if token & bc.INSTRUCTION_PREDICATED:
             report.problems.append(f"#{index}: predication is not used by this writer")
         at += 1 + length
@@ -215,7 +215,7 @@ class _Checker:
                 report.arithmetic += info.slots
             key = inst[2]
             # a texture read's lanes depend on its sampler's declared type: part of what its plan is for
-            texture = (self.declared.get((RT.SAMPLER, bc.decode_source(key[3]).number), 2)
+            texture = (self.declared.get((RT.SAMPLER, key[3] & 0x7FF), 2)  # the sampler's number
                        if op in TEXTURE_OPS and len(key) > 3 else 2)
             plan = _plan(key, self.sm3, texture)
             dynamic = bool(flow) and any(d for _, d in flow)
