@@ -133,8 +133,13 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
                 raise AssertionError("a literal was not placed in a constant register")
             else:
                 kind, number, src_offset = REGTYPE[reg.file], reg.number, 0  # type: ignore[union-attr]
+            # _physical's two commonest answers, without its call: every lane read with nothing
+            # moved, and one lane read (a replicate of the component it reads)
             if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
-                swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
+                swizzle = src.swz
+            elif len(lanes) == 1:
+                c = src_offset + src.swz[lanes[0]]
+                swizzle = (c, c, c, c)
             else:
                 swizzle = _physical(src.swz, lanes, src_offset, dst_offset, scalar, sm3)
             key = (kind, number, swizzle, src.neg, src.abs)

@@ -58,6 +58,7 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
     if sm3:  # only ps_3_0 has homes (its real loops and ifs, its bools)
         code = dead_homes(code)
     index = None
+    flows = -1  # flow-control instructions: the passes here keep every one
     for _ in range(3):
         # fuse_mad and retarget merge an instruction into the single reader of its result, leaving
         # _GONE in its place: every other register keeps its writer's position and its readers'
@@ -65,6 +66,7 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
         # the next round (the registers it is stale for are read nowhere any more).
         if index is None:
             index = _index(code)
+            flows = index[2][-1]
         changed = fuse_mad(code, sm3, index) + retarget(code, sm3, index)
         # Every component read stays read, every one written stays written. So dead code finds
         # something again only where its last pass trimmed a mask (a trimmed component-wise
@@ -78,9 +80,10 @@ def optimize(code: list[Inst], sm3: bool) -> list[Inst]:
         if not changed:
             break
     code = _present(code)
-    emptied = empty_blocks(code)
-    if len(emptied) != len(code):  # what fed a removed ifc's comparison is dead now
-        code = dead_code(emptied)
+    if flows:  # (most shaders have no flow control: no block to empty)
+        emptied = empty_blocks(code)
+        if len(emptied) != len(code):  # what fed a removed ifc's comparison is dead now
+            code = dead_code(emptied)
     return literal_mads(merge_lanes(shared_dp3(code), sm3), sm3)
 
 
