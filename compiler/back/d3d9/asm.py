@@ -17,7 +17,6 @@ destination component (lane k computes destination component k), the others read
 from __future__ import annotations
 
 import enum
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from ... import d3d9_bytecode as bc
@@ -245,17 +244,16 @@ def src_lanes(inst: Inst, index: int) -> tuple[int, ...]:
     return ALL_LANES
 
 
-def source_lanes(inst: Inst) -> Sequence[tuple[int, ...]]:
-    """The lanes each source of `inst` is read in (src_lanes of each; texkill reads all four).
-    Component-wise instructions (most of the code) read every source in the destination's lanes:
-    looked up once for the instruction, not once per source."""
+def lanes_reader(inst: Inst) -> tuple[int, ...] | None:
+    """The lanes every source of `inst` is read in, where they are the same for all (component-wise
+    instructions, most of the code: the destination's lanes; texkill: all four); else None, and
+    src_lanes tells each. For the passes that visit every operand: one lookup per instruction."""
     op = inst.op
     if op in COMPONENTWISE_OPS:
-        dst = inst.dst
-        return (mask_components(dst.mask) if dst is not None else ALL_LANES,) * len(inst.srcs)
+        return _MASK_COMPONENTS[inst.dst.mask] if inst.dst is not None else ALL_LANES
     if op is Op.TEXKILL:
-        return (ALL_LANES,) * len(inst.srcs)
-    return [src_lanes(inst, i) for i in range(len(inst.srcs))]
+        return ALL_LANES
+    return None
 
 
 def read_components(inst: Inst, index: int) -> set[int]:

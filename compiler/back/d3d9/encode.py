@@ -26,7 +26,6 @@ from .asm import (
     Src,
     VReg,
     mask_components,
-    source_lanes,
     src_lanes,
 )
 from .builder import PS2_SWIZZLES
@@ -80,15 +79,14 @@ def encode(profile: str, code: list[Inst], decls: Declarations, ctab: list[int])
 
 
 class _Tokens:
-    """The tokens of one shader, each distinct one made once: a shader reads the same few
-    registers (c0.x, r0) over and over, and a token costs several calls to make."""
+    """The parameter tokens of one shader, each distinct one made once: a shader reads the same
+    few registers (c0.x, r0) over and over, and a token costs several calls to make."""
 
-    __slots__ = ("sources", "destinations", "instructions")
+    __slots__ = ("sources", "destinations")
 
     def __init__(self) -> None:
         self.sources: dict[tuple, int] = {}  # (kind, number, physical swizzle, neg, abs) -> token
         self.destinations: dict[tuple, int] = {}  # (kind, number, physical mask, sat, pp) -> token
-        self.instructions: dict[tuple, int] = {}  # (opcode, parameter tokens, controls) -> token
 
 
 _TEMP = bc.RegType.TEMP
@@ -96,27 +94,21 @@ _TEMP = bc.RegType.TEMP
 
 def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> list[int]:
     memo = memo if memo is not None else _Tokens()
-    out = [0]  # the instruction token, once its parameters are counted
+    params: list[int] = []
     op = inst.op
     if op is Op.TEXKILL:
         reg, offset = _register(inst.srcs[0].reg)
-        out.append(bc.destination_token(reg[0], reg[1], mask=0xF))
+        params.append(bc.destination_token(reg[0], reg[1], mask=0xF))
     else:
         dst = inst.dst
         dst_offset = 0
         if dst is not None:
-            # registers read inline, not through _register: this runs for every operand
-            reg = dst.reg
-            if reg.__class__ is VReg:
-                assert reg.phys >= 0, f"{reg!r} was not allocated"
-                kind, number, offset = _TEMP, reg.phys, reg.offset  # type: ignore[union-attr]
-            else:
-                kind, number, offset = REGTYPE[reg.file], reg.number, 0  # type: ignore[union-attr]
+            (kind, number), offset = _register(dst.reg)
             key = (kind, number, (dst.mask << offset) & 0xF, inst.sat, inst.pp)
             token = memo.destinations.get(key)
             if token is None:
                 token = memo.destinations[key] = _dst_token(inst)
-            out.append(token)
+            params.append(token)
             if op in COMPONENTWISE_OPS:  # lane k writes the register's component offset + k
                 dst_offset = offset
         srcs = inst.srcs
@@ -124,35 +116,19 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
             srcs = srcs[:1]
         scalar = op in SCALAR_OPS
         sources = memo.sources
-        for src, lanes in zip(srcs, source_lanes(inst), strict=False):  # (sincos: its first only)
-            reg = src.reg
-            if reg.__class__ is VReg:
-                assert reg.phys >= 0, f"{reg!r} was not allocated"
-                kind, number, src_offset = _TEMP, reg.phys, reg.offset  # type: ignore[union-attr]
-            elif reg.__class__ is Lit:
-                raise AssertionError("a literal was not placed in a constant register")
-            else:
-                kind, number, src_offset = REGTYPE[reg.file], reg.number, 0  # type: ignore[union-attr]
-            # _physical's two commonest answers, without its call: every lane read with nothing
-            # moved, and one lane read (a replicate of the component it reads)
+        for i, src in enumerate(srcs):
+            (kind, number), src_offset = _register(src.reg)
+            lanes = src_lanes(inst, i)
             if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
-                swizzle = src.swz
-            elif len(lanes) == 1:
-                c = src_offset + src.swz[lanes[0]]
-                swizzle = (c, c, c, c)
+                swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
             else:
                 swizzle = _physical(src.swz, lanes, src_offset, dst_offset, scalar, sm3)
             key = (kind, number, swizzle, src.neg, src.abs)
             token = sources.get(key)
             if token is None:
                 token = sources[key] = bc.source_token(kind, number, swizzle, _SOURCE_MODIFIER[(src.neg, src.abs)])
-            out.append(token)
-    key = (op, len(out), inst.controls)
-    token = memo.instructions.get(key)
-    if token is None:
-        token = memo.instructions[key] = bc.instruction_token(op, len(out) - 1, controls=inst.controls)
-    out[0] = token
-    return out
+            params.append(token)
+    return [bc.instruction_token(op, len(params), controls=inst.controls), *params]
 
 
 def _register(reg: VReg | Fixed | Lit) -> tuple[tuple[int, int], int]:

@@ -38,9 +38,10 @@ from .asm import (
     VReg,
     has_side_effect,
     lanes_of,
+    lanes_reader,
     mask_components,
     read_components,
-    source_lanes,
+    src_lanes,
 )
 from .builder import PS2_SWIZZLES, legal_swizzle
 from .regalloc import reads
@@ -354,12 +355,13 @@ def _all_read(code: list[Inst]) -> bool:
     counts it needs to remove instructions."""
     read: dict[VReg, int] = {}
     for inst in code:
-        for src, lanes in zip(inst.srcs, source_lanes(inst), strict=True):
+        common = lanes_reader(inst)
+        for i, src in enumerate(inst.srcs):
             reg = src.reg
             if reg.__class__ is VReg:
                 swz = src.swz
                 mask = 0
-                for k in lanes:
+                for k in common if common is not None else src_lanes(inst, i):
                     mask |= 1 << swz[k]
                 read[reg] = read.get(reg, 0) | mask  # type: ignore[index, call-overload]
     for inst in code:

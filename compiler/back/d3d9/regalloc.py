@@ -12,7 +12,7 @@ temporaries this is fxc's X4505.
 
 from __future__ import annotations
 
-from .asm import ALL_LANES, Inst, Op, VReg, mask_components, source_lanes
+from .asm import ALL_LANES, Inst, Op, VReg, lanes_reader, mask_components, src_lanes
 
 DISTINCT_DST_OPS = frozenset({Op.NRM, Op.CRS, Op.SINCOS})  # dst may not be a source's register
 TEXTURE_OPS = frozenset({Op.TEX, Op.TEXLDD, Op.TEXLDL})
@@ -28,11 +28,12 @@ def reads(inst: Inst) -> list[tuple[VReg, int]]:
     """The components of virtual registers `inst` reads, one entry per lane that reads one
     (dead-code elimination counts these for every instruction of each of its passes)."""
     out: list[tuple[VReg, int]] = []
-    for src, lanes in zip(inst.srcs, source_lanes(inst), strict=True):
+    common = lanes_reader(inst)
+    for i, src in enumerate(inst.srcs):
         reg = src.reg
         if reg.__class__ is VReg:
             swz = src.swz
-            for k in lanes:
+            for k in common if common is not None else src_lanes(inst, i):
                 out.append((reg, swz[k]))  # type: ignore[arg-type]
     return out
 
@@ -56,9 +57,11 @@ def intervals(code: list[Inst]) -> dict[VReg, Spans]:
     loops = _loops(code)
     refs: dict[tuple[VReg, int], list[tuple[int, bool]]] = {}  # every reference: only loops need them
     for at, inst in enumerate(code):
-        for src, lanes in zip(inst.srcs, source_lanes(inst), strict=True):
+        common = lanes_reader(inst)
+        for i, src in enumerate(inst.srcs):
             reg = src.reg
             if reg.__class__ is VReg:
+                lanes = common if common is not None else src_lanes(inst, i)
                 comps = spans.get(reg)  # type: ignore[call-overload]
                 if comps is None:
                     comps = spans[reg] = [None, None, None, None]  # type: ignore[index]
