@@ -44,6 +44,8 @@ class Pool:
     def place(self, needs: list[dict[int, int]], identity: list[bool]) -> list[tuple[int, tuple[int, ...], bool]]:
         """Registers and swizzles for literal sources (lane -> the value's float32 bits), all in one
         register if possible."""
+        if len(needs) == 1 and not identity[0] and len(set(needs[0].values())) == 1:
+            return [self._place_scalar(next(iter(needs[0].values())))]
         for entry in self.regs:
             found = self._fit_all(entry, needs, identity)
             if found is not None:
@@ -57,6 +59,24 @@ class Pool:
                 self.regs.remove(entry)
                 self.free.insert(0, entry[0])
         return [self._place_one(n, i) for n, i in zip(needs, identity, strict=True)]
+
+    def _place_scalar(self, v: int) -> tuple[int, tuple[int, ...], bool]:
+        """What place gives one source reading one value (most literals: a scalar's replicate),
+        without its trial copies: the first register holding the value, its negation, or a free
+        slot, in that order for each register; else a new register."""
+        negated = v ^ 0x80000000
+        for number, slots in self.regs:
+            for neg, pattern in ((False, v), (True, negated)):
+                if pattern in slots:
+                    k = slots.index(pattern)
+                    return number, (k, k, k, k), neg
+            if None in slots:
+                k = slots.index(None)
+                slots[k] = v
+                return number, (k, k, k, k), False
+        number, slots = self._new()  # ConstantsExhausted where none is left
+        slots[0] = v
+        return number, (0, 0, 0, 0), False
 
     def _new_or_none(self) -> tuple[int, list[int | None]] | None:
         try:
