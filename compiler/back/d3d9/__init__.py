@@ -144,15 +144,16 @@ def _emit(module: ir.Module, bounds: dict, diags: Diagnostics, creator: str, pro
             raise BackendError("X4505", "maximum temp register index exceeded", span) from None
         code = [inst for inst in code if inst.op is not Op.MOV or not is_noop(inst, sm3)]  # (only a mov may be one)
         # the numbered registers the finished code reads, found once for the declarations, the
-        # constant table and the count of constants
-        read = {s.reg for inst in code for s in inst.srcs if isinstance(s.reg, Fixed)}
+        # constant table and the count of constants, as (file, number): a Fixed's own hash is a
+        # Python call, a pair's is not
+        read = {(s.reg.file, s.reg.number) for inst in code for s in inst.srcs if s.reg.__class__ is Fixed}
         inputs = _read_inputs(read, list(lowering.inputs.values()), sm3, span)
     except BackendError as e:
         diags.error(e.code, e.message, e.span if e.span is not None else span)  # type: ignore[arg-type]
         return None
     decls = Declarations(defs=defs, defis=lowering.defis, inputs=inputs, samplers=dict(lowering.samplers))
     ctab = constant_table(module, profile, code, creator, defined={number for number, _ in defs},
-                          read={(r.file, r.number) for r in read})
+                          read=read)
     tokens = encode(profile, code, decls, ctab)
     data = bc.pack_tokens(tokens)
     report = validate(data)
@@ -161,17 +162,17 @@ def _emit(module: ir.Module, bounds: dict, diags: Diagnostics, creator: str, pro
         for code, message in refused:
             diags.error(code, message, span)  # type: ignore[arg-type]
         return None
-    constants = len({r.number for r in read if r.file is File.CONST} | {n for n, _ in defs})
+    constants = len({number for file, number in read if file is File.CONST} | {n for n, _ in defs})
     spans = tuple((inst.span, bc.OPS[inst.op].slots) for inst in code)
     return D3D9Shader(profile, data, report, constants, spans, tuple(code), tuple(defs))
 
 
-def _read_inputs(read: set[Fixed], inputs: list, sm3: bool, span: object) -> list:
+def _read_inputs(read: set[tuple[File, int]], inputs: list, sm3: bool, span: object) -> list:
     """The inputs the finished code reads (`read`: the numbered registers it reads), the ones to
     declare: an entry's input it never reads (a vertex shader's POSITION beside the texture
     coordinate, which the front end leaves out with SZ0503) gets no `dcl`, as in fxc's listings;
     ps_2_0 has no vPos or vFace to declare at all."""
-    kept = [i for i in inputs if i.reg in read]
+    kept = [i for i in inputs if (i.reg.file, i.reg.number) in read]
     misc = next((i for i in kept if i.reg.file is File.MISC), None)
     if misc is not None and not sm3:  # the front end refuses such a read first (fxc's X4502)
         raise BackendError("X4502", f"invalid ps_2_0 input semantic '{misc.usage.upper()}'", span)
