@@ -142,7 +142,8 @@ def _emit(module: ir.Module, bounds: dict, diags: Diagnostics, creator: str, pro
             allocate(code, sm3, TEMPORARIES[profile])
         except AllocationError:
             raise BackendError("X4505", "maximum temp register index exceeded", span) from None
-        code = [inst for inst in code if inst.op is not Op.MOV or not is_noop(inst, sm3)]  # (only a mov may be one)
+        mov = Op.MOV
+        code = [inst for inst in code if inst.op is not mov or not is_noop(inst, sm3)]  # (only a mov may be one)
         # the numbered registers the finished code reads, found once for the declarations, the
         # constant table and the count of constants, as (file, number): a Fixed's own hash is a
         # Python call, a pair's is not

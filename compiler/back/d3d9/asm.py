@@ -251,9 +251,12 @@ def lanes_reader(inst: Inst) -> tuple[int, ...] | None:
     op = inst.op
     if op in COMPONENTWISE_OPS:
         return _MASK_COMPONENTS[inst.dst.mask] if inst.dst is not None else ALL_LANES
-    if op is Op.TEXKILL:
+    if op is _TEXKILL:
         return ALL_LANES
     return None
+
+
+_TEXKILL = Op.TEXKILL  # (bound once: an enum member read off its class is an attribute call)
 
 
 def read_components(inst: Inst, index: int) -> set[int]:

@@ -90,13 +90,14 @@ class _Tokens:
 
 
 _TEMP = bc.RegType.TEMP
+_TEXKILL, _SINCOS = Op.TEXKILL, Op.SINCOS  # bound once: an enum member read off its class is an attribute call
 
 
 def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> list[int]:
     memo = memo if memo is not None else _Tokens()
     params: list[int] = []
     op = inst.op
-    if op is Op.TEXKILL:
+    if op is _TEXKILL:
         reg, offset = _register(inst.srcs[0].reg)
         params.append(bc.destination_token(reg[0], reg[1], mask=0xF))
     else:
@@ -112,7 +113,7 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
             if op in COMPONENTWISE_OPS:  # lane k writes the register's component offset + k
                 dst_offset = offset
         srcs = inst.srcs
-        if op is Op.SINCOS and sm3:
+        if op is _SINCOS and sm3:
             srcs = srcs[:1]
         scalar = op in SCALAR_OPS
         sources = memo.sources

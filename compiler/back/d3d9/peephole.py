@@ -47,6 +47,9 @@ from .builder import PS2_SWIZZLES, legal_swizzle
 from .regalloc import reads
 
 _SHRINKABLE = COMPONENTWISE_OPS | SCALAR_OPS | {Op.DP3, Op.DP4, Op.DP2ADD, Op.SINCOS}
+# Opcodes the passes test every instruction against, bound once: reading an enum member off its
+# class (Op.ADD) is several times slower than reading a module name.
+_ADD, _MUL, _MOV, _DP3, _NRM = Op.ADD, Op.MUL, Op.MOV, Op.DP3, Op.NRM
 
 
 # What fuse_mad and retarget leave where they removed an instruction: positions stay put, so that
@@ -118,7 +121,7 @@ def shared_dp3(code: list[Inst]) -> list[Inst]:
     its result must be a temporary nothing else touches in between."""
     dots: dict[tuple, int] = {}
     for at, inst in enumerate(code):
-        if inst.op is Op.DP3 and not inst.sat and inst.dst is not None and _same_xyz(inst.srcs[0], inst.srcs[1]):
+        if inst.op is _DP3 and not inst.sat and inst.dst is not None and _same_xyz(inst.srcs[0], inst.srcs[1]):
             dots.setdefault(_xyz_key(inst.srcs[0]), at)
     if not dots:
         return code
@@ -126,7 +129,7 @@ def shared_dp3(code: list[Inst]) -> list[Inst]:
     out = list(code)
     moved: set[int] = set()
     for at, nrm in enumerate(code):
-        if nrm.op is not Op.NRM or nrm.dst is None or not isinstance(nrm.dst.reg, VReg) or nrm.dst.reg.home:
+        if nrm.op is not _NRM or nrm.dst is None or not isinstance(nrm.dst.reg, VReg) or nrm.dst.reg.home:
             continue
         d_at = dots.get(_xyz_key(nrm.srcs[0]))
         if d_at is None or d_at in moved:
@@ -474,7 +477,7 @@ def retarget(code: list[Inst], sm3: bool, index: tuple) -> int:
     defs, readers, flow = index
     removed: set[int] = set()
     for at, mov in enumerate(code):
-        if mov.op is not Op.MOV or mov.dst is None:
+        if mov.op is not _MOV or mov.dst is None:
             continue
         src = mov.srcs[0]
         t = src.reg
@@ -627,7 +630,7 @@ def fuse_mad(code: list[Inst], sm3: bool, index: tuple) -> int:
     defs, readers, flow = index
     removed: set[int] = set()
     for at, add in enumerate(code):
-        if add.op is not Op.ADD or add.dst is None:
+        if add.op is not _ADD or add.dst is None:
             continue
         for side in (0, 1):
             s = add.srcs[side]
@@ -638,7 +641,7 @@ def fuse_mad(code: list[Inst], sm3: bool, index: tuple) -> int:
             if d_at < 0 or readers.get(t.id, 0) != 1:
                 continue
             mul = code[d_at]
-            if mul.op is not Op.MUL or mul.sat or d_at in removed or _between_flow(flow, d_at, at):
+            if mul.op is not _MUL or mul.sat or d_at in removed or _between_flow(flow, d_at, at):
                 continue
             lanes = mask_components(add.dst.mask)
             if any(not mul.dst.mask >> s.swz[k] & 1 for k in lanes):

@@ -107,11 +107,17 @@ def _loops(code: list[Inst]) -> list[tuple[int, int]]:
     stack: list[int] = []
     found = []
     for at, inst in enumerate(code):
-        if inst.op in (Op.REP, Op.LOOP):
+        op = inst.op
+        if op in _LOOP_OPENERS:
             stack.append(at)
-        elif inst.op in (Op.ENDREP, Op.ENDLOOP) and stack:
+        elif op in _LOOP_CLOSERS and stack:
             found.append((stack.pop(), at))
     return found
+
+
+# sets built once: a tuple display of enum members in the loop above is built anew per instruction
+_LOOP_OPENERS = frozenset({Op.REP, Op.LOOP})
+_LOOP_CLOSERS = frozenset({Op.ENDREP, Op.ENDLOOP})
 
 
 def allocate(code: list[Inst], sm3: bool, limit: int) -> int:

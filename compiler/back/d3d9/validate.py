@@ -65,6 +65,8 @@ FLOW_READERS = {RT.CONSTBOOL: (bc.Op.IF, bc.Op.CALLNZ), RT.CONSTINT: (bc.Op.REP,
 SPECIAL_OPS = TEXTURE_OPS | {bc.Op.SINCOS, bc.Op.NRM, bc.Op.CRS}  # those `special` has rules for
 _PS2_SWIZZLE_SET = frozenset(PS2_SWIZZLES)
 _IDENTITY = (0, 1, 2, 3)
+# Bound once for the checks of every instruction: an enum member read off its class is an attribute call.
+_TEMP, _SAMPLER, _TEXKILL = RT.TEMP, RT.SAMPLER, bc.Op.TEXKILL
 SATURATE = int(bc.ResultModifier.SATURATE)
 CENTROID = int(bc.ResultModifier.CENTROID)
 
@@ -215,7 +217,7 @@ class _Checker:
                 report.arithmetic += info.slots
             key = inst[2]
             # a texture read's lanes depend on its sampler's declared type: part of what its plan is for
-            texture = (self.declared.get((RT.SAMPLER, key[3] & 0x7FF), 2)  # the sampler's number
+            texture = (self.declared.get((_SAMPLER, key[3] & 0x7FF), 2)  # the sampler's number
                        if op in TEXTURE_OPS and len(key) > 3 else 2)
             plan = _plan(key, self.sm3, texture)
             dynamic = bool(flow) and any(d for _, d in flow)
@@ -224,7 +226,7 @@ class _Checker:
             if op in GRADIENT_OPS and dynamic:
                 self.problem(inst, "a gradient instruction inside dynamic flow control")
             dst = plan.dst
-            rewrites = dst is not None and dst.kind == RT.TEMP and dst.number in self.written
+            rewrites = dst is not None and dst.kind == _TEMP and dst.number in self.written
             self.steps(inst, plan, outputs, dynamic)
             if op in TEXTURE_OPS or report.dependent_order >= 0:
                 # before the first texture read every value is of order -1, what `deps` holds for
@@ -350,10 +352,10 @@ class _Checker:
         src = srcs[index]
         kind = src.kind
         number = src.number
-        if kind == RT.SAMPLER:
+        if kind == _SAMPLER:
             if (kind, number) not in self.declared:
                 self.problem(inst, f"{bc.register_name(kind, number)} is not declared")
-        elif kind == RT.TEMP:
+        elif kind == _TEMP:
             if number > self.max_temp:
                 self.max_temp = number
             if comps & ~self.written.get(number, 0):
@@ -375,21 +377,21 @@ class _Checker:
         """Dependent texture read orders, by texld's definition in the D3D9 reference, tracked per
         component of each temporary: a read's order comes from the components its coordinate
         lanes read, and a destination register written before counts whole."""
-        if op is bc.Op.TEXKILL:
+        if op is _TEXKILL:
             return
         dst, srcs, lanes = plan.dst, plan.srcs, plan.lanes
         if op in TEXTURE_OPS:
             order = 0
-            if srcs[0].kind == RT.TEMP:
+            if srcs[0].kind == _TEMP:
                 order = max(1, _level(deps, srcs[0], lanes[0]) + 1)
             if rewrites:  # the texld writes a temporary written before
                 order = max(order, 1, max(deps.get((dst.number, k), -1) for k in range(4)) + 1)
             self.r.dependent_order = max(self.r.dependent_order, order)
-            if dst is not None and dst.kind == RT.TEMP:
+            if dst is not None and dst.kind == _TEMP:
                 for k in _mask_comps(dst.mask):
                     deps[(dst.number, k)] = order
             return
-        if dst is not None and dst.kind == RT.TEMP:  # (run calls this only after a texture read)
+        if dst is not None and dst.kind == _TEMP:  # (run calls this only after a texture read)
             value = -1
             for src, reads in zip(srcs, lanes, strict=True):
                 value = max(value, _level(deps, src, reads))
@@ -612,7 +614,7 @@ def _destination_steps(op: bc.Op, dst: bc.Parameter, srcs: tuple[bc.Parameter, .
 
 def _level(deps: dict[tuple[int, int], int], src: bc.Parameter, lanes: tuple[int, ...]) -> int:
     """The highest texture-read order among the components `src` reads in `lanes`; -1 for none."""
-    if src.kind != RT.TEMP:
+    if src.kind != _TEMP:
         return -1
     number, swizzle = src.number, src.swizzle
     best = -1
