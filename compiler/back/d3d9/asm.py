@@ -271,7 +271,7 @@ def written(inst: Inst) -> tuple[int, ...]:
 
 def has_side_effect(inst: Inst) -> bool:
     """Instructions dead-code elimination must keep whatever they write."""
-    if inst.op in FLOW_OPS or inst.op is Op.TEXKILL:
+    if inst.op in FLOW_OPS or inst.op is _TEXKILL:
         return True
     return inst.dst is not None and not isinstance(inst.dst.reg, VReg)
 

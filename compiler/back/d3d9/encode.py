@@ -135,7 +135,7 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
 def _register(reg: VReg | Fixed | Lit) -> tuple[tuple[int, int], int]:
     if isinstance(reg, VReg):
         assert reg.phys >= 0, f"{reg!r} was not allocated"
-        return (bc.RegType.TEMP, reg.phys), reg.offset
+        return (_TEMP, reg.phys), reg.offset
     if isinstance(reg, Lit):
         raise AssertionError("a literal was not placed in a constant register")
     return (REGTYPE[reg.file], reg.number), 0

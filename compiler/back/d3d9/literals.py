@@ -183,7 +183,7 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
         for i, lanes, (number, swz, neg) in zip(literal, read, placed, strict=True):
             src = srcs[i]
             assert legal_swizzle(swz, lanes, sm3)
-            srcs[i] = Src(Fixed(File.CONST, number), swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
+            srcs[i] = Src(Fixed(_CONST, number), swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
     return pool.defs()
 
 
@@ -192,7 +192,12 @@ def _whole_register(inst: Inst, index: int, sm3: bool) -> bool:
     ps_2_0, and an output written from a literal in ps_2_0 (oC# takes no swizzle)."""
     if sm3:
         return False
-    if inst.op is Op.SINCOS and index > 0:
+    if inst.op is _SINCOS and index > 0:
         return True
-    return inst.op is Op.MOV and isinstance(inst.dst, Dst) and isinstance(inst.dst.reg, Fixed) \
-        and inst.dst.reg.file in (File.COLOROUT, File.DEPTHOUT)
+    return inst.op is _MOV and isinstance(inst.dst, Dst) and isinstance(inst.dst.reg, Fixed) \
+        and inst.dst.reg.file in _OUTPUTS
+
+
+# bound once (this runs for every literal operand): an enum member read off its class is an attribute call
+_CONST, _SINCOS, _MOV = File.CONST, Op.SINCOS, Op.MOV
+_OUTPUTS = frozenset({File.COLOROUT, File.DEPTHOUT})
