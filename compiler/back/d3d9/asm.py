@@ -244,6 +244,21 @@ def src_lanes(inst: Inst, index: int) -> tuple[int, ...]:
     return ALL_LANES
 
 
+def lanes_reader(inst: Inst) -> tuple[int, ...] | None:
+    """The lanes every source of `inst` is read in, where they are the same for all (component-wise
+    instructions, most of the code: the destination's lanes; texkill: all four); else None, and
+    src_lanes tells each. For the passes that visit every operand: one lookup per instruction."""
+    op = inst.op
+    if op in COMPONENTWISE_OPS:
+        return _MASK_COMPONENTS[inst.dst.mask] if inst.dst is not None else ALL_LANES
+    if op is _TEXKILL:
+        return ALL_LANES
+    return None
+
+
+_TEXKILL = Op.TEXKILL  # (bound once: an enum member read off its class is an attribute call)
+
+
 def read_components(inst: Inst, index: int) -> set[int]:
     """The components of source `index`'s register that `inst` reads."""
     src = inst.srcs[index]
@@ -256,7 +271,7 @@ def written(inst: Inst) -> tuple[int, ...]:
 
 def has_side_effect(inst: Inst) -> bool:
     """Instructions dead-code elimination must keep whatever they write."""
-    if inst.op in FLOW_OPS or inst.op is Op.TEXKILL:
+    if inst.op in FLOW_OPS or inst.op is _TEXKILL:
         return True
     return inst.dst is not None and not isinstance(inst.dst.reg, VReg)
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import struct
 
-from .asm import Dst, File, Fixed, Inst, Lit, Op, Src, src_lanes
+from .asm import ALL_LANES, Dst, File, Fixed, Inst, Lit, Op, Src, src_lanes
 from .builder import PS2_SWIZZLES, legal_swizzle
 
 
@@ -44,6 +44,8 @@ class Pool:
     def place(self, needs: list[dict[int, int]], identity: list[bool]) -> list[tuple[int, tuple[int, ...], bool]]:
         """Registers and swizzles for literal sources (lane -> the value's float32 bits), all in one
         register if possible."""
+        if len(needs) == 1 and not identity[0] and len(set(needs[0].values())) == 1:
+            return [self._place_scalar(next(iter(needs[0].values())))]
         for entry in self.regs:
             found = self._fit_all(entry, needs, identity)
             if found is not None:
@@ -57,6 +59,24 @@ class Pool:
                 self.regs.remove(entry)
                 self.free.insert(0, entry[0])
         return [self._place_one(n, i) for n, i in zip(needs, identity, strict=True)]
+
+    def _place_scalar(self, v: int) -> tuple[int, tuple[int, ...], bool]:
+        """What place gives one source reading one value (most literals: a scalar's replicate),
+        without its trial copies: the first register holding the value, its negation, or a free
+        slot, in that order for each register; else a new register."""
+        negated = v ^ 0x80000000
+        for number, slots in self.regs:
+            for neg, pattern in ((False, v), (True, negated)):
+                if pattern in slots:
+                    k = slots.index(pattern)
+                    return number, (k, k, k, k), neg
+            if None in slots:
+                k = slots.index(None)
+                slots[k] = v
+                return number, (k, k, k, k), False
+        number, slots = self._new()  # ConstantsExhausted where none is left
+        slots[0] = v
+        return number, (0, 0, 0, 0), False
 
     def _new_or_none(self) -> tuple[int, list[int | None]] | None:
         try:
@@ -146,26 +166,24 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
     Raises ConstantsExhausted when the free registers run out."""
     pool = Pool(free, sm3)
     for inst in code:
-        literal = [i for i, s in enumerate(inst.srcs) if isinstance(s.reg, Lit)]
+        srcs = inst.srcs
+        literal = [i for i, s in enumerate(srcs) if s.reg.__class__ is Lit]
         if not literal:
             continue
-        needs, identity = [], []
+        needs, identity, read = [], [], []
         for i in literal:
-            src = inst.srcs[i]
-            lanes = src_lanes(inst, i)
+            lanes = src_lanes(inst, i)  # once: the rewrite below reads the same lanes
+            read.append(lanes)
             whole = _whole_register(inst, i, sm3)
-            if whole:
-                lanes = [0, 1, 2, 3]
-            values = src.reg.values  # type: ignore[union-attr]
+            values = srcs[i].reg.values  # type: ignore[union-attr]
             # as bits, once: each register tried compares them with its slots
-            needs.append({lane: float32_bits(values[lane]) for lane in lanes})
+            needs.append({lane: float32_bits(values[lane]) for lane in (ALL_LANES if whole else lanes)})
             identity.append(whole)
         placed = pool.place(needs, identity)
-        for i, (number, swz, neg) in zip(literal, placed, strict=True):
-            src = inst.srcs[i]
-            lanes = src_lanes(inst, i)
+        for i, lanes, (number, swz, neg) in zip(literal, read, placed, strict=True):
+            src = srcs[i]
             assert legal_swizzle(swz, lanes, sm3)
-            inst.srcs[i] = Src(Fixed(File.CONST, number), swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
+            srcs[i] = Src(Fixed(_CONST, number), swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
     return pool.defs()
 
 
@@ -174,7 +192,12 @@ def _whole_register(inst: Inst, index: int, sm3: bool) -> bool:
     ps_2_0, and an output written from a literal in ps_2_0 (oC# takes no swizzle)."""
     if sm3:
         return False
-    if inst.op is Op.SINCOS and index > 0:
+    if inst.op is _SINCOS and index > 0:
         return True
-    return inst.op is Op.MOV and isinstance(inst.dst, Dst) and isinstance(inst.dst.reg, Fixed) \
-        and inst.dst.reg.file in (File.COLOROUT, File.DEPTHOUT)
+    return inst.op is _MOV and isinstance(inst.dst, Dst) and isinstance(inst.dst.reg, Fixed) \
+        and inst.dst.reg.file in _OUTPUTS
+
+
+# bound once (this runs for every literal operand): an enum member read off its class is an attribute call
+_CONST, _SINCOS, _MOV = File.CONST, Op.SINCOS, Op.MOV
+_OUTPUTS = frozenset({File.COLOROUT, File.DEPTHOUT})

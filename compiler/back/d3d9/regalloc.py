@@ -12,7 +12,7 @@ temporaries this is fxc's X4505.
 
 from __future__ import annotations
 
-from .asm import ALL_LANES, Inst, Op, VReg, mask_components, src_lanes
+from .asm import ALL_LANES, Inst, Op, VReg, lanes_reader, mask_components, src_lanes
 
 DISTINCT_DST_OPS = frozenset({Op.NRM, Op.CRS, Op.SINCOS})  # dst may not be a source's register
 TEXTURE_OPS = frozenset({Op.TEX, Op.TEXLDD, Op.TEXLDL})
@@ -24,48 +24,79 @@ class AllocationError(Exception):
         self.needed = needed
 
 
-def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int]]]:
-    """(components read, components written) of the virtual registers `inst` touches."""
-    reads: list[tuple[VReg, int]] = []
-    texkill = inst.op is Op.TEXKILL
+def reads(inst: Inst) -> list[tuple[VReg, int]]:
+    """The components of virtual registers `inst` reads, one entry per lane that reads one
+    (dead-code elimination counts these for every instruction of each of its passes)."""
+    out: list[tuple[VReg, int]] = []
+    common = lanes_reader(inst)
     for i, src in enumerate(inst.srcs):
         reg = src.reg
-        if isinstance(reg, VReg):
+        if reg.__class__ is VReg:
             swz = src.swz
-            for k in ALL_LANES if texkill else src_lanes(inst, i):
-                reads.append((reg, swz[k]))
+            for k in common if common is not None else src_lanes(inst, i):
+                out.append((reg, swz[k]))  # type: ignore[arg-type]
+    return out
+
+
+def references(inst: Inst) -> tuple[list[tuple[VReg, int]], list[tuple[VReg, int]]]:
+    """(components read, components written) of the virtual registers `inst` touches."""
     dst = inst.dst
-    if dst is not None and isinstance(dst.reg, VReg):
-        return reads, [(dst.reg, k) for k in mask_components(dst.mask)]
-    return reads, []
+    if dst is not None and dst.reg.__class__ is VReg:
+        return reads(inst), [(dst.reg, k) for k in mask_components(dst.mask)]  # type: ignore[misc]
+    return reads(inst), []
 
 
-def intervals(code: list[Inst]) -> dict[tuple[VReg, int], list[int]]:
-    """(register, component) -> [first reference, last reference], loops accounted for."""
-    spans: dict[tuple[VReg, int], list[int]] = {}
+Spans = list  # per component of a register: [first reference, last reference], or None if never referenced
+
+
+def intervals(code: list[Inst]) -> dict[VReg, Spans]:
+    """register -> its components' spans ([first reference, last reference]), loops accounted for.
+    Gathered by register, which is what allocation places: one lookup per operand, not one per
+    (register, component) pair."""
+    spans: dict[VReg, Spans] = {}
     loops = _loops(code)
     refs: dict[tuple[VReg, int], list[tuple[int, bool]]] = {}  # every reference: only loops need them
     for at, inst in enumerate(code):
-        reads, writes = references(inst)
-        keys = reads + writes
-        for key in keys:
-            span = spans.get(key)
-            if span is None:
-                spans[key] = [at, at]
-            else:  # references come in program order: the last one ends the span
-                span[1] = at
-        if loops:
-            for j, key in enumerate(keys):
-                refs.setdefault(key, []).append((at, j < len(reads)))
+        common = lanes_reader(inst)
+        for i, src in enumerate(inst.srcs):
+            reg = src.reg
+            if reg.__class__ is VReg:
+                lanes = common if common is not None else src_lanes(inst, i)
+                comps = spans.get(reg)  # type: ignore[call-overload]
+                if comps is None:
+                    comps = spans[reg] = [None, None, None, None]  # type: ignore[index]
+                swz = src.swz
+                for k in lanes:
+                    c = swz[k]
+                    span = comps[c]
+                    if span is None:
+                        comps[c] = [at, at]
+                    else:  # references come in program order: the last one ends the span
+                        span[1] = at
+                    if loops:
+                        refs.setdefault((reg, c), []).append((at, True))  # type: ignore[arg-type]
+        dst = inst.dst
+        if dst is not None and (reg := dst.reg).__class__ is VReg:
+            comps = spans.get(reg)  # type: ignore[call-overload]
+            if comps is None:
+                comps = spans[reg] = [None, None, None, None]  # type: ignore[index]
+            for c in mask_components(dst.mask):
+                span = comps[c]
+                if span is None:
+                    comps[c] = [at, at]
+                else:
+                    span[1] = at
+                if loops:
+                    refs.setdefault((reg, c), []).append((at, False))  # type: ignore[arg-type]
     for start, end in loops:
-        for key, rs in refs.items():
+        for (reg, c), rs in refs.items():
             inside = [(p, r) for p, r in rs if start < p < end]
             if not inside:
                 continue
             outside = any(not start <= p <= end for p, _ in rs)
             read_first = min(inside)[1]
             if outside or read_first:
-                span = spans[key]
+                span = spans[reg][c]
                 span[0] = min(span[0], start)
                 span[1] = max(span[1], end)
     return spans
@@ -76,11 +107,17 @@ def _loops(code: list[Inst]) -> list[tuple[int, int]]:
     stack: list[int] = []
     found = []
     for at, inst in enumerate(code):
-        if inst.op in (Op.REP, Op.LOOP):
+        op = inst.op
+        if op in _LOOP_OPENERS:
             stack.append(at)
-        elif inst.op in (Op.ENDREP, Op.ENDLOOP) and stack:
+        elif op in _LOOP_CLOSERS and stack:
             found.append((stack.pop(), at))
     return found
+
+
+# sets built once: a tuple display of enum members in the loop above is built anew per instruction
+_LOOP_OPENERS = frozenset({Op.REP, Op.LOOP})
+_LOOP_CLOSERS = frozenset({Op.ENDREP, Op.ENDLOOP})
 
 
 def allocate(code: list[Inst], sm3: bool, limit: int) -> int:
@@ -93,54 +130,80 @@ def allocate(code: list[Inst], sm3: bool, limit: int) -> int:
     the coordinates and results of texture reads go to the register whose earlier contents depend
     on texture reads least (a fresh one while the profile has some), as fxc's blurs keep their taps
     in separate registers; should that run out of registers, the plain first-fit placement is used."""
+    # what both tries place, found once (placement only reads it)
+    facts = _Facts(code, sm3)
     if not sm3:
         try:
-            return _allocate(code, limit, texture_aware=True)
+            return _allocate(facts, limit, texture_aware=True)
         except AllocationError:
             pass
-    return _allocate(code, limit, texture_aware=False)
+    return _allocate(facts, limit, texture_aware=False)
 
 
-def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
-    vregs: dict[int, VReg] = {}
-    start_of: dict[int, int] = {}
-    wanted_of: dict[int, list[tuple[int, list[int]]]] = {}  # vreg id -> (component, span) of each
-    for (reg, k), span in intervals(code).items():
-        vid = reg.id
-        if vid in vregs:
-            if span[0] < start_of[vid]:
-                start_of[vid] = span[0]
-            wanted_of[vid].append((k, span))
-        else:
-            vregs[vid] = reg
-            start_of[vid] = span[0]
-            wanted_of[vid] = [(k, span)]
-    distinct: dict[int, set[int]] = {}  # vreg id -> vreg ids it must not share a register with
-    writers: dict[int, list[Inst]] = {}
-    sensitive: set[int] = set()  # coordinates and results of texture reads
-    for inst in code:
-        if inst.op in DISTINCT_DST_OPS and inst.dst is not None and isinstance(inst.dst.reg, VReg):
-            distinct.setdefault(inst.dst.reg.id, set()).update(s.reg.id for s in inst.srcs if isinstance(s.reg, VReg))
-        if texture_aware and inst.dst is not None and isinstance(inst.dst.reg, VReg):
-            writers.setdefault(inst.dst.reg.id, []).append(inst)
-        if texture_aware and inst.op in TEXTURE_OPS:
-            sensitive.update(r.id for r in [inst.srcs[0].reg, inst.dst.reg if inst.dst else None] if isinstance(r, VReg))
+class _Facts:
+    """What placement needs to know of the code, gathered in one walk after the intervals:
+    each register's components' spans and first reference, the registers an instruction's
+    result must not share a register with, and (ps_2_0) the writers of each register and the
+    coordinates and results of texture reads."""
+
+    def __init__(self, code: list[Inst], sm3: bool) -> None:
+        self.vregs: dict[int, VReg] = {}
+        self.start_of: dict[int, int] = {}
+        self.wanted_of: dict[int, list[tuple[int, list[int]]]] = {}  # vreg id -> (component, span) of each, by component
+        for reg, comps in intervals(code).items():
+            vid = reg.id
+            wanted = []
+            start = None
+            for k in ALL_LANES:
+                span = comps[k]
+                if span is not None:
+                    wanted.append((k, span))
+                    if start is None or span[0] < start:
+                        start = span[0]
+            self.vregs[vid] = reg
+            self.start_of[vid] = start  # type: ignore[assignment]
+            self.wanted_of[vid] = wanted
+        self.distinct: dict[int, set[int]] = {}  # vreg id -> vreg ids it must not share a register with
+        self.writers: dict[int, list[Inst]] = {}
+        self.sensitive: set[int] = set()  # coordinates and results of texture reads
+        for inst in code:
+            op = inst.op
+            dst = inst.dst
+            if not sm3 and op in TEXTURE_OPS:
+                self.sensitive.update(r.id for r in (inst.srcs[0].reg, dst.reg if dst else None) if isinstance(r, VReg))
+            if dst is None or dst.reg.__class__ is not VReg:
+                continue
+            if op in DISTINCT_DST_OPS:
+                self.distinct.setdefault(dst.reg.id, set()).update(  # type: ignore[union-attr]
+                    s.reg.id for s in inst.srcs if isinstance(s.reg, VReg))
+            if not sm3:
+                self.writers.setdefault(dst.reg.id, []).append(inst)  # type: ignore[union-attr]
+
+
+def _allocate(facts: _Facts, limit: int, texture_aware: bool) -> int:
+    vregs, start_of, wanted_of, distinct = facts.vregs, facts.start_of, facts.wanted_of, facts.distinct
+    writers, sensitive = facts.writers, (facts.sensitive if texture_aware else _NONE)
     busy: list[list[_Slot]] = []  # register -> component -> what occupies it
     level: dict[int, int] = {}  # vreg id -> highest order of the texture reads its value depends on
     tainted: list[int] = []  # register -> highest level of the values it held (-1: none from textures)
     used = 0
+    # the levels steer only where texture operands go: none need computing after the last is placed
+    steering = len(sensitive)
     for start, vid in sorted((start, vid) for vid, start in start_of.items()):
         reg = vregs[vid]
-        wanted = sorted(wanted_of[vid])  # by component (each is there once)
+        wanted = wanted_of[vid]
         size = max(wanted[-1][0] + 1, reg.size)
         offsets = _ALIGNED if reg.aligned else _OFFSETS[size]
         avoid = {vregs[o].phys for o in distinct[vid] if o in vregs} if vid in distinct else _NONE
         phys = 0
+        offset = None
         if vid in sensitive:
-            candidates = [p for p in range(min(len(busy) + 1, limit)) if _fits(busy, p, wanted, offsets, avoid, start) is not None]
+            steering -= 1
+            candidates = [(p, o) for p in range(min(len(busy) + 1, limit))
+                          if (o := _fits(busy, p, wanted, offsets, avoid, start)) is not None]
             if candidates:
-                phys = min(candidates, key=lambda p: (tainted[p] if p < len(tainted) else -1, p))
-        while (offset := _fits(busy, phys, wanted, offsets, avoid, start)) is None:
+                phys, offset = min(candidates, key=lambda c: (tainted[c[0]] if c[0] < len(tainted) else -1, c[0]))
+        while offset is None and (offset := _fits(busy, phys, wanted, offsets, avoid, start)) is None:
             phys += 1
         if phys == len(busy):
             busy.append([_Slot(), _Slot(), _Slot(), _Slot()])
@@ -149,7 +212,7 @@ def _allocate(code: list[Inst], limit: int, texture_aware: bool) -> int:
         for k, span in wanted:
             slots[offset + k].add(span)
         reg.phys, reg.offset = phys, offset
-        if texture_aware:  # the levels only steer where texture reads go
+        if texture_aware and steering:  # the levels only steer where texture reads go
             level[vid] = _level(writers.get(vid, []), level, tainted[phys], len(wanted) < 4)
             tainted[phys] = max(tainted[phys], level[vid])
         if phys >= used:
