@@ -148,8 +148,21 @@ SAMPLER2D = SamplerType(SamplerDim.D2)
 # one value per kind (the names above): building a frozen dataclass costs more than looking one
 # up, and the checker asks for scalar types of a kind on every operator
 SCALARS = {t.kind: t for t in (BOOL, INT, UINT, HALF, FLOAT, DOUBLE)}
-# likewise for vectors, which every swizzle and constructor asks for
+# likewise for vectors, which every swizzle and constructor asks for, and matrices. One object per
+# type also lets the checker's identity tests (`x.type is dst`) find a declared `float` and a
+# literal's to be the same type without comparing them.
 _VECTORS = {(kind, n): VectorType(kind, n) for kind in ScalarKind for n in range(1, 5)}
+_MATRICES = {(kind, r, c): MatrixType(kind, r, c) for kind in ScalarKind for r in range(1, 5) for c in range(1, 5)}
+
+
+def vector_type(kind: ScalarKind, size: int) -> VectorType:
+    """`VectorType(kind, size)`, the shared value for sizes 1..4."""
+    return _VECTORS.get((kind, size)) or VectorType(kind, size)
+
+
+def matrix_type(kind: ScalarKind, rows: int, cols: int) -> MatrixType:
+    """`MatrixType(kind, rows, cols)`, the shared value for sizes 1..4."""
+    return _MATRICES.get((kind, rows, cols)) or MatrixType(kind, rows, cols)
 
 NumericType = ScalarType | VectorType | MatrixType
 
@@ -198,7 +211,7 @@ def with_kind(t: Type, kind: ScalarKind) -> Type:
     if isinstance(t, VectorType):
         return _VECTORS.get((kind, t.size)) or VectorType(kind, t.size)
     if isinstance(t, MatrixType):
-        return MatrixType(kind, t.rows, t.cols)
+        return matrix_type(kind, t.rows, t.cols)
     raise TypeError(f"{t} is not numeric")
 
 
@@ -212,5 +225,5 @@ def from_shape(kind: ScalarKind, rows: int, cols: int, prefer_vector: bool = Tru
     if rows == 1 and cols == 1:
         return SCALARS[kind]
     if rows == 1 and prefer_vector:
-        return VectorType(kind, cols)
-    return MatrixType(kind, rows, cols)
+        return vector_type(kind, cols)
+    return matrix_type(kind, rows, cols)

@@ -455,7 +455,7 @@ def _index(ctx: Ctx, e: ast.Index) -> ir.Expr:
     if isinstance(t, ArrayType):
         elem, length = t.element, t.length
     elif isinstance(t, VectorType):
-        elem, length = ScalarType(t.kind), t.size
+        elem, length = SCALARS[t.kind], t.size
     elif isinstance(t, MatrixType):
         elem, length = vector_or_scalar(t.kind, t.cols), t.rows
     else:

@@ -28,6 +28,7 @@ from ..types import (
     is_numeric,
     shape,
     vector_or_scalar,
+    vector_type,
     with_kind,
 )
 
@@ -273,10 +274,10 @@ def common_type(types: list[Type]) -> Type | None:
         # float4 with float1x4 or float4x1 behaves as vectors
         if all(m.rows == 1 or m.cols == 1 for m in mats):
             n = min([v.size for v in vecs] + [m.rows * m.cols for m in mats])
-            return VectorType(kind, n)
+            return vector_type(kind, n)
         return None
     if vecs:
-        return VectorType(kind, min(v.size for v in vecs))
+        return vector_type(kind, min(v.size for v in vecs))
     return from_shape(kind, min(m.rows for m in mats), min(m.cols for m in mats), prefer_vector=False)
 
 

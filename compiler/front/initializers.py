@@ -5,9 +5,9 @@ from __future__ import annotations
 from .. import ir
 from ..diagnostics import Diagnostics
 from ..types import (
+    SCALARS,
     ArrayType,
     ScalarKind,
-    ScalarType,
     StructType,
     Type,
     component_count,
@@ -99,7 +99,7 @@ def _build(ctx: Ctx, t: Type, queue: list[tuple[ir.Expr, int]], span: object) ->
         head, off = queue.pop()
         ht = head.type
         if isinstance(ht, ArrayType):  # open the aggregate: its elements join the queue
-            queue.extend((ir.Index(ht.element, head.span, head, ir.Const(ScalarType(ScalarKind.INT), None, (i,))), 0)
+            queue.extend((ir.Index(ht.element, head.span, head, ir.Const(SCALARS[ScalarKind.INT], None, (i,))), 0)
                          for i in reversed(range(ht.length)))
             continue
         if isinstance(ht, StructType):
@@ -125,7 +125,10 @@ def init_list_length(ctx: Ctx, init: ast.Expr, element: Type) -> int | None:
     """How many elements an unsized array `a[] = {...}` gets from its initializer list."""
     if not isinstance(init, ast.InitList):
         return None
-    quiet = Ctx(Diagnostics(), ctx.profile, ctx.scopes, ctx.types, ctx.functions, ctx.current)
+    # the same names, types and functions, its own diagnostics; no current function: the calls and
+    # the errors fxc reports only for compiled code are the real check's to record, not this count's
+    quiet = Ctx(Diagnostics(), ctx.profile, names=ctx.names, scopes=ctx.scopes, types=ctx.types,
+                functions=ctx.functions, signatures=ctx.signatures, loose=ctx.loose)
     items = flatten_init(quiet, init)
     per = value_count(element) or 0
     if items is None or per == 0:

@@ -32,7 +32,9 @@ from ..types import (
     VectorType,
     from_shape,
     is_numeric,
+    matrix_type,
     shape,
+    vector_type,
     with_kind,
 )
 from .convert import common_type, conversion_cost, is_scalar_like
@@ -141,10 +143,10 @@ UNAVAILABLE: dict[str, str] = {
 
 _FIXED: dict[str, Type] = {
     "f": FLOAT,
-    "f2": VectorType(ScalarKind.FLOAT, 2),
-    "f3": VectorType(ScalarKind.FLOAT, 3),
-    "f4": VectorType(ScalarKind.FLOAT, 4),
-    "i4": VectorType(ScalarKind.INT, 4),
+    "f2": vector_type(ScalarKind.FLOAT, 2),
+    "f3": vector_type(ScalarKind.FLOAT, 3),
+    "f4": vector_type(ScalarKind.FLOAT, 4),
+    "i4": vector_type(ScalarKind.INT, 4),
 }
 _SAMPLERS = {"s1": SamplerDim.D1, "s2": SamplerDim.D2, "s3": SamplerDim.D3, "sC": SamplerDim.CUBE}
 
@@ -210,7 +212,7 @@ def _result(pattern: str, g: Type | None, kind: ScalarKind) -> Type:
         return with_kind(g, ScalarKind.INT)
     if pattern == "tM":
         assert isinstance(g, MatrixType)
-        return MatrixType(g.kind, g.cols, g.rows)
+        return matrix_type(g.kind, g.cols, g.rows)
     return g
 
 
@@ -236,18 +238,18 @@ def match_mul(intr: Intrinsic, args: list[Type]) -> Match | None:
     a_vec, b_vec = isinstance(a, VectorType), isinstance(b, VectorType)
     if a_vec and b_vec:
         n = min(ac, bc)
-        v = VectorType(kind, n)
+        v = vector_type(kind, n)
         return _mul_match(intr, args, (v, v), SCALARS[kind])
     if a_vec:  # row vector times matrix
         n = min(ac, br)
-        return _mul_match(intr, args, (VectorType(kind, n), MatrixType(kind, n, bc)),
+        return _mul_match(intr, args, (vector_type(kind, n), matrix_type(kind, n, bc)),
                           from_shape(kind, 1, bc))
     if b_vec:  # matrix times column vector
         n = min(ac, bc)
-        return _mul_match(intr, args, (MatrixType(kind, ar, n), VectorType(kind, n)),
+        return _mul_match(intr, args, (matrix_type(kind, ar, n), vector_type(kind, n)),
                           from_shape(kind, 1, ar))
     n = min(ac, br)
-    return _mul_match(intr, args, (MatrixType(kind, ar, n), MatrixType(kind, n, bc)),
+    return _mul_match(intr, args, (matrix_type(kind, ar, n), matrix_type(kind, n, bc)),
                       from_shape(kind, ar, bc, prefer_vector=False))
 
 

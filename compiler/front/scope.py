@@ -30,7 +30,13 @@ class FunctionInfo:
 class Ctx:
     diags: Diagnostics
     profile: str
-    scopes: list[dict[str, ir.Variable]] = field(default_factory=lambda: [{}])
+    # Name lookup: `names` maps each name to the innermost variable of that name in scope, so a
+    # lookup is one dict access whatever the nesting (a loop over the open scopes was most of the
+    # cost of checking a name). Each open scope (`scopes`, the globals' first) keeps what its
+    # declarations hid: name -> the variable visible before its first declaration there (None:
+    # none), put back when it closes.
+    names: dict[str, ir.Variable] = field(default_factory=dict)
+    scopes: list[dict[str, ir.Variable | None]] = field(default_factory=lambda: [{}])
     types: dict[str, Type] = field(default_factory=dict)  # structs and typedefs
     functions: dict[str, list[FunctionInfo]] = field(default_factory=dict)
     # (name, parameter types) -> its FunctionInfo: a declaration and a call with exact argument
@@ -74,21 +80,25 @@ class Ctx:
             self.diags.add(error)
 
     def lookup(self, name: str) -> ir.Variable | None:
-        for scope in reversed(self.scopes):
-            v = scope.get(name)
-            if v is not None:
-                return v
-        return None
+        return self.names.get(name)
 
     def declare(self, var: ir.Variable) -> ir.Variable | None:
         """Adds `var` to the innermost scope; returns the earlier variable of that name there."""
-        scope = self.scopes[-1]
-        prev = scope.get(var.name)
-        scope[var.name] = var
-        return prev
+        name, names, scope = var.name, self.names, self.scopes[-1]
+        visible = names.get(name)
+        names[name] = var
+        if name in scope:
+            return visible  # declared in this scope already: the visible one is that declaration
+        scope[name] = visible
+        return None
 
     def push(self) -> None:
         self.scopes.append({})
 
     def pop(self) -> None:
-        self.scopes.pop()
+        names = self.names
+        for name, hidden in self.scopes.pop().items():
+            if hidden is None:
+                del names[name]
+            else:
+                names[name] = hidden

@@ -6,9 +6,9 @@ from collections.abc import Callable
 
 from ..source import Span
 from ..types import (
+    SCALARS,
     VOID,
     ArrayType,
-    MatrixType,
     SamplerDim,
     SamplerType,
     ScalarKind,
@@ -16,7 +16,8 @@ from ..types import (
     StructType,
     TextureType,
     Type,
-    VectorType,
+    matrix_type,
+    vector_type,
 )
 from . import ast
 from .convert import ERROR
@@ -32,14 +33,16 @@ _SCALAR_NAMES = {
 
 
 def _builtin_names() -> dict[str, Type]:
-    names: dict[str, Type] = {"void": VOID, "vector": VectorType(ScalarKind.FLOAT, 4),
-                              "matrix": MatrixType(ScalarKind.FLOAT, 4, 4)}
+    # the shared values of `compiler.types`, not a new one per word: a declared `float` is then the
+    # very object a literal's type is, and the checker's identity tests hold for it
+    names: dict[str, Type] = {"void": VOID, "vector": vector_type(ScalarKind.FLOAT, 4),
+                              "matrix": matrix_type(ScalarKind.FLOAT, 4, 4)}
     for word, kind in _SCALAR_NAMES.items():
-        names[word] = ScalarType(kind)
+        names[word] = SCALARS[kind]
         for n in range(1, 5):
-            names[f"{word}{n}"] = VectorType(kind, n)
+            names[f"{word}{n}"] = vector_type(kind, n)
             for m in range(1, 5):
-                names[f"{word}{n}x{m}"] = MatrixType(kind, n, m)
+                names[f"{word}{n}x{m}"] = matrix_type(kind, n, m)
     for word in ("sampler", "SamplerState", "sampler_state"):
         names[word] = SamplerType(SamplerDim.GENERIC)
     for word, dim in (("sampler1D", SamplerDim.D1), ("sampler2D", SamplerDim.D2),
@@ -90,8 +93,8 @@ def _template(ctx: Ctx, tn: ast.TypeName, const_int: ConstInt) -> Type:
             return ERROR
         sizes.append(n)
     if tn.name == "vector":
-        return VectorType(base.kind, sizes[0])
-    return MatrixType(base.kind, sizes[0], sizes[1])
+        return vector_type(base.kind, sizes[0])
+    return matrix_type(base.kind, sizes[0], sizes[1])
 
 
 MAX_ARRAY_LENGTH = 65536  # fxc's X3059: "array dimension must be between 1 and 65536"

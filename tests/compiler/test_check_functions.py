@@ -175,6 +175,20 @@ def test_shadowing_in_a_nested_scope_is_allowed():
     assert compile_hlsl(src).ok
 
 
+def test_a_closed_scope_gives_back_the_names_it_hid_and_forgets_its_own():
+    src = ("static float a = 5;\n" + MAIN + "{\nfloat s = a;\nfloat a = 1;\n{ float a = 2; float b = a; a = 3; }\n"
+           "s += a;\n{ float a = 4; }\nreturn s + b;\n}")
+    c = compile_hlsl(src)
+    assert located(c) == [(9, 12, "X3004", "undeclared identifier 'b'")]
+    c = compile_hlsl(src.replace(" + b;", ";"))
+    body = c.module.entry.body.body
+    outer_a = body[1].var
+    assert body[0].init.var.kind is ir.VarKind.STATIC_GLOBAL  # the global, before the local hides it
+    inner = body[2].body
+    assert inner[1].init.var is inner[0].var and inner[2].expr.target.var is inner[0].var
+    assert body[3].expr.value.right.var is outer_a  # after the block: the outer local again
+
+
 def test_vector_if_condition_is_an_error():
     src = MAIN + "{\nif (uv) return 1;\nreturn 0;\n}"
     assert [(line, code) for line, _, code, _ in located(compile_hlsl(src))] == [(3, "X3019")]

@@ -58,6 +58,23 @@ def test_array_sizes_fold_constant_expressions_and_unsized_arrays_take_the_initi
     assert local(c, "d").var.type == ArrayType(VectorType(F, 2), 2)
 
 
+def test_an_unsized_array_takes_its_length_from_an_initializer_that_calls_functions():
+    # the count of the list's values checks it once more, quietly: a call in it used to crash that pass
+    c = shader("float b[] = { f(uv.x), g(), 3 }; return b[1];", "float f(float x) { return x * 2; }\n"
+               "float g(float x = 1) { return x; }")
+    assert local(c, "b").var.type == ArrayType(ScalarType(F), 3)
+    assert [d.code for d in c.diagnostics] == []
+
+
+def test_the_types_of_type_words_are_the_shared_values_of_compiler_types():
+    from shazzam.compiler.front.typenames import BUILTIN_TYPES
+    from shazzam.compiler.types import SCALARS, matrix_type, vector_type
+
+    assert BUILTIN_TYPES["float"] is SCALARS[F] and BUILTIN_TYPES["dword"] is SCALARS[ScalarKind.UINT]
+    assert BUILTIN_TYPES["half3"] is vector_type(ScalarKind.HALF, 3)
+    assert BUILTIN_TYPES["float2x3"] is matrix_type(F, 2, 3) and BUILTIN_TYPES["matrix"] is matrix_type(F, 4, 4)
+
+
 def test_non_constant_array_size_is_an_error():
     c = shader("float a[n];\nreturn 1;", "float n;")
     assert located(c) == [(4, 9, "X3058", "array dimensions must be literal scalar expressions")]
