@@ -7,6 +7,7 @@ Types are immutable values: compare them with ``==``. Scalars, vectors and matri
 from __future__ import annotations
 
 import enum
+import operator
 from dataclasses import dataclass
 
 
@@ -107,8 +108,16 @@ class StructType(Type):
     def hlsl_name(self) -> str:
         return self.name
 
+    def __hash__(self) -> int:
+        # equal structs have equal names: the name alone, not the generated hash of every field's
+        # name, type and semantic (a signature with a struct parameter is hashed at each call)
+        return hash(self.name)
+
     def field(self, name: str) -> StructField | None:
-        return next((f for f in self.fields if f.name == name), None)
+        for f in self.fields:  # (a loop, no generator: asked at every member access)
+            if f.name == name:
+                return f
+        return None
 
 
 class SamplerDim(enum.Enum):
@@ -170,6 +179,11 @@ NumericType = ScalarType | VectorType | MatrixType
 # The numeric classes have no subclasses: a set lookup of the exact class is the checker's
 # cheapest test, and it runs several times per operator of every expression
 _NUMERIC_CLASSES = frozenset((ScalarType, VectorType, MatrixType))
+
+
+# `t.type` of IR nodes and variables, as a C function: tuples of argument and parameter types are
+# built per call and per function declaration without a comprehension's frame
+type_of = operator.attrgetter("type")
 
 
 def is_numeric(t: Type) -> bool:

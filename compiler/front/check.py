@@ -27,6 +27,7 @@ from ..types import (
     Type,
     VoidType,
     is_numeric,
+    type_of,
 )
 from . import ast
 from .check_expr import check_expr, coerce, resolve_type
@@ -428,7 +429,7 @@ def _declare_function(ctx: Ctx, d: ast.FunctionDecl, ret: Type, params: list[ir.
                       defaults: list[ir.Expr | None]) -> FunctionInfo | None:
     """The FunctionInfo for this declaration: an earlier prototype of the same signature, or new."""
     overloads = ctx.functions.setdefault(d.name, [])
-    sig = tuple([p.type for p in params])
+    sig = tuple(map(type_of, params))
     # (a default, or an erroneous type: the tests in C, no generator per declaration)
     if defaults.count(None) != len(defaults) or ErrorType in map(type, sig):
         ctx.loose.add(d.name)
@@ -478,7 +479,8 @@ def _reachable(ctx: Ctx, main: FunctionInfo) -> list[ir.Function]:
                 continue
             stack.pop()
             state[id(info)] = 2
-            ctx.diags.extend(info.codegen_errors)
+            if info.codegen_errors:
+                ctx.diags.extend(info.codegen_errors)
             if not info.defined:
                 ctx.diags.error("SZ0303", f"'{info.function.name}': function is declared but never defined",
                                 info.function.span)

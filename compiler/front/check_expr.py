@@ -27,6 +27,7 @@ from ..types import (
     VectorType,
     component_count,
     is_numeric,
+    type_of,
     vector_or_scalar,
     with_kind,
 )
@@ -145,7 +146,7 @@ def _bool(ctx: Ctx, e: ast.BoolLiteral) -> ir.Expr:
 
 
 def _name(ctx: Ctx, e: ast.Name) -> ir.Expr:
-    var = ctx.lookup(e.name)
+    var = ctx.names.get(e.name)  # `ctx.lookup`, without its frame: asked of every name read
     if var is None:
         if e.name in ("true", "false"):
             return ir.Const(SCALARS[ScalarKind.BOOL], e.span, (e.name == "true",))
@@ -276,7 +277,8 @@ def _assign(ctx: Ctx, e: ast.Assign) -> ir.Expr:
         value = binary_op(ctx, op[:-1], target, value, e)
         if type(value.type) is ErrorType:
             return error_expr(e.span)
-    if not is_numeric(t) and t != value.type and not (isinstance(t, StructType) and isinstance(value.type, StructType)):
+    if (value.type is not t and not is_numeric(t) and t != value.type
+            and not (isinstance(t, StructType) and isinstance(value.type, StructType))):
         # (a struct meets a struct: coerce decides)
         ctx.diags.error("X3017", f"cannot convert from '{value.type}' to '{t}'", value.span)
         return error_expr(e.span)
@@ -542,7 +544,7 @@ def _best_intrinsic(name: str, types: tuple[Type, ...]) -> Match | None:
 
 def _call(ctx: Ctx, e: ast.Call) -> ir.Expr:
     args = [check_expr(ctx, a) for a in e.args]
-    types = tuple([a.type for a in args])
+    types = tuple(map(type_of, args))
     if ErrorType in map(type, types):  # is_error of each, in C
         return error_expr(e.span)
     users = ctx.functions.get(e.callee, _NO_USERS)
@@ -734,5 +736,6 @@ _DISPATCH = _Dispatch({
     ast.InitList: _misplaced,
     ast.StateBlock: _misplaced,
 })
+EXPRESSIONS = _DISPATCH  # the table, for the statements' checker to call as the operators here do
 
-__all__ = ["ERROR", "check_expr", "coerce", "const_int", "kind_only", "require_lvalue", "resolve_type"]
+__all__ = ["ERROR", "EXPRESSIONS", "check_expr", "coerce", "const_int", "kind_only", "require_lvalue", "resolve_type"]

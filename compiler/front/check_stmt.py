@@ -17,6 +17,7 @@ from ..types import (
 )
 from . import ast
 from .check_expr import (
+    EXPRESSIONS,
     check_expr,
     coerce,
     const_int,
@@ -135,7 +136,10 @@ def _decl_stmt(ctx: Ctx, s: ast.DeclStmt) -> list[ir.Stmt]:
 
 
 # --------------------------------------------------------------------------- statements
-_LEAVES = (ir.Return, ir.Break, ir.Continue)  # what ends a block inside a loop or switch
+# what ends a block inside a loop or switch, and elsewhere (sets of classes: the statement classes
+# have no subclasses, and a block is searched for them by C-level scans of its statements' classes)
+_LEAVES = frozenset((ir.Return, ir.Break, ir.Continue))
+_RETURN = frozenset((ir.Return,))
 _FOR_OR_WHILE = (ir.For, ir.While)
 
 
@@ -150,9 +154,12 @@ def check_block(ctx: Ctx, b: ast.Block, scoped: bool = True) -> ir.Block:
         # Statements after a return, break or continue of the same block never run: checked (their
         # errors are errors, as in fxc) but not kept, so no back end emits them (fifty thousand
         # `return`s in a row crashed the GL driver's compiler).
-        leaves = _LEAVES if ctx.loop_depth or ctx.switch_depth else ir.Return
-        end = next((i for i, x in enumerate(body) if isinstance(x, leaves)), None)  # a stray break: X3000 of its own
-        return ir.Block(b.span, body if end is None else body[:end + 1])
+        leaves = _LEAVES if ctx.loop_depth or ctx.switch_depth else _RETURN  # a stray break: X3000 of its own
+        kinds = list(map(type, body))
+        if leaves.isdisjoint(kinds):
+            return ir.Block(b.span, body)
+        end = min([kinds.index(k) for k in leaves if k in kinds])
+        return ir.Block(b.span, body if end + 1 == len(body) else body[:end + 1])
     finally:
         if scoped:
             ctx.pop()
@@ -197,7 +204,8 @@ def _attributes(ctx: Ctx, attrs: list[ast.Attribute]) -> tuple[tuple[str, ...], 
 
 
 def _expr_stmt(ctx: Ctx, s: ast.ExprStmt) -> list[ir.Stmt]:
-    return [ir.ExprStmt(s.span, check_expr(ctx, s.expr))]
+    e = s.expr
+    return [ir.ExprStmt(s.span, EXPRESSIONS[type(e)](ctx, e))]  # (check_expr's table: a frame less per statement)
 
 
 def _if(ctx: Ctx, s: ast.If) -> list[ir.Stmt]:
