@@ -166,6 +166,10 @@ def written_variables(code: ir.Stmt | ir.Expr) -> set[int]:
             if type(x.right) not in leaves:
                 push(x.right)
             continue
+        if t is ir.Swizzle:  # the commonest node of one operand (`uv.y`): its base without the field table
+            if type(x.base) not in leaves:
+                push(x.base)
+            continue
         if t is ir.Assign:
             target = x.target
             if type(target) is ir.VarRef:  # the commonest target: its variable without a walk
