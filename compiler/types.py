@@ -7,6 +7,7 @@ Types are immutable values: compare them with ``==``. Scalars, vectors and matri
 from __future__ import annotations
 
 import enum
+import operator
 from dataclasses import dataclass
 
 
@@ -107,8 +108,16 @@ class StructType(Type):
     def hlsl_name(self) -> str:
         return self.name
 
+    def __hash__(self) -> int:
+        # equal structs have equal names: the name alone, not the generated hash of every field's
+        # name, type and semantic (a signature with a struct parameter is hashed at each call)
+        return hash(self.name)
+
     def field(self, name: str) -> StructField | None:
-        return next((f for f in self.fields if f.name == name), None)
+        for f in self.fields:  # (a loop, no generator: asked at every member access)
+            if f.name == name:
+                return f
+        return None
 
 
 class SamplerDim(enum.Enum):
@@ -148,8 +157,21 @@ SAMPLER2D = SamplerType(SamplerDim.D2)
 # one value per kind (the names above): building a frozen dataclass costs more than looking one
 # up, and the checker asks for scalar types of a kind on every operator
 SCALARS = {t.kind: t for t in (BOOL, INT, UINT, HALF, FLOAT, DOUBLE)}
-# likewise for vectors, which every swizzle and constructor asks for
+# likewise for vectors, which every swizzle and constructor asks for, and matrices. One object per
+# type also lets the checker's identity tests (`x.type is dst`) find a declared `float` and a
+# literal's to be the same type without comparing them.
 _VECTORS = {(kind, n): VectorType(kind, n) for kind in ScalarKind for n in range(1, 5)}
+_MATRICES = {(kind, r, c): MatrixType(kind, r, c) for kind in ScalarKind for r in range(1, 5) for c in range(1, 5)}
+
+
+def vector_type(kind: ScalarKind, size: int) -> VectorType:
+    """`VectorType(kind, size)`, the shared value for sizes 1..4."""
+    return _VECTORS.get((kind, size)) or VectorType(kind, size)
+
+
+def matrix_type(kind: ScalarKind, rows: int, cols: int) -> MatrixType:
+    """`MatrixType(kind, rows, cols)`, the shared value for sizes 1..4."""
+    return _MATRICES.get((kind, rows, cols)) or MatrixType(kind, rows, cols)
 
 NumericType = ScalarType | VectorType | MatrixType
 
@@ -157,6 +179,11 @@ NumericType = ScalarType | VectorType | MatrixType
 # The numeric classes have no subclasses: a set lookup of the exact class is the checker's
 # cheapest test, and it runs several times per operator of every expression
 _NUMERIC_CLASSES = frozenset((ScalarType, VectorType, MatrixType))
+
+
+# `t.type` of IR nodes and variables, as a C function: tuples of argument and parameter types are
+# built per call and per function declaration without a comprehension's frame
+type_of = operator.attrgetter("type")
 
 
 def is_numeric(t: Type) -> bool:
@@ -198,7 +225,7 @@ def with_kind(t: Type, kind: ScalarKind) -> Type:
     if isinstance(t, VectorType):
         return _VECTORS.get((kind, t.size)) or VectorType(kind, t.size)
     if isinstance(t, MatrixType):
-        return MatrixType(kind, t.rows, t.cols)
+        return matrix_type(kind, t.rows, t.cols)
     raise TypeError(f"{t} is not numeric")
 
 
@@ -212,5 +239,5 @@ def from_shape(kind: ScalarKind, rows: int, cols: int, prefer_vector: bool = Tru
     if rows == 1 and cols == 1:
         return SCALARS[kind]
     if rows == 1 and prefer_vector:
-        return VectorType(kind, cols)
-    return MatrixType(kind, rows, cols)
+        return vector_type(kind, cols)
+    return matrix_type(kind, rows, cols)
