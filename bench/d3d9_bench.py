@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import statistics
 import sys
+from collections.abc import Callable
 
 from corpus import REPO, Shader
 from shazzam.compiler.back.d3d9 import emit_d3d9
 from shazzam.compiler.diagnostics import Diagnostics
 from shazzam.compiler.pipeline import BuildOptions, build_effect
-from timing import median_time, ms, table
+from timing import ms, round_robin_times, table
 
 PROFILES = ("ps_2_0", "ps_3_0")
 
@@ -21,8 +22,8 @@ PROFILES = ("ps_2_0", "ps_3_0")
 def run(shaders: list[Shader], repeats: int, renderer=None) -> tuple[str, dict]:
     rows = []
     results: dict = {"samples": {}}
-    emit_times: list[float] = []
-    whole_times: list[float] = []
+    emits: list[tuple[dict, Callable[[], object]]] = []  # (the sample's entry, its emission)
+    wholes: list[Callable[[], object]] = []
     fits = {p: 0 for p in PROFILES}
     tried = {p: 0 for p in PROFILES}
     refusals: list[str] = []
@@ -46,24 +47,31 @@ def run(shaders: list[Shader], repeats: int, renderer=None) -> tuple[str, dict]:
                 entry[profile] = {"refused": [d.format() for d in diags]}
                 continue
             fits[profile] += 1
-            seconds = median_time(lambda m=module: emit_d3d9(m), repeats)
-            emit_times.append(seconds)
             if profile == shader.profile:
                 # the path `shazzam-compile --out` takes to the .ps (no GLSL, which only a preview
                 # or --precision-report renders); the C#/VB wrappers are left out
                 whole = BuildOptions(profile=profile, languages=(), glsl=False, bytecode=True)
-                whole_times.append(median_time(
-                    lambda s=shader, o=whole: build_effect(s.source, s.name, o), repeats))
+                wholes.append(lambda s=shader, o=whole: build_effect(s.source, s.name, o))
             est = b.compilation.slots
             if est is not None and est.arithmetic and out.arithmetic:  # a lone texld into oC0 has none
                 estimate_errors.append((est.arithmetic - out.arithmetic) / out.arithmetic)
             estimate = f" (est. {est.arithmetic}+{est.texture})" if est is not None else ""
             cells.append(f"{out.arithmetic}+{out.texture} slots, r{out.temporaries}, c{out.constants}{estimate}")
             entry[profile] = {"arithmetic": out.arithmetic, "texture": out.texture, "temporaries": out.temporaries,
-                              "constants": out.constants, "bytes": len(out.bytecode), "emit_ms": seconds * 1000,
+                              "constants": out.constants, "bytes": len(out.bytecode),
                               "estimate": [est.arithmetic, est.texture] if est is not None else None}
+            emits.append((entry[profile], lambda m=module: emit_d3d9(m)))
         rows.append(cells)
         results["samples"][shader.name] = entry
+    # Each sample's fastest pass is its time (as timeit's advice has it: the slower runs measure
+    # the machine's other work); the median pass is shown beside it.
+    emit_runs = round_robin_times([fn for _, fn in emits], repeats)
+    for (entry, _), spent in zip(emits, emit_runs, strict=True):
+        entry["emit_ms"] = min(spent) * 1000
+    emit_times = [min(t) for t in emit_runs]
+    whole_runs = round_robin_times(wholes, repeats)
+    whole_times = [min(t) for t in whole_runs]
+    whole_medians = [statistics.median(t) for t in whole_runs]
     lines = [
         f"ps_2_0: **{fits['ps_2_0']} of {tried['ps_2_0']}** samples compiled for ps_2_0 fit it and emit a `.ps`; "
         f"ps_3_0: **{fits['ps_3_0']} of {tried['ps_3_0']}** (samples whose `<profile>` tag picks ps_3_0 are not "
@@ -71,12 +79,15 @@ def run(shaders: list[Shader], repeats: int, renderer=None) -> tuple[str, dict]:
         f"Emission (IR to bytecode, `emit_d3d9`): median **{ms(statistics.median(emit_times))} ms**, "
         f"max {ms(max(emit_times))} ms over {len(emit_times)} sample/profile pairs; the whole compile "
         f"(HLSL to `.ps` as `shazzam-compile --out` builds it: metadata, no GLSL, no C#/VB): median **{ms(statistics.median(whole_times))} ms** over "
-        f"{len(whole_times)} samples in their own profile.",
+        f"{len(whole_times)} samples in their own profile. Each time is the sample's fastest of {repeats} round-robin "
+        f"passes over the library (bench/timing.py says why); with each sample's median pass instead, the whole "
+        f"compile's median is {ms(statistics.median(whole_medians))} ms.",
         f"compiler/limits.py's arithmetic estimate against the real count: median error "
         f"{statistics.median(estimate_errors) * 100:+.0f} %, worst {max(estimate_errors, key=abs) * 100:+.0f} %.",
     ]
     results.update(fits=fits, tried=tried, emit_ms_median=statistics.median(emit_times) * 1000,
-                   whole_ms_median=statistics.median(whole_times) * 1000)
+                   whole_ms_median=statistics.median(whole_times) * 1000,
+                   whole_ms_median_of_median_passes=statistics.median(whole_medians) * 1000, passes=repeats)
     if refusals:
         lines += ["", "Refused (fxc's error for a shader past the profile):", ""]
         lines += [f"- {r}" for r in refusals]

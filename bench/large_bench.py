@@ -98,13 +98,21 @@ def measure(shape: str, size: int, timeout: float) -> dict:
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
-def run(shapes: list[str], sizes: tuple[int, int], timeout: float) -> tuple[str, dict]:
+def run(shapes: list[str], sizes: tuple[int, int], timeout: float, passes: int = 2) -> tuple[str, dict]:
+    """Every shape at both sizes, `passes` times over all the shapes in turn; each shape's fastest
+    run (by its total) at each size is its row (bench/timing.py's round_robin_times says why)."""
     small, big = sizes
     rows = []
-    results = {}
+    results: dict = {}
+    for _ in range(passes):
+        for shape in shapes:
+            for key, size in (("small", small), ("big", big)):
+                run_ = measure(shape, size, timeout)
+                best = results.setdefault(shape, {}).get(key)
+                if best is None or run_["times"].get("total", 0) < best["times"].get("total", 0):
+                    results[shape][key] = run_
     for shape in shapes:
-        a, b = measure(shape, small, timeout), measure(shape, big, timeout)
-        results[shape] = {"small": a, "big": b}
+        a, b = results[shape]["small"], results[shape]["big"]
         ratio = b["times"].get("total", 0) / max(a["times"].get("total", 0), 1e-9)
         cells = [shape, f"{b['bytes'] / 1024:.0f} KB"]
         cells += [f"{b['times'][s] * 1000:.0f}" if s in b["times"] else "" for s in STAGES]
@@ -115,7 +123,8 @@ def run(shapes: list[str], sizes: tuple[int, int], timeout: float) -> tuple[str,
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     lines += ["| " + " | ".join(r) + " |" for r in rows]
     text = "\n".join(lines) + (
-        f"\n\nEach row is one input of about {big // 1024} KB, compiled stage by stage in its own process; "
+        f"\n\nEach row is one input of about {big // 1024} KB, compiled stage by stage in its own process, "
+        f"the fastest of {passes} passes over all the shapes; "
         f"the ratio column is its total time against the same shape at {small // 1024} KB "
         f"({big // small}x the size: linear is about {big // small}x). Slowest: {slowest[0]} at {slowest[2 + len(STAGES) - 1]} ms."
     )
@@ -128,8 +137,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--small", type=int, default=256 * 1024)
     parser.add_argument("--big", type=int, default=1024 * 1024)
     parser.add_argument("--timeout", type=float, default=60.0)
+    parser.add_argument("--passes", type=int, default=2, help="runs of every shape; each row is its fastest")
     args = parser.parse_args(argv)
-    text, _ = run(args.shapes, (args.small, args.big), args.timeout)
+    text, _ = run(args.shapes, (args.small, args.big), args.timeout, args.passes)
     print(text)
     return 0
 

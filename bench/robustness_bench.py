@@ -20,7 +20,7 @@ HEAVY = """float4 main(float2 uv : TEXCOORD) : COLOR { float s = uv.x; float k =
 def large_inputs(quick: bool) -> tuple[str, dict]:
     shapes = list(SHAPES)[::4] if quick else list(SHAPES)
     sizes = (64 * 1024, 256 * 1024) if quick else (256 * 1024, 1024 * 1024)
-    return large_bench.run(shapes, sizes, timeout=60.0)
+    return large_bench.run(shapes, sizes, timeout=60.0, passes=1 if quick else 2)
 
 
 def bounded_draw(renderer, size: tuple[int, int] = (3840, 2160), budget_s: float = 2.0) -> tuple[str, dict]:
