@@ -23,7 +23,7 @@ from .check_expr import (
     const_int,
     resolve_type,
 )
-from .convert import ERROR, error_expr, is_error, is_scalar_like
+from .convert import ERROR, cast_scalar, error_expr, is_error, is_scalar_like
 from .dynamic import dynamic_source, note_assignment
 from .initializers import check_initializer, init_list_length
 from .scope import Ctx
@@ -288,6 +288,8 @@ def _switch(ctx: Ctx, s: ast.Switch) -> list[ir.Stmt]:
                 if label is not None and v is None:
                     ctx.diags.error("X3020", "case labels must be integer constants", label.span)
                     continue
+                if v is not None:  # compared with the int selector: the label is an int too (`case 3e38:` wraps)
+                    v = cast_scalar(v, ScalarKind.INT)
                 if v in seen:
                     ctx.diags.error("X3066", "duplicate case label" if v is not None else "duplicate default label",
                                     label.span if label is not None else c.span)

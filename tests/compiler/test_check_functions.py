@@ -165,6 +165,21 @@ def test_break_inside_switch_and_continue_inside_loop_are_fine():
     assert compile_hlsl(src).ok
 
 
+def test_a_case_label_is_an_int_as_the_selector_is_so_a_huge_float_label_wraps_to_32_bits():
+    # fuzz seed 20261226: `case 3.4e38f:` reached the GLSL as a 39-digit int literal the driver refused
+    src = MAIN + "{ int k = uv.x * 8; switch (k) { case 3.4e38f: return 1; case -4294967295.0: return 2; } return 0; }"
+    c = compile_hlsl(src)
+    assert c.ok
+    switch = next(s for s in c.module.entry.body.body if isinstance(s, ir.Switch))
+    labels = [label for case in switch.cases for label in case.labels]
+    assert all(-(1 << 31) <= label < 1 << 31 for label in labels) and labels[1] == 1
+
+
+def test_case_labels_equal_after_the_wrap_are_duplicates():
+    src = MAIN + "{ switch ((int)uv.x) { case 0: return 1;\ncase 4294967296.0: return 2; } return 0; }"
+    assert located(compile_hlsl(src)) == [(3, 6, "X3066", "duplicate case label")]
+
+
 def test_redefinition_of_a_local_in_the_same_scope():
     src = MAIN + "{\nfloat a = 1;\nfloat a = 2;\nreturn a;\n}"
     assert located(compile_hlsl(src)) == [(4, 7, "X3003", "redefinition of 'a'")]
