@@ -54,6 +54,10 @@ MAX_EXPANDED_TOKENS = 1 << 18
 # twenty levels of `#define X(a) CAT(a, a` took minutes on a 2 KB file. Honest code reads each
 # argument once, far below this.
 MAX_ARGUMENT_READS = 1 << 21
+# Characters all `##` pastes of one compile may produce. Pasting an argument to itself at every
+# level of nested macros doubles a token each time: sixteen levels over a 7,000-digit literal took
+# a minute, in a few hundred tokens that MAX_EXPANDED_TOKENS never saw. The main file's own limit.
+MAX_PASTED_CHARACTERS = 4 * 1024 * 1024
 MAX_EXPANSION_DEPTH = 256  # macros expanding inside macros (each token's hide set is that long)
 MAX_EXPR_DEPTH = 256  # parentheses and prefix operators in one #if expression
 MAX_INCLUDE_BYTES = 4 * 1024 * 1024  # as the main file (compiler.driver)
@@ -188,6 +192,7 @@ class _Preprocessor:
     active_files: list[str] = field(default_factory=list)  # the #include stack, by file key
     expanded_tokens: int = 0  # produced by macro expansion so far (MAX_EXPANDED_TOKENS)
     argument_reads: int = 0  # tokens read as macro arguments so far, retries included (MAX_ARGUMENT_READS)
+    pasted_characters: int = 0  # made by `##` so far (MAX_PASTED_CHARACTERS)
     unterminated: set[tuple[int, int]] = field(default_factory=set)  # where SZ1006 was said
     # (hide set, macro name) -> that set with the name: one set per distinct value (`_hidden`)
     hide_sets: dict[tuple[frozenset[str], str], frozenset[str]] = field(default_factory=dict)
@@ -856,6 +861,11 @@ class _Preprocessor:
         return arg
 
     def _paste(self, left: Token, right: Token, span: Span) -> Token:
+        self.pasted_characters += len(left.text) + len(right.text)
+        if self.pasted_characters > MAX_PASTED_CHARACTERS:
+            self._stop(f"macro expansion pastes more than {MAX_PASTED_CHARACTERS} characters with '##' "
+                       "(a paste that doubles a token at every level of macros)", left)
+            return left
         text = left.text + right.text
         scratch = Diagnostics()
         toks = tokenize(SourceFile(span.file.name, text), scratch)

@@ -58,6 +58,19 @@ def test_exponential_function_macro_arguments_stop(tmp_path: Path):
     located_error(done.stderr, path, "SZ1016")
 
 
+def test_a_paste_that_doubles_a_token_at_every_level_stops_with_a_located_error(tmp_path: Path):
+    # fuzz seed 20261228: 16 levels of pasting an argument to itself over a 7,000-digit literal
+    # took a minute in a few hundred tokens; 30 levels over 100 digits would be 100 GB of text
+    defines = "#define CAT(a, b) a##b\n#define X(a) CAT(a, a)\n#define D0 " + "1" * 100 + "\n"
+    defines += "".join(f"#define D{i + 1} X(D{i})\n" for i in range(30))
+    path = tmp_path / "paste.fx"
+    path.write_text(defines + MAIN.replace("EXPR", "D30"))
+    done = compile_cli(path)
+    assert done.returncode == 1
+    assert "pastes more than 4194304 characters" in located_error(done.stderr, path, "SZ1016")
+    assert "(34," in done.stderr.splitlines()[0]  # the use of D30, in main
+
+
 def test_include_of_dev_zero_is_refused_not_read(tmp_path: Path):
     path = tmp_path / "zero.fx"
     path.write_text('#include "/dev/zero"\n' + MAIN.replace("EXPR", "1"))
