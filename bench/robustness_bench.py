@@ -51,6 +51,7 @@ def fuzz_section() -> str:
         return "_No campaign figures: run `tools/fuzz.py --minutes 30 --json bench/fuzz.json`._"
     s = json.loads(path.read_text(encoding="utf-8"))
     findings = ", ".join(f"{k} {v}" for k, v in s["findings"].items())
+    unconfirmed = s.get("unconfirmed") or s.get("memory_unconfirmed") or []  # (the older summaries listed memory alone)
     return "\n".join([
         f"Last long campaign (`tools/fuzz.py --minutes {s['seconds'] / 60:.0f} --workers {s['workers']} --seed {s['seed']}`, "
         "on this machine):",
@@ -64,8 +65,7 @@ def fuzz_section() -> str:
         f"| largest input | {s['largest_input_bytes']} bytes |",
         f"| limits per input | {s['timeout_s']:g} s, {s['memory_mb']} MB; {s['worker_restarts']} worker restarts |",
         *([f"| findings, one line each | {'; '.join(s['finding_lines'])} |"] if s.get("finding_lines") else []),
-        *([f"| out of memory only in a grown worker (not counted) | {'; '.join(s['memory_unconfirmed'])} |"]
-          if s.get("memory_unconfirmed") else []),
+        *([f"| not again in a fresh worker (not counted) | {'; '.join(unconfirmed)} |"] if unconfirmed else []),
     ])  # fmt: skip
 
 

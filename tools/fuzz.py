@@ -55,7 +55,7 @@ def campaign(pool: WorkerPool, *, seed: int, minutes: float | None = None, count
     by_class: Counter[str] = Counter()
     found: dict[str, tuple[Case, Outcome]] = {}
     lines: list[str] = []  # each finding in one line, for the report
-    unconfirmed: list[str] = []  # memory findings a fresh worker did not repeat
+    unconfirmed: list[str] = []  # hangs and memory findings a fresh worker did not repeat
     inputs = generated = bytecode = biggest = 0
     slowest: tuple[float, Case | None] = (0.0, None)
     for case, outcome in pool.run(until_deadline()):
@@ -65,11 +65,14 @@ def campaign(pool: WorkerPool, *, seed: int, minutes: float | None = None, count
         biggest = max(biggest, len(case.data))
         if outcome.finding != "hang" and outcome.seconds > slowest[0]:
             slowest = (outcome.seconds, case)
-        if outcome.finding == "memory" and not memory_confirmed(pool, case):
-            unconfirmed.append(f"{case.origin} ({len(case.data)} bytes)")
-            if progress:
-                print(f"  memory, not again in a fresh worker: {case.origin} ({len(case.data)} bytes)", flush=True)
-            continue
+        if outcome.finding in ("hang", "memory"):
+            again = rerun_alone(pool, case)
+            if again.finding != outcome.finding:
+                unconfirmed.append(f"{outcome.finding}: {case.origin} ({len(case.data)} bytes; alone {again.seconds:.2f} s, "
+                                   f"{again.finding or 'no finding'})")  # fmt: skip
+                if progress:
+                    print(f"  not again in a fresh worker: {unconfirmed[-1]}", flush=True)
+                continue
         if outcome.finding is not None:
             by_class[outcome.finding] += 1
             found.setdefault(outcome.signature, (case, outcome))
@@ -99,20 +102,26 @@ def campaign(pool: WorkerPool, *, seed: int, minutes: float | None = None, count
         "slowest_bytes": len(slowest[1].data) if slowest[1] else 0,
         "largest_input_bytes": biggest,
         "worker_restarts": pool.restarts,
-        "memory_unconfirmed": unconfirmed,
+        "unconfirmed": unconfirmed,
         "finding_lines": lines,
         "found": found,
     }
 
 
-def memory_confirmed(pool: WorkerPool, case: Case) -> bool:
-    """Whether `case` runs out of memory again in a worker of its own. A worker serves thousands of
-    inputs, and what the allocator keeps of the biggest of them counts against its cap: an input
-    that peaks at a few hundred megabytes on its own can meet the cap in a worker that has grown
-    (one in 70,000 inputs of a 30-minute campaign did). Only the input's own memory is a finding."""
+WARM_UP = Case(b"float4 main(float2 uv : TEXCOORD) : COLOR { return uv.x; }\n")
+
+
+def rerun_alone(pool: WorkerPool, case: Case) -> Outcome:
+    """`case` again, in a worker of its own, after a warm-up case (a fresh worker's first case also
+    waits for its start-up). A hang or a memory finding counts only when it happens again there:
+    - A worker serves thousands of inputs, and what the allocator keeps of the biggest of them
+      counts against its cap: an input that peaks at a few hundred megabytes on its own can meet
+      the cap in a worker that has grown (one in 70,000 inputs of a 30-minute campaign did).
+    - This machine's speed drifts, and a worker can stall: a 1.5 KB input that compiles in 0.1 s
+      once met the 10 s limit, and did not again in 12 replays."""
     with WorkerPool(1, timeout=pool.timeout, memory_mb=pool.memory_mb, glsl=pool.glsl, target=pool.target) as fresh:
-        _, again = next(iter(fresh.run([case])))
-    return again.finding == "memory"
+        outcomes = [o for _, o in fresh.run([WARM_UP, case])]
+    return outcomes[-1]
 
 
 def shrink_finding(pool: WorkerPool, case: Case, outcome: Outcome, max_seconds: float) -> Case:
@@ -163,9 +172,9 @@ def report(summary: dict) -> str:
         f"largest input {summary['largest_input_bytes']} bytes; limits {summary['timeout_s']:g} s, "
         f"{summary['memory_mb']} MB; worker restarts {summary['worker_restarts']}",
     ]
-    if summary.get("memory_unconfirmed"):
-        lines.append(f"out of memory only in a grown worker (not again in a fresh one): {len(summary['memory_unconfirmed'])}: "
-                     + "; ".join(summary["memory_unconfirmed"][:3]))
+    if summary.get("unconfirmed"):
+        lines.append(f"not again in a fresh worker (not counted): {len(summary['unconfirmed'])}: "
+                     + "; ".join(summary["unconfirmed"][:3]))
     return "\n".join(lines)
 
 

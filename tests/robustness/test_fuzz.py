@@ -61,8 +61,15 @@ def test_a_memory_finding_counts_only_when_a_fresh_worker_runs_out_too():
 
     small_cap = WorkerPool(1, memory_mb=150, glsl=False)  # (only its settings are used)
     big = Case(sized(SHAPES["statements"], 1 << 20).encode())  # a few hundred MB to compile
-    assert fuzz.memory_confirmed(small_cap, big)
-    assert not fuzz.memory_confirmed(small_cap, Case(GOOD))  # what a grown worker's cap met: not the input's
+    assert fuzz.rerun_alone(small_cap, big).finding == "memory"
+    assert fuzz.rerun_alone(small_cap, Case(GOOD)).finding is None  # what a grown worker's cap met: not the input's
+
+
+def test_a_hang_is_rerun_alone_after_a_warm_up_case():
+    # With no time at all every case is a hang, unless the rerun counted the start-up against it
+    # or skipped the warm-up; with the campaigns' limit, a small shader is not.
+    assert fuzz.rerun_alone(WorkerPool(1, timeout=0.0, glsl=False), Case(GOOD)).finding == "hang"
+    assert fuzz.rerun_alone(WorkerPool(1, timeout=10.0, glsl=False), Case(GOOD)).finding is None
 
 
 def test_the_worker_reports_unlocated_and_out_of_file_diagnostics():
