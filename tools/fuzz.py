@@ -55,7 +55,7 @@ def campaign(pool: WorkerPool, *, seed: int, minutes: float | None = None, count
     by_class: Counter[str] = Counter()
     found: dict[str, tuple[Case, Outcome]] = {}
     lines: list[str] = []  # each finding in one line, for the report
-    unconfirmed: list[str] = []  # hangs and memory findings a fresh worker did not repeat
+    unconfirmed: list[str] = []  # findings a fresh worker did not repeat (`needs_repeating`)
     inputs = generated = bytecode = biggest = 0
     slowest: tuple[float, Case | None] = (0.0, None)
     for case, outcome in pool.run(until_deadline()):
@@ -65,7 +65,7 @@ def campaign(pool: WorkerPool, *, seed: int, minutes: float | None = None, count
         biggest = max(biggest, len(case.data))
         if outcome.finding != "hang" and outcome.seconds > slowest[0]:
             slowest = (outcome.seconds, case)
-        if outcome.finding in ("hang", "memory"):
+        if needs_repeating(outcome):
             again = rerun_alone(pool, case)
             if again.finding != outcome.finding:
                 unconfirmed.append(f"{outcome.finding}: {case.origin} ({len(case.data)} bytes; alone {again.seconds:.2f} s, "
@@ -111,14 +111,22 @@ def campaign(pool: WorkerPool, *, seed: int, minutes: float | None = None, count
 WARM_UP = Case(b"float4 main(float2 uv : TEXCOORD) : COLOR { return uv.x; }\n")
 
 
+def needs_repeating(outcome: Outcome) -> bool:
+    """Whether a finding counts only when it happens again in a worker of its own (`rerun_alone`):
+    a hang, a memory finding, or a worker's death without a traceback (a signal). The last two
+    can be a grown worker's, not the input's: a worker serves thousands of inputs, and what the
+    allocator keeps of the biggest of them counts against its address-space cap. An input that
+    peaks at a few hundred megabytes on its own can meet the cap in such a worker (one in 70,000
+    inputs of a 30-minute campaign did), as a MemoryError or, inside the GL driver's native code,
+    as an abort (a 3 MB input that takes 365 MB alone, seed 20261229). A hang can be a stalled
+    worker: this machine's speed drifts (a 1.5 KB input that compiles in 0.1 s once met the 10 s
+    limit, and did not again in 12 replays). A traceback or a wrong answer is the input's always."""
+    return outcome.finding in ("hang", "memory") or outcome.signature.startswith("crash:exit")
+
+
 def rerun_alone(pool: WorkerPool, case: Case) -> Outcome:
     """`case` again, in a worker of its own, after a warm-up case (a fresh worker's first case also
-    waits for its start-up). A hang or a memory finding counts only when it happens again there:
-    - A worker serves thousands of inputs, and what the allocator keeps of the biggest of them
-      counts against its cap: an input that peaks at a few hundred megabytes on its own can meet
-      the cap in a worker that has grown (one in 70,000 inputs of a 30-minute campaign did).
-    - This machine's speed drifts, and a worker can stall: a 1.5 KB input that compiles in 0.1 s
-      once met the 10 s limit, and did not again in 12 replays."""
+    waits for its start-up, which would hide a hang)."""
     with WorkerPool(1, timeout=pool.timeout, memory_mb=pool.memory_mb, glsl=pool.glsl, target=pool.target) as fresh:
         outcomes = [o for _, o in fresh.run([WARM_UP, case])]
     return outcomes[-1]

@@ -65,6 +65,17 @@ def test_a_memory_finding_counts_only_when_a_fresh_worker_runs_out_too():
     assert fuzz.rerun_alone(small_cap, Case(GOOD)).finding is None  # what a grown worker's cap met: not the input's
 
 
+def test_hangs_memory_and_worker_deaths_count_only_when_they_repeat_alone():
+    from fuzz_worker import Outcome
+
+    assert fuzz.needs_repeating(Outcome("hang", "", 10.0, "hang"))
+    assert fuzz.needs_repeating(Outcome("memory", "MemoryError", 1.0, "memory"))
+    assert fuzz.needs_repeating(Outcome("crash", "worker died (exit -6)", 1.0, "crash:exit-6"))
+    # a traceback, or a wrong answer, is the input's wherever it runs
+    assert not fuzz.needs_repeating(Outcome("crash", "Traceback ...", 0.1, "crash:ValueError@check.py:12"))
+    assert not fuzz.needs_repeating(Outcome("glsl-rejected", "error", 0.1, "glsl-rejected:0:1"))
+
+
 def test_a_hang_is_rerun_alone_after_a_warm_up_case():
     # With no time at all every case is a hang, unless the rerun counted the start-up against it
     # or skipped the warm-up; with the campaigns' limit, a small shader is not.
