@@ -51,6 +51,7 @@ def fuzz_section() -> str:
         return "_No campaign figures: run `tools/fuzz.py --minutes 30 --json bench/fuzz.json`._"
     s = json.loads(path.read_text(encoding="utf-8"))
     findings = ", ".join(f"{k} {v}" for k, v in s["findings"].items())
+    alone = f" ({s['slowest_alone_s']:.2f} s alone, after the campaign)" if "slowest_alone_s" in s else ""
     unconfirmed = s.get("unconfirmed") or s.get("memory_unconfirmed") or []  # (the older summaries listed memory alone)
     return "\n".join([
         f"Last long campaign (`tools/fuzz.py --minutes {s['seconds'] / 60:.0f} --workers {s['workers']} --seed {s['seed']}`, "
@@ -61,7 +62,7 @@ def fuzz_section() -> str:
         f"| inputs | {s['inputs']} ({s['mutated']} mutated, {s['generated']} generated, {s.get('bytecode', 0)} .ps) |",
         f"| time | {s['seconds']:.0f} s, {s['inputs_per_second']:.1f} inputs/s |",
         f"| findings | {findings} ({s['distinct_findings']} distinct) |",
-        f"| slowest input | {s['slowest_s']:.2f} s: {s['slowest_input']} ({s['slowest_bytes']} bytes) |",
+        f"| slowest input | {s['slowest_s']:.2f} s{alone}: {s['slowest_input']} ({s['slowest_bytes']} bytes) |",
         f"| largest input | {s['largest_input_bytes']} bytes |",
         f"| limits per input | {s['timeout_s']:g} s, {s['memory_mb']} MB; {s['worker_restarts']} worker restarts |",
         *([f"| findings, one line each | {'; '.join(s['finding_lines'])} |"] if s.get("finding_lines") else []),

@@ -84,6 +84,9 @@ def campaign(pool: WorkerPool, *, seed: int, minutes: float | None = None, count
         if progress and inputs % 500 == 0:
             print(f"  {inputs} inputs, {sum(by_class.values())} findings, {time.perf_counter() - started:.0f} s", flush=True)
     seconds = time.perf_counter() - started
+    # the slowest input's time alone too: in a campaign it shares the machine with the other
+    # workers (and whatever else runs), and this machine's speed drifts
+    alone = rerun_alone(pool, slowest[1]).seconds if slowest[1] is not None else 0.0
     return {
         "seed": seed,
         "inputs": inputs,
@@ -100,6 +103,7 @@ def campaign(pool: WorkerPool, *, seed: int, minutes: float | None = None, count
         "slowest_s": round(slowest[0], 3),
         "slowest_input": slowest[1].origin if slowest[1] else "",
         "slowest_bytes": len(slowest[1].data) if slowest[1] else 0,
+        "slowest_alone_s": round(alone, 3),
         "largest_input_bytes": biggest,
         "worker_restarts": pool.restarts,
         "unconfirmed": unconfirmed,
@@ -176,7 +180,8 @@ def report(summary: dict) -> str:
         f"{summary['bytecode']} bytecode) in "
         f"{summary['seconds']:.0f} s on {summary['workers']} worker(s), {summary['inputs_per_second']:.1f}/s, seed {summary['seed']}",
         "findings: " + ", ".join(f"{c} {f[c]}" for c in CLASSES) + f" ({summary['distinct_findings']} distinct)",
-        f"slowest input: {summary['slowest_s']:.2f} s ({summary['slowest_input']}, {summary['slowest_bytes']} bytes); "
+        f"slowest input: {summary['slowest_s']:.2f} s, {summary['slowest_alone_s']:.2f} s alone "
+        f"({summary['slowest_input']}, {summary['slowest_bytes']} bytes); "
         f"largest input {summary['largest_input_bytes']} bytes; limits {summary['timeout_s']:g} s, "
         f"{summary['memory_mb']} MB; worker restarts {summary['worker_restarts']}",
     ]

@@ -44,6 +44,7 @@ def test_a_short_fixed_campaign_finds_nothing(pool):
     summary = fuzz.campaign(pool, seed=20261219, count=800)
     found = summary.pop("found")
     assert summary["inputs"] == 800 and summary["generated"] > 100 and summary["bytecode"] > 40
+    assert 0 < summary["slowest_alone_s"] < 30  # the slowest input, run again alone
     assert not found, "\n".join(f"{o.finding}: {c.origin}: {o.detail[-400:]}" for c, o in found.values())
 
 
