@@ -8,6 +8,8 @@ holds column k), as the checker lays them out.
 
 from __future__ import annotations
 
+import functools
+
 from ... import d3d9_bytecode as bc
 from ... import ir
 from ...front.check import register_count
@@ -32,6 +34,10 @@ _SAMPLERS = {SamplerDim.GENERIC: bc.ParameterType.SAMPLER, SamplerDim.D1: bc.Par
              SamplerDim.CUBE: bc.ParameterType.SAMPLERCUBE}
 
 
+# Remembered: a pure function of the (frozen, hashable) type, asked for every uniform a shader
+# reads; the answer is frozen dataclasses, several to a type, each a slow frozen __init__, and
+# the library's uniforms are a few dozen distinct types.
+@functools.lru_cache(maxsize=1024)
 def ctab_type(t: Type) -> bc.CtabType:
     """D3DX's type description of an HLSL type."""
     if isinstance(t, ArrayType):

@@ -25,6 +25,7 @@ from .asm import (
     Op,
     Src,
     VReg,
+    lanes_reader,
     mask_components,
     src_lanes,
 )
@@ -85,7 +86,8 @@ class _Tokens:
     __slots__ = ("sources", "destinations")
 
     def __init__(self) -> None:
-        self.sources: dict[tuple, int] = {}  # (kind, number, physical swizzle, neg, abs) -> token
+        # (kind, number, virtual swizzle, lanes, source and destination offsets, scalar, neg, abs) -> token
+        self.sources: dict[tuple, int] = {}
         self.destinations: dict[tuple, int] = {}  # (kind, number, physical mask, sat, pp) -> token
 
 
@@ -117,16 +119,23 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
             srcs = srcs[:1]
         scalar = op in SCALAR_OPS
         sources = memo.sources
+        common = lanes_reader(inst)  # the lanes of every source, where one answer serves all (most)
         for i, src in enumerate(srcs):
-            (kind, number), src_offset = _register(src.reg)
-            lanes = src_lanes(inst, i)
-            if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
-                swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
+            reg = src.reg
+            if reg.__class__ is VReg:  # (most operands: _register's first case, without its call)
+                assert reg.phys >= 0, f"{reg!r} was not allocated"
+                kind, number, src_offset = _TEMP, reg.phys, reg.offset
             else:
-                swizzle = _physical(src.swz, lanes, src_offset, dst_offset, scalar, sm3)
-            key = (kind, number, swizzle, src.neg, src.abs)
+                (kind, number), src_offset = _register(reg)
+            lanes = common if common is not None else src_lanes(inst, i)
+            # the whole question as the key: a source met before skips _physical too
+            key = (kind, number, src.swz, lanes, src_offset, dst_offset, scalar, src.neg, src.abs)
             token = sources.get(key)
             if token is None:
+                if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
+                    swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
+                else:
+                    swizzle = _physical(src.swz, lanes, src_offset, dst_offset, scalar, sm3)
                 token = sources[key] = bc.source_token(kind, number, swizzle, _SOURCE_MODIFIER[(src.neg, src.abs)])
             params.append(token)
     return [bc.instruction_token(op, len(params), controls=inst.controls), *params]

@@ -125,9 +125,20 @@ class Pool:
             return None
         patterns = [(0, 1, 2, 3)] if identity else PS2_SWIZZLES if not self.sm3 else None
         if patterns is not None:
+            # each pattern tried on a copy of the slots: every lane's value goes to the slot the
+            # pattern reads it from, which must be free or hold it already (a plain loop, not all()
+            # of a generator calling a helper per lane: ps_2_0 tries up to eight patterns for
+            # every vector literal)
             for p in patterns:
                 trial = list(slots)
-                if all(_take(trial, p[lane], values[lane]) for lane in lanes):
+                for lane in lanes:
+                    k = p[lane]
+                    have = trial[k]
+                    if have is None:
+                        trial[k] = values[lane]
+                    elif have != values[lane]:
+                        break
+                else:
                     slots[:] = trial
                     return p, False
             return None
@@ -152,13 +163,6 @@ class Pool:
             values = tuple(struct.unpack("<f", struct.pack("<I", s if s is not None else 0))[0] for s in slots)
             out.append((number, values))
         return out
-
-
-def _take(slots: list[int | None], k: int, v: int) -> bool:
-    if slots[k] is None:
-        slots[k] = v
-        return True
-    return slots[k] == v
 
 
 def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[int, tuple[float, float, float, float]]]:

@@ -367,10 +367,9 @@ class _Checker:
             elif comps & ~mask:
                 self.problem(inst, f"{bc.register_name(kind, number)}: reads components it was not declared with")
         else:  # ps_2_0 sincos's constants (_plan asks only for them)
-            want = bc.SINCOS_CONST1 if index == 1 else bc.SINCOS_CONST2
+            want = _SINCOS_CONST1 if index == 1 else _SINCOS_CONST2
             have_values = self.const_values.get(number)
-            if have_values is None or tuple(bc.token_float(t) for t in have_values) != tuple(
-                    bc.token_float(bc.float_token(v)) for v in want) or src.swizzle != _IDENTITY:
+            if have_values is None or tuple(bc.token_float(t) for t in have_values) != want or src.swizzle != _IDENTITY:
                 self.problem(inst, f"{bc.register_name(kind, number)} does not hold D3DSINCOSCONST{index}")
 
     def dependency(self, op: bc.Op, plan: _Plan, deps: dict[tuple[int, int], int], rewrites: bool) -> None:
@@ -399,6 +398,9 @@ class _Checker:
                 deps[(dst.number, k)] = value
 
 
+# D3DSINCOSCONST1/2 as the float32 values a def must hold (made once, not at each read of a sincos)
+_SINCOS_CONST1 = tuple(bc.token_float(bc.float_token(v)) for v in bc.SINCOS_CONST1)
+_SINCOS_CONST2 = tuple(bc.token_float(bc.float_token(v)) for v in bc.SINCOS_CONST2)
 _READ, _WRITE_TEMP, _WRITE_OUTSIDE, _WRITE_OUTPUT = "read", "write a temporary", "write outside", "write an output"
 _STATEFUL_READS = frozenset({RT.SAMPLER, RT.TEMP}) | DECLARED_INPUTS  # (and ps_2_0 sincos's constants)
 
