@@ -326,7 +326,7 @@ class Builder:
         fold = FOLD.get(op)
         rule = None if sat else _RULES.get(op)
         if n == 1:  # most calls (two in three over the library): one lane, nothing to share
-            lane = tuple([a[0] for a in args])
+            lane = next(zip(*args, strict=False))  # (a[0] for a in args), without a comprehension frame
             r = _simplify(lane, fold, rule, sat)
             return (r if r is not None else self._lane(op, lane, sat),)
         lanes = list(zip(*args, strict=False))  # as args[i][k] for k < len(args[0])
@@ -371,7 +371,9 @@ class Builder:
         same CSE key, with each operand a replicate or a literal made here (what `source` gives
         one component) instead of through the general paths."""
         homes = self._homes
-        key = (op, tuple([(self._key(c),) if homes else (c,) for c in lane]), sat, 0, None, self.partial)
+        # each operand's key a 1-tuple, as _instruction's are (zip makes them without homes: no
+        # comprehension frame, which Python 3.11 builds at every call)
+        key = (op, tuple([(self._key(c),) for c in lane]) if homes else tuple(zip(lane)), sat, 0, None, self.partial)
         out: list[RegComp] = []  # filed now, filled below: the key is hashed once (see _instruction)
         found = self._cse.setdefault(key, out)
         if found is not out:

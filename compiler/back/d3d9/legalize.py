@@ -28,7 +28,12 @@ def legalize(code: list[Inst], sm3: bool, new_vreg: Callable[[int, bool], VReg])
             # one source, or fewer than two of constant or input registers, breaks no read-port
             # rule (_operands_to_copy's first answers, without its call: most instructions)
             srcs = inst.srcs
-            if len(srcs) < 2 or sum(s.reg.__class__ is Fixed for s in srcs) < 2:
+            fixed = 0
+            if len(srcs) >= 2:
+                for s in srcs:  # (a plain count: a generator's frame costs more than the test)
+                    if s.reg.__class__ is Fixed:
+                        fixed += 1
+            if fixed < 2:
                 out.append(inst)
                 continue
         for index in _operands_to_copy(inst, sm3):

@@ -171,9 +171,12 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
     pool = Pool(free, sm3)
     for inst in code:
         srcs = inst.srcs
-        literal = [i for i, s in enumerate(srcs) if s.reg.__class__ is Lit]
-        if not literal:
+        for s in srcs:  # most instructions read no literal: found without a comprehension's frame
+            if s.reg.__class__ is Lit:
+                break
+        else:
             continue
+        literal = [i for i, s in enumerate(srcs) if s.reg.__class__ is Lit]
         needs, identity, read = [], [], []
         for i in literal:
             lanes = src_lanes(inst, i)  # once: the rewrite below reads the same lanes

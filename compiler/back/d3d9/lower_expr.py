@@ -106,9 +106,10 @@ class Exprs:
     # ------------------------------------------------------------------ selections
     def _Swizzle(self, e: ir.Swizzle):
         base = self.ex(e.base)
+        # (map of the sequence's __getitem__: the components picked without a comprehension frame)
         if isinstance(base, Cond):
-            return Cond(tuple([base.comps[i] for i in e.components]))
-        return tuple([base[i] for i in e.components])
+            return Cond(tuple(map(base.comps.__getitem__, e.components)))
+        return tuple(map(base.__getitem__, e.components))
 
     def _MatrixElements(self, e: ir.MatrixElements):
         base = self.ex(e.base)
