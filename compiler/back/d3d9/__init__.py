@@ -222,8 +222,9 @@ def _over_limits(report: Report, profile: str) -> list[tuple[str, str]]:
 
 def _constants_read(code: list[Inst]) -> set[int]:
     """The float constant registers the code reads (no operand is relatively addressed here)."""
+    const = File.CONST
     return {src.reg.number for inst in code for src in inst.srcs
-            if isinstance(src.reg, Fixed) and src.reg.file is File.CONST}
+            if src.reg.__class__ is Fixed and src.reg.file is const}  # (no isinstance call per operand)
 
 
 def _uniform_registers(module: ir.Module) -> set[int]:

@@ -28,7 +28,7 @@ def legal_swizzle(swz: Sequence[int], lanes: Sequence[int], sm3: bool) -> bool:
     """Whether the lanes can read these components in one source (ps_2_0's short list of swizzles)."""
     if sm3:
         return True
-    return _ps2_legal(tuple(swz[lane] for lane in lanes), tuple(lanes))
+    return _ps2_legal(tuple(map(swz.__getitem__, lanes)), tuple(lanes))  # (map: no generator frame)
 
 
 _LANES = ((), (0,), (0, 1), (0, 1, 2), (0, 1, 2, 3))  # the lanes of an operand read in full, by its length
@@ -379,8 +379,9 @@ class Builder:
         if found is not out:
             return found[0]
         dst = self.vreg(1)
-        srcs = [Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, REPLICATE[c.comp], c.neg, c.abs)
-                for c in lane]
+        srcs = []  # (a loop: a comprehension's frame costs more than its one to three operands)
+        for c in lane:
+            srcs.append(Src(Lit((c, 0.0, 0.0, 0.0))) if isinstance(c, float) else Src(c.reg, REPLICATE[c.comp], c.neg, c.abs))
         self._computed(Inst(op, Dst(dst, 1), srcs, sat, self.partial and op in SATURABLE_OPS, 0, self.span))
         comp = RegComp(dst, 0)
         out.append(comp)

@@ -142,12 +142,13 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
 
 
 def _register(reg: VReg | Fixed | Lit) -> tuple[tuple[int, int], int]:
-    if isinstance(reg, VReg):
+    cls = reg.__class__  # (class tests, not isinstance calls: once per operand; no subclasses)
+    if cls is VReg:
         assert reg.phys >= 0, f"{reg!r} was not allocated"
-        return (_TEMP, reg.phys), reg.offset
-    if isinstance(reg, Lit):
+        return (_TEMP, reg.phys), reg.offset  # type: ignore[union-attr]
+    if cls is Lit:
         raise AssertionError("a literal was not placed in a constant register")
-    return (REGTYPE[reg.file], reg.number), 0
+    return (REGTYPE[reg.file], reg.number), 0  # type: ignore[union-attr]
 
 
 def _dst_token(inst: Inst) -> int:

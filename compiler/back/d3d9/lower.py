@@ -258,8 +258,12 @@ class Lowering(Ops, Exprs, Intrinsics):
     def dead(self) -> bool:
         """Every pixel that reached this point has returned, broken or continued."""
         env = self.env
-        # a list, not a generator: this runs twice per statement over a few flags
-        return any([env.get(k) is True for k in self._flags])
+        # a plain loop, not any() of a comprehension: this runs twice per statement over a few
+        # flags, and a comprehension's frame costs more than the tests
+        for k in self._flags:  # noqa: SIM110
+            if env.get(k) is True:
+                return True
+        return False
 
     def set_var(self, var_key: object, value: Value) -> None:
         """An assignment: pixels a flag has stopped keep the old value."""

@@ -57,7 +57,7 @@ class Exprs:
 
     def num(self, e: ir.Expr) -> Num:
         v = self.ex(e)
-        return self.bool_number(v) if isinstance(v, Cond) else v
+        return self.bool_number(v) if v.__class__ is Cond else v  # (Cond has no subclass: no isinstance call)
 
     def cond(self, e: ir.Expr) -> Cond:
         v = self.ex(e)
@@ -92,7 +92,7 @@ class Exprs:
             return Agg(tuple(items))
         if _kind(t) is _BOOL:
             return Cond(tuple(bool(v) for v in values))
-        return tuple([f32(float(v)) for v in values])
+        return tuple(map(f32, map(float, values)))  # (map: no comprehension frame)
 
     def _VarRef(self, e: ir.VarRef):
         # a variable assigned already (most reads): its value, without var_value's other checks

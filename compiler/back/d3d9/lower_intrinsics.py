@@ -504,9 +504,10 @@ class Intrinsics:
 
     def _plain(self, comps: list[Comp]) -> list[Comp]:
         """Texture coordinates take no source modifiers: negated parts are computed first."""
-        if any(isinstance(x, RegComp) and (x.neg or x.abs) for x in comps):
-            reg = self.b.gather(comps, aligned=True)
-            return [RegComp(reg, k) for k in range(len(comps))]
+        for x in comps:  # (a loop, not any() of a generator: most coordinates have no modifier)
+            if isinstance(x, RegComp) and (x.neg or x.abs):
+                reg = self.b.gather(comps, aligned=True)
+                return [RegComp(reg, k) for k in range(len(comps))]
         return comps
 
 

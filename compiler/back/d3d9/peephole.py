@@ -454,11 +454,12 @@ def _index(code: list[Inst]) -> tuple[dict[int, int], dict[int, int], list[int]]
     n = 0
     for at, inst in enumerate(code):
         dst = inst.dst
-        if dst is not None and isinstance(dst.reg, VReg):
+        # (class tests, not isinstance calls: this runs for every operand, and VReg has no subclass)
+        if dst is not None and dst.reg.__class__ is VReg:
             vid = dst.reg.id
             defs[vid] = at if vid not in defs else -1
         for src in inst.srcs:
-            if isinstance(src.reg, VReg):
+            if src.reg.__class__ is VReg:
                 vid = src.reg.id
                 readers[vid] = readers.get(vid, 0) + 1
         n += inst.op in FLOW_OPS

@@ -234,7 +234,11 @@ def _level(writes: list[Inst], level: dict[int, int], register: int, partial: bo
                 order = max(order, register + 1)
             result = max(result, order)
         else:
-            result = max([result] + [level.get(s.reg.id, -1) for s in inst.srcs if isinstance(s.reg, VReg)])
+            for s in inst.srcs:  # (a loop, not max of a comprehension: no frame per write)
+                if s.reg.__class__ is VReg:
+                    value = level.get(s.reg.id, -1)
+                    if value > result:
+                        result = value
     return result
 
 
