@@ -65,6 +65,29 @@ def test_the_validator_refuses_an_arithmetic_instruction_reading_a_bool_register
     assert any("b0 is read only by flow control" in p for p in report.problems), report.problems
 
 
+# mov r1.x, c0.x; mov oC0, r1: r1's y, z and w are read but never written
+READ_UNWRITTEN = bc.pack_tokens([
+    bc.version_token("ps_3_0"),
+    bc.instruction_token(bc.Op.MOV, 2), bc.destination_token(bc.RegType.TEMP, 1, 0x1, 0),
+    bc.source_token(bc.RegType.CONST, 0, (0, 0, 0, 0), 0),
+    bc.instruction_token(bc.Op.MOV, 2), bc.destination_token(bc.RegType.COLOROUT, 0, 0xF, 0),
+    bc.source_token(bc.RegType.TEMP, 1, (0, 1, 2, 3), 0), bc.END_TOKEN])
+
+
+def test_the_validator_refuses_a_read_of_temporary_components_never_written_and_counts_the_register():
+    report = validate(READ_UNWRITTEN)
+    assert report.problems == ["#1 mov: r1: reads a component never written before"]
+    assert report.temporaries == 2  # r0 and r1: the highest temporary used, counted from r0
+
+
+def test_the_validator_passes_a_read_of_a_temporary_written_before():
+    written = READ_UNWRITTEN.replace(bc.destination_token(bc.RegType.TEMP, 1, 0x1, 0).to_bytes(4, "little"),
+                                     bc.destination_token(bc.RegType.TEMP, 1, 0xF, 0).to_bytes(4, "little"))
+    report = validate(written)
+    assert report.ok, report.problems
+    assert report.temporaries == 2
+
+
 def test_bytes_the_validator_refuses_are_not_shipped_but_refused_with_the_problem():
     refused = refusals(validate(CMP_OF_B0), "ps_3_0")
     assert [code for code, _ in refused] == [E_INVALID_CODE]

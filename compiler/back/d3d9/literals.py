@@ -169,6 +169,7 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
     """Rewrite every literal source into a constant register with a swizzle; returns the defs.
     Raises ConstantsExhausted when the free registers run out."""
     pool = Pool(free, sm3)
+    registers: dict[int, Fixed] = {}  # one Fixed per constant register: equal operands, one object
     for inst in code:
         srcs = inst.srcs
         for s in srcs:  # most instructions read no literal: found without a comprehension's frame
@@ -190,7 +191,10 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
         for i, lanes, (number, swz, neg) in zip(literal, read, placed, strict=True):
             src = srcs[i]
             assert legal_swizzle(swz, lanes, sm3)
-            srcs[i] = Src(Fixed(_CONST, number), swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
+            reg = registers.get(number)
+            if reg is None:
+                reg = registers[number] = Fixed(_CONST, number)
+            srcs[i] = Src(reg, swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
     return pool.defs()
 
 

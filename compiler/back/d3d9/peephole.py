@@ -187,7 +187,8 @@ def merge_lanes(code: list[Inst], sm3: bool) -> list[Inst]:
     writes `float3(c.r * s, c.g * s, c.b * s)`."""
     out: list[Inst] = []
     for inst in code:
-        merged = _merged(out[-1], inst, sm3) if out else None
+        # (_merged's first test here: most neighbours differ in opcode, and need no call)
+        merged = _merged(out[-1], inst, sm3) if out and out[-1].op is inst.op else None
         if merged is None:
             out.append(inst)
         else:

@@ -331,7 +331,15 @@ class _Checker:
                 continue
             what = step[0]
             if what is _READ:
-                self.source(inst, plan.srcs, step[1], step[2])
+                src = plan.srcs[step[1]]
+                if src.kind == _TEMP:  # a temporary (most reads) is checked here, without a call
+                    number = src.number
+                    if number > self.max_temp:
+                        self.max_temp = number
+                    if step[2] & ~self.written.get(number, 0):
+                        self.problem(inst, f"{bc.register_name(src.kind, number)}: reads a component never written before")
+                else:
+                    self.source(inst, plan.srcs, step[1], step[2])
             elif what is _WRITE_TEMP:
                 number = step[1]
                 if number > self.max_temp:
@@ -348,18 +356,14 @@ class _Checker:
 
     def source(self, inst: _Inst, srcs: tuple[bc.Parameter, ...], index: int, comps: int) -> None:
         """The rules of a source operand that depend on what came before it (`comps`: the
-        components it reads, as a mask); _operand_rules has the others."""
+        components it reads, as a mask); _operand_rules has the others, and `steps` those of a
+        temporary (read before it is written)."""
         src = srcs[index]
         kind = src.kind
         number = src.number
         if kind == _SAMPLER:
             if (kind, number) not in self.declared:
                 self.problem(inst, f"{bc.register_name(kind, number)} is not declared")
-        elif kind == _TEMP:
-            if number > self.max_temp:
-                self.max_temp = number
-            if comps & ~self.written.get(number, 0):
-                self.problem(inst, f"{bc.register_name(kind, number)}: reads a component never written before")
         elif kind in DECLARED_INPUTS:
             mask = self.declared.get((kind, number))
             if mask is None:
