@@ -25,7 +25,6 @@ from .asm import (
     Op,
     Src,
     VReg,
-    lanes_reader,
     mask_components,
     src_lanes,
 )
@@ -86,8 +85,7 @@ class _Tokens:
     __slots__ = ("sources", "destinations")
 
     def __init__(self) -> None:
-        # (kind, number, virtual swizzle, lanes, source and destination offsets, scalar, neg, abs) -> token
-        self.sources: dict[tuple, int] = {}
+        self.sources: dict[tuple, int] = {}  # (kind, number, physical swizzle, neg, abs) -> token
         self.destinations: dict[tuple, int] = {}  # (kind, number, physical mask, sat, pp) -> token
 
 
@@ -119,36 +117,28 @@ def instruction_tokens(inst: Inst, sm3: bool, memo: _Tokens | None = None) -> li
             srcs = srcs[:1]
         scalar = op in SCALAR_OPS
         sources = memo.sources
-        common = lanes_reader(inst)  # the lanes of every source, where one answer serves all (most)
         for i, src in enumerate(srcs):
-            reg = src.reg
-            if reg.__class__ is VReg:  # (most operands: _register's first case, without its call)
-                assert reg.phys >= 0, f"{reg!r} was not allocated"
-                kind, number, src_offset = _TEMP, reg.phys, reg.offset
+            (kind, number), src_offset = _register(src.reg)
+            lanes = src_lanes(inst, i)
+            if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
+                swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
             else:
-                (kind, number), src_offset = _register(reg)
-            lanes = common if common is not None else src_lanes(inst, i)
-            # the whole question as the key: a source met before skips _physical too
-            key = (kind, number, src.swz, lanes, src_offset, dst_offset, scalar, src.neg, src.abs)
+                swizzle = _physical(src.swz, lanes, src_offset, dst_offset, scalar, sm3)
+            key = (kind, number, swizzle, src.neg, src.abs)
             token = sources.get(key)
             if token is None:
-                if len(lanes) == 4 and not src_offset and not dst_offset and not scalar:
-                    swizzle = src.swz  # every lane read, nothing moved (_physical's first case, without its call)
-                else:
-                    swizzle = _physical(src.swz, lanes, src_offset, dst_offset, scalar, sm3)
                 token = sources[key] = bc.source_token(kind, number, swizzle, _SOURCE_MODIFIER[(src.neg, src.abs)])
             params.append(token)
     return [bc.instruction_token(op, len(params), controls=inst.controls), *params]
 
 
 def _register(reg: VReg | Fixed | Lit) -> tuple[tuple[int, int], int]:
-    cls = reg.__class__  # (class tests, not isinstance calls: once per operand; no subclasses)
-    if cls is VReg:
+    if isinstance(reg, VReg):
         assert reg.phys >= 0, f"{reg!r} was not allocated"
-        return (_TEMP, reg.phys), reg.offset  # type: ignore[union-attr]
-    if cls is Lit:
+        return (_TEMP, reg.phys), reg.offset
+    if isinstance(reg, Lit):
         raise AssertionError("a literal was not placed in a constant register")
-    return (REGTYPE[reg.file], reg.number), 0  # type: ignore[union-attr]
+    return (REGTYPE[reg.file], reg.number), 0
 
 
 def _dst_token(inst: Inst) -> int:

@@ -92,7 +92,7 @@ class Exprs:
             return Agg(tuple(items))
         if _kind(t) is _BOOL:
             return Cond(tuple(bool(v) for v in values))
-        return tuple(map(f32, map(float, values)))  # (map: no comprehension frame)
+        return tuple([f32(float(v)) for v in values])
 
     def _VarRef(self, e: ir.VarRef):
         # a variable assigned already (most reads): its value, without var_value's other checks
@@ -106,10 +106,9 @@ class Exprs:
     # ------------------------------------------------------------------ selections
     def _Swizzle(self, e: ir.Swizzle):
         base = self.ex(e.base)
-        # (map of the sequence's __getitem__: the components picked without a comprehension frame)
         if isinstance(base, Cond):
-            return Cond(tuple(map(base.comps.__getitem__, e.components)))
-        return tuple(map(base.__getitem__, e.components))
+            return Cond(tuple([base.comps[i] for i in e.components]))
+        return tuple([base[i] for i in e.components])
 
     def _MatrixElements(self, e: ir.MatrixElements):
         base = self.ex(e.base)
