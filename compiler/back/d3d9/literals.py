@@ -172,7 +172,7 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
     registers: dict[int, Fixed] = {}  # one Fixed per constant register: equal operands, one object
     for inst in code:
         srcs = inst.srcs
-        for s in srcs:  # most instructions read no literal: found without a comprehension's frame
+        for s in srcs:  # most instructions read no literal: a loop finds that without building a list
             if s.reg.__class__ is Lit:
                 break
         else:

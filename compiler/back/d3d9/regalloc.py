@@ -234,7 +234,7 @@ def _level(writes: list[Inst], level: dict[int, int], register: int, partial: bo
                 order = max(order, register + 1)
             result = max(result, order)
         else:
-            for s in inst.srcs:  # (a loop, not max of a comprehension: no frame per write)
+            for s in inst.srcs:  # (a loop, not max() of a list built per write)
                 if s.reg.__class__ is VReg:
                     value = level.get(s.reg.id, -1)
                     if value > result:
