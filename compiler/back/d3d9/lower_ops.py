@@ -157,7 +157,7 @@ class Ops:
     # ------------------------------------------------------------------ division
     def reciprocal(self, v: Num) -> Num:
         computed = self.b.scalars(Op.RCP, v)
-        return tuple(f32(1.0 / c) if is_literal(c) and c != 0 else r for c, r in zip(v, computed, strict=True))  # type: ignore[operator]
+        return tuple([f32(1.0 / c) if is_literal(c) and c != 0 else r for c, r in zip(v, computed, strict=True)])  # type: ignore[operator]
 
     def divide(self, a: Num, b: Num) -> Num:
         """a / b: by a literal a multiplication by its reciprocal, else rcp per component and a mul."""

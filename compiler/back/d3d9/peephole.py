@@ -578,9 +578,9 @@ def _retargeted(op_inst: Inst, mov: Inst, sm3: bool) -> Inst | None:
     t_mask = op_inst.dst.mask
     mapping: dict[int, int] = {}  # destination component of the mov -> component of t it copies
     for k in mask_components(mov.dst.mask):
-        mapping[k] = mov.srcs[0].swz[k]
-    if any(not t_mask >> c & 1 for c in mapping.values()):
-        return None
+        c = mapping[k] = mov.srcs[0].swz[k]
+        if not t_mask >> c & 1:  # the mov copies a component op_inst does not write
+            return None
     target = mov.dst.reg
     policy = lanes_of(op_inst.op)
     if op_inst.op in POSITIONAL_RESULT_OPS:
@@ -646,7 +646,10 @@ def fuse_mad(code: list[Inst], sm3: bool, index: tuple) -> int:
             if mul.op is not _MUL or mul.sat or d_at in removed or _between_flow(flow, d_at, at):
                 continue
             lanes = mask_components(add.dst.mask)
-            if any(not mul.dst.mask >> s.swz[k] & 1 for k in lanes):
+            read = 0  # the components of t the add reads, as a mask (no generator: once per add)
+            for k in lanes:
+                read |= 1 << s.swz[k]
+            if read & ~mul.dst.mask:
                 continue
             a, b = mul.srcs
             new_a = _compose(a, s, lanes, negate=s.neg)
