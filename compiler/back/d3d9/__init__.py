@@ -164,7 +164,8 @@ def _emit(module: ir.Module, bounds: dict, diags: Diagnostics, creator: str, pro
             diags.error(code, message, span)  # type: ignore[arg-type]
         return None
     constants = len({number for file, number in read if file is File.CONST} | {n for n, _ in defs})
-    spans = tuple((inst.span, bc.OPS[inst.op].slots) for inst in code)
+    ops = bc.OPS
+    spans = tuple([(inst.span, ops[inst.op].slots) for inst in code])  # (a list: a generator is slower)
     return D3D9Shader(profile, data, report, constants, spans, tuple(code), tuple(defs))
 
 

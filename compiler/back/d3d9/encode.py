@@ -54,7 +54,7 @@ def encode(profile: str, code: list[Inst], decls: Declarations, ctab: list[int])
     tokens = [bc.version_token(profile), *ctab]
     for number, values in decls.defs:
         tokens += [bc.instruction_token(Op.DEF, 5), bc.destination_token(bc.RegType.CONST, number),
-                   *(bc.float_token(v) for v in values)]
+                   *map(bc.float_token, values)]
     for number, ints in decls.defis:
         tokens += [bc.instruction_token(Op.DEFI, 5), bc.destination_token(bc.RegType.CONSTINT, number),
                    *(i & 0xFFFFFFFF for i in ints)]

@@ -22,6 +22,8 @@ class ConstantsExhausted(Exception):
 
 _FLOAT = struct.Struct("<f")
 _UINT = struct.Struct("<I")
+_FLOAT4 = struct.Struct("<4f")
+_UINT4 = struct.Struct("<4I")
 
 
 def float32_bits(v: float) -> int:
@@ -160,7 +162,8 @@ class Pool:
     def defs(self) -> list[tuple[int, tuple[float, float, float, float]]]:
         out = []
         for number, slots in sorted(self.regs):
-            values = tuple(struct.unpack("<f", struct.pack("<I", s if s is not None else 0))[0] for s in slots)
+            # the register's four bit patterns as float32 values at once (one pack, not one per slot)
+            values = _FLOAT4.unpack(_UINT4.pack(*[s if s is not None else 0 for s in slots]))
             out.append((number, values))
         return out
 
