@@ -164,7 +164,8 @@ def _emit(module: ir.Module, bounds: dict, diags: Diagnostics, creator: str, pro
             diags.error(code, message, span)  # type: ignore[arg-type]
         return None
     constants = len({number for file, number in read if file is File.CONST} | {n for n, _ in defs})
-    spans = tuple((inst.span, bc.OPS[inst.op].slots) for inst in code)
+    ops = bc.OPS
+    spans = tuple([(inst.span, ops[inst.op].slots) for inst in code])  # (a list: a generator is slower)
     return D3D9Shader(profile, data, report, constants, spans, tuple(code), tuple(defs))
 
 
@@ -222,8 +223,9 @@ def _over_limits(report: Report, profile: str) -> list[tuple[str, str]]:
 
 def _constants_read(code: list[Inst]) -> set[int]:
     """The float constant registers the code reads (no operand is relatively addressed here)."""
+    const = File.CONST
     return {src.reg.number for inst in code for src in inst.srcs
-            if isinstance(src.reg, Fixed) and src.reg.file is File.CONST}
+            if src.reg.__class__ is Fixed and src.reg.file is const}  # (no isinstance call per operand)
 
 
 def _uniform_registers(module: ir.Module) -> set[int]:

@@ -22,6 +22,8 @@ class ConstantsExhausted(Exception):
 
 _FLOAT = struct.Struct("<f")
 _UINT = struct.Struct("<I")
+_FLOAT4 = struct.Struct("<4f")
+_UINT4 = struct.Struct("<4I")
 
 
 def float32_bits(v: float) -> int:
@@ -125,9 +127,20 @@ class Pool:
             return None
         patterns = [(0, 1, 2, 3)] if identity else PS2_SWIZZLES if not self.sm3 else None
         if patterns is not None:
+            # each pattern tried on a copy of the slots: every lane's value goes to the slot the
+            # pattern reads it from, which must be free or hold it already (a plain loop, not all()
+            # of a generator calling a helper per lane: ps_2_0 tries up to eight patterns for
+            # every vector literal)
             for p in patterns:
                 trial = list(slots)
-                if all(_take(trial, p[lane], values[lane]) for lane in lanes):
+                for lane in lanes:
+                    k = p[lane]
+                    have = trial[k]
+                    if have is None:
+                        trial[k] = values[lane]
+                    elif have != values[lane]:
+                        break
+                else:
                     slots[:] = trial
                     return p, False
             return None
@@ -149,27 +162,25 @@ class Pool:
     def defs(self) -> list[tuple[int, tuple[float, float, float, float]]]:
         out = []
         for number, slots in sorted(self.regs):
-            values = tuple(struct.unpack("<f", struct.pack("<I", s if s is not None else 0))[0] for s in slots)
+            # the register's four bit patterns as float32 values at once (one pack, not one per slot)
+            values = _FLOAT4.unpack(_UINT4.pack(*[s if s is not None else 0 for s in slots]))
             out.append((number, values))
         return out
-
-
-def _take(slots: list[int | None], k: int, v: int) -> bool:
-    if slots[k] is None:
-        slots[k] = v
-        return True
-    return slots[k] == v
 
 
 def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[int, tuple[float, float, float, float]]]:
     """Rewrite every literal source into a constant register with a swizzle; returns the defs.
     Raises ConstantsExhausted when the free registers run out."""
     pool = Pool(free, sm3)
+    registers: dict[int, Fixed] = {}  # one Fixed per constant register: equal operands, one object
     for inst in code:
         srcs = inst.srcs
-        literal = [i for i, s in enumerate(srcs) if s.reg.__class__ is Lit]
-        if not literal:
+        for s in srcs:  # most instructions read no literal: a loop finds that without building a list
+            if s.reg.__class__ is Lit:
+                break
+        else:
             continue
+        literal = [i for i, s in enumerate(srcs) if s.reg.__class__ is Lit]
         needs, identity, read = [], [], []
         for i in literal:
             lanes = src_lanes(inst, i)  # once: the rewrite below reads the same lanes
@@ -183,7 +194,10 @@ def place_literals(code: list[Inst], free: list[int], sm3: bool) -> list[tuple[i
         for i, lanes, (number, swz, neg) in zip(literal, read, placed, strict=True):
             src = srcs[i]
             assert legal_swizzle(swz, lanes, sm3)
-            srcs[i] = Src(Fixed(_CONST, number), swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
+            reg = registers.get(number)
+            if reg is None:
+                reg = registers[number] = Fixed(_CONST, number)
+            srcs[i] = Src(reg, swz, src.neg != neg, src.abs)  # type: ignore[arg-type]
     return pool.defs()
 
 

@@ -57,7 +57,7 @@ class Exprs:
 
     def num(self, e: ir.Expr) -> Num:
         v = self.ex(e)
-        return self.bool_number(v) if isinstance(v, Cond) else v
+        return self.bool_number(v) if v.__class__ is Cond else v  # (Cond has no subclass: no isinstance call)
 
     def cond(self, e: ir.Expr) -> Cond:
         v = self.ex(e)

@@ -187,7 +187,8 @@ def merge_lanes(code: list[Inst], sm3: bool) -> list[Inst]:
     writes `float3(c.r * s, c.g * s, c.b * s)`."""
     out: list[Inst] = []
     for inst in code:
-        merged = _merged(out[-1], inst, sm3) if out else None
+        # (_merged's first test here: most neighbours differ in opcode, and need no call)
+        merged = _merged(out[-1], inst, sm3) if out and out[-1].op is inst.op else None
         if merged is None:
             out.append(inst)
         else:
@@ -454,11 +455,12 @@ def _index(code: list[Inst]) -> tuple[dict[int, int], dict[int, int], list[int]]
     n = 0
     for at, inst in enumerate(code):
         dst = inst.dst
-        if dst is not None and isinstance(dst.reg, VReg):
+        # (class tests, not isinstance calls: this runs for every operand, and VReg has no subclass)
+        if dst is not None and dst.reg.__class__ is VReg:
             vid = dst.reg.id
             defs[vid] = at if vid not in defs else -1
         for src in inst.srcs:
-            if isinstance(src.reg, VReg):
+            if src.reg.__class__ is VReg:
                 vid = src.reg.id
                 readers[vid] = readers.get(vid, 0) + 1
         n += inst.op in FLOW_OPS
@@ -576,9 +578,9 @@ def _retargeted(op_inst: Inst, mov: Inst, sm3: bool) -> Inst | None:
     t_mask = op_inst.dst.mask
     mapping: dict[int, int] = {}  # destination component of the mov -> component of t it copies
     for k in mask_components(mov.dst.mask):
-        mapping[k] = mov.srcs[0].swz[k]
-    if any(not t_mask >> c & 1 for c in mapping.values()):
-        return None
+        c = mapping[k] = mov.srcs[0].swz[k]
+        if not t_mask >> c & 1:  # the mov copies a component op_inst does not write
+            return None
     target = mov.dst.reg
     policy = lanes_of(op_inst.op)
     if op_inst.op in POSITIONAL_RESULT_OPS:
@@ -644,7 +646,10 @@ def fuse_mad(code: list[Inst], sm3: bool, index: tuple) -> int:
             if mul.op is not _MUL or mul.sat or d_at in removed or _between_flow(flow, d_at, at):
                 continue
             lanes = mask_components(add.dst.mask)
-            if any(not mul.dst.mask >> s.swz[k] & 1 for k in lanes):
+            read = 0  # the components of t the add reads, as a mask (no generator: once per add)
+            for k in lanes:
+                read |= 1 << s.swz[k]
+            if read & ~mul.dst.mask:
                 continue
             a, b = mul.srcs
             new_a = _compose(a, s, lanes, negate=s.neg)

@@ -331,7 +331,15 @@ class _Checker:
                 continue
             what = step[0]
             if what is _READ:
-                self.source(inst, plan.srcs, step[1], step[2])
+                src = plan.srcs[step[1]]
+                if src.kind == _TEMP:  # a temporary (most reads) is checked here, without a call
+                    number = src.number
+                    if number > self.max_temp:
+                        self.max_temp = number
+                    if step[2] & ~self.written.get(number, 0):
+                        self.problem(inst, f"{bc.register_name(src.kind, number)}: reads a component never written before")
+                else:
+                    self.source(inst, plan.srcs, step[1], step[2])
             elif what is _WRITE_TEMP:
                 number = step[1]
                 if number > self.max_temp:
@@ -348,18 +356,14 @@ class _Checker:
 
     def source(self, inst: _Inst, srcs: tuple[bc.Parameter, ...], index: int, comps: int) -> None:
         """The rules of a source operand that depend on what came before it (`comps`: the
-        components it reads, as a mask); _operand_rules has the others."""
+        components it reads, as a mask); _operand_rules has the others, and `steps` those of a
+        temporary (read before it is written)."""
         src = srcs[index]
         kind = src.kind
         number = src.number
         if kind == _SAMPLER:
             if (kind, number) not in self.declared:
                 self.problem(inst, f"{bc.register_name(kind, number)} is not declared")
-        elif kind == _TEMP:
-            if number > self.max_temp:
-                self.max_temp = number
-            if comps & ~self.written.get(number, 0):
-                self.problem(inst, f"{bc.register_name(kind, number)}: reads a component never written before")
         elif kind in DECLARED_INPUTS:
             mask = self.declared.get((kind, number))
             if mask is None:
@@ -367,10 +371,9 @@ class _Checker:
             elif comps & ~mask:
                 self.problem(inst, f"{bc.register_name(kind, number)}: reads components it was not declared with")
         else:  # ps_2_0 sincos's constants (_plan asks only for them)
-            want = bc.SINCOS_CONST1 if index == 1 else bc.SINCOS_CONST2
+            want = _SINCOS_CONST1 if index == 1 else _SINCOS_CONST2
             have_values = self.const_values.get(number)
-            if have_values is None or tuple(bc.token_float(t) for t in have_values) != tuple(
-                    bc.token_float(bc.float_token(v)) for v in want) or src.swizzle != _IDENTITY:
+            if have_values is None or tuple(bc.token_float(t) for t in have_values) != want or src.swizzle != _IDENTITY:
                 self.problem(inst, f"{bc.register_name(kind, number)} does not hold D3DSINCOSCONST{index}")
 
     def dependency(self, op: bc.Op, plan: _Plan, deps: dict[tuple[int, int], int], rewrites: bool) -> None:
@@ -399,6 +402,9 @@ class _Checker:
                 deps[(dst.number, k)] = value
 
 
+# D3DSINCOSCONST1/2 as the float32 values a def must hold (made once, not at each read of a sincos)
+_SINCOS_CONST1 = tuple(bc.token_float(bc.float_token(v)) for v in bc.SINCOS_CONST1)
+_SINCOS_CONST2 = tuple(bc.token_float(bc.float_token(v)) for v in bc.SINCOS_CONST2)
 _READ, _WRITE_TEMP, _WRITE_OUTSIDE, _WRITE_OUTPUT = "read", "write a temporary", "write outside", "write an output"
 _STATEFUL_READS = frozenset({RT.SAMPLER, RT.TEMP}) | DECLARED_INPUTS  # (and ps_2_0 sincos's constants)
 
