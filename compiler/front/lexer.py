@@ -90,19 +90,19 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
         space_before = start != at
         at = end
         if g == _ID:
-            append(Token(ident, text[start:end], Span(file, start, end), None, "", space_before))
+            append(Token(ident, text[start:end], file, start, end, None, "", space_before))
         elif g == _PUN:
             p = text[start:end]
             if p == "#" and len(out) == line_begin:
-                append(Token(hash_, p, Span(file, start, end), None, "", space_before))
+                append(Token(hash_, p, file, start, end, None, "", space_before))
                 keep_line_end = keep_line_end or directive_lines
             else:
-                append(Token(punct, p, Span(file, start, end), None, "", space_before))
+                append(Token(punct, p, file, start, end, None, "", space_before))
         elif g == _NL:
             if not keep_line_end and directive_lines and len(diags) != reported:
                 every_line = keep_line_end = True  # from the first diagnostic on, every line end
             if keep_line_end:
-                append(Token(newline, "\n", Span(file, start, end)))
+                append(Token(newline, "\n", file, start, end))
                 keep_line_end = every_line
             line_begin = len(out)
         elif g == _NUM:
@@ -114,7 +114,7 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
             if bad:
                 message = f"invalid suffix '{literal[-bad:]}' on numeric literal"
                 diags.error("X3000", message, Span(file, end - bad, end))
-            append(Token(kind, literal, Span(file, start, end), value, suffix, space_before))
+            append(Token(kind, literal, file, start, end, value, suffix, space_before))
         elif g == _SPACE:
             at = -1
         elif g == _BLOCK:
@@ -127,7 +127,7 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
                     if not keep_line_end and directive_lines and len(diags) != reported:
                         every_line = keep_line_end = True  # (as at a line end of its own)
                     if keep_line_end:
-                        append(Token(newline, "\n", Span(file, j, j + 1)))
+                        append(Token(newline, "\n", file, j, j + 1))
                         keep_line_end = every_line
                     line_begin = len(out)  # a '#' after it may start a directive
                     j = text.find("\n", j + 1, end)
@@ -135,12 +135,12 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
         elif g == _STR:
             body = text[start:end]
             if end - start >= 2 and body[-1] == '"' and not _escaped_quote(body):
-                append(Token(TokenKind.STRING, body, Span(file, start, end), body[1:-1], "", space_before))
+                append(Token(TokenKind.STRING, body, file, start, end, body[1:-1], "", space_before))
             else:
                 if body.endswith("\\") and end == n and _escaped_quote(body + '"'):
                     end += 1  # a backslash at the very end escapes the end of the text
                 diags.error("X1003", "unterminated string literal", Span(file, start, min(end, n)))
-                append(Token(TokenKind.STRING, body, Span(file, start, end), body[1:], "", space_before))
+                append(Token(TokenKind.STRING, body, file, start, end, body[1:], "", space_before))
         elif g == _CHAR:  # character literals: not HLSL, but a clear error beats a cascade
             diags.error("X3000", "character literals are not supported in HLSL", Span(file, start, end))
             line_begin = -1
@@ -151,7 +151,7 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
             shown = repr(ch) if ch.isprintable() else f"U+{ord(ch):04X}"
             diags.error("X3000", f"unexpected character {shown}", Span(file, start, end))
             line_begin = -1
-    append(Token(TokenKind.EOF, "", Span(file, n, n)))
+    append(Token(TokenKind.EOF, "", file, n, n))
     return out
 
 

@@ -172,7 +172,7 @@ class _Parser:
             if last is None:
                 return []
             end = last.span.end
-            out.append(Token(_EOF, "", Span(last.span.file, end, end)))
+            out.append(Token(_EOF, "", last.file, end, end))
         return out
 
     def _declare_type(self, name: str) -> None:
@@ -543,8 +543,8 @@ class _Parser:
                 if not self.toks_copied:  # the caller's tokens stay as they were
                     self.toks, self.toks_copied = list(self.toks), True
                 self.toks[self.pos : self.pos + 1] = [
-                    Token(_PUNCT, ">", Span(s.file, s.start, s.start + 1, s.expanded_from), space_before=t.space_before),
-                    Token(_PUNCT, "=", Span(s.file, s.start + 1, s.end, s.expanded_from)),
+                    Token(_PUNCT, ">", s.file, s.start, s.start + 1, space_before=t.space_before, expanded_from=s.expanded_from),
+                    Token(_PUNCT, "=", s.file, s.start + 1, s.end, expanded_from=s.expanded_from),
                 ]
                 t = self.toks[self.pos]
             if t.text == ">":

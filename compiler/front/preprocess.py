@@ -24,7 +24,7 @@ from ..diagnostics import Diagnostic, Diagnostics
 from ..encoding import W_ENCODING_ASSUMED, Decoded, DecodeError, decode
 from ..source import SourceFile, Span
 from .lexer import tokenize
-from .tokens import Token, TokenKind
+from .tokens import Token, TokenKind, token_at
 
 UNKNOWN_DIRECTIVE = "SZ1001"
 UNMATCHED_CONDITIONAL = "SZ1002"  # #else / #elif / #endif without #if
@@ -566,7 +566,7 @@ class _Preprocessor:
         new = SourceFile(name, "", line_delta=operands[0].value - next_line, physical=physical)
         for k in range(j, len(toks)):  # the rest of the file now reports through the view
             t = toks[k]
-            toks[k] = Token(t.kind, t.text, Span(new, t.span.start, t.span.end), t.value, t.suffix, t.space_before)
+            toks[k] = Token(t.kind, t.text, new, t.start, t.end, t.value, t.suffix, t.space_before)
         return new
 
     # ------------------------------------------------------------------ #if expressions
@@ -642,7 +642,7 @@ class _Preprocessor:
                 new = _int_token(root.line, tok.span)
             else:
                 quoted = '"' + _escape(root.file.name) + '"'
-                new = Token(TokenKind.STRING, quoted, tok.span, root.file.name, "", tok.space_before)
+                new = token_at(TokenKind.STRING, quoted, tok, root.file.name, "", tok.space_before)
             pending.append((new, hide))
             return True
         if len(hide) >= MAX_EXPANSION_DEPTH:
@@ -875,7 +875,7 @@ class _Preprocessor:
             )
             return left
         t = toks[0]
-        return Token(t.kind, t.text, span, t.value, t.suffix, left.space_before)
+        return token_at(t.kind, t.text, span, t.value, t.suffix, left.space_before)
 
 
 class _ExprParser:
@@ -1010,8 +1010,7 @@ def _file_key(file: SourceFile) -> str:
 
 def _respan(tok: Token, use: Span) -> Token:
     """A macro-body token as it comes out of one expansion: body position, use site attached."""
-    s = tok.span
-    return Token(tok.kind, tok.text, Span(s.file, s.start, s.end, use), tok.value, tok.suffix, tok.space_before)
+    return Token(tok.kind, tok.text, tok.file, tok.start, tok.end, tok.value, tok.suffix, tok.space_before, use)
 
 
 def _placed(result: list[Item], name: Token) -> list[Item]:
@@ -1030,11 +1029,11 @@ def _span_in(first: Token, last: Token, use: Span) -> Span:
 def _with_space(tok: Token, space: bool) -> Token:
     if tok.space_before == space:
         return tok
-    return Token(tok.kind, tok.text, tok.span, tok.value, tok.suffix, space)
+    return Token(tok.kind, tok.text, tok.file, tok.start, tok.end, tok.value, tok.suffix, space, tok.expanded_from)
 
 
 def _int_token(value: int, span: Span) -> Token:
-    return Token(TokenKind.INT, str(value), span, value, "", True)
+    return token_at(TokenKind.INT, str(value), span, value, "", True)
 
 
 def _escape(text: str) -> str:
@@ -1048,7 +1047,7 @@ def _stringize(arg: list[Item], span: Span, space: bool) -> Token:
             parts.append(" ")
         parts.append(_escape(t.text) if t.kind is TokenKind.STRING else t.text)
     inner = "".join(parts)
-    return Token(TokenKind.STRING, f'"{inner}"', span, inner, "", space)
+    return token_at(TokenKind.STRING, f'"{inner}"', span, inner, "", space)
 
 
 def _raw_text(toks: list[Token]) -> str:

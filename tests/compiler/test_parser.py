@@ -11,7 +11,7 @@ from shazzam.compiler.front.lexer import tokenize
 from shazzam.compiler.front.parser import BUILTIN_TYPES, parse
 from shazzam.compiler.front.preprocess import preprocess
 from shazzam.compiler.front.tokens import Token, TokenKind
-from shazzam.compiler.source import SourceFile, Span
+from shazzam.compiler.source import SourceFile
 
 
 # --------------------------------------------------------------------------- helpers
@@ -793,7 +793,7 @@ def test_every_token_prefix_gives_at_most_one_error_at_end_of_file() -> None:
     for n in range(len(tokens)):
         prefix = tokens[:n]
         end = prefix[-1].span.end if prefix else 0
-        prefix.append(Token(TokenKind.EOF, "", Span(source, end, end)))
+        prefix.append(Token(TokenKind.EOF, "", source, end, end))
         diags = Diagnostics()
         parse(prefix, diags)
         shown = messages(diags)
