@@ -254,6 +254,11 @@ class _Flow:
         while stack:
             e = pop()
             t = type(e)
+            while t is ir.Binary:  # the commonest inner node: down its left operand in this loop, its
+                if type(e.right) is not ir.Const:  # right one pushed (literals read nothing: not at all)
+                    push(e.right)
+                e = e.left
+                t = type(e)
             if t is tuple:
                 kind, p, span = e
                 if kind == "read":
@@ -299,10 +304,6 @@ class _Flow:
                 for i in reversed(e.out_args):
                     self._push_write(stack, e.args[i])
                 extend(reversed([a for i, a in enumerate(e.args) if i not in e.out_args]))
-            elif t is ir.Binary:  # the commonest inner node: its operands without a list,
-                if type(e.right) is not ir.Const:  # and literals (which read nothing) not at all
-                    push(e.right)
-                push(e.left)
             else:
                 extend(reversed(children(e)))
 
