@@ -52,7 +52,9 @@ _ENTITY = re.compile(r"&(lt|gt|amp|quot|apos|#[0-9]{1,8}|#x[0-9A-Fa-f]{1,8});") 
 _ENTITIES = {"lt": "<", "gt": ">", "amp": "&", "quot": '"', "apos": "'"}
 
 
-@dataclass(frozen=True)
+# Not frozen (nothing mutates one): a frozen dataclass's __init__ costs three times as much, and
+# a sample's every compile reads a dozen tags. Hashable all the same.
+@dataclass(slots=True, unsafe_hash=True)
 class Tag:
     name: str
     value: str  # decoded, white space collapsed to single spaces
@@ -217,55 +219,69 @@ def _is_skippable(text: str) -> bool:
 def _parse_block(source: SourceFile, lines: list[tuple[int, str]], diags: Diagnostics) -> list[Tag]:
     # The block's text without the `///` prefixes, a line break after each line; a position in
     # it maps back to the file through the line it falls in (`starts`: where each line begins
-    # in `text`, `origins`: where that line's text begins in the file).
+    # in `text`, `origins`: where that line's text begins in the file). Most blocks are one line,
+    # whose positions are its origin plus the offset: no search.
     text = "".join(body + "\n" for _, body in lines)
-    starts, origins = [], []
-    at = 0
-    for origin, body in lines:
-        starts.append(at)
-        origins.append(origin)
-        at += len(body) + 1
-
-    def offset(a: int) -> int:
-        k = bisect.bisect_right(starts, a) - 1
-        return origins[k] + a - starts[k]
+    if len(lines) == 1:
+        base = lines[0][0]
+        starts = origins = None
+    else:
+        base = 0
+        starts, origins = [], []
+        at = 0
+        for origin, body in lines:
+            starts.append(at)
+            origins.append(origin)
+            at += len(body) + 1
 
     def span(a: int, b: int) -> Span:
-        return Span(source, offset(a), offset(b - 1) + 1 if b > a else offset(a))
+        if starts is None:
+            return Span(source, base + a, base + b)
+        return Span(source, _offset(starts, origins, a), _offset(starts, origins, b - 1) + 1 if b > a
+                    else _offset(starts, origins, a))
 
     tags: list[Tag] = []
+    append = tags.append
     pos = 0
-    while (lt := text.find("<", pos)) >= 0:
-        close = _CLOSE.match(text, lt) if text.startswith("</", lt) else None  # most are opening tags
-        if close:
-            diags.warning(W_STRAY_CLOSING_TAG, f"closing tag </{close.group(1)}> without an opening tag", span(lt, close.end()))
-            pos = close.end()
-            continue
+    find = text.find
+    while (lt := find("<", pos)) >= 0:
+        if text.startswith("</", lt):  # most are opening tags
+            close = _CLOSE.match(text, lt)
+            if close:
+                diags.warning(W_STRAY_CLOSING_TAG, f"closing tag </{close.group(1)}> without an opening tag", span(lt, close.end()))
+                pos = close.end()
+                continue
         opening = _OPEN.match(text, lt)
         if not opening:  # a plain '<' in a comment, e.g. `/// a < b`
             pos = lt + 1
             continue
-        name = opening.group(1)
-        self_closing = bool(opening.group(2))
-        end = -1 if self_closing else text.find(f"</{name}>", opening.end())
-        after = opening.end() if self_closing or end < 0 else end + len(name) + 3
-        if name not in _KNOWN:
+        name, slash = opening.groups()
+        value_start = opening.end()
+        end = -1 if slash else find(f"</{name}>", value_start)
+        after = value_start if slash or end < 0 else end + len(name) + 3
+        if end >= 0 and name in _KNOWN:  # the usual tag, `<summary>text</summary>`, first
+            append(Tag(name, _tidy(decode_entities(text[value_start:end])), span(lt, after)))
+        elif name not in _KNOWN:
             hint = next((k for k in KNOWN_TAGS if k.lower() == name.lower()), None)
             known = f"did you mean <{hint}>?" if hint else f"Shazzam knows <{'>, <'.join(KNOWN_TAGS)}>"
-            diags.warning(W_UNKNOWN_TAG, f"unknown tag <{name}> ignored ({known})", span(lt, opening.end()))
-        elif self_closing:  # `<summary/>`: an empty value
-            tags.append(Tag(name, "", span(lt, after)))
-        elif end < 0:
-            rest = text[opening.end() : text.find("\n", opening.end())]
+            diags.warning(W_UNKNOWN_TAG, f"unknown tag <{name}> ignored ({known})", span(lt, value_start))
+        elif slash:  # `<summary/>`: an empty value
+            append(Tag(name, "", span(lt, after)))
+        else:
+            rest = text[value_start : find("\n", value_start)]
             typo = next((t for t in (f"/<{name}>", f"/{name}>", f"<{name}/>") if t in rest), None)
             hint = f" (is '{typo}' meant to be '</{name}>'?)" if typo else ""
-            diags.warning(W_UNCLOSED_TAG, f"tag <{name}> is not closed: expected </{name}>{hint}", span(lt, opening.end()))
-        else:
-            tags.append(Tag(name, _tidy(decode_entities(text[opening.end() : end])), span(lt, after)))
-        if end < 0 and not self_closing:
-            after = text.find("\n", opening.end()) + 1  # the rest of the line belongs to the broken tag
+            diags.warning(W_UNCLOSED_TAG, f"tag <{name}> is not closed: expected </{name}>{hint}", span(lt, value_start))
+        if end < 0 and not slash:
+            after = find("\n", value_start) + 1  # the rest of the line belongs to the broken tag
         pos = after
     return tags
+
+
+def _offset(starts: list[int], origins: list[int], a: int) -> int:
+    """The file offset of position `a` of a block's text (`_parse_block`)."""
+    k = bisect.bisect_right(starts, a) - 1
+    return origins[k] + a - starts[k]
 
 
 def _tidy(value: str) -> str:
