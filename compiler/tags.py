@@ -46,6 +46,9 @@ _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 # the next in C; a line-anchored pattern is tried at every character (`_doc_blocks` checks that
 # only blanks come before it on its line).
 _DOC_MARK = re.compile(r"///(.*)")
+# A `///` line's text that is one complete tag of plain text (no markup, no entity) and blanks:
+# most lines of most blocks (`/// <summary>How far it swirls</summary>`).
+_SIMPLE_LINE = re.compile(r"[ \t]*<([A-Za-z_][\w.\-]*)>([^<&\n]*)</\1>[ \t]*\Z")
 _OPEN = re.compile(r"<([A-Za-z_][\w.\-]*)\s*(/?)>")
 _CLOSE = re.compile(r"</\s*([A-Za-z_][\w.\-]*)\s*>")
 _ENTITY = re.compile(r"&(lt|gt|amp|quot|apos|#[0-9]{1,8}|#x[0-9A-Fa-f]{1,8});")  # longer numbers stay as written
@@ -107,7 +110,8 @@ def read_tags(source: SourceFile, diags: Diagnostics) -> FileTags:
     for last, lines in _doc_blocks(source):
         params: list[Tag] = []
         first_param: dict[str, Tag] = {}
-        for tag in _parse_block(source, lines, diags):
+        block = _simple_block(source, lines)
+        for tag in _parse_block(source, lines, diags) if block is None else block:
             target, first = (class_tags, first_class) if tag.name in _CLASS else (params, first_param)
             earlier = first.get(tag.name)
             if earlier is not None:
@@ -214,6 +218,24 @@ def decode_entities(text: str) -> str:
 def _is_skippable(text: str) -> bool:
     s = text.strip()
     return not s or (s.startswith("//") and not s.startswith("///"))
+
+
+def _simple_block(source: SourceFile, lines: list[tuple[int, str]]) -> list[Tag] | None:
+    """The tags of a block whose every line is one complete known tag of plain text or holds no
+    tag at all (most blocks), read line by line by one match each; None for any other block,
+    which `_parse_block` reads as a whole. A tag of such a line is the one `_parse_block` would
+    find there: no tag begun on another line runs into it, and nothing follows it on its line."""
+    tags: list[Tag] = []
+    for origin, body in lines:
+        if "<" not in body:
+            continue
+        m = _SIMPLE_LINE.match(body)
+        if m is None or m.group(1) not in _KNOWN:
+            return None
+        name, value = m.groups()
+        end = origin + m.end(2) + len(name) + 3  # past `</name>`
+        tags.append(Tag(name, _tidy(value), Span(source, origin + m.start(1) - 1, end)))
+    return tags
 
 
 def _parse_block(source: SourceFile, lines: list[tuple[int, str]], diags: Diagnostics) -> list[Tag]:
