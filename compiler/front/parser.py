@@ -14,6 +14,10 @@ reported, which keeps a truncated file (the user is typing) down to one "unexpec
 Missing braces, the one mistake that would otherwise derail everything after it, are recognised
 by what follows them: a function definition in column 1 inside a block (a `}` is missing), a
 statement at file level (a `{` is missing), a function header followed by a statement line.
+
+A token is its own span (compiler.front.tokens): the parser gives tokens themselves as the spans
+of the nodes it makes (`ast.Name(t, ...)`, `_cover(kw, close)`), without a call of `token.span`
+for each, which was a twentieth of the parse.
 """
 
 from __future__ import annotations
@@ -465,7 +469,7 @@ class _Parser:
                     break
             self._expect(">")
             self.depth -= 1
-        return ast.TypeName(t.text, _cover(t.span, self.toks[self.pos - 1].span), args)
+        return ast.TypeName(t.text, _cover(t, self.toks[self.pos - 1]), args)
 
     def _name(self) -> Token:
         t = self.toks[self.pos]
@@ -489,7 +493,7 @@ class _Parser:
         while self._accept(","):
             declarators.append(self._declarator(type_, self._name()))
         self._expect(";")
-        return ast.VarDecl(quals, type_, declarators, _cover(start.span, self.toks[self.pos - 1].span))
+        return ast.VarDecl(quals, type_, declarators, _cover(start, self.toks[self.pos - 1]))
 
     def _declarator(self, type_: ast.TypeName, name: Token) -> ast.Declarator:
         toks = self.toks
@@ -502,7 +506,7 @@ class _Parser:
                 register = self._register()
             else:
                 s = self._name()
-                semantic, semantic_span = s.text, s.span
+                semantic, semantic_span = s.text, s
         if self._at("<"):
             self._annotations()
         initializer: ast.Expr | None = None
@@ -511,8 +515,8 @@ class _Parser:
         elif self._at("{") and type_.name in _SAMPLER_TYPES:  # D3D10 style: `SamplerState s { ... };`
             initializer = self._state_block(self.toks[self.pos])
         return ast.Declarator(
-            name.text, name.span, dims, semantic, semantic_span, register, initializer,
-            _cover(name.span, self.toks[self.pos - 1].span),
+            name.text, name, dims, semantic, semantic_span, register, initializer,
+            _cover(name, self.toks[self.pos - 1]),
         )
 
     def _register(self) -> ast.RegisterBinding:
@@ -524,7 +528,7 @@ class _Parser:
         if self._accept(","):
             profile, register = first, self._register_word()
         close = self._expect(")")
-        return ast.RegisterBinding(profile, register, _cover(kw.span, close.span))
+        return ast.RegisterBinding(profile, register, _cover(kw, close))
 
     def _register_word(self) -> str:
         t = self.toks[self.pos]
@@ -539,7 +543,7 @@ class _Parser:
         while True:
             t = self.toks[self.pos]
             if t.text == ">=":  # `float v <...>= 0;` lexes `>=`: split it back into `>` and `=`
-                s = t.span
+                s = t
                 if not self.toks_copied:  # the caller's tokens stay as they were
                     self.toks, self.toks_copied = list(self.toks), True
                 self.toks[self.pos : self.pos + 1] = [
@@ -587,7 +591,7 @@ class _Parser:
                 break
         close = self._expect("}")
         self.depth -= 1
-        return ast.InitList(_cover(open_.span, close.span), items)
+        return ast.InitList(_cover(open_, close), items)
 
     def _state_block(self, start: Token) -> ast.StateBlock:
         """`{ Texture = <tex>; AddressU = Clamp; }`: names and values kept as their text."""
@@ -626,11 +630,11 @@ class _Parser:
                 (
                     _join(toks[first:name_end]),
                     _join(toks[value_start:value_end]),
-                    _cover(toks[first].span, toks[value_end - 1].span),
+                    _cover(toks[first], toks[value_end - 1]),
                 )
             )
         close = self._next()
-        return ast.StateBlock(_cover(start.span, close.span), entries)
+        return ast.StateBlock(_cover(start, close), entries)
 
     def _struct_body(self) -> ast.StructDecl:
         kw = self._expect("struct")
@@ -646,7 +650,7 @@ class _Parser:
                 raise self._unexpected()
             if self._at_file_level_start():
                 self._unclosed(open_)
-                return ast.StructDecl(name, fields, _cover(kw.span, self._prev().span))
+                return ast.StructDecl(name, fields, _cover(kw, self._prev()))
             start, depth = self.pos, self.depth
             try:
                 self._struct_fields(fields)
@@ -654,7 +658,7 @@ class _Parser:
                 self.depth = depth
                 self._recover(start, top_level=False)
         close = self._next()
-        return ast.StructDecl(name, fields, _cover(kw.span, close.span))
+        return ast.StructDecl(name, fields, _cover(kw, close))
 
     def _struct_fields(self, fields: list[ast.StructField]) -> None:
         start = self.toks[self.pos]
@@ -669,7 +673,7 @@ class _Parser:
                     self._register()
                 else:
                     semantic = self._name().text
-            fields.append(ast.StructField(quals, type_, name.text, dims, semantic, _cover(start.span, self._prev().span)))
+            fields.append(ast.StructField(quals, type_, name.text, dims, semantic, _cover(start, self._prev())))
             if not self._accept(","):
                 break
         self._expect(";")
@@ -684,7 +688,7 @@ class _Parser:
             decl.variables = self._var_decl_rest(start, quals, type_, self._name())
         else:
             self._unexpected()  # the common missing `;`: reported, but the struct itself is kept
-        decl.span = _cover(start.span, self._prev().span)
+        decl.span = _cover(start, self._prev())
         return decl
 
     def _typedef(self) -> ast.TypedefDecl:
@@ -695,12 +699,12 @@ class _Parser:
         while True:
             name = self._name()
             dims = self._array_dims()
-            names.append((name.text, dims, _cover(name.span, self._prev().span)))
+            names.append((name.text, dims, _cover(name, self._prev())))
             self._declare_type(name.text)
             if not self._accept(","):
                 break
         self._expect(";")
-        return ast.TypedefDecl(quals, type_, names, _cover(kw.span, self._prev().span))
+        return ast.TypedefDecl(quals, type_, names, _cover(kw, self._prev()))
 
     def _function(
         self, start: Token, attrs: list[ast.Attribute], modifiers: list[str], return_type: ast.TypeName, name: Token
@@ -719,7 +723,7 @@ class _Parser:
         semantic_span: Span | None = None
         if self._accept(":"):
             s = self._name()
-            semantic, semantic_span = s.text, s.span
+            semantic, semantic_span = s.text, s
         body: ast.Block | None = None
         if self._at("{"):
             body = self._block()
@@ -730,8 +734,8 @@ class _Parser:
             self._unexpected()  # a statement on the next line: the body's `{` is missing; read it anyway
             body = self._block_rest(t)
         return ast.FunctionDecl(
-            attrs, modifiers, return_type, name.text, name.span, params, semantic, semantic_span, body,
-            _cover(start.span, self.toks[self.pos - 1].span),
+            attrs, modifiers, return_type, name.text, name, params, semantic, semantic_span, body,
+            _cover(start, self.toks[self.pos - 1]),
         )
 
     def _param(self) -> ast.Param:
@@ -741,7 +745,7 @@ class _Parser:
         t = self.toks[self.pos]
         if t.kind is _IDENT and t.text not in _RESERVED and (t.text not in self.types or t.text in _SOFT_TYPES):
             self.pos += 1
-            name, name_span = t.text, t.span
+            name, name_span = t.text, t
         else:  # a prototype may leave its parameters unnamed
             name, name_span = "", type_.span
         dims = self._array_dims()
@@ -753,13 +757,13 @@ class _Parser:
                 register = self._register()  # `uniform sampler2D s : register(s0)` of an entry point
             else:
                 s = self._name()
-                semantic, semantic_span = s.text, s.span
+                semantic, semantic_span = s.text, s
         if self._at("<"):
             self._annotations()
         default = self._initializer() if self._accept("=") else None
         return ast.Param(
             modifiers, type_, name, name_span, dims, semantic, semantic_span, default,
-            _cover(start.span, self.toks[self.pos - 1].span), register,
+            _cover(start, self.toks[self.pos - 1]), register,
         )
 
     def _attributes(self) -> list[ast.Attribute]:
@@ -781,7 +785,7 @@ class _Parser:
                 if not self._accept(","):
                     break
             close = self._expect("]")
-            out.extend(ast.Attribute(n, a, _cover(open_.span, close.span)) for n, a in pending)
+            out.extend(ast.Attribute(n, a, _cover(open_, close)) for n, a in pending)
         return out
 
     # ------------------------------------------------------------------ statements
@@ -795,7 +799,7 @@ class _Parser:
             stmt = self._recovering_statement()
             if stmt is not None:
                 body.append(stmt)
-        return ast.Block(_cover(open_.span, self.toks[self.pos - 1].span), body)
+        return ast.Block(_cover(open_, self.toks[self.pos - 1]), body)
 
     def _braces_end(self, open_: Token) -> bool:
         """Whether the statements inside the `{` `open_` end here: at their `}` (consumed), or,
@@ -832,7 +836,7 @@ class _Parser:
         `else` or the rest of the loop after it still parses."""
         start = self.toks[self.pos]
         stmt = self._recovering_statement()
-        return stmt if stmt is not None else ast.Empty(_cover(start.span, self._prev().span))
+        return stmt if stmt is not None else ast.Empty(_cover(start, self._prev()))
 
     def _at_definition(self) -> bool:
         """At a statement start: a `technique`, or `float4 f(` at the start of a line, which only
@@ -853,7 +857,7 @@ class _Parser:
             and toks[i + 1].kind is _IDENT
             and toks[i + 2].text == "("
             and self._first_on_line(self.pos)
-            and t.span.column == 1
+            and t.column == 1
         )
 
     def _at_file_level_start(self) -> bool:
@@ -864,12 +868,12 @@ class _Parser:
         return (
             t.text in ("typedef", "struct", "[", "static", "uniform", "extern")
             and self._first_on_line(self.pos)
-            and t.span.column == 1
+            and t.column == 1
         )
 
     def _unclosed(self, open_: Token) -> None:
         t = self.toks[self.pos]
-        self._fail("X3000", f"syntax error: unexpected token '{t.text}'", ("this '{' is never closed", open_.span))
+        self._fail("X3000", f"syntax error: unexpected token '{t.text}'", ("this '{' is never closed", open_))
 
     def _statement(self) -> ast.Stmt:
         self.depth += 1  # `_enter`, inlined: once per statement
@@ -886,7 +890,7 @@ class _Parser:
                     return self._block()
                 if t.text == ";":
                     self.pos += 1
-                    return ast.Empty(t.span)
+                    return ast.Empty(t)
             elif t.kind is _IDENT:
                 x = t.text
                 if x in _STATEMENT_KEYWORDS:  # (one test for the usual statement, which starts with none)
@@ -904,12 +908,12 @@ class _Parser:
                         self.pos += 1
                         end = self._expect(";")
                         cls = ast.Break if x == "break" else ast.Continue if x == "continue" else ast.Discard
-                        return cls(_cover(t.span, end.span))
+                        return cls(_cover(t, end))
                     if x == "return":
                         self.pos += 1
                         value = None if self._at(";") else self._expr()
                         end = self._expect(";")
-                        return ast.Return(_cover(t.span, end.span), value)
+                        return ast.Return(_cover(t, end), value)
                 if (x in self.types or x in _DECL_WORDS) and self._starts_decl():  # no call for `x = ...`
                     decl = self._local_decl()
                     return ast.DeclStmt(decl.span, decl)
@@ -917,7 +921,7 @@ class _Parser:
                     raise self._fail("X3000", f"unrecognized identifier '{x}'")
             expr = self._expr()
             end = self._expect(";")
-            return ast.ExprStmt(_cover(t.span, end.span), expr)
+            return ast.ExprStmt(_cover(t, end), expr)
         finally:
             self.depth -= 1
 
@@ -963,7 +967,7 @@ class _Parser:
                 raise
             self.depth = depth
             self.pos = close + 1
-            return ast.BoolLiteral(_cover(open_.span, self.toks[close].span), False)
+            return ast.BoolLiteral(_cover(open_, self.toks[close]), False)
 
     def _matching_paren(self, i: int) -> int | None:
         toks = self.toks
@@ -985,7 +989,7 @@ class _Parser:
         cond = self._paren_condition()
         then = self._substatement()
         otherwise = self._substatement() if self._accept("else") else None
-        return ast.If(_cover(kw.span, self.toks[self.pos - 1].span), cond, then, otherwise, attrs)
+        return ast.If(_cover(kw, self.toks[self.pos - 1]), cond, then, otherwise, attrs)
 
     def _for(self, attrs: list[ast.Attribute]) -> ast.For:
         kw = self._next()
@@ -999,19 +1003,19 @@ class _Parser:
             init = ast.DeclStmt(decl.span, decl)
         else:
             e = self._expr()
-            init = ast.ExprStmt(_cover(t.span, self._expect(";").span), e)
+            init = ast.ExprStmt(_cover(t, self._expect(";")), e)
         cond = None if self._at(";") else self._expr()
         self._expect(";")
         step = None if self._at(")") else self._expr()
         self._expect(")")
         body = self._substatement()
-        return ast.For(_cover(kw.span, self.toks[self.pos - 1].span), init, cond, step, body, attrs)
+        return ast.For(_cover(kw, self.toks[self.pos - 1]), init, cond, step, body, attrs)
 
     def _while(self, attrs: list[ast.Attribute]) -> ast.While:
         kw = self._next()
         cond = self._paren_condition()
         body = self._substatement()
-        return ast.While(_cover(kw.span, self.toks[self.pos - 1].span), cond, body, attrs)
+        return ast.While(_cover(kw, self.toks[self.pos - 1]), cond, body, attrs)
 
     def _do(self, attrs: list[ast.Attribute]) -> ast.DoWhile:
         kw = self._next()
@@ -1019,7 +1023,7 @@ class _Parser:
         self._expect("while")
         cond = self._paren_condition()
         end = self._expect(";")
-        return ast.DoWhile(_cover(kw.span, end.span), body, cond, attrs)
+        return ast.DoWhile(_cover(kw, end), body, cond, attrs)
 
     def _switch(self, attrs: list[ast.Attribute]) -> ast.Switch:
         kw = self._next()
@@ -1038,21 +1042,21 @@ class _Parser:
                         else:
                             labels.append(None)
                         self._expect(":")
-                    cases.append(ast.Case(labels, [], _cover(t.span, self._prev().span)))
+                    cases.append(ast.Case(labels, [], _cover(t, self._prev())))
                 else:
                     stmt = self._statement()
                     if not cases:  # a statement before any label: reported (once it parsed), then kept
                         end, self.pos = self.pos, start
                         self._unexpected()
                         self.pos = end
-                        cases.append(ast.Case([], [], t.span))
+                        cases.append(ast.Case([], [], t))
                     case = cases[-1]
                     case.body.append(stmt)
                     case.span = _cover(case.span, stmt.span)
             except _Abort:
                 self.depth = depth
                 self._recover(start, top_level=False)
-        return ast.Switch(_cover(kw.span, self._prev().span), selector, cases, attrs)
+        return ast.Switch(_cover(kw, self._prev()), selector, cases, attrs)
 
     # ------------------------------------------------------------------ expressions
     def _expr(self) -> ast.Expr:
@@ -1148,7 +1152,7 @@ class _Parser:
                 break
         expr = self._primary()
         for t, type_, dims in reversed(prefixes):
-            span = _cover(t.span, expr.span)
+            span = _cover(t, expr.span)
             if type_ is None:
                 expr = ast.Unary(span, t.text, expr)
             else:
@@ -1188,17 +1192,17 @@ class _Parser:
                 member = toks[self.pos - 1]
                 if toks[self.pos].text == "(":  # `tex.Sample(s, uv)`
                     args = self._call_args()
-                    expr = ast.MethodCall(_cover(expr.span, self.toks[self.pos - 1].span), expr, name, member.span, args)
+                    expr = ast.MethodCall(_cover(expr.span, self.toks[self.pos - 1]), expr, name, member, args)
                     continue
-                expr = ast.Member(_cover(expr.span, member.span), expr, name, member.span)
+                expr = ast.Member(_cover(expr.span, member), expr, name, member)
             elif x == "[":
                 self.pos += 1
                 index = self._expr()
                 close = self._expect("]")
-                expr = ast.Index(_cover(expr.span, close.span), expr, index)
+                expr = ast.Index(_cover(expr.span, close), expr, index)
             elif x in ("++", "--"):
                 self.pos += 1
-                expr = ast.Unary(_cover(expr.span, t.span), x, expr, postfix=True)
+                expr = ast.Unary(_cover(expr.span, t), x, expr, postfix=True)
             else:
                 return expr
 
@@ -1211,33 +1215,33 @@ class _Parser:
         expr: ast.Expr
         if kind is _INT:  # (the lexer gives an INT token its int value, a FLOAT its float)
             self.pos += 1
-            expr = ast.IntLiteral(t.span, t.value, t.suffix)  # type: ignore[arg-type]
+            expr = ast.IntLiteral(t, t.value, t.suffix)  # type: ignore[arg-type]
         elif kind is _FLOAT:
             self.pos += 1
-            expr = ast.FloatLiteral(t.span, t.value, t.suffix)  # type: ignore[arg-type]
+            expr = ast.FloatLiteral(t, t.value, t.suffix)  # type: ignore[arg-type]
         elif kind is _IDENT:
             x = t.text
             if x in self.types and x != "sampler_state" and x not in _SOFT_TYPES:
                 type_ = self._type()
                 args = self._call_args()
-                expr = ast.Construct(_cover(t.span, self.toks[self.pos - 1].span), type_, args)
+                expr = ast.Construct(_cover(t, self.toks[self.pos - 1]), type_, args)
             elif x in _RESERVED:  # ("true" and "false" are reserved: one test for the usual name)
                 if x != "true" and x != "false":
                     raise self._unexpected()
                 self.pos += 1
-                expr = ast.BoolLiteral(t.span, x == "true")
+                expr = ast.BoolLiteral(t, x == "true")
             else:
                 self.pos += 1
                 if toks[self.pos].text == "(":
                     args = self._call_args()
-                    expr = ast.Call(_cover(t.span, self.toks[self.pos - 1].span), x, t.span, args)
+                    expr = ast.Call(_cover(t, self.toks[self.pos - 1]), x, t, args)
                 else:
-                    expr = ast.Name(t.span, x)
+                    expr = ast.Name(t, x)
         elif kind is _PUNCT and t.text == "(":
             self.pos += 1
             expr = self._expr()
             close = self._expect(")")
-            expr.span = _cover(t.span, close.span)  # so that enclosing spans cover the parentheses
+            expr.span = _cover(t, close)  # so that enclosing spans cover the parentheses
         else:
             raise self._unexpected()
         # Only punctuators have these texts: no kind test needed.
