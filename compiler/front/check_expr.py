@@ -165,14 +165,16 @@ def _name(ctx: Ctx, e: ast.Name) -> ir.Expr:
 
 # --------------------------------------------------------------------------- operators
 def _binary(ctx: Ctx, e: ast.Binary) -> ir.Expr:
+    table = _DISPATCH
+    node: ast.Expr = e.left
+    if type(node) is not ast.Binary:  # one operator (most): no spine to gather
+        return binary_op(ctx, e.op, table[type(node)](ctx, node), table[type(e.right)](ctx, e.right), e)
     # `a + b + c + ...` nests to the left: walk that spine in a loop, not by recursion, so that
     # long sums (unrolled filters, generated code) do not hit Python's recursion limit
-    spine = []
-    node: ast.Expr = e
-    while isinstance(node, ast.Binary):
+    spine = [e]
+    while type(node) is ast.Binary:  # (ast.Binary has no subclasses)
         spine.append(node)
         node = node.left
-    table = _DISPATCH
     left = table[type(node)](ctx, node)
     for b in reversed(spine):
         right = b.right

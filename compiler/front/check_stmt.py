@@ -24,7 +24,7 @@ from .check_expr import (
     resolve_type,
 )
 from .convert import ERROR, cast_scalar, error_expr, is_error, is_scalar_like
-from .dynamic import dynamic_source, note_assignment
+from .dynamic import dynamic_source, note_declaration
 from .initializers import check_initializer, init_list_length
 from .scope import Ctx
 from .typenames import with_dims
@@ -115,8 +115,8 @@ def _local_decl(ctx: Ctx, decl: ast.VarDecl, base: Type | None = None) -> list[i
                           semantic=d.semantic.upper() if d.semantic else None, is_const=const)
         if const and init is not None and not is_error(init.type):
             var.initializer = init  # lets consteval fold `const int N = 4; float w[N];`
-        if init is not None:  # (a declaration without a value assigns nothing: no reference built for it)
-            note_assignment(ctx, ir.VarRef(var.type, d.name_span, var), init)
+        if init is not None:  # (a declaration without a value assigns nothing)
+            note_declaration(ctx, var, init)
         prev = ctx.declare(var)
         if prev is not None:
             ctx.diags.error("X3003", f"redefinition of '{d.name}'", d.name_span, ("previous declaration", prev.span))

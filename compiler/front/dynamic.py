@@ -57,6 +57,12 @@ def note_assignment(ctx: Ctx, target: ir.Expr, value: ir.Expr | None) -> None:
         ctx.dynamic_pending.append((target.var, value))
 
 
+def note_declaration(ctx: Ctx, var: ir.Variable, value: ir.Expr) -> None:
+    """`note_assignment` of a declared variable's initial value (no reference made to be unwrapped)."""
+    if ctx.shader_model < 3 and var.kind in _LOCALS:
+        ctx.dynamic_pending.append((var, value))
+
+
 def _settle(ctx: Ctx) -> None:
     """Walk the assignments recorded since the last loop condition, in order."""
     for var, value in ctx.dynamic_pending:
