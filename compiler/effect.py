@@ -188,9 +188,12 @@ def _target(header: TagSet, default: str, diags: Diagnostics) -> str:
     return default.lower()
 
 
+_NOT_IDENTIFIER = re.compile(r"[^A-Za-z0-9_]")  # compiled once: every compile names a class and a namespace
+
+
 def _identifier(text: str) -> str:
     """Shazzam's GetValidId, ASCII only: every other character becomes '_', a leading digit gets one."""
-    ident = re.sub(r"[^A-Za-z0-9_]", "_", text.strip())
+    ident = _NOT_IDENTIFIER.sub("_", text.strip())
     return "_" + ident if not ident or ident[0].isdigit() else ident
 
 
