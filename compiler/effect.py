@@ -430,7 +430,7 @@ def _tag_value(tags: TagSet, name: str, dtype: str, fallback: tuple[float, ...],
 
 def _representable(dtype: str, values: tuple[float, ...] | list[float]) -> bool:
     """Whether the wrappers can write these as a literal of `dtype` (a Single overflows at 3.4e38)."""
-    if not all(math.isfinite(v) for v in values):
+    if not all(map(math.isfinite, values)):  # (in C: asked of every tag value)
         return False
     if dtype == "Single":
         return all(abs(v) <= _SINGLE_MAX for v in values)

@@ -146,12 +146,13 @@ def _check_type(dotnet_type: str) -> str:
 
 
 def _numbers(s: str, count: int, kind: str, original: str) -> tuple[float, ...]:
+    # (map over C functions, not generator expressions: a compile reads a dozen tag values)
     parts = _SEPARATOR.split(s) if s else []
-    if len(parts) != count or not all(_NUMBER.match(p) for p in parts):
+    if len(parts) != count or not all(map(_NUMBER.match, parts)):
         what = "a number" if count == 1 else f"{count} numbers separated by ',' or spaces"
         raise ValueError(f"{original!r} is not a {kind} value (expected {what}, e.g. {_EXAMPLES[count]})")
-    values = tuple(float(p) for p in parts)
-    if not all(math.isfinite(v) for v in values):
+    values = tuple(map(float, parts))
+    if not all(map(math.isfinite, values)):
         raise ValueError(f"{original!r} is too large a number")
     return values
 
