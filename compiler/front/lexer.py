@@ -7,7 +7,8 @@ Errors (a stray character, an unterminated comment or string) are reported and s
 
 Shaped for speed (a megabyte is a million tokens): `_TOKEN` matches the blanks before a token
 together with the token itself, so the Python loop runs once per token (comments and line
-continuations are matches of their own), and the regex engine, not Python, steps over characters.
+continuations are matches of their own, but a `//` comment is one with the line end after it),
+and the regex engine, not Python, steps over characters.
 The alternatives are numbered groups dispatched on `lastindex`; every character of the text is
 matched by exactly one of them. A numeric literal's value is worked out once per distinct text.
 """
@@ -48,10 +49,10 @@ _TOKEN = re.compile(
     r"(?:"
     r"([A-Za-z_][A-Za-z0-9_]*)"  # 1: IDENT
     rf"|({_punctuator_pattern()})"  # 2: punctuator
-    r"|(\n)"  # 3: NEWLINE
+    r"|((?://[^\n]*)?\n)"  # 3: NEWLINE, after a `//` comment if one ends the line (one match, not two)
     # 4: a number with what follows it (hex digits, suffix, a bad suffix): `_number` reads it
     rf"|([0-9]+(?:\.[0-9]*)?{_EXPONENT}[A-Za-z0-9_]*|\.[0-9]+{_EXPONENT}[A-Za-z0-9_]*)"
-    r"|(\\\n|//[^\n]*|/\*[^\n]*?\*/|[\f\v]+)"  # 5: more whitespace: a line continuation, a comment
+    r"|(\\\n|//[^\n]*|/\*[^\n]*?\*/|[\f\v]+)"  # 5: more whitespace: a line continuation, a comment (a `//` one: at the end of the text)
     r"|(/\*(?:[\s\S]*?\*/|[\s\S]*))"  # 6: a block comment over several lines, or to the end
     r'|("(?:[^"\\\n]|\\[\s\S])*(?:"|\\\Z)?)'  # 7: string, perhaps unterminated
     r"|('(?:[^'\n]*')?)"  # 8: a character literal (an error)
@@ -102,7 +103,7 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
             if not keep_line_end and directive_lines and len(diags) != reported:
                 every_line = keep_line_end = True  # from the first diagnostic on, every line end
             if keep_line_end:
-                append(Token(newline, "\n", file, start, end))
+                append(Token(newline, "\n", file, end - 1, end))  # (the line end, not the comment before it)
                 keep_line_end = every_line
             line_begin = len(out)
         elif g == _NUM:
