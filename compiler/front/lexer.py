@@ -7,7 +7,8 @@ Errors (a stray character, an unterminated comment or string) are reported and s
 
 Shaped for speed (a megabyte is a million tokens): `_TOKEN` matches the blanks before a token
 together with the token itself, so the Python loop runs once per token (comments and line
-continuations are matches of their own, but a `//` comment is one with the line end after it),
+continuations are matches of their own, but a run of line ends, blank lines and `//` comments
+is one),
 and the regex engine, not Python, steps over characters.
 The alternatives are numbered groups dispatched on `lastindex`; every character of the text is
 matched by exactly one of them. A numeric literal's value is worked out once per distinct text.
@@ -49,7 +50,9 @@ _TOKEN = re.compile(
     r"(?:"
     r"([A-Za-z_][A-Za-z0-9_]*)"  # 1: IDENT
     rf"|({_punctuator_pattern()})"  # 2: punctuator
-    r"|((?://[^\n]*)?\n)"  # 3: NEWLINE, after a `//` comment if one ends the line (one match, not two)
+    # 3: NEWLINE, after a `//` comment if one ends the line, and the blank or `//` comment lines
+    # after it: one match, not a turn of the loop for each comment and each line end
+    r"|((?://[^\n]*)?\n(?:[ \t]*(?://[^\n]*)?\n)*)"
     # 4: a number with what follows it (hex digits, suffix, a bad suffix): `_number` reads it
     rf"|([0-9]+(?:\.[0-9]*)?{_EXPONENT}[A-Za-z0-9_]*|\.[0-9]+{_EXPONENT}[A-Za-z0-9_]*)"
     r"|(\\\n|//[^\n]*|/\*[^\n]*?\*/|[\f\v]+)"  # 5: more whitespace: a line continuation, a comment (a `//` one: at the end of the text)
@@ -99,12 +102,15 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
                 keep_line_end = keep_line_end or directive_lines
             else:
                 append(Token(punct, p, file, start, end, None, "", space_before))
-        elif g == _NL:
+        elif g == _NL:  # (comment and blank lines say nothing: one test serves all the match's line ends)
             if not keep_line_end and directive_lines and len(diags) != reported:
                 every_line = keep_line_end = True  # from the first diagnostic on, every line end
             if keep_line_end:
-                append(Token(newline, "\n", file, end - 1, end))  # (the line end, not the comment before it)
+                j = text.find("\n", start)  # the first line end (after the comment, if any)
+                append(Token(newline, "\n", file, j, j + 1))
                 keep_line_end = every_line
+                while every_line and (j := text.find("\n", j + 1, end)) >= 0:
+                    append(Token(newline, "\n", file, j, j + 1))
             line_begin = len(out)
         elif g == _NUM:
             literal = text[start:end]
