@@ -188,9 +188,12 @@ def _target(header: TagSet, default: str, diags: Diagnostics) -> str:
     return default.lower()
 
 
+_NOT_IDENTIFIER = re.compile(r"[^A-Za-z0-9_]")  # compiled once: every compile names a class and a namespace
+
+
 def _identifier(text: str) -> str:
     """Shazzam's GetValidId, ASCII only: every other character becomes '_', a leading digit gets one."""
-    ident = re.sub(r"[^A-Za-z0-9_]", "_", text.strip())
+    ident = _NOT_IDENTIFIER.sub("_", text.strip())
     return "_" + ident if not ident or ident[0].isdigit() else ident
 
 
@@ -427,7 +430,7 @@ def _tag_value(tags: TagSet, name: str, dtype: str, fallback: tuple[float, ...],
 
 def _representable(dtype: str, values: tuple[float, ...] | list[float]) -> bool:
     """Whether the wrappers can write these as a literal of `dtype` (a Single overflows at 3.4e38)."""
-    if not all(math.isfinite(v) for v in values):
+    if not all(map(math.isfinite, values)):  # (in C: asked of every tag value)
         return False
     if dtype == "Single":
         return all(abs(v) <= _SINGLE_MAX for v in values)

@@ -7,7 +7,9 @@ Errors (a stray character, an unterminated comment or string) are reported and s
 
 Shaped for speed (a megabyte is a million tokens): `_TOKEN` matches the blanks before a token
 together with the token itself, so the Python loop runs once per token (comments and line
-continuations are matches of their own), and the regex engine, not Python, steps over characters.
+continuations are matches of their own, but a run of line ends, blank lines and `//` comments
+is one),
+and the regex engine, not Python, steps over characters.
 The alternatives are numbered groups dispatched on `lastindex`; every character of the text is
 matched by exactly one of them. A numeric literal's value is worked out once per distinct text.
 """
@@ -48,10 +50,12 @@ _TOKEN = re.compile(
     r"(?:"
     r"([A-Za-z_][A-Za-z0-9_]*)"  # 1: IDENT
     rf"|({_punctuator_pattern()})"  # 2: punctuator
-    r"|(\n)"  # 3: NEWLINE
+    # 3: NEWLINE, after a `//` comment if one ends the line, and the blank or `//` comment lines
+    # after it: one match, not a turn of the loop for each comment and each line end
+    r"|((?://[^\n]*)?\n(?:[ \t]*(?://[^\n]*)?\n)*)"
     # 4: a number with what follows it (hex digits, suffix, a bad suffix): `_number` reads it
     rf"|([0-9]+(?:\.[0-9]*)?{_EXPONENT}[A-Za-z0-9_]*|\.[0-9]+{_EXPONENT}[A-Za-z0-9_]*)"
-    r"|(\\\n|//[^\n]*|/\*[^\n]*?\*/|[\f\v]+)"  # 5: more whitespace: a line continuation, a comment
+    r"|(\\\n|//[^\n]*|/\*[^\n]*?\*/|[\f\v]+)"  # 5: more whitespace: a line continuation, a comment (a `//` one: at the end of the text)
     r"|(/\*(?:[\s\S]*?\*/|[\s\S]*))"  # 6: a block comment over several lines, or to the end
     r'|("(?:[^"\\\n]|\\[\s\S])*(?:"|\\\Z)?)'  # 7: string, perhaps unterminated
     r"|('(?:[^'\n]*')?)"  # 8: a character literal (an error)
@@ -90,20 +94,23 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
         space_before = start != at
         at = end
         if g == _ID:
-            append(Token(ident, text[start:end], Span(file, start, end), None, "", space_before))
+            append(Token(ident, text[start:end], file, start, end, None, "", space_before))
         elif g == _PUN:
             p = text[start:end]
             if p == "#" and len(out) == line_begin:
-                append(Token(hash_, p, Span(file, start, end), None, "", space_before))
+                append(Token(hash_, p, file, start, end, None, "", space_before))
                 keep_line_end = keep_line_end or directive_lines
             else:
-                append(Token(punct, p, Span(file, start, end), None, "", space_before))
-        elif g == _NL:
+                append(Token(punct, p, file, start, end, None, "", space_before))
+        elif g == _NL:  # (comment and blank lines say nothing: one test serves all the match's line ends)
             if not keep_line_end and directive_lines and len(diags) != reported:
                 every_line = keep_line_end = True  # from the first diagnostic on, every line end
             if keep_line_end:
-                append(Token(newline, "\n", Span(file, start, end)))
+                j = text.find("\n", start)  # the first line end (after the comment, if any)
+                append(Token(newline, "\n", file, j, j + 1))
                 keep_line_end = every_line
+                while every_line and (j := text.find("\n", j + 1, end)) >= 0:
+                    append(Token(newline, "\n", file, j, j + 1))
             line_begin = len(out)
         elif g == _NUM:
             literal = text[start:end]
@@ -114,7 +121,7 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
             if bad:
                 message = f"invalid suffix '{literal[-bad:]}' on numeric literal"
                 diags.error("X3000", message, Span(file, end - bad, end))
-            append(Token(kind, literal, Span(file, start, end), value, suffix, space_before))
+            append(Token(kind, literal, file, start, end, value, suffix, space_before))
         elif g == _SPACE:
             at = -1
         elif g == _BLOCK:
@@ -127,7 +134,7 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
                     if not keep_line_end and directive_lines and len(diags) != reported:
                         every_line = keep_line_end = True  # (as at a line end of its own)
                     if keep_line_end:
-                        append(Token(newline, "\n", Span(file, j, j + 1)))
+                        append(Token(newline, "\n", file, j, j + 1))
                         keep_line_end = every_line
                     line_begin = len(out)  # a '#' after it may start a directive
                     j = text.find("\n", j + 1, end)
@@ -135,12 +142,12 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
         elif g == _STR:
             body = text[start:end]
             if end - start >= 2 and body[-1] == '"' and not _escaped_quote(body):
-                append(Token(TokenKind.STRING, body, Span(file, start, end), body[1:-1], "", space_before))
+                append(Token(TokenKind.STRING, body, file, start, end, body[1:-1], "", space_before))
             else:
                 if body.endswith("\\") and end == n and _escaped_quote(body + '"'):
                     end += 1  # a backslash at the very end escapes the end of the text
                 diags.error("X1003", "unterminated string literal", Span(file, start, min(end, n)))
-                append(Token(TokenKind.STRING, body, Span(file, start, end), body[1:], "", space_before))
+                append(Token(TokenKind.STRING, body, file, start, end, body[1:], "", space_before))
         elif g == _CHAR:  # character literals: not HLSL, but a clear error beats a cascade
             diags.error("X3000", "character literals are not supported in HLSL", Span(file, start, end))
             line_begin = -1
@@ -151,7 +158,7 @@ def tokenize(file: SourceFile, diags: Diagnostics, *, newlines: bool | str = Tru
             shown = repr(ch) if ch.isprintable() else f"U+{ord(ch):04X}"
             diags.error("X3000", f"unexpected character {shown}", Span(file, start, end))
             line_begin = -1
-    append(Token(TokenKind.EOF, "", Span(file, n, n)))
+    append(Token(TokenKind.EOF, "", file, n, n))
     return out
 
 
