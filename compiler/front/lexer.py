@@ -7,9 +7,8 @@ Errors (a stray character, an unterminated comment or string) are reported and s
 
 Shaped for speed (a megabyte is a million tokens): `_TOKEN` matches the blanks before a token
 together with the token itself, so the Python loop runs once per token (comments and line
-continuations are matches of their own, but a run of line ends, blank lines and `//` comments
-is one),
-and the regex engine, not Python, steps over characters.
+continuations are matches of their own; a run of line ends, blank lines and `//` comment lines
+is one), and the regex engine, not Python, steps over characters.
 The alternatives are numbered groups dispatched on `lastindex`; every character of the text is
 matched by exactly one of them. A numeric literal's value is worked out once per distinct text.
 """

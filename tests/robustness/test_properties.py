@@ -112,3 +112,28 @@ def test_tags_never_raise_and_their_spans_lie_in_the_file(text):
     for d in diags:
         assert d.span is not None and _inside(d.span, len(source.text))
     decode_entities(text)
+
+
+SIMPLE_LINES = st.lists(st.one_of(
+    st.tuples(st.sampled_from(["summary", "minValue", "maxValue", "defaultValue", "type", "class", "description",
+                               "Summary", "unknown", "summary x"]),
+              st.text(st.characters(blacklist_characters="<&\n\r"), max_size=12),
+              st.sampled_from(["", " ", "\t", "  "]), st.sampled_from(["", " ", " x"]))
+    .map(lambda t: f"/// {t[2]}<{t[0]}>{t[1]}</{t[0].split()[0]}>{t[3]}"),
+    st.sampled_from(["///", "/// plain words", "/// a < b", "/// <summary>", "/// </summary>", "/// &amp;"]),
+), min_size=1, max_size=5).map(lambda lines: "\n".join(lines) + "\nfloat k : register(c0);\n")
+
+
+@SETTINGS
+@given(SIMPLE_LINES)
+def test_a_block_read_line_by_line_gives_what_the_whole_block_reading_gives(text):
+    # the fast path for blocks of one complete plain tag a line (most) against the general reading
+    from shazzam.compiler.tags import _doc_blocks, _parse_block, _simple_block
+
+    source = SourceFile("E.fx", text)
+    for _, lines in _doc_blocks(source):
+        fast = _simple_block(source, lines)
+        if fast is not None:
+            diags = Diagnostics()
+            assert fast == _parse_block(source, lines, diags)
+            assert not list(diags)
