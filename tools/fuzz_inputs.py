@@ -35,6 +35,7 @@ import large_inputs  # noqa: E402  (the benchmark's large shapes)
 
 PROFILES = ("ps_2_0", "ps_3_0")
 MAIN = "float4 main(float2 uv : TEXCOORD) : COLOR\n{\n    return %s;\n}\n"
+MAX_INPUT = 3_000_000  # characters: an input stays around a megabyte or three (the driver refuses past 4 MB)
 
 
 @dataclass(frozen=True)
@@ -99,8 +100,16 @@ def duplicate_tokens(rng: random.Random, text: str, pool: list[str]) -> str:
         return text
     i = rng.randrange(len(parts))
     j = min(len(parts), i + rng.choice([1, 2, 5, 20]))
-    times = rng.choice([1, 2, 10, 1000])
+    times = _bounded(rng.choice([1, 2, 10, 1000]), sum(map(len, parts[i:j])))
     return "".join(parts[:j] + parts[i:j] * times + parts[j:])
+
+
+def _bounded(times: int, length: int) -> int:
+    """`times` repeats of a piece of `length` characters, or fewer: as many as MAX_INPUT holds
+    (at least one). A piece can be megabytes already (a long line, a huge literal), and one
+    mutation repeating it 50,000 times asked for 150 GB (seed 20261231, the fuzzer's own
+    MemoryError)."""
+    return max(1, min(times, MAX_INPUT // max(1, length)))
 
 
 def splice(rng: random.Random, text: str, pool: list[str]) -> str:
@@ -230,7 +239,7 @@ def long_run(rng: random.Random, text: str, pool: list[str]) -> str:
     lines = text.split("\n")
     if kind == "line" and lines:
         i = rng.randrange(len(lines))
-        return "\n".join(lines[:i] + [lines[i]] * times + lines[i:])
+        return "\n".join(lines[:i] + [lines[i]] * _bounded(times, len(lines[i]) + 1) + lines[i:])
     if kind == "globals":
         return "".join(f"float g{i};\n" for i in range(times)) + text
     if kind == "functions":
@@ -323,8 +332,8 @@ def mutated(rng: random.Random, pool: list[tuple[str, str]]) -> Case:
         mutator = rng.choice(MUTATORS)
         names.append(mutator.__name__)
         text = mutator(rng, text, texts)
-        if len(text) > 3_000_000:  # keep an input around a megabyte at most (the driver refuses > 4 MB)
-            text = text[:3_000_000]
+        if len(text) > MAX_INPUT:
+            text = text[:MAX_INPUT]
     return Case(encode(rng, text), rng.choice(PROFILES), f"mutated:{name}:{'+'.join(names)}")
 
 

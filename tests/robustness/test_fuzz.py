@@ -14,7 +14,7 @@ TOOLS = Path(__file__).resolve().parents[2] / "tools"
 sys.path.insert(0, str(TOOLS))
 
 import fuzz  # noqa: E402
-from fuzz_inputs import MUTATORS, Case, cases, chunks, corpus  # noqa: E402
+from fuzz_inputs import MAX_INPUT, MUTATORS, Case, cases, chunks, corpus, duplicate_tokens, long_run  # noqa: E402
 from fuzz_shrink import ddmin, shrink  # noqa: E402
 from fuzz_worker import WorkerPool  # noqa: E402
 
@@ -139,3 +139,12 @@ def test_binary_inputs_shrink_a_whole_token_at_a_time():
     data = b"".join(i.to_bytes(4, "little") for i in range(40))
     small = shrink(data, lambda d: (7).to_bytes(4, "little") in d and len(d) % 4 == 0, words=True)
     assert small == (7).to_bytes(4, "little")
+
+
+def test_repeating_a_long_piece_stays_within_the_input_bound():
+    # a mutation repeats a line or a run of tokens up to 50,000 times; a piece can be long already
+    # (an earlier mutation's 3 MB line asked for 150 GB, and the fuzzer itself ran out of memory)
+    text = "float4 main(float2 uv : TEXCOORD) : COLOR { return " + "1" * 30_000 + "; }\n"
+    for seed in range(60):
+        for mutator in (long_run, duplicate_tokens):
+            assert len(mutator(random.Random(seed), text, [])) <= len(text) + MAX_INPUT
