@@ -124,8 +124,12 @@ def needs_repeating(outcome: Outcome) -> bool:
     inputs of a 30-minute campaign did), as a MemoryError or, inside the GL driver's native code,
     as an abort (a 3 MB input that takes 365 MB alone, seed 20261229). A hang can be a stalled
     worker: this machine's speed drifts (a 1.5 KB input that compiles in 0.1 s once met the 10 s
-    limit, and did not again in 12 replays). A traceback or a wrong answer is the input's always."""
-    return outcome.finding in ("hang", "memory") or outcome.signature.startswith("crash:exit")
+    limit, and did not again in 12 replays). The interpreter's own SystemError ("error return
+    without exception set") is the same: C code that ran out of memory without saying so (seed
+    20261232: a 1 MB input, clean alone, in a worker that then died on a 219-byte one). Any other
+    traceback, or a wrong answer, is the input's always."""
+    return (outcome.finding in ("hang", "memory") or outcome.signature.startswith("crash:exit")
+            or outcome.signature.startswith("crash:SystemError"))
 
 
 def rerun_alone(pool: WorkerPool, case: Case) -> Outcome:

@@ -72,7 +72,9 @@ def test_hangs_memory_and_worker_deaths_count_only_when_they_repeat_alone():
     assert fuzz.needs_repeating(Outcome("hang", "", 10.0, "hang"))
     assert fuzz.needs_repeating(Outcome("memory", "MemoryError", 1.0, "memory"))
     assert fuzz.needs_repeating(Outcome("crash", "worker died (exit -6)", 1.0, "crash:exit-6"))
-    # a traceback, or a wrong answer, is the input's wherever it runs
+    assert fuzz.needs_repeating(Outcome("crash", "SystemError: error return without exception set", 1.0,
+                                        "crash:SystemError@parser.py:80"))
+    # any other traceback, or a wrong answer, is the input's wherever it runs
     assert not fuzz.needs_repeating(Outcome("crash", "Traceback ...", 0.1, "crash:ValueError@check.py:12"))
     assert not fuzz.needs_repeating(Outcome("glsl-rejected", "error", 0.1, "glsl-rejected:0:1"))
 
